@@ -1,0 +1,33 @@
+// The grove CLI: one file per subcommand, each adding itself to the CLI11 app.
+// A command reports failure by throwing CliError (message to stderr, exit code kept).
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace CLI { class App; }
+
+namespace grove::cli {
+
+// Exit codes, documented in `grove --help`.
+enum ExitCode : int {
+  kOk = 0,
+  kFailure = 1,      // the command ran and the result is a failure (e.g. a check found errors)
+  kUsage = 2,        // bad command line
+  kBadInput = 3,     // a model, project or data file is invalid
+  kUnavailable = 4,  // a needed resource is missing (GL backend, model weights, endpoint)
+};
+
+struct CliError : std::runtime_error {
+  CliError(int code, const std::string& what) : std::runtime_error(what), code(code) {}
+  int code;
+};
+
+// Each subcommand file defines one of these.
+void add_info_command(CLI::App& app);
+void add_sim_command(CLI::App& app);
+void add_check_command(CLI::App& app);
+void add_run_command(CLI::App& app);
+void add_bench_command(CLI::App& app);
+
+}  // namespace grove::cli

@@ -1,0 +1,1 @@
+grove_library(env grove::sim)

@@ -1,0 +1,1 @@
+grove_library(eval grove::reward)

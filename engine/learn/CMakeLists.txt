@@ -1,0 +1,1 @@
+grove_library(learn TORCH grove::reward grove::env)

@@ -1,0 +1,1 @@
+grove_library(model PkgConfig::TINYXML2 assimp::assimp PkgConfig::EIGEN3)

@@ -1,0 +1,1 @@
+grove_library(plan grove::reward grove::env)

@@ -1,0 +1,35 @@
+// FrameSource: how the engine asks for a picture without knowing about OpenGL.
+// render/ implements it; scorers (CLIP, chat) call it; tests may pass a fake.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/model/model_spec.h"
+
+namespace grove::reward {
+
+struct Image {
+  int width = 0;
+  int height = 0;
+  std::vector<uint8_t> rgb;  // row-major, top row first, 3 bytes per pixel
+};
+
+struct FrameRequest {
+  std::string style = "studio";  // "sim" | "studio"
+  std::string camera = "ring:5"; // "track", "free", a model camera name, or "ring:N" (then view picks one)
+  int view = 0;                  // index into a ring
+  int width = 224;
+  int height = 224;
+};
+
+class FrameSource {
+ public:
+  virtual ~FrameSource() = default;
+  // body_states: [bodies x 13] in model order (sim/world.h layout).
+  virtual Image render(const model::ModelSpec& spec, const std::vector<float>& body_states,
+                       const FrameRequest& request) = 0;
+};
+
+}  // namespace grove::reward

@@ -1,0 +1,1 @@
+grove_library(sim grove::model PkgConfig::ODE Threads::Threads)

@@ -1,0 +1,101 @@
+// World: one ODE simulation built from one ModelSpec.
+//
+// Promises:
+//   - Nothing non-finite ever leaves the World. NaN/Inf/huge values in controls
+//     are sanitised before use; if the state blows up anyway the World stops at
+//     the last good state and reports Status::Diverged until reset()/restore().
+//   - restore(snapshot()) followed by the same controls continues bit-identically
+//     (in deterministic mode; see sim/ode_runtime.h).
+//   - Body states are [bodies x 13] in ModelSpec body order:
+//     pos xyz, quat xyzw, linear velocity xyz, angular velocity xyz (world frame),
+//     the layout of GROVE's state_embeds.
+//   - "dofs" are the 1-DoF joints (hinge, slide) in ModelSpec joint order; ball
+//     joints contribute 3 dofs (their x/y/z Euler components), free joints none
+//     (the root is in the body states).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/model/model_spec.h"
+
+namespace grove::sim {
+
+inline constexpr int kBodyStateWidth = 13;
+
+enum class Status { Ok, Diverged };
+enum class ControlMode {
+  Torque,    // ctrl in the actuator's ctrl range, tau = gear * ctrl
+  Position,  // ctrl is a joint target q*, tau = kp (q* - q) - kd qd
+};
+
+struct WorldOptions {
+  // Bound beyond which a position (m), velocity (m/s, rad/s) counts as diverged.
+  double divergence_bound = 1.0e3;
+  // Constraint solver iterations for QuickStep.
+  int solver_iterations = 20;
+};
+
+// Everything needed to continue a simulation exactly: opaque outside sim/.
+struct Snapshot {
+  std::vector<double> data;
+  double time = 0.0;
+  int64_t steps = 0;
+};
+
+class World {
+ public:
+  explicit World(std::shared_ptr<const model::ModelSpec> spec, WorldOptions options = {});
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  const model::ModelSpec& spec() const;
+  std::shared_ptr<const model::ModelSpec> spec_ptr() const;
+
+  // Back to the model's defined pose at rest; clears divergence and warnings.
+  void reset();
+  // Sets 1-DoF joint values (size dof_count(); radians/metres) by moving the
+  // bodies kinematically from the defined pose, velocities zero. Root stays.
+  void set_dof_positions(const std::vector<double>& q);
+  // Places the root body (pos xyz, quat wxyz) keeping the articulation.
+  void set_root_pose(const model::Vec3& pos, const model::Quat& quat);
+
+  // Controls, one per actuator, held until changed.
+  void set_controls(const std::vector<double>& ctrl, ControlMode mode);
+  // An external torque on one body for the next step(s) (world frame), e.g. the upright assist.
+  void set_body_torque(int body, const model::Vec3& torque);
+  void clear_external();
+
+  Status step();            // one physics step of spec().option.timestep
+  Status step(int substeps);
+
+  Snapshot snapshot() const;
+  void restore(const Snapshot& s);
+
+  int body_count() const;
+  int dof_count() const;
+  int actuator_count() const;
+  double time() const;
+  int64_t steps() const;
+  Status status() const;
+  // Count of detected instabilities (MuJoCo-style warning counter).
+  int divergence_warnings() const;
+  std::string last_warning() const;
+
+  std::vector<float> body_states() const;              // [bodies x 13]
+  void body_states(float* out) const;                   // same into a caller buffer
+  std::vector<double> dof_positions() const;
+  std::vector<double> dof_velocities() const;
+  std::vector<uint8_t> body_contacts() const;           // per body: touched anything in the last step
+  std::vector<double> applied_torques() const;          // per actuator, last step
+  model::Vec3 center_of_mass() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace grove::sim

@@ -1,3 +1,2 @@
 # The renderer: engine state -> pixels through one OpenGL 3.3 core path (window or OSMesa).
 grove_library(render grove::sim grove::reward PkgConfig::OSMESA assimp::assimp ${OpenCV_LIBS})
-target_include_directories(grove_render PUBLIC ${OpenCV_INCLUDE_DIRS})

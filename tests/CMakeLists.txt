@@ -14,7 +14,7 @@ function(grove_test area dir)
   target_compile_definitions(grove_test_${area} PRIVATE
     GROVE_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/testdata"
     GROVE_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  if(TARGET grove)
+  if(area STREQUAL "app" AND TARGET grove)
     target_compile_definitions(grove_test_${area} PRIVATE GROVE_CLI="$<TARGET_FILE:grove>")
     add_dependencies(grove_test_${area} grove)
   endif()

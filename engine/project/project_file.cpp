@@ -1,0 +1,134 @@
+#include "engine/project/project_file.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "engine/project/toml_binding.h"
+
+namespace grove::project {
+
+namespace fs = std::filesystem;
+
+std::string Project::resolve(const std::string& relative) const {
+  if (relative.empty()) return relative;
+  fs::path p(relative);
+  if (p.is_absolute() || file.empty()) return p.lexically_normal().string();
+  return (fs::path(file).parent_path() / p).lexically_normal().string();
+}
+
+Project parse_project(const std::string& text, const std::string& virtual_path) {
+  toml::table table;
+  try {
+    table = toml::parse(text, virtual_path);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream msg;
+    msg << virtual_path << ":" << e.source().begin.line << ":" << e.source().begin.column
+        << ": TOML syntax error: " << e.description();
+    throw ProjectError(msg.str());
+  }
+  Project p;
+  p.file = virtual_path;
+  // The schema version decides how the rest is read: check it first.
+  if (const toml::node* s = table.get("schema")) {
+    auto v = s->value_exact<int64_t>();
+    if (!v) throw ProjectError(where(virtual_path, s) + ": schema: expected an integer");
+    if (*v != kSchemaVersion)
+      throw ProjectError(where(virtual_path, s) + ": schema: version " + std::to_string(*v) +
+                         " is not supported (this grove reads version " +
+                         std::to_string(kSchemaVersion) + ")");
+  } else {
+    throw ProjectError(virtual_path + ": missing 'schema = 1' (the project schema version)");
+  }
+  TomlReader reader(table, virtual_path, "");
+  p.visit(reader);
+  reader.reject_unknown();
+  return p;
+}
+
+Project load_project(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw ProjectError(path + ": project file not found");
+  if (fs::is_directory(path, ec)) throw ProjectError(path + ": is a directory, not a project file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ProjectError(path + ": cannot be read");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  std::string text = buf.str();
+  if (text.find('\0') != std::string::npos)
+    throw ProjectError(path + ": not a text file (contains NUL bytes)");
+  return parse_project(text, path);
+}
+
+std::string to_toml(const Project& project) {
+  Project copy = project;
+  toml::table table;
+  TomlWriter writer(table);
+  copy.visit(writer);
+  std::ostringstream out;
+  out << "# Grove Studio project (schema " << kSchemaVersion << "). Run: grove run <this file>\n";
+  out << toml::toml_formatter(table);
+  out << "\n";
+  return out.str();
+}
+
+void save_project(const Project& project, const std::string& path) {
+  std::string text = to_toml(project);
+  std::string tmp = path + ".tmp";
+  int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd < 0) throw ProjectError(path + ": cannot write (" + std::strerror(errno) + ")");
+  size_t off = 0;
+  while (off < text.size()) {
+    ssize_t n = ::write(fd, text.data() + off, text.size() - off);
+    if (n <= 0) {
+      ::close(fd);
+      ::unlink(tmp.c_str());
+      throw ProjectError(path + ": write failed");
+    }
+    off += static_cast<size_t>(n);
+  }
+  ::fsync(fd);
+  ::close(fd);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    ::unlink(tmp.c_str());
+    throw ProjectError(path + ": cannot replace the file (" + std::strerror(errno) + ")");
+  }
+}
+
+std::vector<std::string> check_project(const Project& p) {
+  std::vector<std::string> problems;
+  auto bad = [&](const std::string& key, const std::string& what) {
+    problems.push_back(p.file + ": " + key + ": " + what);
+  };
+  std::error_code ec;
+  std::string model = p.resolve(p.model.path);
+  if (p.model.path.empty()) bad("model.path", "is empty");
+  else if (!fs::exists(model, ec)) bad("model.path", "file not found: " + model);
+  if (p.sim.control_hz <= 0 || p.sim.control_hz > 10000) bad("sim.control_hz", "must be in (0, 10000]");
+  if (p.sim.physics_hz <= 0 || p.sim.physics_hz > 100000) bad("sim.physics_hz", "must be in (0, 100000]");
+  if (p.sim.physics_hz > 0 && p.sim.control_hz > 0) {
+    double ratio = p.sim.physics_hz / p.sim.control_hz;
+    if (ratio < 1.0 || std::abs(ratio - std::round(ratio)) > 1e-6)
+      bad("sim.physics_hz", "must be a whole multiple of sim.control_hz");
+  }
+  if (p.sim.workers < 1 || p.sim.workers > 256) bad("sim.workers", "must be in [1, 256]");
+  if (p.sim.num_envs < 1 || p.sim.num_envs > 65536) bad("sim.num_envs", "must be in [1, 65536]");
+  if (p.task.episode_seconds <= 0 || p.task.episode_seconds > 3600) bad("task.episode_seconds", "must be in (0, 3600]");
+  if (p.task.name == "skill" && p.task.instruction.empty()) bad("task.instruction", "the skill task needs an instruction");
+  if (!p.task.target_pose.empty() && !fs::exists(p.resolve(p.task.target_pose), ec))
+    bad("task.target_pose", "file not found: " + p.resolve(p.task.target_pose));
+  if (p.output.video_size < 16 || p.output.video_size > 4096 || p.output.video_size % 2)
+    bad("output.video_size", "must be even and in [16, 4096]");
+  for (const auto& s : p.output.styles)
+    if (s != "sim" && s != "studio") bad("output.styles", "unknown style '" + s + "' (sim, studio)");
+  if (p.assist.kp < 0 || p.assist.kd < 0) bad("assist", "kp and kd must be >= 0");
+  return problems;
+}
+
+}  // namespace grove::project

@@ -23,11 +23,17 @@ struct CliError : std::runtime_error {
   int code;
 };
 
-// Each subcommand file defines one of these.
-void add_info_command(CLI::App& app);
-void add_sim_command(CLI::App& app);
-void add_check_command(CLI::App& app);
-void add_run_command(CLI::App& app);
-void add_bench_command(CLI::App& app);
+// Each subcommand file defines one of these. While the tree is built in parallel,
+// GROVE_CLI_PART marks them weak so `grove` links with the commands that exist;
+// main.cpp registers the ones present. (Made strong once every command has landed.)
+#define GROVE_CLI_PART __attribute__((weak))
+GROVE_CLI_PART void add_info_command(CLI::App& app);
+GROVE_CLI_PART void add_sim_command(CLI::App& app);
+GROVE_CLI_PART void add_check_command(CLI::App& app);
+GROVE_CLI_PART void add_run_command(CLI::App& app);
+GROVE_CLI_PART void add_bench_command(CLI::App& app);
+
+// Benchmarks: subcommands of `grove bench`, each printing JSON (app/cli/bench_<name>.cpp).
+GROVE_CLI_PART void add_bench_physics(CLI::App& bench);
 
 }  // namespace grove::cli

@@ -13,11 +13,10 @@ int main(int argc, char** argv) {
       "Exit codes: 0 ok, 1 failure, 2 usage error, 3 invalid input file, 4 resource unavailable.\n"
       "Run 'grove SUBCOMMAND --help' for each subcommand's options.");
   using namespace grove::cli;
-  add_info_command(app);
-  add_sim_command(app);
-  add_check_command(app);
-  add_run_command(app);
-  add_bench_command(app);
+  // One line per subcommand (weak while parts land: see commands.h).
+  for (auto add : {add_info_command, add_sim_command, add_check_command, add_run_command,
+                   add_bench_command})
+    if (add) add(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -35,5 +35,10 @@ GROVE_CLI_PART void add_bench_command(CLI::App& app);
 
 // Benchmarks: subcommands of `grove bench`, each printing JSON (app/cli/bench_<name>.cpp).
 GROVE_CLI_PART void add_bench_physics(CLI::App& bench);
+GROVE_CLI_PART void add_bench_render(CLI::App& bench);
+GROVE_CLI_PART void add_bench_reward(CLI::App& bench);
+GROVE_CLI_PART void add_bench_mpc(CLI::App& bench);
+GROVE_CLI_PART void add_bench_learn(CLI::App& bench);
+GROVE_CLI_PART void add_bench_score(CLI::App& bench);
 
 }  // namespace grove::cli

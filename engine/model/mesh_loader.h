@@ -1,0 +1,17 @@
+// Triangle meshes (STL, OBJ, DAE, anything assimp reads) for mesh geoms.
+#pragma once
+
+#include <string>
+
+#include "engine/model/model_error.h"
+#include "engine/model/model_spec.h"
+
+namespace grove::model {
+
+// Loads `path`, merges all its meshes into one triangle list (node transforms
+// applied), multiplies vertices by `scale`. Throws ModelError at `referenced_by`
+// (the element that named the file) when the file is missing, unreadable, or has
+// no triangles.
+MeshData load_mesh(const std::string& path, const Vec3& scale, const SourceLocation& referenced_by);
+
+}  // namespace grove::model

@@ -18,7 +18,10 @@ namespace grove::model {
 struct LoadOptions {
   bool strict = false;                    // warnings become ModelErrors
   std::vector<std::string> search_paths;  // for package:// and relative mesh paths (after the model's dir)
-  bool load_meshes = true;                // false: mesh geoms keep mesh = -1 data-less (info tools only)
+  // URDF only: give the root link a free joint (a floating base) when it has none.
+  // Off by default: a URDF's root link is welded to the world unless the file has a
+  // floating joint from a "world" link.
+  bool urdf_floating_base = false;
   int max_body_depth = 1000;              // deeper body nesting is an error
 };
 

@@ -1,22 +1,31 @@
 // URDF -> ModelSpec.
 //
-// Links become bodies (root link first, then parents-first in joint order), joints
-// become a JointSpec on the child body: revolute/continuous -> hinge (continuous
-// unlimited), prismatic -> slide, fixed -> no joint (welded), floating -> free
-// (root link only). <origin xyz rpy> (fixed-axis roll-pitch-yaw), <axis>,
-// <limit lower upper effort velocity>, <dynamics damping>. <collision> geoms collide;
-// <visual> geoms that are not also collision geoms are visual_only. Box, cylinder
-// (along local z, like MJCF), sphere, mesh (scale; package:// and relative paths
-// resolved against the URDF's directory, then LoadOptions::search_paths, where
-// package://NAME/rest tries SEARCH/NAME/rest and SEARCH/rest).
+// Links become bodies, the root link first, then parents-first (depth-first in joint
+// document order). A joint becomes a JointSpec on its child body, anchored at the child
+// link origin (the joint frame), axis in that frame:
+//   revolute -> hinge (limited, <limit lower upper> required), continuous -> hinge
+//   (unlimited), prismatic -> slide (limited), fixed -> no joint (welded),
+//   floating -> free (only where the parent is the world), planar -> warning, welded.
+// <origin xyz rpy> uses fixed-axis roll-pitch-yaw (R = Rz(yaw) Ry(pitch) Rx(roll)).
+// <dynamics damping> -> damping; friction and <mimic> give warnings.
+// A root link called "world" without inertia or geometry stands for the world: its
+// children become root bodies (so a "floating" joint from it gives a free root).
+// LoadOptions::urdf_floating_base adds a free joint to a root link that has none.
 //
-// Inertia comes only from <inertial> (a link without it has no mass). A non-fixed
-// URDF joint whose link tree moves needs mass > 0 (validation).
+// Geometry: <collision> -> colliding geoms; <visual> -> visual_only geoms (contype and
+// conaffinity 0, rgba from the material). box size (full lengths) -> half sizes,
+// cylinder (along local z, like MJCF) radius/length -> {r, length/2}, sphere, mesh
+// (filename, scale). Mesh paths: package://PKG/rest tries, in order, DIR/../rest,
+// DIR/rest, and for every search path S: S/PKG/rest, S/rest (DIR = the URDF's
+// directory); relative paths try DIR/path then S/path; file:// is stripped.
 //
-// Actuators: every revolute, continuous or prismatic joint with effort > 0 gets an
-// actuator: gear 1, ctrl range [-effort, effort] (torque mode), force_limit = effort,
-// and the DEFAULT PD GAINS kp = 10 * effort [per rad or m], kd = 0.1 * kp^0.5 ... see
-// kDefaultUrdf* below (documented, deterministic).
+// Inertia comes only from <inertial> (URDF semantics); a moving link without it fails
+// validation, naming the link.
+//
+// Actuators: every revolute, continuous or prismatic joint whose <limit effort> is > 0
+// gets one actuator named after the joint: gear 1, ctrl range [-effort, effort] (a
+// torque/force in Torque mode), force_limit = effort, and DEFAULT PD GAINS
+// kp = kUrdfKpPerEffort * effort, kd = kUrdfKdPerKp * kp (so a 1 rad error saturates).
 #pragma once
 
 #include <string>
@@ -27,7 +36,6 @@ namespace tinyxml2 { class XMLDocument; }
 
 namespace grove::model {
 
-// Default PD gains of URDF actuators: kp = kUrdfKpPerEffort * effort, kd = kUrdfKdPerKp * kp.
 inline constexpr double kUrdfKpPerEffort = 1.0;
 inline constexpr double kUrdfKdPerKp = 0.1;
 

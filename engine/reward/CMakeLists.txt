@@ -1,1 +1,14 @@
-grove_library(reward TORCH grove::env nlohmann_json::nlohmann_json OpenSSL::Crypto Threads::Threads)
+# grove_reward: reward programs (TorchScript), prompt builder, authors, scorers, regeneration.
+# LibTorch is private; only reward_program.cpp (and score/ files) include its headers.
+# The sandbox main is built only into grove-reward-sandbox, not into the library.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/sandbox/main.cpp PROPERTIES HEADER_FILE_ONLY ON)
+# score/ (helper "score") needs OpenCV (image preprocessing) and zlib as well.
+# env/step_batch.h is used header-only, so grove::env (and sim, ODE) is not linked.
+# cpp-httplib (Debian ships it compiled: -lcpp-httplib, https through OpenSSL): score/ downloads, chat.
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+grove_library(reward TORCH grove::model nlohmann_json::nlohmann_json OpenSSL::SSL OpenSSL::Crypto
+  ZLIB::ZLIB ${OpenCV_LIBS} Threads::Threads PkgConfig::HTTPLIB)
+add_subdirectory(sandbox)
+add_dependencies(grove_reward grove-reward-sandbox)
+target_compile_definitions(grove_reward PRIVATE
+  GROVE_REWARD_SANDBOX_PATH="$<TARGET_FILE:grove-reward-sandbox>")

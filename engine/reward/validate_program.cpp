@@ -1,0 +1,244 @@
+#include "engine/reward/validate_program.h"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <cstring>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+#include "engine/reward/reward_program.h"
+#include "engine/reward/sandbox_protocol.h"
+#include "engine/reward/state_batches.h"
+#include "engine/reward/subprocess.h"
+
+#ifndef GROVE_REWARD_SANDBOX_PATH
+#define GROVE_REWARD_SANDBOX_PATH ""
+#endif
+
+namespace grove::reward {
+
+std::string ValidationResult::report() const {
+  std::ostringstream o;
+  if (ok) {
+    o << "ok: components [";
+    for (size_t i = 0; i < components.size(); ++i) o << (i ? ", " : "") << components[i];
+    o << "], mean total " << mean_total << ", std " << std_total << ", " << seconds_per_call * 1e3
+      << " ms per call\n";
+  } else {
+    o << stage << " error" << (line > 0 ? " at line " + std::to_string(line) : std::string()) << ":\n" << error
+      << "\n";
+  }
+  if (!normalization.rewrites.empty()) o << "normalisation rewrites:\n" << normalization.rewrites_text();
+  return o.str();
+}
+
+std::string sandbox_path() {
+  if (const char* e = std::getenv("GROVE_REWARD_SANDBOX"); e && *e) return e;
+  std::string baked = GROVE_REWARD_SANDBOX_PATH;
+  if (!baked.empty() && access(baked.c_str(), X_OK) == 0) return baked;
+  char self[4096];
+  ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+  if (n > 0) {
+    std::string p(self, static_cast<size_t>(n));
+    p = p.substr(0, p.rfind('/') + 1) + "grove-reward-sandbox";
+    if (access(p.c_str(), X_OK) == 0) return p;
+  }
+  return baked.empty() ? std::string("grove-reward-sandbox") : baked;
+}
+
+namespace {
+bool finite_all(const std::vector<float>& v, size_t* bad) {
+  for (size_t i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i])) {
+      *bad = i;
+      return false;
+    }
+  return true;
+}
+bool good_name(const std::string& n) {
+  if (n.empty() || n.size() > 64) return false;
+  for (unsigned char c : n)
+    if (c < 0x20 || c == 0x7f) return false;
+  return true;
+}
+}  // namespace
+
+ValidationResult dry_run_in_process(const std::string& original, const NormalizeResult& norm,
+                                    const env::StepBatch& batch, int repeats) {
+  ValidationResult r;
+  r.normalization = norm;
+  std::unique_ptr<RewardProgram> prog;
+  try {
+    prog = RewardProgram::from_normalized(original, norm);
+    env::RewardTerms t = prog->evaluate(batch);
+    // Timed repeats.
+    auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < repeats; ++i) t = prog->evaluate(batch);
+    r.seconds_per_call =
+        repeats > 0 ? std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / repeats : 0.0;
+    size_t bad = 0;
+    if (!finite_all(t.total, &bad)) {
+      r.stage = "check";
+      r.error = "the total reward is not finite (" + std::to_string(t.total[bad]) + ") for environment " +
+                std::to_string(bad) + " of the dry-run batch";
+      return r;
+    }
+    if (t.names.size() > 32) {
+      r.stage = "check";
+      r.error = std::to_string(t.names.size()) + " components; at most 32 are supported";
+      return r;
+    }
+    for (size_t c = 0; c < t.names.size(); ++c) {
+      if (!good_name(t.names[c])) {
+        r.stage = "check";
+        r.error = "component name \"" + t.names[c] + "\" must be 1-64 printable characters";
+        return r;
+      }
+      if (!finite_all(t.values[c], &bad)) {
+        r.stage = "check";
+        r.error = "component \"" + t.names[c] + "\" is not finite (" + std::to_string(t.values[c][bad]) +
+                  ") for environment " + std::to_string(bad) + " of the dry-run batch";
+        return r;
+      }
+    }
+    // A 1-env slice: no hard-coded batch size.
+    if (batch.n > 1) {
+      env::StepBatch one;
+      size_batch(one, 1, batch.bodies, batch.dofs);
+      std::copy(batch.body_states.begin(), batch.body_states.begin() + batch.bodies * 13, one.body_states.begin());
+      for (int d = 0; d < batch.dofs && d < static_cast<int>(batch.dof_pos.size()); ++d) {
+        one.dof_pos[d] = batch.dof_pos[d];
+        one.dof_vel[d] = batch.dof_vel[d];
+      }
+      for (int b = 0; b < batch.bodies && b < static_cast<int>(batch.contacts.size()); ++b)
+        one.contacts[b] = batch.contacts[b];
+      if (!batch.progress.empty()) one.progress[0] = batch.progress[0];
+      env::RewardTerms t1 = prog->evaluate(one);
+      if (t1.names != t.names) {
+        r.stage = "check";
+        r.error = "the component names change with the batch size";
+        return r;
+      }
+    }
+    r.components = t.names;
+    double s = 0, s2 = 0;
+    for (float v : t.total) {
+      s += v;
+      s2 += double(v) * v;
+    }
+    const double n = static_cast<double>(std::max<size_t>(1, t.total.size()));
+    r.mean_total = s / n;
+    r.std_total = std::sqrt(std::max(0.0, s2 / n - r.mean_total * r.mean_total));
+    r.spread_score = r.std_total / (std::fabs(r.mean_total) + r.std_total + 1e-9);
+    r.ok = true;
+    r.stage = "ok";
+  } catch (const ProgramError& e) {
+    r.stage = e.stage;
+    r.error = e.what();
+    r.line = e.line;
+    if (r.error.find("can't allocate memory") != std::string::npos ||
+        r.error.find("std::bad_alloc") != std::string::npos)
+      r.stage = "memory";
+  } catch (const std::bad_alloc&) {
+    r.stage = "memory";
+    r.error = "out of memory (std::bad_alloc) under the sandbox memory limit";
+  } catch (const std::exception& e) {
+    r.stage = "run";
+    r.error = e.what();
+  }
+  return r;
+}
+
+struct RewardSandbox::Impl {
+  ChildProcess child;
+};
+
+RewardSandbox::RewardSandbox(ValidationLimits limits) : limits_(limits), impl_(std::make_unique<Impl>()) {}
+RewardSandbox::~RewardSandbox() = default;
+
+static const char* kResultMarker = "@@GROVE-RESULT@@";
+
+ValidationResult RewardSandbox::validate(const std::string& source, const RewardModelInfo& info,
+                                         const env::StepBatch* batch) {
+  const ValidationLimits& lim = limits_;
+  ValidationResult r;
+  r.normalization = normalize_reward_source(source, info);
+  if (!r.normalization.ok) {
+    r.stage = "normalize";
+    r.error = r.normalization.error;
+    r.line = r.normalization.error_line;
+    return r;
+  }
+  env::StepBatch generated;
+  if (!batch) {
+    generated = dry_batch(info, lim.batch_n, lim.seed);
+    batch = &generated;
+  }
+  if (batch->bodies != static_cast<int>(info.body_names.size())) {
+    r.stage = "check";
+    r.error = "the batch has " + std::to_string(batch->bodies) + " bodies but the model " + info.name + " has " +
+              std::to_string(info.body_names.size());
+    return r;
+  }
+  const int cpu_s = static_cast<int>(std::ceil(lim.timeout_s)) + 1;
+  auto deadline = ChildProcess::Clock::now() + std::chrono::milliseconds(static_cast<int64_t>(lim.timeout_s * 1000));
+  ChildProcess& c = impl_->child;
+  if (!c.running()) {
+    std::string err;
+    if (!c.start({sandbox_path(), "--memory-mb", std::to_string(lim.memory_mb), "--cpu-seconds",
+                  std::to_string(cpu_s)},
+                 {"OMP_NUM_THREADS=1", "MKL_NUM_THREADS=1"}, &err)) {
+      r.stage = "sandbox";
+      r.error = "cannot start the reward sandbox: " + err +
+                " (build the grove-reward-sandbox target or set GROVE_REWARD_SANDBOX)";
+      return r;
+    }
+  }
+  std::string line;
+  bool ok = c.send(encode_request(source, r.normalization, *batch, lim.repeats) + "\n", deadline) &&
+            c.read_marked_line(kResultMarker, deadline, &line);
+  ValidationResult got;
+  std::string perr;
+  if (ok && decode_result(line, &got, &perr)) {
+    got.normalization = std::move(r.normalization);
+    // A failed allocation may leave the child in a poor state: start afresh next time.
+    if (got.stage == "memory") c.kill_and_wait();
+    return got;
+  }
+  auto tail = [](const std::string& s) { return s.size() > 2000 ? s.substr(s.size() - 2000) : s; };
+  if (c.timed_out()) {
+    c.kill_and_wait();
+    r.stage = "timeout";
+    r.error = "the reward program did not finish within " + std::to_string(lim.timeout_s) +
+              " s (an infinite loop or far too much work per step); the sandbox was killed";
+    return r;
+  }
+  c.wait_exit(std::chrono::milliseconds(500));
+  const std::string err = c.err();
+  if (c.term_signal() == SIGXCPU || c.term_signal() == SIGKILL) {
+    r.stage = "timeout";
+    r.error = "the reward program exceeded its CPU time limit (" + std::to_string(cpu_s) + " s) and was killed";
+  } else if (c.term_signal() != 0) {
+    r.stage = "crash";
+    r.error = "the reward sandbox died with signal " + std::to_string(c.term_signal()) + " (" +
+              strsignal(c.term_signal()) + ")" + (err.empty() ? "" : ":\n" + tail(err));
+  } else {
+    r.stage = "crash";
+    r.error = "the reward sandbox exited with code " + std::to_string(c.exit_code()) +
+              (err.empty() ? "" : ":\n" + tail(err));
+  }
+  if (err.find("bad_alloc") != std::string::npos || err.find("allocate") != std::string::npos) r.stage = "memory";
+  return r;
+}
+
+ValidationResult validate_program(const std::string& source, const RewardModelInfo& info,
+                                  const env::StepBatch* batch, const ValidationLimits& lim) {
+  RewardSandbox box(lim);
+  return box.validate(source, info, batch);
+}
+
+}  // namespace grove::reward

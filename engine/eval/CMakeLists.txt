@@ -1,1 +1,2 @@
-grove_library(eval grove::reward)
+# reward_distance needs nothing; add deps here as other metrics land.
+grove_library(eval)

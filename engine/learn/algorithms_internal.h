@@ -1,0 +1,16 @@
+// INTERNAL to engine/learn: constructors of the concrete algorithms (torch-free
+// declarations; definitions in ppo.cpp, sac.cpp, dqn.cpp).
+#pragma once
+
+#include <memory>
+
+#include "engine/learn/algorithm.h"
+#include "engine/learn/hyperparams.h"
+
+namespace grove::learn {
+
+std::unique_ptr<Algorithm> make_ppo(const PpoConfig& config, int obs_dim, int act_dim, uint64_t seed);
+std::unique_ptr<Algorithm> make_sac(const SacConfig& config, int obs_dim, int act_dim, uint64_t seed);
+std::unique_ptr<Algorithm> make_dqn(const DqnConfig& config, int obs_dim, int act_dim, uint64_t seed);
+
+}  // namespace grove::learn

@@ -1,0 +1,236 @@
+#include "engine/learn/networks.h"
+
+#include <ATen/CPUGeneratorImpl.h>
+#include <ATen/Parallel.h>
+
+#include <cmath>
+#include <cstring>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+
+#include "engine/learn/algorithm.h"
+
+namespace grove::learn {
+
+void set_torch_deterministic(uint64_t seed) {
+  at::set_num_threads(1);
+  torch::manual_seed(seed);
+}
+
+void set_torch_threads(int threads) { at::set_num_threads(std::max(1, threads)); }
+
+namespace nets {
+
+namespace {
+std::mutex& init_mutex() {
+  static std::mutex m;
+  return m;
+}
+}  // namespace
+
+InitGuard::InitGuard(uint64_t seed) : lock_(init_mutex()) { torch::manual_seed(seed); }
+InitGuard::~InitGuard() = default;
+
+MlpImpl::MlpImpl(int in, const std::vector<int>& hidden, int out, const std::string& activation, double out_scale) {
+  seq = torch::nn::Sequential();
+  int prev = in;
+  for (int h : hidden) {
+    seq->push_back(torch::nn::Linear(prev, h));
+    if (activation == "elu") seq->push_back(torch::nn::ELU());
+    else if (activation == "relu") seq->push_back(torch::nn::ReLU());
+    else if (activation == "tanh") seq->push_back(torch::nn::Tanh());
+    else throw std::invalid_argument("unknown activation '" + activation + "' (elu, relu, tanh)");
+    prev = h;
+  }
+  torch::nn::Linear last(prev, out);
+  if (out_scale != 1.0) {
+    torch::NoGradGuard ng;
+    last->weight.mul_(out_scale);
+    last->bias.zero_();
+  }
+  seq->push_back(last);
+  register_module("seq", seq);
+}
+
+torch::Tensor MlpImpl::forward(torch::Tensor x) { return seq->forward(x); }
+
+RunningNormImpl::RunningNormImpl(int dim, double clip_) : clip(clip_) {
+  mean = register_buffer("mean", torch::zeros({dim}, torch::kFloat64));
+  var = register_buffer("var", torch::ones({dim}, torch::kFloat64));
+  count = register_buffer("count", torch::zeros({1}, torch::kFloat64));
+}
+
+void RunningNormImpl::update(const torch::Tensor& x) {
+  torch::NoGradGuard ng;
+  auto xd = x.to(torch::kFloat64);
+  const double nb = static_cast<double>(xd.size(0));
+  if (nb == 0) return;
+  auto mb = xd.mean(0);
+  auto vb = xd.var(0, /*unbiased=*/false);
+  const double n = count.item<double>();
+  const double tot = n + nb;
+  auto delta = mb - mean;
+  auto new_mean = mean + delta * (nb / tot);
+  auto m2 = var * n + vb * nb + delta.pow(2) * (n * nb / tot);
+  mean.copy_(new_mean);
+  var.copy_(m2 / tot);
+  count.fill_(tot);
+}
+
+torch::Tensor RunningNormImpl::normalize(const torch::Tensor& x) const {
+  auto m = mean.to(torch::kFloat32), s = (var + 1e-8).sqrt().to(torch::kFloat32);
+  return ((x - m) / s).clamp(-clip, clip);
+}
+
+GaussianPolicyImpl::GaussianPolicyImpl(int obs_dim, int act_dim, const std::vector<int>& hidden,
+                                       const std::string& activation, double init_log_std) {
+  mu = register_module("mu", Mlp(obs_dim, hidden, act_dim, activation, 0.01));
+  log_std = register_parameter("log_std", torch::full({act_dim}, init_log_std));
+}
+
+torch::Tensor GaussianPolicyImpl::forward(torch::Tensor obs) { return mu->forward(obs); }
+
+torch::Tensor GaussianPolicyImpl::log_prob(const torch::Tensor& a, const torch::Tensor& m) const {
+  auto z = (a - m) * torch::exp(-log_std);
+  return (-0.5 * z.pow(2) - log_std - 0.5 * std::log(2.0 * M_PI)).sum(-1);
+}
+
+torch::Tensor GaussianPolicyImpl::entropy() const {
+  return (log_std + 0.5 * std::log(2.0 * M_PI * M_E)).sum();
+}
+
+void hard_update(torch::nn::Module& to, const torch::nn::Module& from) {
+  torch::NoGradGuard ng;
+  auto tp = to.parameters(), fp = from.parameters();
+  for (size_t i = 0; i < tp.size(); ++i) tp[i].copy_(fp[i]);
+  auto tb = to.buffers(), fb = from.buffers();
+  for (size_t i = 0; i < tb.size(); ++i) tb[i].copy_(fb[i]);
+}
+
+void soft_update(torch::nn::Module& to, const torch::nn::Module& from, double tau) {
+  torch::NoGradGuard ng;
+  auto tp = to.parameters(), fp = from.parameters();
+  for (size_t i = 0; i < tp.size(); ++i) tp[i].mul_(1.0 - tau).add_(fp[i], tau);
+}
+
+torch::Tensor to_tensor(const float* data, int64_t rows, int64_t cols) {
+  return torch::from_blob(const_cast<float*>(data), {rows, cols}, torch::kFloat32).clone();
+}
+torch::Tensor to_tensor(const std::vector<float>& v, int64_t rows, int64_t cols) {
+  if (static_cast<int64_t>(v.size()) != rows * cols) throw std::invalid_argument("to_tensor: size mismatch");
+  return to_tensor(v.data(), rows, cols);
+}
+std::vector<float> to_vector(const torch::Tensor& t) {
+  auto c = t.detach().to(torch::kFloat32).contiguous();
+  return std::vector<float>(c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
+}
+
+std::string archive_bytes(torch::serialize::OutputArchive& a) {
+  std::ostringstream os;
+  a.save_to(os);
+  return os.str();
+}
+
+void load_archive(torch::serialize::InputArchive& a, const std::string& bytes, const char* what) {
+  std::istringstream is(bytes);
+  try {
+    a.load_from(is);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(std::string(what) + " state is not a readable LibTorch archive: " + e.what());
+  }
+}
+
+void write_tensor(torch::serialize::OutputArchive& a, const std::string& key, const torch::Tensor& t) {
+  a.write(key, t.detach().clone(), /*is_buffer=*/true);
+}
+
+torch::Tensor read_tensor(torch::serialize::InputArchive& a, const std::string& key) {
+  torch::Tensor t;
+  if (!a.try_read(key, t, /*is_buffer=*/true)) throw std::runtime_error("state has no entry '" + key + "'");
+  return t;
+}
+
+void write_bytes(torch::serialize::OutputArchive& a, const std::string& key, const std::string& bytes) {
+  auto t = torch::empty({static_cast<int64_t>(bytes.size())}, torch::kUInt8);
+  if (!bytes.empty()) std::memcpy(t.data_ptr<uint8_t>(), bytes.data(), bytes.size());
+  a.write(key, t, true);
+}
+
+std::string read_bytes(torch::serialize::InputArchive& a, const std::string& key) {
+  auto t = read_tensor(a, key).contiguous();
+  return std::string(reinterpret_cast<const char*>(t.data_ptr<uint8_t>()), static_cast<size_t>(t.numel()));
+}
+
+void write_i64(torch::serialize::OutputArchive& a, const std::string& key, int64_t v) {
+  a.write(key, torch::tensor({v}, torch::kInt64), true);
+}
+int64_t read_i64(torch::serialize::InputArchive& a, const std::string& key) {
+  return read_tensor(a, key).item<int64_t>();
+}
+void write_f64(torch::serialize::OutputArchive& a, const std::string& key, double v) {
+  a.write(key, torch::tensor({v}, torch::kFloat64), true);
+}
+double read_f64(torch::serialize::InputArchive& a, const std::string& key) {
+  return read_tensor(a, key).item<double>();
+}
+
+void write_module(torch::serialize::OutputArchive& a, const std::string& key, const torch::nn::Module& m) {
+  torch::serialize::OutputArchive sub;
+  m.save(sub);
+  a.write(key, sub);
+}
+
+void read_module(torch::serialize::InputArchive& a, const std::string& key, torch::nn::Module& m) {
+  torch::serialize::InputArchive sub;
+  if (!a.try_read(key, sub)) throw std::runtime_error("state has no module '" + key + "'");
+  m.load(sub);
+}
+
+void write_generator(torch::serialize::OutputArchive& a, const std::string& key, at::Generator& g) {
+  std::lock_guard<std::mutex> lock(g.mutex());
+  write_tensor(a, key, g.get_state());
+}
+
+void read_generator(torch::serialize::InputArchive& a, const std::string& key, at::Generator& g) {
+  auto t = read_tensor(a, key);
+  std::lock_guard<std::mutex> lock(g.mutex());
+  g.set_state(t);
+}
+
+std::string rng_state(const std::mt19937_64& rng) {
+  std::ostringstream os;
+  os << rng;
+  return os.str();
+}
+
+void set_rng_state(std::mt19937_64& rng, const std::string& state) {
+  std::istringstream is(state);
+  is >> rng;
+  if (!is) throw std::runtime_error("random generator state is malformed");
+}
+
+void write_header(torch::serialize::OutputArchive& a, const std::string& name, int obs_dim, int act_dim,
+                  int num_envs) {
+  write_bytes(a, "algorithm", name);
+  write_i64(a, "obs_dim", obs_dim);
+  write_i64(a, "act_dim", act_dim);
+  write_i64(a, "num_envs", num_envs);
+}
+
+int check_header(torch::serialize::InputArchive& a, const std::string& name, int obs_dim, int act_dim) {
+  const std::string got = read_bytes(a, "algorithm");
+  if (got != name) throw std::runtime_error("state is for algorithm '" + got + "', not '" + name + "'");
+  const int64_t od = read_i64(a, "obs_dim"), ad = read_i64(a, "act_dim");
+  if (od != obs_dim || ad != act_dim)
+    throw std::runtime_error("state has obs_dim " + std::to_string(od) + ", act_dim " + std::to_string(ad) +
+                             "; this " + name + " has " + std::to_string(obs_dim) + ", " + std::to_string(act_dim));
+  return static_cast<int>(read_i64(a, "num_envs"));
+}
+
+void set_learning_rate(torch::optim::Adam& opt, double lr) {
+  for (auto& g : opt.param_groups()) static_cast<torch::optim::AdamOptions&>(g.options()).lr(lr);
+}
+
+}  // namespace nets
+}  // namespace grove::learn

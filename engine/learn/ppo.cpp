@@ -1,0 +1,284 @@
+// PPO (clipped surrogate) with GAE, a running observation normaliser, an
+// optionally clipped value loss, entropy bonus, global gradient clipping and
+// rl_games' KL-adaptive learning rate (adjusted after every minibatch from the
+// analytic KL between the rollout policy and the current one).
+//
+// Rollout: T steps of the VecEnv; observations are normalised with the running
+// stats updated at collection time, and the normalised inputs are stored, so the
+// update sees exactly what produced the stored log-probabilities. A truncated
+// step bootstraps from V(final_obs); a terminated one does not.
+#include <ATen/CPUGeneratorImpl.h>
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "engine/env/vec_env.h"
+#include "engine/learn/algorithms_internal.h"
+#include "engine/learn/episode_stats.h"
+#include "engine/learn/gae.h"
+#include "engine/learn/networks.h"
+
+namespace grove::learn {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+class Ppo final : public Algorithm {
+ public:
+  Ppo(const PpoConfig& c, int obs_dim, int act_dim, uint64_t seed)
+      : cfg_(c), obs_dim_(obs_dim), act_dim_(act_dim), lr_(c.learning_rate) {
+    {
+      nets::InitGuard guard(seed);
+      policy_ = nets::GaussianPolicy(obs_dim, act_dim, c.net.hidden, c.net.activation, c.init_log_std);
+      value_ = nets::Mlp(obs_dim, c.net.hidden, 1, c.net.activation);
+      norm_ = nets::RunningNorm(obs_dim, c.obs_clip);
+    }
+    std::vector<torch::Tensor> params = policy_->parameters();
+    for (auto& p : value_->parameters()) params.push_back(p);
+    opt_ = std::make_unique<torch::optim::Adam>(params, torch::optim::AdamOptions(lr_).eps(1e-8));
+    gen_ = at::make_generator<at::CPUGeneratorImpl>(seed * 2654435761ull + 1);
+    play_gen_ = at::make_generator<at::CPUGeneratorImpl>(seed * 2654435761ull + 2);
+  }
+
+  std::string name() const override { return "ppo"; }
+  KeyValues config_kv() const override { return to_kv(cfg_); }
+  int obs_dim() const override { return obs_dim_; }
+  int act_dim() const override { return act_dim_; }
+  int64_t iterations() const override { return iter_; }
+  int64_t env_steps() const override { return steps_; }
+
+  void start(env::VecEnv& env, uint64_t seed) override {
+    check_env(env);
+    num_envs_ = env.num_envs();
+    obs_ = env.reset(seed);
+    stats_.reset(num_envs_);
+  }
+
+  IterationStats iterate(env::VecEnv& env) override;
+
+  std::vector<float> act(const std::vector<float>& obs, int n, bool deterministic) override {
+    torch::NoGradGuard ng;
+    auto o = nets::to_tensor(obs, n, obs_dim_);
+    if (cfg_.normalize_obs) o = norm_->normalize(o);
+    auto mu = policy_->forward(o);
+    if (!deterministic) mu = mu + torch::exp(policy_->log_std) * torch::randn({n, act_dim_}, play_gen_);
+    return nets::to_vector(mu.clamp(-1.0, 1.0));
+  }
+
+  std::string save_state() const override {
+    torch::serialize::OutputArchive a;
+    nets::write_header(a, "ppo", obs_dim_, act_dim_, num_envs_);
+    nets::write_module(a, "policy", *policy_);
+    nets::write_module(a, "value", *value_);
+    nets::write_module(a, "norm", *norm_);
+    nets::write_optimizer(a, "optimizer", *opt_);
+    nets::write_generator(a, "gen", const_cast<at::Generator&>(gen_));
+    nets::write_generator(a, "play_gen", const_cast<at::Generator&>(play_gen_));
+    nets::write_f64(a, "lr", lr_);
+    nets::write_i64(a, "iterations", iter_);
+    nets::write_i64(a, "env_steps", steps_);
+    nets::write_tensor(a, "obs", nets::to_tensor(obs_, num_envs_, obs_dim_));
+    nets::write_bytes(a, "episode_stats", stats_.save());
+    return nets::archive_bytes(a);
+  }
+
+  void load_state(const std::string& bytes) override {
+    torch::serialize::InputArchive a;
+    nets::load_archive(a, bytes, "ppo");
+    const int n = nets::check_header(a, "ppo", obs_dim_, act_dim_);
+    if (num_envs_ && n != num_envs_)
+      throw std::runtime_error("ppo state has " + std::to_string(n) + " envs, the VecEnv has " +
+                               std::to_string(num_envs_));
+    nets::read_module(a, "policy", *policy_);
+    nets::read_module(a, "value", *value_);
+    nets::read_module(a, "norm", *norm_);
+    nets::read_optimizer(a, "optimizer", *opt_);
+    nets::read_generator(a, "gen", gen_);
+    nets::read_generator(a, "play_gen", play_gen_);
+    lr_ = nets::read_f64(a, "lr");
+    nets::set_learning_rate(*opt_, lr_);
+    iter_ = nets::read_i64(a, "iterations");
+    steps_ = nets::read_i64(a, "env_steps");
+    num_envs_ = n;
+    obs_ = nets::to_vector(nets::read_tensor(a, "obs"));
+    stats_.load(nets::read_bytes(a, "episode_stats"));
+  }
+
+ private:
+  void check_env(env::VecEnv& env) const {
+    if (env.obs_dim() != obs_dim_ || env.act_dim() != act_dim_)
+      throw std::invalid_argument("ppo: the VecEnv has obs_dim " + std::to_string(env.obs_dim()) + ", act_dim " +
+                                  std::to_string(env.act_dim()) + "; the networks were made for " +
+                                  std::to_string(obs_dim_) + ", " + std::to_string(act_dim_));
+  }
+
+  torch::Tensor input(const torch::Tensor& raw) const { return cfg_.normalize_obs ? norm_->normalize(raw) : raw; }
+
+  PpoConfig cfg_;
+  int obs_dim_, act_dim_;
+  double lr_;
+  nets::GaussianPolicy policy_{nullptr};
+  nets::Mlp value_{nullptr};
+  nets::RunningNorm norm_{nullptr};
+  std::unique_ptr<torch::optim::Adam> opt_;
+  at::Generator gen_, play_gen_;
+  int num_envs_ = 0;
+  int64_t iter_ = 0, steps_ = 0;
+  std::vector<float> obs_;
+  EpisodeStats stats_;
+};
+
+IterationStats Ppo::iterate(env::VecEnv& env) {
+  if (obs_.empty()) throw std::logic_error("ppo: iterate() before start()");
+  check_env(env);
+  const int T = cfg_.rollout_steps, N = num_envs_;
+  const auto t0 = Clock::now();
+  stats_.begin_iteration();
+
+  std::vector<torch::Tensor> obs_in(T), actions(T), logps(T), mus(T);
+  std::vector<float> rewards(static_cast<size_t>(T) * N), values(static_cast<size_t>(T) * N),
+      next_values(static_cast<size_t>(T) * N);
+  std::vector<uint8_t> term(static_cast<size_t>(T) * N), ended(static_cast<size_t>(T) * N);
+  torch::Tensor old_log_std;
+  {
+    torch::NoGradGuard ng;
+    old_log_std = policy_->log_std.detach().clone();
+    const auto std_dev = torch::exp(old_log_std);
+    for (int t = 0; t < T; ++t) {
+      auto raw = nets::to_tensor(obs_, N, obs_dim_);
+      if (cfg_.normalize_obs) norm_->update(raw);
+      auto o = input(raw);
+      auto mu = policy_->forward(o);
+      auto a = mu + std_dev * torch::randn({N, act_dim_}, gen_);
+      obs_in[t] = o;
+      actions[t] = a;
+      mus[t] = mu;
+      logps[t] = policy_->log_prob(a, mu);
+      auto v = value_->forward(o).squeeze(-1).contiguous();
+      std::copy(v.data_ptr<float>(), v.data_ptr<float>() + N, values.begin() + static_cast<size_t>(t) * N);
+
+      env::VecStep s = env.step(nets::to_vector(a.clamp(-1.0, 1.0)));
+      stats_.record(s);
+      for (int i = 0; i < N; ++i) {
+        const size_t k = static_cast<size_t>(t) * N + i;
+        rewards[k] = s.reward[i];
+        term[k] = s.terminated[i];
+        ended[k] = s.terminated[i] || s.truncated[i];
+      }
+      // Bootstrap values for truncated steps from the last observation of the episode.
+      std::vector<int> trunc_rows;
+      for (int i = 0; i < N; ++i)
+        if (s.truncated[i] && !s.terminated[i]) trunc_rows.push_back(i);
+      if (!trunc_rows.empty()) {
+        auto fin = nets::to_tensor(s.final_obs, N, obs_dim_);
+        auto idx = torch::tensor(std::vector<int64_t>(trunc_rows.begin(), trunc_rows.end()), torch::kInt64);
+        auto fv = value_->forward(input(fin.index_select(0, idx))).squeeze(-1).contiguous();
+        for (size_t j = 0; j < trunc_rows.size(); ++j)
+          next_values[static_cast<size_t>(t) * N + trunc_rows[j]] = fv.data_ptr<float>()[j];
+      }
+      obs_ = std::move(s.obs);
+    }
+    auto last_v = value_->forward(input(nets::to_tensor(obs_, N, obs_dim_))).squeeze(-1).contiguous();
+    for (int t = 0; t < T; ++t)
+      for (int i = 0; i < N; ++i) {
+        const size_t k = static_cast<size_t>(t) * N + i;
+        if (ended[k]) continue;  // set above for truncations; unused for terminations
+        next_values[k] = (t + 1 < T) ? values[k + N] : last_v.data_ptr<float>()[i];
+      }
+  }
+  steps_ += static_cast<int64_t>(T) * N;
+  const double collect_s = seconds_since(t0);
+
+  std::vector<float> adv, ret;
+  compute_gae(T, N, rewards, values, next_values, term, ended, cfg_.gamma, cfg_.gae_lambda, &adv, &ret);
+
+  // ---- update ----
+  const auto t1 = Clock::now();
+  const int64_t B = static_cast<int64_t>(T) * N;
+  auto O = torch::cat(obs_in, 0), A = torch::cat(actions, 0), LP = torch::cat(logps, 0), MU = torch::cat(mus, 0);
+  auto V = nets::to_tensor(values, B, 1).squeeze(-1), ADV = nets::to_tensor(adv, B, 1).squeeze(-1),
+       RET = nets::to_tensor(ret, B, 1).squeeze(-1);
+  const int64_t mb = std::max<int64_t>(1, B / cfg_.minibatches);
+  std::vector<torch::Tensor> all_params = opt_->param_groups()[0].params();
+  double sum_pg = 0, sum_vl = 0, sum_kl = 0, sum_clipfrac = 0, sum_ent = 0;
+  int updates = 0;
+  for (int e = 0; e < cfg_.epochs; ++e) {
+    auto perm = torch::randperm(B, gen_, torch::TensorOptions().dtype(torch::kInt64));
+    for (int m = 0; m < cfg_.minibatches; ++m) {
+      const int64_t lo = m * mb, hi = (m + 1 == cfg_.minibatches) ? B : std::min(B, lo + mb);
+      if (hi <= lo) continue;
+      auto idx = perm.slice(0, lo, hi);
+      auto o = O.index_select(0, idx), a = A.index_select(0, idx), old_lp = LP.index_select(0, idx),
+           old_mu = MU.index_select(0, idx), old_v = V.index_select(0, idx), ad = ADV.index_select(0, idx),
+           rt = RET.index_select(0, idx);
+      if (cfg_.normalize_advantages && ad.size(0) > 1) ad = (ad - ad.mean()) / (ad.std() + 1e-8);
+
+      auto mu = policy_->forward(o);
+      auto lp = policy_->log_prob(a, mu);
+      auto ratio = torch::exp(lp - old_lp);
+      auto surr = torch::min(ratio * ad, ratio.clamp(1.0 - cfg_.clip, 1.0 + cfg_.clip) * ad);
+      auto pg_loss = -surr.mean();
+      auto v = value_->forward(o).squeeze(-1);
+      torch::Tensor v_loss;
+      if (cfg_.clip_value) {
+        auto v_clipped = old_v + (v - old_v).clamp(-cfg_.clip, cfg_.clip);
+        v_loss = torch::max((v - rt).pow(2), (v_clipped - rt).pow(2)).mean();
+      } else {
+        v_loss = (v - rt).pow(2).mean();
+      }
+      auto ent = policy_->entropy();
+      auto loss = pg_loss + cfg_.value_coef * v_loss - cfg_.entropy_coef * ent;
+      opt_->zero_grad();
+      loss.backward();
+      if (cfg_.max_grad_norm > 0) torch::nn::utils::clip_grad_norm_(all_params, cfg_.max_grad_norm);
+      opt_->step();
+
+      double kl;
+      {
+        torch::NoGradGuard ng;
+        // KL(old || new) of diagonal Gaussians, summed over action dims, mean over the batch.
+        auto ls_new = policy_->log_std;
+        auto kl_t = (ls_new - old_log_std) +
+                    (torch::exp(2.0 * old_log_std) + (old_mu - mu.detach()).pow(2)) / (2.0 * torch::exp(2.0 * ls_new)) - 0.5;
+        kl = kl_t.sum(-1).mean().item<double>();
+        sum_clipfrac += ((ratio - 1.0).abs() > cfg_.clip).to(torch::kFloat32).mean().item<double>();
+      }
+      if (cfg_.adaptive_lr) {
+        lr_ = adapt_learning_rate(lr_, kl, cfg_.kl_threshold, cfg_.lr_min, cfg_.lr_max);
+        nets::set_learning_rate(*opt_, lr_);
+      }
+      sum_pg += pg_loss.item<double>();
+      sum_vl += v_loss.item<double>();
+      sum_ent += ent.item<double>();
+      sum_kl += kl;
+      ++updates;
+    }
+  }
+  ++iter_;
+
+  IterationStats out;
+  stats_.fill(out);
+  out.iteration = iter_;
+  out.env_steps = steps_;
+  const double u = updates ? updates : 1;
+  out.diagnostics = {{"policy_loss", sum_pg / u},
+                     {"value_loss", sum_vl / u},
+                     {"entropy", sum_ent / u},
+                     {"kl", sum_kl / u},
+                     {"clip_fraction", sum_clipfrac / u},
+                     {"lr", lr_},
+                     {"action_std", torch::exp(policy_->log_std).mean().item<double>()}};
+  out.collect_seconds = collect_s;
+  out.update_seconds = seconds_since(t1);
+  return out;
+}
+
+}  // namespace
+
+std::unique_ptr<Algorithm> make_ppo(const PpoConfig& config, int obs_dim, int act_dim, uint64_t seed) {
+  return std::make_unique<Ppo>(config, obs_dim, act_dim, seed);
+}
+
+}  // namespace grove::learn

@@ -1,0 +1,63 @@
+// GlRenderer: Scene + CameraPose -> pixels with OpenGL 3.3 core, in the `sim` or `studio` style.
+// One code path for every target: it always draws into its own (multisampled) framebuffer
+// object and then either blits into the framebuffer bound by the caller (the studio window)
+// or reads the pixels back (off-screen frames, tests, scorers).
+#pragma once
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "engine/reward/frame_source.h"
+#include "render/camera.h"
+#include "render/gl_context.h"
+#include "render/scene.h"
+
+namespace grove::render {
+
+enum class Style { Sim, Studio };
+
+const char* to_string(Style s);
+// "sim" | "studio"; anything else -> std::invalid_argument listing both.
+Style parse_style(const std::string& name);
+
+// Checks a frame size: 2..8192 and even in both directions (video encoders need even sizes).
+// Throws std::invalid_argument saying which rule failed.
+void check_frame_size(int width, int height);
+inline constexpr int kMaxFrameSize = 8192;
+
+struct RendererOptions {
+  int msaa_samples = 4;          // studio style anti-aliasing (0 = off)
+  int shadow_map_size = 1024;    // studio style key-light shadow map
+  std::string mannequin_path;    // "" = default_mannequin_path()
+};
+
+struct RenderStats {
+  bool used_mannequin = false;   // the studio style drew the skinned mannequin
+};
+
+class GlRenderer {
+ public:
+  // The context must be current on this thread; it must outlive the renderer.
+  explicit GlRenderer(GlContext& context, RendererOptions options = {});
+  ~GlRenderer();
+  GlRenderer(const GlRenderer&) = delete;
+  GlRenderer& operator=(const GlRenderer&) = delete;
+
+  // Draws into the framebuffer bound when called (e.g. the window's, 0), size width x height.
+  RenderStats render_to_bound_framebuffer(const Scene& scene, const CameraPose& camera, Style style,
+                                          int width, int height);
+  // Draws off-screen and returns RGB pixels, top row first.
+  reward::Image render_image(const Scene& scene, const CameraPose& camera, Style style, int width,
+                             int height, RenderStats* stats = nullptr);
+
+  std::string gl_version() const;
+  std::string gl_renderer_name() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace grove::render

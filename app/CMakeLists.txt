@@ -3,3 +3,56 @@ file(GLOB grove_cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp
 add_executable(grove ${grove_cli_srcs})
 target_link_libraries(grove PRIVATE grove::project grove::render)
 target_include_directories(grove PRIVATE ${PROJECT_SOURCE_DIR})
+
+# ---- grove-studio: Dear ImGui 1.86 (libimgui-dev) + GLFW 3 + the shared renderer ----
+# libimgui-dev ships its GLFW/OpenGL3 backends as sources (sometimes gzipped) under
+# /usr/share/doc; they are copied (or decompressed) into the build dir at configure time.
+pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
+pkg_check_modules(GLFW3 IMPORTED_TARGET glfw3)
+set(GROVE_IMGUI_BACKENDS_DIR "/usr/share/doc/libimgui-dev/examples/backends"
+    CACHE PATH "where libimgui-dev keeps imgui_impl_*.cpp")
+set(studio_backend_srcs)
+foreach(b imgui_impl_glfw imgui_impl_opengl3)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/imgui_backends/${b}.cpp)
+  if(EXISTS ${GROVE_IMGUI_BACKENDS_DIR}/${b}.cpp)
+    configure_file(${GROVE_IMGUI_BACKENDS_DIR}/${b}.cpp ${out} COPYONLY)
+  elseif(EXISTS ${GROVE_IMGUI_BACKENDS_DIR}/${b}.cpp.gz AND NOT EXISTS ${out})
+    file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/imgui_backends)
+    execute_process(COMMAND gzip -dc ${GROVE_IMGUI_BACKENDS_DIR}/${b}.cpp.gz
+                    OUTPUT_FILE ${out} RESULT_VARIABLE rc)
+    if(rc)
+      message(FATAL_ERROR "could not decompress ${b}.cpp.gz")
+    endif()
+  endif()
+  if(EXISTS ${out})
+    list(APPEND studio_backend_srcs ${out})
+  endif()
+endforeach()
+list(LENGTH studio_backend_srcs n_backends)
+if(IMGUI_FOUND AND GLFW3_FOUND AND n_backends EQUAL 2)
+  # UI-free pieces (commands, state, script, frame stats, settings) form a library the app
+  # tests link; the window, controller, panels and main.cpp form the executable.
+  set(studio_core_names commands studio_state script frame_stats settings)
+  set(studio_core_srcs)
+  foreach(n ${studio_core_names})
+    list(APPEND studio_core_srcs ${CMAKE_CURRENT_SOURCE_DIR}/studio/${n}.cpp)
+  endforeach()
+  add_library(grove_studio_core STATIC ${studio_core_srcs})
+  target_include_directories(grove_studio_core PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(grove_studio_core PUBLIC grove::model PkgConfig::TOMLPP
+                        nlohmann_json::nlohmann_json Threads::Threads)
+  file(GLOB studio_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/studio/*.cpp
+       ${CMAKE_CURRENT_SOURCE_DIR}/panels/*.cpp)
+  list(REMOVE_ITEM studio_srcs ${studio_core_srcs})
+  add_library(grove_studio_backends STATIC ${studio_backend_srcs})
+  target_include_directories(grove_studio_backends PUBLIC /usr/include/imgui/backends)
+  target_link_libraries(grove_studio_backends PUBLIC PkgConfig::IMGUI PkgConfig::GLFW3)
+  target_compile_options(grove_studio_backends PRIVATE -w)
+  add_executable(grove-studio ${studio_srcs})
+  target_include_directories(grove-studio PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(grove-studio PRIVATE grove_studio_core grove_studio_backends grove::project
+                        grove::render Threads::Threads)
+else()
+  message(WARNING "grove-studio not built: needs libimgui-dev (pkg-config imgui), "
+                  "libglfw3-dev (pkg-config glfw3) and the ImGui backends in ${GROVE_IMGUI_BACKENDS_DIR}")
+endif()

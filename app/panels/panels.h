@@ -1,0 +1,108 @@
+// The studio's panels: free functions over the view they are given plus a little UI-local
+// scratch state (text being typed, the camera being dragged). A panel never touches the
+// Controller or an engine object: every action becomes a Command pushed onto `cmds`.
+// The app decides where each panel goes (window, tab); a panel only draws its content.
+#pragma once
+
+#include <string>
+
+#include "app/studio/commands.h"
+#include "app/studio/studio_state.h"
+
+namespace grove::panels {
+
+using studio::Commands;
+
+// ---- viewport ----
+struct ViewportUi {
+  std::string style = "sim";  // sim | studio
+  bool skeleton = false, contacts = false, com = false;
+  std::string camera = "free";  // free | track | a model camera
+  // Orbit camera (free), driven by the mouse: left drag orbits, right/middle drag pans, wheel zooms.
+  float yaw_deg = 35.0f, pitch_deg = 12.0f, distance = 0.0f;  // distance 0: frame the scene
+  float target[3] = {0, 0, 0.9f};
+  bool target_set = false;
+  // Where the image goes (pixels), written by the panel for the next frame's render.
+  int want_width = 0, want_height = 0;
+  unsigned texture = 0;          // the last rendered viewport image (GL texture name)
+  int tex_width = 0, tex_height = 0;
+  std::string render_status;     // "" or why the viewport cannot render
+  double render_ms = 0.0;
+};
+void ViewportPanel(const studio::ViewportView& view, const studio::PreviewView& sim, ViewportUi& ui,
+                   Commands* cmds);
+
+// ---- instruction ----
+struct InstructionUi {
+  std::string text;
+  std::string author = "offline";
+  std::string base_url, model, key_env;
+  bool synced = false;  // copied from the view once (and after each open)
+  std::string synced_file;
+};
+void InstructionPanel(const studio::InstructionView& view, const studio::ProjectView& project,
+                      InstructionUi& ui, Commands* cmds);
+
+// ---- reward ----
+struct RewardUi {
+  std::string editor;
+  uint64_t editor_version = ~0ull;  // the view's source_version copied into the editor
+  bool edited = false;
+  bool show_editor = true;
+};
+void RewardPanel(const studio::RewardView& view, RewardUi& ui, Commands* cmds);
+
+// ---- preview ----
+void PreviewPanel(const studio::PreviewView& view, Commands* cmds);
+
+// ---- training ----
+struct TrainingUi {
+  int iterations = 20;
+  bool synced = false;
+  std::string solver = "ppo";
+  int num_envs = 8;
+  float learning_rate = 3e-4f;
+  int steps_per_iteration = 2048;
+};
+void TrainingPanel(const studio::TrainingView& view, TrainingUi& ui, Commands* cmds);
+
+// ---- scoring ----
+struct ScoringUi {
+  unsigned textures[2] = {0, 0};  // compare-styles images (uploaded by the app)
+  uint64_t uploaded_version = 0;
+};
+void ScoringPanel(const studio::ScoringView& view, const ScoringUi& ui, Commands* cmds);
+
+// ---- export ----
+struct ExportUi {
+  std::string screenshot = "studio.png";
+  std::string video = "preview.mp4";
+  float video_seconds = 4.0f;
+  std::string sheet = "contact_sheet.png";
+};
+void ExportPanel(const studio::ExportView& view, ExportUi& ui, Commands* cmds);
+
+// ---- project ----
+struct ProjectUi {
+  std::string open_path;
+  std::string save_as_path;
+};
+void ProjectPanel(const studio::ProjectView& view, ProjectUi& ui, Commands* cmds);
+// The File menu of the main menu bar (new / open recent / save).
+void ProjectMenu(const studio::ProjectView& view, Commands* cmds);
+
+// ---- log ----
+struct LogUi {
+  bool info = true, warnings = true, errors = true, llm = true;
+  size_t seen = 0;
+};
+void LogPanel(const std::vector<studio::LogLine>& log, LogUi& ui);
+
+// ---- shared widgets (plot_widgets.cpp) ----
+// A labelled ImGui::PlotLines over a ring buffer, with its current value and range.
+void PlotRing(const char* label, const studio::Ring& ring, float height = 40.0f,
+              const char* unit = "");
+// Grey text saying why a part is missing (when `why` is not empty); returns true if shown.
+bool Unavailable(const std::string& why);
+
+}  // namespace grove::panels

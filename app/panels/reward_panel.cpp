@@ -1,0 +1,74 @@
+// Reward: the program in an editor (errors at their line), one weight slider and one live
+// plot per component, and the total. Edits apply without restarting: "Apply" compiles,
+// validates and swaps the program in the preview and the trainer.
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <map>
+
+#include "app/panels/panels.h"
+
+namespace grove::panels {
+
+void RewardPanel(const studio::RewardView& v, RewardUi& ui, Commands* cmds) {
+  if (Unavailable(v.unavailable)) ImGui::Separator();
+  if (ui.editor_version != v.source_version && !ui.edited) {
+    ui.editor = v.source;
+    ui.editor_version = v.source_version;
+  }
+  if (!v.provenance.empty()) ImGui::TextDisabled("%s", v.provenance.c_str());
+
+  // ---- components: weight slider + live plot each ----
+  for (size_t i = 0; i < v.components.size(); ++i) {
+    const auto& c = v.components[i];
+    ImGui::PushID(static_cast<int>(i));
+    float w = static_cast<float>(c.weight);
+    ImGui::SetNextItemWidth(110);
+    if (ImGui::SliderFloat("##w", &w, 0.0f, 2.0f, "w %.2f")) {
+      cmds->push(studio::SetWeight{c.name, w});
+    }
+    ImGui::SameLine();
+    PlotRing(c.name.c_str(), c.values, 34.0f);
+    ImGui::PopID();
+  }
+  if (!v.components.empty() || !v.total.empty()) PlotRing("total", v.total, 50.0f);
+  if (v.components.empty() && v.unavailable.empty() && v.source.empty())
+    ImGui::TextDisabled("No reward yet: type an instruction and press \"Author reward\".");
+
+  // ---- program editor ----
+  if (!v.source.empty() || ui.edited) {
+    ImGui::Separator();
+    ImGui::Checkbox("program", &ui.show_editor);
+    ImGui::SameLine();
+    if (v.compiled) ImGui::TextColored(ImVec4(0.4f, 0.85f, 0.4f, 1), "compiled, validated");
+    else if (!v.errors.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.35f, 1), "%zu error(s)", v.errors.size());
+    if (ui.show_editor) {
+      // Errors by line, shown above the editor and as a gutter list (ImGui has no inline
+      // annotations): "line 12: unknown builtin op 'aten::norm'".
+      std::map<int, std::string> by_line;
+      for (const auto& e : v.errors) by_line[e.line] += (by_line[e.line].empty() ? "" : "; ") + e.message;
+      for (const auto& [line, msg] : by_line) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.45f, 0.4f, 1));
+        if (line > 0) ImGui::TextWrapped("line %d: %s", line, msg.c_str());
+        else ImGui::TextWrapped("%s", msg.c_str());
+        ImGui::PopStyleColor();
+      }
+      if (ImGui::InputTextMultiline("##program", &ui.editor, ImVec2(-1, 220),
+                                    ImGuiInputTextFlags_AllowTabInput))
+        ui.edited = true;
+      ImGui::BeginDisabled(!ui.edited);
+      if (ImGui::Button("Apply")) {
+        cmds->push(studio::SetProgram{ui.editor});
+        ui.edited = false;
+      }
+      ImGui::SameLine();
+      if (ImGui::Button("Revert")) {
+        ui.editor = v.source;
+        ui.edited = false;
+      }
+      ImGui::EndDisabled();
+    }
+  }
+}
+
+}  // namespace grove::panels

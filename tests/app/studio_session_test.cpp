@@ -1,0 +1,128 @@
+// A scripted studio session under Xvfb: the real grove-studio binary, driven by --script
+// through the same command queue as its widgets. Opens the quickstart project, authors a
+// reward, previews it, changes a weight, trains a few iterations in the background, saves
+// the project and writes screenshots; then this test checks the saved project and that the
+// screenshots are not blank.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "engine/project/project_file.h"
+#include "render/image_io.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+bool have_xvfb() { return std::system("command -v xvfb-run >/dev/null 2>&1") == 0; }
+
+// Per-channel variance over all pixels: a blank (single-colour) image has 0.
+double pixel_variance(const grove::reward::Image& img) {
+  double sum = 0, sum2 = 0;
+  for (uint8_t v : img.rgb) {
+    sum += v;
+    sum2 += double(v) * v;
+  }
+  double n = static_cast<double>(img.rgb.size());
+  if (n == 0) return 0;
+  double mean = sum / n;
+  return sum2 / n - mean * mean;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+struct Session {
+  fs::path dir;
+  int rc = -1;
+  std::string output;
+  double seconds = 0;
+};
+
+Session run_script(const std::string& name, const std::string& script, int timeout_s = 90) {
+  Session s;
+  s.dir = fs::temp_directory_path() / ("grove_studio_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(s.dir);
+  fs::create_directories(s.dir);
+  std::ofstream(s.dir / "session.txt") << script;
+  std::string cmd = "cd '" + s.dir.string() + "' && timeout " + std::to_string(timeout_s) +
+                    " xvfb-run -a -s '-screen 0 1280x720x24' '" GROVE_STUDIO "' --script session.txt" +
+                    " --settings '" + (s.dir / "studio.toml").string() + "' > out.txt 2>&1";
+  auto t0 = std::chrono::steady_clock::now();
+  int status = std::system(cmd.c_str());
+  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  s.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  s.output = read(s.dir / "out.txt");
+  return s;
+}
+
+}  // namespace
+
+TEST(StudioSession, ScriptedSessionUnderXvfb) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb)";
+  const std::string quickstart = std::string(GROVE_SOURCE_DIR) + "/projects/quickstart.toml";
+  Session s = run_script("session",
+                         "# scripted session (tests/app/studio_session_test.cpp)\n"
+                         "open " + quickstart + "\n"
+                         "instruction raise both arms above your head\n"
+                         "author offline\n"
+                         "preview on\n"
+                         "wait 1.5\n"
+                         "screenshot preview.png\n"
+                         "weight #0 0.25\n"
+                         "style studio\n"
+                         "train 2\n"
+                         "screenshot trained.png\n"
+                         "save saved/project.toml\n"
+                         "quit\n");
+  ASSERT_EQ(s.rc, 0) << s.output;
+  EXPECT_LT(s.seconds, 80.0);
+
+  // The saved project loads with the same reader the CLI uses, with the changes.
+  auto p = grove::project::load_project((s.dir / "saved/project.toml").string());
+  EXPECT_EQ(p.task.instruction, "raise both arms above your head");
+  EXPECT_EQ(p.name, "quickstart");
+  // Paths were rebased onto the new folder: the model still resolves.
+  EXPECT_TRUE(fs::exists(p.resolve(p.model.path))) << p.resolve(p.model.path);
+
+  for (const char* shot : {"preview.png", "trained.png"}) {
+    auto img = grove::render::read_png((s.dir / shot).string());
+    EXPECT_EQ(img.width, 1280);
+    EXPECT_EQ(img.height, 720);
+    EXPECT_GT(pixel_variance(img), 100.0) << shot << " looks blank";
+  }
+  fs::remove_all(s.dir);
+}
+
+TEST(StudioSession, BadScriptLineFailsWithItsLineNumber) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb)";
+  Session s = run_script("badline", "log hello\nopen /no/such/project.toml\nquit\n", 30);
+  EXPECT_EQ(s.rc, 1) << s.output;
+  EXPECT_NE(s.output.find("session.txt:2: open /no/such/project.toml:"), std::string::npos) << s.output;
+  fs::remove_all(s.dir);
+}
+
+TEST(StudioSession, FramesReportHasFrameTimes) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb)";
+  fs::path dir = fs::temp_directory_path() / ("grove_studio_frames_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::string cmd = "cd '" + dir.string() + "' && timeout 60 xvfb-run -a -s '-screen 0 1280x720x24' '" GROVE_STUDIO
+                    "' --frames 40 --report ui.json --settings studio.toml > out.txt 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << read(dir / "out.txt");
+  std::string report = read(dir / "ui.json");
+  for (const char* key : {"\"fps\"", "\"p50\"", "\"p95\"", "\"p99\"", "\"max\"", "\"mean\""})
+    EXPECT_NE(report.find(key), std::string::npos) << key << " missing in " << report;
+  fs::remove_all(dir);
+}

@@ -1,0 +1,94 @@
+#include "engine/reward/score/http_fetch.h"
+
+#include <httplib.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace grove::reward::score {
+namespace {
+
+void set_timeouts(httplib::Client& cli, double timeout_s) {
+  double t = timeout_s > 0 ? timeout_s : 60.0;
+  time_t sec = static_cast<time_t>(std::floor(t));
+  time_t usec = static_cast<time_t>((t - std::floor(t)) * 1e6);
+  cli.set_connection_timeout(sec, usec);
+  cli.set_read_timeout(sec, usec);
+  cli.set_write_timeout(sec, usec);
+}
+
+}  // namespace
+
+bool is_url(const std::string& s) { return s.rfind("http://", 0) == 0 || s.rfind("https://", 0) == 0; }
+
+ParsedUrl parse_url(const std::string& url) {
+  if (!is_url(url)) throw std::invalid_argument("not an http(s) URL: '" + url + "'");
+  size_t start = url.find("://") + 3;
+  size_t slash = url.find('/', start);
+  ParsedUrl p;
+  p.scheme_host_port = url.substr(0, slash);
+  p.path = slash == std::string::npos ? "/" : url.substr(slash);
+  if (p.scheme_host_port.size() <= start) throw std::invalid_argument("URL without a host: '" + url + "'");
+  return p;
+}
+
+HttpResponse http_get_stream(const std::string& url, const std::function<bool(const char*, size_t)>& sink,
+                             const std::function<bool(int64_t, int64_t)>& progress, double timeout_s) {
+  ParsedUrl p = parse_url(url);
+  httplib::Client cli(p.scheme_host_port);
+  set_timeouts(cli, timeout_s);
+  cli.set_follow_location(true);
+  HttpResponse out;
+  int status = 0;
+  auto res = cli.Get(
+      p.path, httplib::Headers{},
+      [&](const httplib::Response& r) {
+        status = r.status;
+        if (r.has_header("Content-Length")) {
+          try {
+            out.content_length = std::stoll(r.get_header_value("Content-Length"));
+          } catch (const std::exception&) {
+          }
+        }
+        return true;
+      },
+      [&](const char* data, size_t len) {
+        if (status / 100 != 2) {
+          out.body.append(data, len);  // keep error bodies (small) for the message
+          return out.body.size() < 65536;
+        }
+        return sink(data, len);
+      },
+      [&](uint64_t cur, uint64_t total) {
+        if (!progress) return true;
+        return progress(static_cast<int64_t>(cur), total ? static_cast<int64_t>(total) : -1);
+      });
+  out.status = status;
+  if (!res) {
+    out.error = httplib::to_string(res.error());
+    if (res.error() == httplib::Error::Canceled) out.error = "transfer aborted";
+    else if (status != 0) out.error = "transfer interrupted (" + out.error + ")";
+  }
+  return out;
+}
+
+HttpResponse http_post(const std::string& url, const std::string& body, const std::string& content_type,
+                       const Headers& headers, double timeout_s) {
+  ParsedUrl p = parse_url(url);
+  httplib::Client cli(p.scheme_host_port);
+  set_timeouts(cli, timeout_s);
+  cli.set_follow_location(true);
+  httplib::Headers h;
+  for (const auto& kv : headers) h.emplace(kv.first, kv.second);
+  auto res = cli.Post(p.path, h, body, content_type);
+  HttpResponse out;
+  if (!res) {
+    out.error = httplib::to_string(res.error());
+    return out;
+  }
+  out.status = res->status;
+  out.body = res->body;
+  return out;
+}
+
+}  // namespace grove::reward::score

@@ -3,12 +3,13 @@
 #include <stdexcept>
 
 #include "app/studio/commands.h"
+#include "engine/model/model_loader.h"
 #include "engine/project/project_file.h"
+#include "render/scene.h"
 
 namespace grove::studio {
 namespace {
 
-const char* kNoModel = "model loading unavailable: engine/model loader not built yet";
 const char* kNoAuthor = "authoring unavailable: engine/reward authors not built yet";
 const char* kNoPreview = "preview unavailable: engine/plan/preview.h not built yet";
 const char* kNoTraining = "training unavailable: engine/learn/trainer.h not built yet";
@@ -27,10 +28,32 @@ class Parts : public EngineParts {
     st.scoring.unavailable = kNoScorer;
     st.exports.status = kNoExport;
   }
+  // Loads the project's model; the viewport shows its defined pose until something moves it.
   void open_project(const project::Project& p, StudioState& st) override {
-    st.viewport.model_error = kNoModel;
+    auto& vp = st.viewport;
+    vp.spec.reset();
+    vp.body_states.clear();
+    vp.contacts.clear();
+    vp.model_error.clear();
+    std::string path = p.resolve(p.model.path);
+    try {
+      model::LoadOptions lo;
+      lo.strict = p.model.strict;
+      spec_ = std::make_shared<const model::ModelSpec>(model::load_model(path, lo));
+    } catch (const std::exception& e) {
+      vp.model_error = std::string("model: ") + e.what();
+      throw;
+    }
+    for (const auto& w : spec_->warnings) log_(Level::Warning, w);
+    vp.spec = spec_;
+    vp.body_states = render::defined_pose_states(*spec_);
+    vp.contacts.assign(spec_->bodies.size(), 0);
+    vp.source = "pose";
+    ++vp.version;
+    log_(Level::Info, "model " + spec_->name + ": " + std::to_string(spec_->bodies.size()) +
+                          " bodies, " + std::to_string(spec_->actuators.size()) + " actuators");
   }
-  void close_project(StudioState& st) override {}
+  void close_project(StudioState& st) override { spec_.reset(); }
   void store_into(project::Project& p) override {}
   void test_connection(StudioState& st) override { throw std::runtime_error(kNoAuthor); }
   void author(const project::Project& p, StudioState& st) override {
@@ -66,6 +89,7 @@ class Parts : public EngineParts {
 
  private:
   LogFn log_;
+  std::shared_ptr<const model::ModelSpec> spec_;
 };
 
 }  // namespace

@@ -534,7 +534,7 @@ GeomSpec Importer::read_geom(const XMLElement* e, int cls, int body) {
   g.density = num(e, "geom", cls, "density", 1000.0, w);
   if (get(e, "geom", cls, "mass")) {
     g.mass = num(e, "geom", cls, "mass", 0.0, w);
-    if (g.mass < 0) throw ModelError(w, "attribute 'mass': negative mass " + std::to_string(g.mass));
+    if (g.mass < 0) throw ModelError(w, "attribute 'mass': negative mass " + format_number(g.mass));
   }
   if (g.density < 0) throw ModelError(w, "attribute 'density': negative density");
   if (get(e, "geom", cls, "friction")) {
@@ -668,7 +668,7 @@ void Importer::read_inertial(const XMLElement* e, BodySpec* b) {
   Vec3 pos = vec3(e, "inertial", -1, "pos", {0, 0, 0}, w);
   Quat q = orientation(e, "inertial", -1, w);
   double mass = xml::parse_number(e->Attribute("mass"), "mass", w);
-  if (mass < 0) throw ModelError(w, "attribute 'mass': negative mass " + std::to_string(mass));
+  if (mass < 0) throw ModelError(w, "attribute 'mass': negative mass " + format_number(mass));
   Mat3 I{};
   if (e->Attribute("diaginertia") && e->Attribute("fullinertia"))
     throw ModelError(w, "both 'diaginertia' and 'fullinertia' given");

@@ -2,6 +2,7 @@
 // "file:line: element: message" (parts that are unknown are left out).
 #pragma once
 
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -27,5 +28,12 @@ class ModelError : public std::runtime_error {
   SourceLocation where_;
   std::string message_;
 };
+
+// Compact number formatting for messages ("0.1745", "1e+07").
+inline std::string format_number(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
 
 }  // namespace grove::model

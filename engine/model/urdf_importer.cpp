@@ -197,7 +197,7 @@ void UrdfImporter::read_inertial(const XMLElement* link_e, const Link& link, Bod
   const XMLElement* m = in->FirstChildElement("mass");
   if (!m) throw ModelError(w, "<inertial> without <mass>");
   double mass = xml::parse_number(m->Attribute("value"), "value", loc(m, "link '" + link.name + "' mass"));
-  if (mass < 0) throw ModelError(loc(m, "link '" + link.name + "' mass"), "negative mass " + std::to_string(mass));
+  if (mass < 0) throw ModelError(loc(m, "link '" + link.name + "' mass"), "negative mass " + format_number(mass));
   const XMLElement* ie = in->FirstChildElement("inertia");
   if (!ie) throw ModelError(w, "<inertial> without <inertia>");
   SourceLocation iw = loc(ie, "link '" + link.name + "' inertia");
@@ -253,8 +253,8 @@ void UrdfImporter::read_joint(const Joint& j, int body, const std::string& link_
       js.range_lo = get("lower", 0.0);
       js.range_hi = get("upper", 0.0);
       if (js.range_lo > js.range_hi)
-        throw ModelError(lw, "joint range lower " + std::to_string(js.range_lo) + " is above upper " +
-                                 std::to_string(js.range_hi));
+        throw ModelError(lw, "joint range lower " + format_number(js.range_lo) + " is above upper " +
+                                 format_number(js.range_hi));
     }
   } else if (j.type != "continuous") {
     throw ModelError(w, j.type + " joint requires a <limit> element");

@@ -62,7 +62,7 @@ struct Checker {
     SourceLocation model_loc{s->source_file, 0, "option"};
     finite(model_loc, "timestep", s->option.timestep);
     if (!(s->option.timestep > 0 && s->option.timestep <= 1.0))
-      fail(model_loc, "timestep " + std::to_string(s->option.timestep) + " must be in (0, 1] seconds");
+      fail(model_loc, "timestep " + format_number(s->option.timestep) + " must be in (0, 1] seconds");
     finite(model_loc, "gravity", s->option.gravity);
 
     const int nb = static_cast<int>(s->bodies.size());
@@ -121,41 +121,13 @@ struct Checker {
         jt.axis = scale(jt.axis, 1.0 / n);
       }
       if (jt.limited && jt.range_lo > jt.range_hi)
-        fail(w, "joint range lower bound " + std::to_string(jt.range_lo) + " is above upper bound " +
-                    std::to_string(jt.range_hi));
+        fail(w, "joint range lower bound " + format_number(jt.range_lo) + " is above upper bound " +
+                    format_number(jt.range_hi));
       if (jt.type == JointType::Free) {
         const BodySpec& b = s->bodies[joint_owner[j]];
         if (b.parent != -1) fail(w, "a free joint is only allowed on a root body (directly under the world)");
         if (b.joints.size() != 1) fail(w, "a body with a free joint cannot have other joints");
       }
-    }
-    // Bodies: mass and inertia.
-    for (int i = 0; i < nb; ++i) {
-      BodySpec& b = s->bodies[i];
-      SourceLocation w = at(b.where, "body #" + std::to_string(i));
-      finite(w, "mass", b.mass);
-      finite(w, "com", b.com);
-      finite(w, "inertia", b.inertia);
-      if (b.mass < 0) fail(w, "negative mass " + std::to_string(b.mass));
-      if (!moving[i]) continue;  // welded to the world: static, mass irrelevant
-      if (!(b.mass > 0)) {
-        std::string why = b.geoms.empty() ? " (no <inertial> and no geoms)" : "";
-        fail(w, "moving body has no mass" + why + ": mass must be > 0");
-      }
-      Mat3 I = inertia_matrix(b.inertia);
-      Eigen::Matrix3d M;
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) M(r, c) = I[r * 3 + c];
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(M, Eigen::EigenvaluesOnly);
-      Eigen::Vector3d ev = es.eigenvalues();
-      double mx = ev.cwiseAbs().maxCoeff();
-      if (!(ev.minCoeff() > 0) || ev.minCoeff() < 1e-12 * mx || mx == 0)
-        fail(w, "inertia is not positive definite (principal moments " + std::to_string(ev(0)) + ", " +
-                    std::to_string(ev(1)) + ", " + std::to_string(ev(2)) + ")");
-      double tol = 1e-9 * mx;
-      if (ev(0) + ev(1) < ev(2) - tol)
-        warn(s, w, "inertia violates the triangle inequality (principal moments " + std::to_string(ev(0)) + ", " +
-                       std::to_string(ev(1)) + ", " + std::to_string(ev(2)) + ")", opt);
     }
     // Geoms.
     for (int g = 0; g < ng; ++g) {
@@ -187,17 +159,45 @@ struct Checker {
       for (int k = 0; k < n; ++k) {
         double v = gs.size[k];
         if (allow_zero ? v < 0 : !(v > 0))
-          fail(w, std::string(to_string(gs.type)) + " size[" + std::to_string(k) + "] = " + std::to_string(v) +
+          fail(w, std::string(to_string(gs.type)) + " size[" + std::to_string(k) + "] = " + format_number(v) +
                       " must be " + (allow_zero ? ">= 0" : "> 0"));
       }
       for (double v : gs.size)
         if (std::fabs(v) > kMaxSize)
-          fail(w, "absurd geom size " + std::to_string(v) + " m (limit 1e6 m)");
+          fail(w, "absurd geom size " + format_number(v) + " m (limit 1e6 m)");
       if (gs.type == GeomType::Mesh) {
         if (gs.mesh < 0 || gs.mesh >= static_cast<int>(s->meshes.size())) fail(w, "mesh geom without mesh data");
       }
       if (gs.type == GeomType::Plane && geom_owner[g] >= 0 && moving[geom_owner[g]])
         fail(w, "plane geoms are only allowed on static bodies (the world)");
+    }
+    // Bodies: mass and inertia.
+    for (int i = 0; i < nb; ++i) {
+      BodySpec& b = s->bodies[i];
+      SourceLocation w = at(b.where, "body #" + std::to_string(i));
+      finite(w, "mass", b.mass);
+      finite(w, "com", b.com);
+      finite(w, "inertia", b.inertia);
+      if (b.mass < 0) fail(w, "negative mass " + format_number(b.mass));
+      if (!moving[i]) continue;  // welded to the world: static, mass irrelevant
+      if (!(b.mass > 0)) {
+        std::string why = b.geoms.empty() ? " (no <inertial> and no geoms)" : "";
+        fail(w, "moving body has no mass" + why + ": mass must be > 0");
+      }
+      Mat3 I = inertia_matrix(b.inertia);
+      Eigen::Matrix3d M;
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) M(r, c) = I[r * 3 + c];
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(M, Eigen::EigenvaluesOnly);
+      Eigen::Vector3d ev = es.eigenvalues();
+      double mx = ev.cwiseAbs().maxCoeff();
+      if (!(ev.minCoeff() > 0) || ev.minCoeff() < 1e-12 * mx || mx == 0)
+        fail(w, "inertia is not positive definite (principal moments " + format_number(ev(0)) + ", " +
+                    format_number(ev(1)) + ", " + format_number(ev(2)) + ")");
+      double tol = 1e-9 * mx;
+      if (ev(0) + ev(1) < ev(2) - tol)
+        warn(s, w, "inertia violates the triangle inequality (principal moments " + format_number(ev(0)) + ", " +
+                       format_number(ev(1)) + ", " + format_number(ev(2)) + ")", opt);
     }
     for (const MeshData& m : s->meshes) {
       for (float v : m.vertices)

@@ -29,7 +29,7 @@ std::unique_ptr<tinyxml2::XMLDocument> parse_document(const std::string& text, c
       case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT:
         detail = "mismatched or unclosed XML element (truncated file?)";
         break;
-      default: detail = "not valid XML"; break;
+      default: detail = "not valid XML (malformed or truncated file)"; break;
     }
     const char* s = doc->ErrorStr();
     throw ModelError(where, detail + (s ? std::string(" (") + s + ")" : std::string()));

@@ -1,0 +1,10 @@
+<mujoco model="bad">
+  <worldbody>
+    <geom name="floor" type="plane" size="5 5 0.1"/>
+    <body name="torso" pos="0 0 1">
+      <freejoint/>
+      <geom type="sphere" size="0.1"/>
+      <body name="b" pos="1.0abc 0 0"><joint/><geom type="sphere" size="0.1"/></body>
+    </body>
+  </worldbody>
+</mujoco>

@@ -1,0 +1,11 @@
+<mujoco model="bad">
+  <worldbody>
+    <geom name="floor" type="plane" size="5 5 0.1"/>
+    <body name="torso" pos="0 0 1">
+      <freejoint/>
+      <geom type="sphere" size="0.1"/>
+      <body name="leg"><joint name="a"/><geom type="sphere" size="0.1"/></body>
+      <body name="leg"><joint name="b"/><geom type="sphere" size="0.1"/></body>
+    </body>
+  </worldbody>
+</mujoco>

@@ -1,0 +1,11 @@
+<mujoco model="bad">
+  <worldbody>
+    <geom name="floor" type="plane" size="5 5 0.1"/>
+    <body name="torso" pos="0 0 1">
+      <freejoint/>
+      <geom type="sphere" size="0.1"/>
+      <body name="l1"><joint name="hip"/><geom type="sphere" size="0.1"/></body>
+      <body name="l2"><joint name="hip"/><geom type="sphere" size="0.1"/></body>
+    </body>
+  </worldbody>
+</mujoco>

@@ -1,0 +1,4 @@
+<mujoco model="t">
+  <worldbody>
+    <body name="a">
+      <geom size="0.1"/>

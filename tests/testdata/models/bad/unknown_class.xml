@@ -1,0 +1,9 @@
+<mujoco model="bad">
+  <worldbody>
+    <geom name="floor" type="plane" size="5 5 0.1"/>
+    <body name="torso" pos="0 0 1">
+      <freejoint/>
+      <geom class="nope" size="0.1"/>
+    </body>
+  </worldbody>
+</mujoco>

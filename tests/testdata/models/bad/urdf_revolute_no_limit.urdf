@@ -1,0 +1,14 @@
+<?xml version="1.0"?>
+<robot name="bad">
+  <link name="a">
+    <inertial><mass value="1"/><inertia ixx="0.1" iyy="0.1" izz="0.1"/></inertial>
+  </link>
+  <link name="b">
+    <inertial><mass value="1"/><inertia ixx="0.1" iyy="0.1" izz="0.1"/></inertial>
+  </link>
+  <joint name="j" type="revolute">
+    <parent link="a"/><child link="b"/>
+    <axis xyz="0 0 1"/>
+    
+  </joint>
+</robot>

@@ -1,0 +1,10 @@
+<mujoco model="bad">
+  <worldbody>
+    <geom name="floor" type="plane" size="5 5 0.1"/>
+    <body name="torso" pos="0 0 1">
+      <freejoint/>
+      <inertial pos="0 0 0" mass="1" diaginertia="0 0 0"/>
+      <geom type="sphere" size="0.1"/>
+    </body>
+  </worldbody>
+</mujoco>

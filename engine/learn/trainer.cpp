@@ -494,4 +494,21 @@ bool Trainer::running() const {
 Algorithm& Trainer::algorithm() { return *impl_->algo; }
 env::VecEnv& Trainer::env() { return *impl_->env; }
 
+std::unique_ptr<Algorithm> load_algorithm_from_checkpoint(const std::string& path, std::string* meta_json) {
+  Checkpoint c = load_checkpoint_file(path);
+  try {
+    const auto& m = c.meta;
+    KeyValues kv = m.at("config").get<KeyValues>();
+    auto algo = make_algorithm(m.at("algorithm").get<std::string>(), kv, m.at("obs_dim").get<int>(),
+                               m.at("act_dim").get<int>(), m.value("seed", uint64_t{1}));
+    algo->load_state(c.blobs.at("algorithm"));
+    if (meta_json) *meta_json = m.dump();
+    return algo;
+  } catch (const CheckpointError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw std::runtime_error("checkpoint " + path + " cannot be loaded as a policy: " + e.what());
+  }
+}
+
 }  // namespace grove::learn

@@ -126,4 +126,11 @@ class Trainer {
   std::unique_ptr<Impl> impl_;
 };
 
+// For play / evaluation / reports: rebuilds the algorithm stored in a checkpoint
+// file (name, config, dims from its meta; weights, normaliser... from its state),
+// ready for act(). `meta_json`, when given, receives the checkpoint's meta as JSON
+// text (iteration, env_steps, project_hash, smoothed returns...). Throws
+// CheckpointError for a corrupt file, std::runtime_error for an unusable one.
+std::unique_ptr<Algorithm> load_algorithm_from_checkpoint(const std::string& path, std::string* meta_json = nullptr);
+
 }  // namespace grove::learn

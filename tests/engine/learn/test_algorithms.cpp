@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "engine/learn/algorithm.h"
 #include "test_envs.h"
@@ -29,6 +30,7 @@ Curve train(Algorithm& algo, env::VecEnv& venv, int iterations, int window, uint
     c.first += returns[i] / window;
     c.last += returns[returns.size() - 1 - i] / window;
   }
+  std::printf("[ curve    ] %s: mean episode return %.2f -> %.2f\n", algo.name().c_str(), c.first, c.last);
   return c;
 }
 
@@ -147,4 +149,30 @@ TEST(Algorithms, StateRoundTripContinuesIdentically) {
     EXPECT_THROW(wrong_dims->load_state(state), std::runtime_error);
     EXPECT_THROW(b->load_state("garbage"), std::runtime_error);
   }
+}
+
+// The balance task needs state feedback (an unstable pendulum, episodes end on a fall).
+TEST(Dqn, LearnsBalance) {
+  set_torch_deterministic(1);
+  auto venv = test::make_vec<test::BalanceEnv>(4);
+  auto dqn = make_algorithm("dqn",
+                            {{"net.hidden", "64,64"}, {"steps_per_iteration", "25"}, {"updates_per_iteration", "25"},
+                             {"warmup_steps", "300"}, {"batch_size", "64"}, {"epsilon_decay_steps", "1500"},
+                             {"target_sync_steps", "100"}, {"replay_capacity", "20000"}, {"gamma", "0.95"}},
+                            2, 1, 3);
+  Curve c = train(*dqn, *venv, 60, 3);
+  // Random actions fall after ~15 steps; balancing lasts the full 100.
+  EXPECT_GT(c.last, c.first + 20.0) << "first " << c.first << " last " << c.last;
+}
+
+TEST(Sac, LearnsBalance) {
+  set_torch_deterministic(1);
+  auto venv = test::make_vec<test::BalanceEnv>(4);
+  auto sac = make_algorithm(
+      "sac", small_net({{"steps_per_iteration", "25"}, {"updates_per_iteration", "25"}, {"warmup_steps", "300"},
+                        {"batch_size", "64"}, {"replay_capacity", "20000"}, {"actor_lr", "1e-3"}, {"critic_lr", "1e-3"},
+                        {"gamma", "0.95"}}),
+      2, 1, 3);
+  Curve c = train(*sac, *venv, 60, 3);
+  EXPECT_GT(c.last, c.first + 20.0) << "first " << c.first << " last " << c.last;
 }

@@ -102,6 +102,14 @@ TEST(Trainer, RunsToLimitAndWritesLogs) {
   EXPECT_TRUE(latest->ckpt.blobs.count("env_state"));
   EXPECT_EQ(load_checkpoint_file(store.previous_path()).meta["iteration"], 4);
   EXPECT_TRUE(fs::exists(store.best_path()));
+
+  // A checkpoint rebuilds the policy for play: same actions as the trained algorithm.
+  std::string meta;
+  auto policy = load_algorithm_from_checkpoint(store.latest_path(), &meta);
+  EXPECT_EQ(policy->name(), "ppo");
+  EXPECT_EQ(policy->iterations(), 6);
+  EXPECT_NE(meta.find("abc123"), std::string::npos);
+  EXPECT_EQ(policy->act({0.3f, 0.1f}, 1, true), t->algorithm().act({0.3f, 0.1f}, 1, true));
   fs::remove_all(dir);
 }
 

@@ -1,1 +1,1 @@
-grove_library(plan grove::reward grove::env)
+grove_library(plan grove::env)

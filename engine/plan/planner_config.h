@@ -1,0 +1,51 @@
+// PlannerConfig: the settings of the predictive-sampling planner, defaults in
+// one place (this struct) and described once through visit() so the project
+// file, the CLI help and the round-trip test all read the same list.
+//
+// The defaults are tuned for the quickstart (humanoid15, "raise both arms above
+// your head", 30 Hz control / 120 Hz physics) on a 2-core machine; see
+// engine/plan/README notes in the helper report for the measurements.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace grove::plan {
+
+struct PlannerConfig {
+  int rollouts = 16;                  // K: the nominal plan + K-1 perturbations
+  double horizon = 0.5;               // seconds simulated per rollout
+  int knots = 4;                      // spline knots spanning the horizon
+  std::string interpolation = "cubic";
+  double noise = 0.15;                // std of knot perturbations, fraction of each target range's half-width
+  double temperature = 0.0;           // 0 = take the best rollout; > 0 = softmax blend
+  double discount = 1.0;              // reward at horizon step h weighs discount^h
+  int threads = 2;                    // rollout threads (parallel mode)
+  bool deterministic = false;         // one rollout thread, fixed seed: same numbers every run
+  int64_t seed = 1;                   // noise generator seed
+
+  template <class V> void visit(V& v) {
+    v.field("rollouts", rollouts, "rollouts per control step: the nominal plan + rollouts-1 perturbations");
+    v.field("horizon", horizon, "planning horizon in simulated seconds");
+    v.field("knots", knots, "spline knots spanning the horizon");
+    v.field("interpolation", interpolation, "spline between knots: zero, linear or cubic");
+    v.field("noise", noise,
+            "std of the Gaussian knot perturbations, as a fraction of each actuator's target half-range");
+    v.field("temperature", temperature,
+            "0 = execute the best rollout; > 0 = softmax blend of rollouts, in units of the cost spread");
+    v.field("discount", discount, "per-control-step reward discount over the horizon, in (0, 1]");
+    v.field("threads", threads, "rollout worker threads in parallel mode (each owns a World)");
+    v.field("deterministic", deterministic,
+            "one rollout thread and a fixed seed: the same executed controls every run");
+    v.field("seed", seed, "seed of the perturbation noise");
+  }
+
+  // Threads actually used: 1 in deterministic mode.
+  int effective_threads() const { return deterministic ? 1 : threads; }
+};
+
+// Throws std::invalid_argument with a message naming the field, the value and
+// the allowed range (rollouts < 1, horizon <= 0, NaN noise, ...).
+void validate(const PlannerConfig& c);
+
+}  // namespace grove::plan

@@ -1,0 +1,280 @@
+#include "engine/plan/predictive_sampler.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "engine/plan/rollout_pool.h"
+
+namespace grove::plan {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// Added to the cost of a rollout whose World diverged, so it ranks last.
+constexpr double kDivergedPenalty = 1.0e9;
+
+void size_batch(env::StepBatch& b, int n, int bodies, int dofs) {
+  b.n = n;
+  b.bodies = bodies;
+  b.dofs = dofs;
+  b.body_states.assign(static_cast<size_t>(n) * bodies * sim::kBodyStateWidth, 0.0f);
+  b.dof_pos.assign(static_cast<size_t>(n) * dofs, 0.0f);
+  b.dof_vel.assign(static_cast<size_t>(n) * dofs, 0.0f);
+  b.contacts.assign(static_cast<size_t>(n) * bodies, 0.0f);
+  b.progress.assign(static_cast<size_t>(n), 0.0f);
+}
+
+}  // namespace
+
+std::vector<float> weighted_total(const env::RewardTerms& terms, const ComponentWeights& weights) {
+  std::vector<float> out = terms.total;
+  for (const auto& [name, w] : weights) {
+    if (w == 1.0) continue;
+    for (size_t c = 0; c < terms.names.size() && c < terms.values.size(); ++c) {
+      if (terms.names[c] != name) continue;
+      const auto& v = terms.values[c];
+      for (size_t i = 0; i < out.size() && i < v.size(); ++i)
+        out[i] += static_cast<float>((w - 1.0) * v[i]);
+    }
+  }
+  return out;
+}
+
+std::vector<std::pair<double, double>> position_target_ranges(const model::ModelSpec& spec) {
+  std::vector<std::pair<double, double>> r;
+  r.reserve(spec.actuators.size());
+  for (const auto& a : spec.actuators) {
+    const model::JointSpec* j =
+        a.joint >= 0 && a.joint < static_cast<int>(spec.joints.size()) ? &spec.joints[a.joint] : nullptr;
+    if (j && j->limited && j->range_lo < j->range_hi)
+      r.emplace_back(j->range_lo, j->range_hi);
+    else
+      r.emplace_back(std::min(a.ctrl_lo, a.ctrl_hi), std::max(a.ctrl_lo, a.ctrl_hi));
+  }
+  return r;
+}
+
+std::vector<int> actuator_dof_indices(const model::ModelSpec& spec) {
+  // World dof order: hinge/slide 1, ball 3, free/fixed 0, in joint order.
+  std::vector<int> first(spec.joints.size(), -1);
+  int dof = 0;
+  for (size_t j = 0; j < spec.joints.size(); ++j) {
+    first[j] = dof;
+    switch (spec.joints[j].type) {
+      case model::JointType::Hinge:
+      case model::JointType::Slide: dof += 1; break;
+      case model::JointType::Ball: dof += 3; break;
+      case model::JointType::Free:
+      case model::JointType::Fixed: break;
+    }
+  }
+  std::vector<int> out;
+  out.reserve(spec.actuators.size());
+  for (const auto& a : spec.actuators)
+    out.push_back(a.joint >= 0 && a.joint < static_cast<int>(first.size()) ? first[a.joint] : -1);
+  return out;
+}
+
+PredictiveSampler::PredictiveSampler(std::shared_ptr<const model::ModelSpec> spec, PlannerConfig config,
+                                     double control_dt, sim::WorldOptions world_options)
+    : spec_(std::move(spec)), config_(std::move(config)), control_dt_(control_dt) {
+  if (!spec_) throw std::invalid_argument("planner: no model");
+  validate(config_);
+  if (!std::isfinite(control_dt) || control_dt <= 0.0)
+    throw std::invalid_argument("planner: control period must be a finite number of seconds > 0");
+  const double h = spec_->option.timestep;
+  if (!std::isfinite(h) || h <= 0.0) throw std::invalid_argument("planner: model timestep must be > 0");
+  substeps_ = std::max(1, static_cast<int>(std::lround(control_dt / h)));
+  horizon_steps_ = std::max(1, static_cast<int>(std::ceil(config_.horizon / control_dt - 1e-9)));
+  ranges_ = position_target_ranges(*spec_);
+  sigma_.resize(ranges_.size());
+  for (size_t a = 0; a < ranges_.size(); ++a)
+    sigma_[a] = config_.noise * 0.5 * (ranges_[a].second - ranges_[a].first);
+
+  const int na = actuator_count();
+  const Interpolation interp = parse_interpolation(config_.interpolation);
+  nominal_ = ControlSpline(config_.knots, na, config_.horizon, interp);
+  candidates_.assign(static_cast<size_t>(config_.rollouts), nominal_);
+  costs_.assign(static_cast<size_t>(config_.rollouts), 0.0);
+  diverged_.assign(static_cast<size_t>(config_.rollouts), 0);
+  pool_ = std::make_unique<RolloutPool>(spec_, config_.effective_threads(), world_options);
+  rng_.seed(static_cast<uint64_t>(config_.seed));
+}
+
+PredictiveSampler::~PredictiveSampler() = default;
+
+void PredictiveSampler::reset(const sim::World& world) {
+  const std::vector<double> q = world.dof_positions();
+  const std::vector<int> dof = actuator_dof_indices(*spec_);
+  std::vector<double> hold(ranges_.size(), 0.0);
+  for (size_t a = 0; a < hold.size(); ++a) {
+    const double v = dof[a] >= 0 && dof[a] < static_cast<int>(q.size()) ? q[dof[a]] : 0.0;
+    hold[a] = std::clamp(v, ranges_[a].first, ranges_[a].second);
+  }
+  nominal_.fill(hold);
+  nominal_.set_start(world.time());
+  rng_.seed(static_cast<uint64_t>(config_.seed));
+  stats_ = PlanStats{};
+  has_nominal_ = true;
+}
+
+std::vector<double> PredictiveSampler::action(double t) const {
+  std::vector<double> u = nominal_.evaluate(t);
+  for (size_t a = 0; a < u.size(); ++a) u[a] = std::clamp(u[a], ranges_[a].first, ranges_[a].second);
+  return u;
+}
+
+void PredictiveSampler::fill_row(const sim::World& world, int h, int k) {
+  env::StepBatch& b = batches_[static_cast<size_t>(h)];
+  const size_t kb = static_cast<size_t>(k);
+  world.body_states(b.body_states.data() + kb * b.bodies * sim::kBodyStateWidth);
+  const std::vector<double> q = world.dof_positions();
+  const std::vector<double> qd = world.dof_velocities();
+  for (int d = 0; d < b.dofs; ++d) {
+    b.dof_pos[kb * b.dofs + d] = static_cast<float>(q[d]);
+    b.dof_vel[kb * b.dofs + d] = static_cast<float>(qd[d]);
+  }
+  const std::vector<uint8_t> c = world.body_contacts();
+  for (int i = 0; i < b.bodies; ++i) b.contacts[kb * b.bodies + i] = c[i] ? 1.0f : 0.0f;
+  float progress = 0.0f;
+  if (episode_seconds_ > 0.0)
+    progress = static_cast<float>(std::clamp(world.time() / episode_seconds_, 0.0, 1.0));
+  b.progress[kb] = progress;
+}
+
+void PredictiveSampler::simulate(sim::World& world, int k, const sim::Snapshot& start) {
+  const ControlSpline& plan = candidates_[static_cast<size_t>(k)];
+  world.restore(start);
+  std::vector<double> u(ranges_.size());
+  bool diverged = false;
+  for (int h = 0; h < horizon_steps_; ++h) {
+    if (!diverged) {
+      plan.evaluate(start.time + h * control_dt_, u.data());
+      for (size_t a = 0; a < u.size(); ++a) u[a] = std::clamp(u[a], ranges_[a].first, ranges_[a].second);
+      world.set_controls(u, sim::ControlMode::Position);
+      for (int s = 0; s < substeps_ && !diverged; ++s) {
+        if (hook_) hook_(world);
+        diverged = world.step() != sim::Status::Ok;
+      }
+    }
+    // A diverged World holds its last good state; later rows repeat it.
+    fill_row(world, h, k);
+  }
+  diverged_[static_cast<size_t>(k)] = diverged ? 1 : 0;
+}
+
+const PlanStats& PredictiveSampler::plan(const sim::World& world, env::BatchReward& reward) {
+  const auto t_start = Clock::now();
+  if (!has_nominal_) reset(world);
+  const int K = config_.rollouts;
+  const int na = actuator_count();
+
+  // Batches sized for this world (cheap when unchanged).
+  const int bodies = world.body_count(), dofs = world.dof_count();
+  if (static_cast<int>(batches_.size()) != horizon_steps_ || batches_[0].n != K ||
+      batches_[0].bodies != bodies || batches_[0].dofs != dofs) {
+    batches_.resize(static_cast<size_t>(horizon_steps_));
+    for (auto& b : batches_) size_batch(b, K, bodies, dofs);
+  }
+
+  // 1-2. Shift the nominal to now; candidates = nominal (+ noise for k >= 1).
+  nominal_.shift_to(world.time());
+  std::normal_distribution<double> normal(0.0, 1.0);
+  for (int k = 0; k < K; ++k) {
+    ControlSpline& c = candidates_[static_cast<size_t>(k)];
+    c.set_start(nominal_.start());
+    c.values() = nominal_.values();
+    if (k == 0) continue;
+    for (int i = 0; i < c.knots(); ++i) {
+      double* x = c.knot(i);
+      for (int a = 0; a < na; ++a)
+        x[a] = std::clamp(x[a] + sigma_[a] * normal(rng_), ranges_[a].first, ranges_[a].second);
+    }
+  }
+
+  // 3. Roll every candidate out from the same snapshot.
+  const sim::Snapshot start = world.snapshot();
+  pool_->run(K, [&](sim::World& w, int k) { simulate(w, k, start); });
+
+  // 4. Score: one reward call per horizon step for all K rollouts.
+  const auto t_reward = Clock::now();
+  std::fill(costs_.begin(), costs_.end(), 0.0);
+  double weight = 1.0;
+  for (int h = 0; h < horizon_steps_; ++h) {
+    const env::RewardTerms terms = reward.evaluate(batches_[static_cast<size_t>(h)]);
+    if (static_cast<int>(terms.total.size()) != K)
+      throw std::runtime_error("planner: reward returned " + std::to_string(terms.total.size()) +
+                               " totals for a batch of " + std::to_string(K));
+    const std::vector<float> r = weighted_total(terms, weights_);
+    for (int k = 0; k < K; ++k) {
+      const double v = r[static_cast<size_t>(k)];
+      // A non-finite reward makes that rollout unusable, like a divergence.
+      if (!std::isfinite(v)) diverged_[static_cast<size_t>(k)] = 1;
+      else costs_[static_cast<size_t>(k)] -= weight * v;
+    }
+    weight *= config_.discount;
+  }
+  const double reward_seconds = seconds_since(t_reward);
+
+  // 5. Select: best (or softmax blend) over rollouts that stayed finite.
+  int ok = 0, best = -1;
+  double sum = 0.0;
+  for (int k = 0; k < K; ++k) {
+    if (diverged_[static_cast<size_t>(k)]) {
+      costs_[static_cast<size_t>(k)] += kDivergedPenalty;
+      continue;
+    }
+    ++ok;
+    sum += costs_[static_cast<size_t>(k)];
+    if (best < 0 || costs_[static_cast<size_t>(k)] < costs_[static_cast<size_t>(best)]) best = k;
+  }
+  if (best < 0) best = 0;  // everything diverged: keep the nominal
+  if (config_.temperature > 0.0 && ok > 1) {
+    double cmax = costs_[static_cast<size_t>(best)];
+    for (int k = 0; k < K; ++k)
+      if (!diverged_[static_cast<size_t>(k)]) cmax = std::max(cmax, costs_[static_cast<size_t>(k)]);
+    const double spread = std::max(cmax - costs_[static_cast<size_t>(best)], 1e-12);
+    std::vector<double> blend(nominal_.values().size(), 0.0);
+    double wsum = 0.0;
+    for (int k = 0; k < K; ++k) {
+      if (diverged_[static_cast<size_t>(k)]) continue;
+      const double w = std::exp(-(costs_[static_cast<size_t>(k)] - costs_[static_cast<size_t>(best)]) /
+                                (config_.temperature * spread));
+      wsum += w;
+      const auto& v = candidates_[static_cast<size_t>(k)].values();
+      for (size_t i = 0; i < blend.size(); ++i) blend[i] += w * v[i];
+    }
+    for (auto& x : blend) x /= wsum;
+    nominal_.values() = std::move(blend);
+  } else {
+    nominal_.values() = candidates_[static_cast<size_t>(best)].values();
+  }
+
+  stats_.iteration += 1;
+  stats_.rollouts = K;
+  stats_.horizon_steps = horizon_steps_;
+  stats_.best_cost = costs_[static_cast<size_t>(best)];
+  stats_.mean_cost = ok > 0 ? sum / ok : costs_[0];
+  stats_.nominal_cost = costs_[0];
+  stats_.best_index = best;
+  stats_.diverged_rollouts = K - ok;
+  stats_.plan_seconds = seconds_since(t_start);
+  stats_.reward_seconds = reward_seconds;
+  stats_.rollouts_per_second = stats_.plan_seconds > 0 ? K / stats_.plan_seconds : 0.0;
+  stats_.total_rollouts += K;
+  stats_.total_plan_seconds += stats_.plan_seconds;
+  stats_.mean_rollouts_per_second =
+      stats_.total_plan_seconds > 0 ? stats_.total_rollouts / stats_.total_plan_seconds : 0.0;
+  return stats_;
+}
+
+}  // namespace grove::plan

@@ -1,0 +1,141 @@
+// PredictiveSampler: sampling MPC over a spline of PD targets (the MJPC
+// "predictive sampling" idea, written for Grove's World and BatchReward).
+//
+// Every control step, plan(world, reward):
+//   1. shifts the nominal spline so it starts at world.time();
+//   2. builds K candidates: the nominal plan and K-1 copies with Gaussian noise
+//      added to every knot (std = noise x each actuator's target half-range),
+//      clamped to the target ranges;
+//   3. simulates each candidate from a snapshot of `world` for the horizon, at
+//      the control rate (targets evaluated once per control step, held over the
+//      physics substeps), on the rollout threads (each owns a World);
+//   4. fills one StepBatch per horizon step with all K rollouts' states and calls
+//      reward.evaluate once per horizon step for the whole batch; a rollout's
+//      cost is -sum_h discount^h * reward_h (component weights applied, see
+//      weighted_total());
+//   5. the best candidate (temperature 0) or a softmax blend becomes the nominal.
+// action(t) then gives the PD targets to execute (ControlMode::Position).
+//
+// Position targets: one per actuator, the joint angle q*. Their range is the
+// joint's range when it is limited, else the actuator's ctrl range.
+//
+// Deterministic mode (config.deterministic): one rollout thread and the seeded
+// noise generator give identical plans for identical worlds and seeds.
+// plan() is not thread-safe; call it from one thread at a time.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <random>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "engine/env/step_batch.h"
+#include "engine/plan/planner_config.h"
+#include "engine/plan/spline.h"
+#include "engine/sim/world.h"
+
+namespace grove::plan {
+
+class RolloutPool;
+
+// Component weights: name -> multiplier. A reward is treated as additive over its
+// components, so a weight w on component c changes the scored total by
+// (w - 1) * c. Components not named keep weight 1; unknown names are ignored.
+using ComponentWeights = std::vector<std::pair<std::string, double>>;
+// total[i] + sum over weighted components of (w - 1) * value[i], for every row.
+std::vector<float> weighted_total(const env::RewardTerms& terms, const ComponentWeights& weights);
+
+// Called before every physics step of every rollout and (by Preview) of the real
+// world, e.g. to apply an upright assist. Must only touch the World it is given.
+using PhysicsHook = std::function<void(sim::World&)>;
+
+struct PlanStats {
+  int64_t iteration = 0;         // plans made since reset
+  int rollouts = 0;              // K
+  int horizon_steps = 0;         // control steps per rollout
+  double best_cost = 0.0;        // lowest rollout cost this plan
+  double mean_cost = 0.0;        // mean over rollouts that did not diverge
+  double nominal_cost = 0.0;     // cost of the unperturbed nominal (rollout 0)
+  int best_index = 0;            // 0 = the nominal was kept
+  int diverged_rollouts = 0;     // rollouts whose World diverged (never chosen unless all did)
+  double plan_seconds = 0.0;     // wall time of this plan
+  double reward_seconds = 0.0;   // part of it spent in BatchReward::evaluate
+  double rollouts_per_second = 0.0;        // this plan
+  int64_t total_rollouts = 0;              // since reset
+  double total_plan_seconds = 0.0;         // since reset
+  double mean_rollouts_per_second = 0.0;   // total_rollouts / total_plan_seconds
+};
+
+// Target ranges [lo, hi] per actuator (see header comment).
+std::vector<std::pair<double, double>> position_target_ranges(const model::ModelSpec& spec);
+// Index into World::dof_positions() of each actuator's joint.
+std::vector<int> actuator_dof_indices(const model::ModelSpec& spec);
+
+class PredictiveSampler {
+ public:
+  // spec: the model the rollouts simulate (same as the real world's, including
+  // option.timestep). control_dt: seconds per control step (physics substeps =
+  // round(control_dt / spec.option.timestep), at least 1). Throws
+  // std::invalid_argument on an invalid config or rate.
+  PredictiveSampler(std::shared_ptr<const model::ModelSpec> spec, PlannerConfig config,
+                    double control_dt, sim::WorldOptions world_options = {});
+  ~PredictiveSampler();
+  PredictiveSampler(const PredictiveSampler&) = delete;
+  PredictiveSampler& operator=(const PredictiveSampler&) = delete;
+
+  const PlannerConfig& config() const { return config_; }
+  double control_dt() const { return control_dt_; }
+  int substeps() const { return substeps_; }
+  int horizon_steps() const { return horizon_steps_; }
+  int actuator_count() const { return static_cast<int>(ranges_.size()); }
+
+  // Nominal plan = hold the world's current joint positions; reseeds the noise
+  // and clears the statistics.
+  void reset(const sim::World& world);
+  // One planning iteration from world's current state. Calls reset(world) first
+  // if reset was never called. Exceptions from the reward propagate (the nominal
+  // is then unchanged).
+  const PlanStats& plan(const sim::World& world, env::BatchReward& reward);
+  // PD targets of the nominal at absolute time t, clamped to the target ranges.
+  std::vector<double> action(double t) const;
+
+  const ControlSpline& nominal() const { return nominal_; }
+  const PlanStats& stats() const { return stats_; }
+
+  void set_weights(ComponentWeights weights) { weights_ = std::move(weights); }
+  const ComponentWeights& weights() const { return weights_; }
+  void set_hook(PhysicsHook hook) { hook_ = std::move(hook); }
+  // Episode length used for StepBatch::progress (= time / episode_seconds,
+  // clamped to [0, 1]); 0 (the default) leaves progress at 0.
+  void set_episode_seconds(double s) { episode_seconds_ = s; }
+
+ private:
+  void simulate(sim::World& world, int k, const sim::Snapshot& start);
+  void fill_row(const sim::World& world, int h, int k);
+
+  std::shared_ptr<const model::ModelSpec> spec_;
+  PlannerConfig config_;
+  double control_dt_ = 0.0;
+  int substeps_ = 1;
+  int horizon_steps_ = 1;
+  std::vector<std::pair<double, double>> ranges_;
+  std::vector<double> sigma_;  // noise std per actuator
+  std::unique_ptr<RolloutPool> pool_;
+  std::mt19937_64 rng_;
+  bool has_nominal_ = false;
+
+  ControlSpline nominal_;
+  std::vector<ControlSpline> candidates_;  // [K]
+  std::vector<env::StepBatch> batches_;    // [horizon_steps], n = K
+  std::vector<double> costs_;
+  std::vector<uint8_t> diverged_;
+  ComponentWeights weights_;
+  PhysicsHook hook_;
+  double episode_seconds_ = 0.0;
+  PlanStats stats_;
+};
+
+}  // namespace grove::plan

@@ -161,6 +161,11 @@ CheckpointStore::CheckpointStore(std::string dir) : dir_(std::move(dir)) {
   std::error_code ec;
   fs::create_directories(dir_, ec);
   if (ec) throw std::runtime_error("cannot create checkpoint folder " + dir_ + ": " + ec.message());
+  // Temp files of a writer that was killed mid-write (one trainer per run folder).
+  for (const auto& e : fs::directory_iterator(dir_, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.size() > 1 && name[0] == '.' && name.find(".ckpt.tmp.") != std::string::npos) fs::remove(e.path(), ec);
+  }
 }
 
 std::string CheckpointStore::latest_path() const { return (fs::path(dir_) / "latest.ckpt").string(); }

@@ -51,7 +51,9 @@ Checkpoint load_checkpoint_file(const std::string& path);
 
 class CheckpointStore {
  public:
-  explicit CheckpointStore(std::string dir);  // creates the folder if needed
+  // Creates the folder if needed and removes temp files left by a killed writer
+  // (so: one writer per folder).
+  explicit CheckpointStore(std::string dir);
   const std::string& dir() const { return dir_; }
   std::string latest_path() const;
   std::string previous_path() const;

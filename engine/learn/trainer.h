@@ -16,7 +16,10 @@
 // Resume: construct a Trainer with a fresh Algorithm of the same name/config and a
 // fresh VecEnv, call resume() before start(). With a deterministic VecEnv whose
 // envs implement ResumableEnv, a resumed run reproduces the uninterrupted one
-// exactly (same metrics).
+// exactly (same metrics). Call set_torch_deterministic(seed) (algorithm.h) before
+// making the algorithm in deterministic mode: it pins LibTorch to one thread.
+// Auto-reset episodes must then not depend on VecEnv-internal counters that the
+// checkpoint cannot see (the envs' own generators should carry the sequence).
 #pragma once
 
 #include <cstdint>

@@ -25,6 +25,7 @@ World::World(std::shared_ptr<const model::ModelSpec> spec, WorldOptions options)
   impl_->spec = std::move(spec);
   impl_->options = options;
   impl_->build();
+  impl_->canonicalize();
   impl_->initial = snapshot();
   impl_->read_raw(impl_->last_good);
 }

@@ -405,8 +405,22 @@ void World::Impl::build_joints() {
       dJointSetUniversalAnchor(g.joint, anchor_w.x, anchor_w.y, anchor_w.z);
       V3 a1 = detail::rotate(X.q, g.axes[0]);
       V3 a2 = detail::rotate(X.q, g.axes[1]);
-      dJointSetUniversalAxis1(g.joint, a1.x, a1.y, a1.z);
-      dJointSetUniversalAxis2(g.joint, a2.x, a2.y, a2.z);
+      // ODE complains (dRFrom2Axes) when a new axis is parallel to the other current one
+      // (defaults x and y): order the calls so that never happens.
+      auto set1 = [&](const V3& a) { dJointSetUniversalAxis1(g.joint, a.x, a.y, a.z); };
+      auto set2 = [&](const V3& a) { dJointSetUniversalAxis2(g.joint, a.x, a.y, a.z); };
+      auto parallel = [](const V3& a, const V3& b) { return std::fabs(detail::dot(a, b)) > 0.99; };
+      if (!parallel(a1, V3{0, 1, 0})) {
+        set1(a1);
+        set2(a2);
+      } else if (!parallel(a2, V3{1, 0, 0})) {
+        set2(a2);
+        set1(a1);
+      } else {
+        set2(V3{0, 0, 1});
+        set1(a1);
+        set2(a2);
+      }
       calibrate_universal(g, child, parent, X);
       set_limits(g.joint, 0, dofs[g.dofs[0]], g.sign[0], dJointTypeUniversal);
       set_limits(g.joint, 1, dofs[g.dofs[1]], g.sign[1], dJointTypeUniversal);

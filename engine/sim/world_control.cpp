@@ -326,6 +326,7 @@ void World::Impl::place_kinematic(const std::vector<double>& qin, const Xform& r
     dBodySetLinearVel(bodies[b], 0, 0, 0);
     dBodySetAngularVel(bodies[b], 0, 0, 0);
   }
+  canonicalize();
 }
 
 }  // namespace grove::sim

@@ -107,22 +107,68 @@ void World::Impl::read_raw(std::vector<double>& out) const {
 }
 
 void set_body_quaternion_exact(dBodyID b, const double q[4]) {
-  // dBodySetQuaternion re-normalises, which is not idempotent in the last bit. Nudge the
-  // input until ODE's stored quaternion equals the wanted one exactly.
+  // dBodySetQuaternion re-normalises, which is not idempotent in the last bit. Search the
+  // inputs next to q (a common scale, +-1 ulp per component, then wider scales) for one that
+  // ODE stores as exactly q; if none is found the plain (normalised) write stands and
+  // the continuation differs in the last bit (the snapshot tests would show it).
   double in[4] = {q[0], q[1], q[2], q[3]};
-  for (int attempt = 0; attempt < 8; ++attempt) {
+  auto attempt = [&] {
     dQuaternion qq{in[0], in[1], in[2], in[3]};
     dBodySetQuaternion(b, qq);
     const dReal* r = dBodyGetQuaternion(b);
-    if (r[0] == q[0] && r[1] == q[1] && r[2] == q[2] && r[3] == q[3]) return;
-    for (int k = 0; k < 4; ++k) {
-      if (r[k] == q[k]) continue;
-      double step = in[k] + (q[k] - r[k]);
-      // Guarantee progress by at least one ulp toward the target.
-      if (step == in[k]) step = std::nextafter(in[k], q[k] > r[k] ? 2.0 : -2.0);
-      in[k] = step;
-    }
+    return r[0] == q[0] && r[1] == q[1] && r[2] == q[2] && r[3] == q[3];
+  };
+  if (attempt()) return;
+  for (int s = -6; s <= 6; ++s) {
+    const double f = 1.0 + s * std::ldexp(1.0, -53);
+    for (int k = 0; k < 4; ++k) in[k] = q[k] * f;
+    if (attempt()) return;
   }
+  for (int m = 0; m < 81; ++m) {
+    int code = m;
+    for (int k = 0; k < 4; ++k, code /= 3) {
+      const int d = code % 3 - 1;
+      in[k] = d == 0 ? q[k] : std::nextafter(q[k], d > 0 ? 2.0 : -2.0);
+    }
+    if (attempt()) return;
+  }
+  // Coarser scales: ODE's own step normalises a quaternion whose norm is off by ~1e-6.
+  for (int s = 1; s <= 256; ++s)
+    for (int sign : {1, -1}) {
+      const double f = 1.0 + sign * s * std::ldexp(1.0, -36);
+      for (int k = 0; k < 4; ++k) in[k] = q[k] * f;
+      if (attempt()) return;
+    }
+  for (int k = 0; k < 4; ++k) in[k] = q[k];
+  attempt();
+}
+
+bool canonicalize_quaternion(dBodyID b) {
+  const dReal* r = dBodyGetQuaternion(b);
+  const double x[4] = {r[0], r[1], r[2], r[3]};
+  double c[4] = {x[0], x[1], x[2], x[3]};
+  auto fixed_point = [&] {
+    dQuaternion qq{c[0], c[1], c[2], c[3]};
+    dBodySetQuaternion(b, qq);
+    const dReal* o = dBodyGetQuaternion(b);
+    return o[0] == c[0] && o[1] == c[1] && o[2] == c[2] && o[3] == c[3];
+  };
+  if (fixed_point()) return true;  // ~85% of ODE's outputs already are
+  for (int m = 1; m < 81; ++m) {
+    int code = m;
+    for (int k = 0; k < 4; ++k, code /= 3) {
+      const int d = code % 3 - 1;
+      c[k] = d == 0 ? x[k] : std::nextafter(x[k], d > 0 ? 2.0 : -2.0);
+    }
+    if (fixed_point()) return true;
+  }
+  for (int k = 0; k < 4; ++k) c[k] = x[k];
+  fixed_point();
+  return false;
+}
+
+void World::Impl::canonicalize() {
+  for (dBodyID b : bodies) canonicalize_quaternion(b);
 }
 
 void World::Impl::write_raw(const double* in) {
@@ -202,6 +248,7 @@ Status World::step(int substeps) {
       m.last_warning = why;
       return m.status;
     }
+    m.canonicalize();
     m.time += m.h;
     ++m.steps;
   }

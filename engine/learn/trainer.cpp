@@ -225,7 +225,7 @@ struct Trainer::Impl {
     work.expert_reward = s.mean_expert_reward;
     work.assist_magnitude = s.mean_assist;
     work.last = s;
-    work.history.push_back(s);
+    work.history.push_back(std::make_shared<const IterationStats>(s));
     work.elapsed_seconds = elapsed_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - started_at).count();
     // ETA from whichever limit is set (the nearer one when both are).
     double eta = -1;
@@ -443,8 +443,8 @@ bool Trainer::resume(std::string* report) {
   // Plot history up to the checkpoint, from the metrics log.
   if (!I.opt.run_dir.empty()) {
     for (const auto& r : MetricsLog::read_jsonl((fs::path(I.opt.run_dir) / "metrics.jsonl").string()))
-      if (r.iteration <= I.resumed_iteration) I.work.history.push_back(from_row(r));
-    if (!I.work.history.empty()) I.work.last = I.work.history.back();
+      if (r.iteration <= I.resumed_iteration) I.work.history.push_back(std::make_shared<const IterationStats>(from_row(r)));
+    if (!I.work.history.empty()) I.work.last = *I.work.history.back();
   }
   const std::string msg = "resumed from " + loaded->path + " at iteration " + std::to_string(I.resumed_iteration);
   I.message(msg);

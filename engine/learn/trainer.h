@@ -53,7 +53,8 @@ struct TrainerOptions {
 enum class TrainerState { Idle, Running, Paused, Finished, Stopped, Failed };
 const char* to_string(TrainerState s);
 
-// One immutable snapshot. `history` holds one row per iteration (for plots).
+// One immutable snapshot. `history` holds one entry per iteration (for plots);
+// entries are shared between snapshots, so publishing stays cheap on long runs.
 struct TrainerStats {
   TrainerState state = TrainerState::Idle;
   std::string algorithm;
@@ -70,7 +71,7 @@ struct TrainerStats {
   double eta_seconds = -1;          // to max_iterations / max_env_steps; -1 = unknown
   double elapsed_seconds = 0;       // training wall time in this process
   IterationStats last;              // everything of the last iteration
-  std::vector<IterationStats> history;
+  std::vector<std::shared_ptr<const IterationStats>> history;
   std::string last_checkpoint;      // path of the newest checkpoint written
   std::vector<std::string> messages;  // notable events (resume, rejected checkpoints, swaps)
   std::string error;                // set when state == Failed

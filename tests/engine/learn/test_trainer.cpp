@@ -189,7 +189,7 @@ TEST(Trainer, SnapshotsAreConsistent) {
     EXPECT_EQ(s->history.size(), static_cast<size_t>(s->iteration));
     EXPECT_EQ(s->env_steps, s->iteration * 30);
     if (!s->history.empty()) {
-      EXPECT_EQ(s->history.back().iteration, s->iteration);
+      EXPECT_EQ(s->history.back()->iteration, s->iteration);
       EXPECT_EQ(s->last.iteration, s->iteration);
     }
     EXPECT_GE(s->iteration, last_iter);
@@ -212,7 +212,7 @@ void check_resume_equals_uninterrupted(const std::string& algo, const KeyValues&
     opt.max_iterations = N;
     auto t = make_trainer(algo, kv, opt);
     t->run_blocking();
-    for (auto& s : t->stats()->history) full.push_back(fingerprint(s));
+    for (auto& s : t->stats()->history) full.push_back(fingerprint(*s));
   }
   {
     TrainerOptions opt;
@@ -220,7 +220,7 @@ void check_resume_equals_uninterrupted(const std::string& algo, const KeyValues&
     opt.max_iterations = K;
     auto t = make_trainer(algo, kv, opt);
     t->run_blocking();
-    for (auto& s : t->stats()->history) split.push_back(fingerprint(s));
+    for (auto& s : t->stats()->history) split.push_back(fingerprint(*s));
   }
   {
     TrainerOptions opt;
@@ -236,7 +236,7 @@ void check_resume_equals_uninterrupted(const std::string& algo, const KeyValues&
     t->run_blocking();
     auto h = t->stats()->history;
     ASSERT_EQ(h.size(), static_cast<size_t>(N));
-    for (size_t i = K; i < h.size(); ++i) split.push_back(fingerprint(h[i]));
+    for (size_t i = K; i < h.size(); ++i) split.push_back(fingerprint(*h[i]));
   }
   ASSERT_EQ(full.size(), split.size());
   for (size_t i = 0; i < full.size(); ++i) EXPECT_EQ(full[i], split[i]) << "iteration " << i + 1;

@@ -1,0 +1,76 @@
+#include "engine/reward/combined_reward.h"
+
+namespace grove::reward {
+
+CombinedReward::CombinedReward(std::shared_ptr<env::BatchReward> language, RewardWeights weights,
+                               std::shared_ptr<env::BatchReward> task)
+    : language_(std::move(language)), task_(std::move(task)), weights_(weights) {}
+
+void CombinedReward::set_weights(const RewardWeights& w) {
+  std::lock_guard<std::mutex> l(mu_);
+  weights_ = w;
+}
+RewardWeights CombinedReward::weights() const {
+  std::lock_guard<std::mutex> l(mu_);
+  return weights_;
+}
+void CombinedReward::set_vision_scores(std::vector<float> v) {
+  std::lock_guard<std::mutex> l(mu_);
+  vision_ = std::move(v);
+}
+void CombinedReward::set_assist(std::vector<float> v) {
+  std::lock_guard<std::mutex> l(mu_);
+  assist_ = std::move(v);
+}
+void CombinedReward::swap_language(std::shared_ptr<env::BatchReward> language) {
+  std::lock_guard<std::mutex> l(mu_);
+  language_ = std::move(language);
+  ++version_;
+}
+int CombinedReward::language_version() const {
+  std::lock_guard<std::mutex> l(mu_);
+  return version_;
+}
+
+std::vector<std::string> CombinedReward::component_names() const {
+  std::lock_guard<std::mutex> l(mu_);
+  return last_names_;
+}
+
+env::RewardTerms CombinedReward::evaluate(const env::StepBatch& b) {
+  std::shared_ptr<env::BatchReward> lang, task;
+  RewardWeights w;
+  std::vector<float> vision, assist;
+  {
+    std::lock_guard<std::mutex> l(mu_);
+    lang = language_;
+    task = task_;
+    w = weights_;
+    vision = vision_;
+    assist = assist_;
+  }
+  const size_t n = static_cast<size_t>(b.n);
+  auto fit = [n](std::vector<float> v) {
+    v.resize(n, 0.0f);
+    return v;
+  };
+  env::RewardTerms out;
+  out.total.assign(n, 0.0f);
+  env::RewardTerms lt;
+  if (lang) lt = lang->evaluate(b);
+  std::vector<float> rl = fit(lt.total), rv = fit(vision), rt(n, 0.0f), ra = fit(assist);
+  if (task) rt = fit(task->evaluate(b).total);
+  for (size_t i = 0; i < n; ++i)
+    out.total[i] = static_cast<float>(w.language * rl[i] + w.vision * rv[i] + w.task * rt[i] - w.assist * ra[i]);
+  out.names = {"language", "vision", "task", "assist"};
+  out.values = {rl, rv, rt, ra};
+  for (size_t c = 0; c < lt.names.size(); ++c) {
+    out.names.push_back("language/" + lt.names[c]);
+    out.values.push_back(fit(lt.values[c]));
+  }
+  std::lock_guard<std::mutex> l(mu_);
+  last_names_ = out.names;
+  return out;
+}
+
+}  // namespace grove::reward

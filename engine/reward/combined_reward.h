@@ -1,0 +1,53 @@
+// The combined reward: r = w_L * R_L + w_V * R_V + w_task * R_task - w_assist * assist.
+//
+// R_L is the language reward (a RewardProgram), R_V the latest vision scores per env
+// (a scorer runs at its own rate and hands them in), R_task an optional task term
+// (e.g. an expert reward), assist the magnitude of the upright assist per env (a
+// penalty so results stay honest). Every term and every R_L component is returned as
+// a component: "language", "vision", "task", "assist", "language/<name>".
+//
+// Thread safety: set_weights(), set_vision_scores(), set_assist() and swap_language()
+// may be called from any thread while evaluate() runs on the training thread; a swap
+// takes effect at the next evaluate() (the trainer calls it between iterations).
+#pragma once
+
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "engine/env/step_batch.h"
+
+namespace grove::reward {
+
+struct RewardWeights {
+  double language = 1.0;  // w_L
+  double vision = 1.0;    // w_V
+  double task = 0.0;
+  double assist = 0.0;
+};
+
+class CombinedReward : public env::BatchReward {
+ public:
+  CombinedReward(std::shared_ptr<env::BatchReward> language, RewardWeights weights = {},
+                 std::shared_ptr<env::BatchReward> task = nullptr);
+  env::RewardTerms evaluate(const env::StepBatch& batch) override;
+  std::vector<std::string> component_names() const override;
+
+  void set_weights(const RewardWeights& w);
+  RewardWeights weights() const;
+  void set_vision_scores(std::vector<float> per_env);  // size n, or empty for 0
+  void set_assist(std::vector<float> per_env);
+  void swap_language(std::shared_ptr<env::BatchReward> language);
+  int language_version() const;  // increments on every swap
+
+ private:
+  mutable std::mutex mu_;
+  std::shared_ptr<env::BatchReward> language_, task_;
+  RewardWeights weights_;
+  std::vector<float> vision_, assist_;
+  std::vector<std::string> last_names_;
+  int version_ = 0;
+};
+
+}  // namespace grove::reward

@@ -1,0 +1,306 @@
+#include "engine/reward/term_templates.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "engine/reward/offline_vocabulary.h"
+
+namespace grove::reward::offline {
+
+namespace {
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", v);
+  std::string s = b;
+  if (s.find_first_of(".e") == std::string::npos) s += ".0";
+  return s;
+}
+std::vector<std::string> hands(const std::string& side) {
+  if (side == "left") return {"left"};
+  if (side == "right") return {"right"};
+  return {"left", "right"};
+}
+std::string other(const std::string& side) { return side == "left" ? "right" : "left"; }
+
+class Builder {
+ public:
+  Builder(const RewardModelInfo& info, TermSet* out) : info_(info), out_(out) {}
+  void constant(const std::string& c) {
+    if (std::find(out_->constants.begin(), out_->constants.end(), c) == out_->constants.end())
+      out_->constants.push_back(c);
+  }
+  // Adds a term when all its parts exist; records the missing ones otherwise.
+  void term(const std::string& name, std::vector<std::string> parts, std::vector<std::string> setup,
+            const std::string& error, const std::string& temp_name, double temp, const std::string& comment) {
+    bool ok = true;
+    for (const auto& p : parts)
+      if (resolve_part(info_, p) < 0) {
+        ok = false;
+        if (std::find(out_->missing_parts.begin(), out_->missing_parts.end(), p) == out_->missing_parts.end())
+          out_->missing_parts.push_back(p);
+      }
+    if (!ok) return;
+    for (const auto& t : out_->terms)
+      if (t.name == name) return;  // the same component from two skills: once
+    out_->terms.push_back({name, std::move(parts), std::move(setup), error, temp_name, temp, comment});
+  }
+  double rest_z(const std::string& part) const {
+    int i = resolve_part(info_, part);
+    return i >= 0 ? info_.rest_pos[i][2] : 0.0;
+  }
+  void standing_height() { constant("standing_pelvis_height = " + num(rest_z("pelvis"))); }
+
+  // Reusable pieces.
+  void upright() {
+    term("upright_reward", {"pelvis", "head"}, {}, "torch.relu(0.4 - (head_pos[:, 2] - pelvis_pos[:, 2]))",
+         "upright_temp", 0.1, "keep the head well above the pelvis");
+  }
+  void velocity(const std::string& dir, double speed) {
+    std::string comp = dir == "backward" ? "-pelvis_vel[:, 0]" : dir == "left" ? "pelvis_vel[:, 1]"
+                       : dir == "right" ? "-pelvis_vel[:, 1]" : "pelvis_vel[:, 0]";
+    constant("target_speed = " + num(speed));
+    term(dir + "_velocity_reward", {"pelvis"}, {}, "torch.abs(" + comp + " - target_speed)", "velocity_temp",
+         std::max(0.3, 0.5 * speed), "move " + dir + " at the target speed (m/s)");
+  }
+  void hand_height(const std::string& side, const std::string& rel) {
+    for (const auto& h : hands(side)) {
+      std::string ref = rel == "shoulders" ? h + "_upper_arm_pos[:, 2] + 0.05" : "head_pos[:, 2] + 0.1";
+      std::vector<std::string> parts{h + "_hand"};
+      parts.push_back(rel == "shoulders" ? h + "_upper_arm" : "head");
+      term(h + "_hand_height_reward", parts, {}, "torch.relu(" + ref + " - " + h + "_hand_pos[:, 2])",
+           h + "_hand_height_temp", 0.1, "the " + h + " hand above the " + rel);
+    }
+  }
+  void hands_forward(const std::string& side, double reach, const std::string& tag) {
+    for (const auto& h : hands(side))
+      term(h + "_hand_" + tag + "_reward", {h + "_hand", "torso", h + "_upper_arm"}, {},
+           "torch.relu(" + num(reach) + " - (" + h + "_hand_pos[:, 0] - torso_pos[:, 0])) + torch.abs(" + h +
+               "_hand_pos[:, 2] - " + h + "_upper_arm_pos[:, 2])",
+           h + "_hand_" + tag + "_temp", 0.15, "the " + h + " hand in front at shoulder height");
+  }
+  void hands_wide(double width, const std::string& tag, bool at_shoulder) {
+    for (const auto& h : hands("both"))
+      term(h + "_hand_" + tag + "_reward", {h + "_hand", "torso", h + "_upper_arm"}, {},
+           "torch.relu(" + num(width) + " - torch.abs(" + h + "_hand_pos[:, 1] - torso_pos[:, 1]))" +
+               (at_shoulder ? " + torch.abs(" + h + "_hand_pos[:, 2] - " + h + "_upper_arm_pos[:, 2])" : ""),
+           h + "_hand_" + tag + "_temp", 0.15, "the " + h + " hand out to the side");
+  }
+  void bend(const std::string& dir, double deg) {
+    const char* axis = dir == "backward" ? "-spine[:, 0]" : dir == "left" ? "spine[:, 1]"
+                       : dir == "right" ? "-spine[:, 1]" : "spine[:, 0]";
+    constant("target_bend_angle = " + num(deg * 3.14159265358979 / 180.0) + "  # " + num(deg) + " degrees");
+    term("bend_angle_reward", {"torso", "head"},
+         {"spine = head_pos - torso_pos",
+          "spine_len = torch.norm(spine, p=2, dim=1) + 1e-6",
+          "spine_tilt = torch.acos(torch.clamp(spine[:, 2] / spine_len, -1.0, 1.0))",
+          std::string("spine_direction = ") + axis + " / spine_len"},
+         "torch.abs(spine_tilt - target_bend_angle) + torch.relu(0.2 - spine_direction)", "bend_temp", 0.25,
+         "the spine tilted " + dir + " by the target angle");
+    standing_height();
+    term("straight_legs_reward", {"pelvis"}, {}, "torch.abs(pelvis_pos[:, 2] - standing_pelvis_height)",
+         "straight_legs_temp", 0.1, "the hips at standing height (bend at the waist, not the knees)");
+  }
+  void speed_of(const std::string& part, double target, const std::string& name, const std::string& comment) {
+    term(name, {part}, {}, "torch.relu(" + num(target) + " - torch.norm(" + part + "_vel, p=2, dim=1))",
+         name.substr(0, name.size() - 7) + "_temp", std::max(0.3, target * 0.5), comment);
+  }
+  void pelvis_height(double target, const std::string& name, double temp, const std::string& comment) {
+    term(name, {"pelvis"}, {}, "torch.abs(pelvis_pos[:, 2] - " + num(target) + ")", name.substr(0, name.size() - 7) + "_temp",
+         temp, comment);
+  }
+  void airborne(double rise, const std::string& name) {
+    standing_height();
+    term(name, {"pelvis"}, {}, "torch.relu(standing_pelvis_height + " + num(rise) + " - pelvis_pos[:, 2])",
+         "jump_height_temp", 0.1, "the pelvis above standing height (off the ground)");
+  }
+  const RewardModelInfo& info_;
+  TermSet* out_;
+};
+}  // namespace
+
+const std::vector<std::string>& known_skills() {
+  static const std::vector<std::string> s = {
+      "raise_arms", "lower_arms", "arms_forward", "t_pose", "bend", "squat", "kneel", "sit", "lie", "jump", "hop",
+      "locomotion", "turn", "wave", "clap", "kick", "box", "one_leg", "lift_leg", "letter", "instrument",
+      "conduct", "model_walk", "hurdle", "jump_rope", "sip", "swim", "throw"};
+  return s;
+}
+
+void terms_for(const SkillCall& c, const RewardModelInfo& info, TermSet* out) {
+  Builder b(info, out);
+  const std::string& s = c.skill;
+  const double pelvis_rest = b.rest_z("pelvis");
+  if (s == "raise_arms") {
+    b.hand_height(c.side, c.relation.empty() ? "head" : c.relation);
+  } else if (s == "lower_arms") {
+    for (const auto& h : hands(c.side))
+      b.term(h + "_hand_low_reward", {h + "_hand", "pelvis"}, {},
+             "torch.relu(" + h + "_hand_pos[:, 2] - (pelvis_pos[:, 2] + 0.05))", h + "_hand_low_temp", 0.1,
+             "the " + h + " hand down by the hips");
+  } else if (s == "arms_forward") {
+    b.hands_forward(c.side, 0.45, "forward");
+  } else if (s == "t_pose") {
+    b.hands_wide(0.6, "side", true);
+  } else if (s == "bend") {
+    b.bend(c.direction.empty() ? "forward" : c.direction, c.degrees > 0 ? c.degrees : 60.0);
+  } else if (s == "squat") {
+    b.pelvis_height(pelvis_rest * 0.6, "squat_depth_reward", 0.1, "the hips low, as in a squat");
+    b.upright();
+    for (const auto& h : hands("both"))
+      b.term(h + "_foot_grounded_reward", {h + "_foot"}, {}, "torch.relu(" + h + "_foot_pos[:, 2] - 0.12)",
+             h + "_foot_grounded_temp", 0.05, "the " + h + " foot on the ground");
+  } else if (s == "kneel") {
+    b.term("knee_on_ground_reward", {"left_shin", "right_shin"}, {},
+           "torch.relu(torch.minimum(left_shin_pos[:, 2], right_shin_pos[:, 2]) - 0.12)", "knee_ground_temp", 0.1,
+           "a knee on the ground");
+    b.pelvis_height(pelvis_rest * 0.55, "kneel_height_reward", 0.15, "the hips at kneeling height");
+    b.upright();
+  } else if (s == "sit") {
+    b.pelvis_height(pelvis_rest * 0.5, "sit_height_reward", 0.1, "the hips at sitting height");
+    b.term("thighs_horizontal_reward", {"left_thigh", "left_shin", "right_thigh", "right_shin"},
+           {"left_thigh_dir = left_shin_pos - left_thigh_pos", "right_thigh_dir = right_shin_pos - right_thigh_pos"},
+           "0.5 * (torch.abs(left_thigh_dir[:, 2]) / (torch.norm(left_thigh_dir, p=2, dim=1) + 1e-6) + "
+           "torch.abs(right_thigh_dir[:, 2]) / (torch.norm(right_thigh_dir, p=2, dim=1) + 1e-6))",
+           "thigh_temp", 0.2, "the thighs horizontal");
+    b.upright();
+  } else if (s == "lie") {
+    b.term("lie_down_reward", {"pelvis", "head"}, {}, "torch.relu(pelvis_pos[:, 2] - 0.2) + torch.relu(head_pos[:, 2] - 0.25)",
+           "lie_temp", 0.1, "the pelvis and head near the ground");
+  } else if (s == "jump") {
+    b.airborne(0.15, "jump_height_reward");
+    b.term("jump_velocity_reward", {"pelvis"}, {}, "torch.relu(1.0 - torch.abs(pelvis_vel[:, 2]))",
+           "jump_velocity_temp", 0.5, "fast vertical motion of the pelvis");
+    if (c.direction == "forward" || c.direction == "backward") b.velocity(c.direction, 1.5);
+    else
+      b.term("stay_in_place_reward", {"pelvis"}, {}, "torch.norm(pelvis_vel[:, :2], p=2, dim=1)", "in_place_temp",
+             0.5, "little horizontal motion (in place)");
+  } else if (s == "hop") {
+    std::string lifted = other(c.side);
+    b.term(lifted + "_foot_lifted_reward", {lifted + "_foot"}, {}, "torch.relu(0.3 - " + lifted + "_foot_pos[:, 2])",
+           lifted + "_foot_lifted_temp", 0.1, "the " + lifted + " foot held off the ground");
+    b.airborne(0.1, "hop_height_reward");
+  } else if (s == "locomotion") {
+    double v = c.speed > 0 ? c.speed : 1.0;
+    b.velocity(c.direction.empty() ? "forward" : c.direction, v);
+    b.upright();
+  } else if (s == "turn") {
+    b.constant(std::string("target_turn_rate = ") + (c.direction == "right" ? "-2.0" : "2.0"));
+    b.term("turn_rate_reward", {"pelvis"}, {}, "torch.abs(body_ang_vel[:, " + std::to_string(std::max(0, resolve_part(info, "pelvis"))) + ", 2] - target_turn_rate)",
+           "turn_temp", 1.0, "turning about the vertical axis (rad/s)");
+    b.upright();
+  } else if (s == "wave") {
+    std::string h = c.side == "both" ? "right" : c.side;
+    b.hand_height(h, "shoulders");
+    b.term(h + "_hand_wave_reward", {h + "_hand", "torso"}, {},
+           "torch.relu(0.8 - torch.norm(" + h + "_hand_vel[:, :2] - torso_vel[:, :2], p=2, dim=1))", h + "_hand_wave_temp",
+           0.4, "the " + h + " hand moving side to side");
+  } else if (s == "clap") {
+    b.term("hands_together_reward", {"left_hand", "right_hand"}, {},
+           "torch.norm(left_hand_pos - right_hand_pos, p=2, dim=1)", "hands_together_temp", 0.1, "the hands together");
+    b.hands_forward("both", 0.25, "front");
+  } else if (s == "kick") {
+    std::string f = c.side == "both" ? "right" : c.side;
+    b.term(f + "_foot_kick_reward", {f + "_foot", "pelvis"}, {},
+           "torch.relu(0.4 - (" + f + "_foot_pos[:, 0] - pelvis_pos[:, 0])) + torch.relu(0.5 - " + f + "_foot_pos[:, 2])",
+           f + "_foot_kick_temp", 0.15, "the " + f + " foot forward and high");
+  } else if (s == "box") {
+    b.hands_forward("both", 0.3, "guard");
+    b.term("punch_speed_reward", {"left_hand", "right_hand"}, {},
+           "torch.relu(1.5 - torch.maximum(left_hand_vel[:, 0], right_hand_vel[:, 0]))", "punch_speed_temp", 0.5,
+           "a fast forward punch with either hand");
+  } else if (s == "one_leg") {
+    std::string lifted = other(c.side);
+    b.term(lifted + "_foot_lifted_reward", {lifted + "_foot"}, {}, "torch.relu(0.3 - " + lifted + "_foot_pos[:, 2])",
+           lifted + "_foot_lifted_temp", 0.1, "the " + lifted + " foot held off the ground");
+    b.term(c.side + "_foot_support_reward", {c.side + "_foot"}, {}, "torch.relu(" + c.side + "_foot_pos[:, 2] - 0.12)",
+           c.side + "_foot_support_temp", 0.05, "the " + c.side + " foot on the ground");
+    b.upright();
+  } else if (s == "lift_leg") {
+    std::string k = c.side == "both" ? "right" : c.side;
+    b.term(k + "_knee_lift_reward", {k + "_shin", "pelvis"}, {},
+           "torch.relu(pelvis_pos[:, 2] - 0.2 - " + k + "_shin_pos[:, 2])", k + "_knee_lift_temp", 0.1,
+           "the " + k + " knee raised towards hip height");
+  } else if (s == "letter") {
+    switch (c.letter) {
+      case 'C':
+        b.bend("forward", 60.0);
+        for (const auto& h : hands("both"))
+          b.term(h + "_hand_curl_reward", {h + "_hand", "head"}, {},
+                 "torch.relu(0.15 - (" + h + "_hand_pos[:, 0] - head_pos[:, 0])) + torch.relu(" + h +
+                     "_hand_pos[:, 2] - head_pos[:, 2])",
+                 h + "_hand_curl_temp", 0.15, "the " + h + " hand reaching ahead of the head, below it (closing the C)");
+        break;
+      case 'I':
+        b.hand_height("both", "head");
+        b.term("hands_close_reward", {"left_hand", "right_hand"}, {},
+               "torch.abs(left_hand_pos[:, 1] - right_hand_pos[:, 1])", "hands_close_temp", 0.15,
+               "the hands close together overhead");
+        break;
+      case 'T':
+        b.hands_wide(0.6, "side", true);
+        break;
+      case 'Y':
+      case 'X':
+        b.hand_height("both", "head");
+        b.hands_wide(0.35, "wide", false);
+        if (c.letter == 'X')
+          b.term("feet_apart_reward", {"left_foot", "right_foot"}, {},
+                 "torch.relu(0.5 - torch.abs(left_foot_pos[:, 1] - right_foot_pos[:, 1]))", "feet_apart_temp", 0.1,
+                 "the feet wide apart");
+        break;
+      default:
+        out->error = std::string("the letter '") + c.letter + "' is not supported (supported: C, I, T, X, Y)";
+    }
+  } else if (s == "instrument") {
+    b.constant("mouth_offset_forward = 0.2");
+    for (const auto& h : hands("both"))
+      b.term(h + "_hand_at_mouth_reward", {h + "_hand", "head"},
+             {h + "_mouth_target = head_pos[:, 0] + mouth_offset_forward"},
+             "torch.abs(" + h + "_hand_pos[:, 0] - " + h + "_mouth_target) + torch.abs(" + h +
+                 "_hand_pos[:, 2] - (head_pos[:, 2] - 0.15)) + torch.abs(" + h + "_hand_pos[:, 1] - head_pos[:, 1])",
+             h + "_hand_mouth_temp", 0.15, "the " + h + " hand holding the instrument in front of the mouth");
+  } else if (s == "conduct") {
+    b.hands_forward("both", 0.25, "baton");
+    b.speed_of("right_hand", 0.8, "baton_motion_reward", "the right hand beating time");
+  } else if (s == "model_walk") {
+    b.velocity("forward", 1.0);
+    b.term("cross_step_reward", {"left_foot", "right_foot", "pelvis"}, {},
+           "torch.abs(left_foot_pos[:, 1] - pelvis_pos[:, 1]) + torch.abs(right_foot_pos[:, 1] - pelvis_pos[:, 1])",
+           "cross_step_temp", 0.1, "the feet placed on the centre line (cross-stepping)");
+    b.upright();
+  } else if (s == "hurdle") {
+    b.term("knee_lift_reward", {"left_foot", "right_foot"}, {},
+           "torch.relu(0.35 - torch.maximum(left_foot_pos[:, 2], right_foot_pos[:, 2]))", "knee_lift_temp", 0.1,
+           "a foot lifted high (clearing the hurdle)");
+  } else if (s == "jump_rope") {
+    b.airborne(0.08, "rope_jump_height_reward");
+    b.term("stay_in_place_reward", {"pelvis"}, {}, "torch.norm(pelvis_vel[:, :2], p=2, dim=1)", "in_place_temp", 0.5,
+           "jumping in place");
+    for (const auto& h : hands("both"))
+      b.term(h + "_hand_rope_reward", {h + "_hand", "pelvis"}, {},
+             "torch.abs(" + h + "_hand_pos[:, 2] - (pelvis_pos[:, 2] + 0.05)) + torch.relu(0.25 - torch.abs(" + h +
+                 "_hand_pos[:, 1] - pelvis_pos[:, 1]))",
+             h + "_hand_rope_temp", 0.15, "the " + h + " hand at hip height, out to the side, turning the rope");
+  } else if (s == "sip") {
+    b.term("right_hand_at_mouth_reward", {"right_hand", "head"}, {},
+           "torch.norm(right_hand_pos - (head_pos + torch.tensor([0.12, 0.0, -0.1], device=head_pos.device)), p=2, dim=1)",
+           "sip_temp", 0.1, "the right hand (the cup) at the mouth");
+  } else if (s == "swim") {
+    b.term("stroke_speed_reward", {"left_hand", "right_hand"}, {},
+           "torch.relu(1.5 - 0.5 * (torch.norm(left_hand_vel, p=2, dim=1) + torch.norm(right_hand_vel, p=2, dim=1)))",
+           "stroke_speed_temp", 0.5, "both arms stroking fast");
+    b.term("stroke_reach_reward", {"left_hand", "right_hand", "head"}, {},
+           "torch.relu(head_pos[:, 2] - torch.maximum(left_hand_pos[:, 2], right_hand_pos[:, 2]))", "stroke_reach_temp",
+           0.15, "one hand reaching above the head at a time");
+  } else if (s == "throw") {
+    b.term("throw_speed_reward", {"right_hand"}, {}, "torch.relu(2.0 - right_hand_vel[:, 0])", "throw_speed_temp", 0.5,
+           "the right hand moving forward fast (release)");
+    b.term("throw_height_reward", {"right_hand", "right_upper_arm"}, {},
+           "torch.relu(right_upper_arm_pos[:, 2] - right_hand_pos[:, 2])", "throw_height_temp", 0.1,
+           "the throwing hand at or above the shoulder");
+  } else {
+    out->error = "skill " + s + " has no reward template";
+  }
+}
+
+}  // namespace grove::reward::offline

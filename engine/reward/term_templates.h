@@ -1,0 +1,37 @@
+// The offline author's reward terms: each skill becomes one or more components, each an
+// error expression >= 0 turned into exp(-error / temperature) with its own named
+// temperature (seed 000 B.1 tips 1-2). Expressions use `<part>_pos`, `<part>_vel`
+// variables the code writer extracts from the inputs.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/reward/instruction_parser.h"
+#include "engine/reward/reward_inputs.h"
+
+namespace grove::reward::offline {
+
+struct Term {
+  std::string name;                 // component name, e.g. "right_hand_height_reward"
+  std::vector<std::string> parts;   // canonical body parts it reads
+  std::vector<std::string> setup;   // lines computing intermediates (no indentation)
+  std::string error;                // expression of the error (>= 0), shape [N]
+  std::string temp_name;            // e.g. "hand_height_temp"
+  double temperature = 0.1;
+  std::string comment;              // what it rewards, one line
+};
+
+struct TermSet {
+  std::vector<Term> terms;
+  std::vector<std::string> constants;  // "standing_pelvis_height = 0.95"
+  std::vector<std::string> missing_parts;  // parts the model does not have
+  std::string error;                   // a skill/parameter outside the vocabulary
+};
+
+// Terms of one skill call for a model. Appends to `out`.
+void terms_for(const SkillCall& call, const RewardModelInfo& info, TermSet* out);
+// Skills known to terms_for (for documentation and tests).
+const std::vector<std::string>& known_skills();
+
+}  // namespace grove::reward::offline

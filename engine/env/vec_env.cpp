@@ -1,0 +1,166 @@
+#include "engine/env/vec_env.h"
+
+#include <algorithm>
+#include <condition_variable>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include "engine/sim/ode_runtime.h"
+#include "engine/sim/world.h"
+
+namespace grove::env {
+
+struct VecEnv::Impl {
+  VecEnvOptions options;
+  std::vector<std::unique_ptr<Env>> envs;
+  std::vector<uint64_t> episode;  // episodes started per env (for the autoreset seeds)
+  uint64_t seed = 0;
+  int obs_dim = 0, act_dim = 0;
+
+  // Parallel mode: persistent workers, one contiguous slice of envs each.
+  std::vector<std::thread> threads;
+  std::mutex mutex;
+  std::condition_variable cv_work, cv_done;
+  uint64_t generation = 0;
+  int pending = 0;
+  bool quit = false;
+  const std::vector<float>* actions = nullptr;
+  VecStep* out = nullptr;
+
+  uint64_t next_seed(int i) {
+    // env i, episode k: seed + i + n * k (reset(seed) gives env i seed + i).
+    return seed + (uint64_t)i + (uint64_t)envs.size() * episode[i]++;
+  }
+
+  void step_one(int i) {
+    const size_t od = (size_t)obs_dim, ad = (size_t)act_dim;
+    std::vector<float> a(actions->begin() + i * ad, actions->begin() + (i + 1) * ad);
+    StepResult r = envs[i]->step(a);
+    out->reward[i] = r.reward;
+    out->terminated[i] = r.terminated;
+    out->truncated[i] = r.truncated;
+    std::copy(r.obs.begin(), r.obs.end(), out->obs.begin() + i * od);
+    if (r.terminated || r.truncated) {
+      std::copy(r.obs.begin(), r.obs.end(), out->final_obs.begin() + i * od);
+      Info ignored;
+      std::vector<float> o = envs[i]->reset(next_seed(i), ResetOptions{}, &ignored);
+      std::copy(o.begin(), o.end(), out->obs.begin() + i * od);
+    }
+    out->info[i] = std::move(r.info);
+  }
+
+  void worker(int w) {
+    sim::OdeThreadScope ode;  // per-thread ODE data
+    const int n = (int)envs.size(), W = (int)threads.size();
+    const int lo = n * w / W, hi = n * (w + 1) / W;
+    uint64_t seen = 0;
+    for (;;) {
+      {
+        std::unique_lock<std::mutex> lock(mutex);
+        cv_work.wait(lock, [&] { return quit || generation != seen; });
+        if (quit) return;
+        seen = generation;
+      }
+      for (int i = lo; i < hi; ++i) step_one(i);
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (--pending == 0) cv_done.notify_one();
+      }
+    }
+  }
+};
+
+VecEnv::VecEnv(EnvFactory factory, VecEnvOptions options) : impl_(std::make_unique<Impl>()) {
+  if (options.num_envs <= 0) throw std::invalid_argument("VecEnv: num_envs must be positive");
+  sim::ensure_ode_thread();
+  Impl& m = *impl_;
+  m.options = options;
+  for (int i = 0; i < options.num_envs; ++i) {
+    m.envs.push_back(factory(i));
+    if (!m.envs.back()) throw std::invalid_argument("VecEnv: the factory returned no env");
+  }
+  m.obs_dim = m.envs[0]->obs_dim();
+  m.act_dim = m.envs[0]->act_dim();
+  for (auto& e : m.envs)
+    if (e->obs_dim() != m.obs_dim || e->act_dim() != m.act_dim)
+      throw std::invalid_argument("VecEnv: envs differ in observation or action size");
+  m.episode.assign(m.envs.size(), 0);
+  if (!options.deterministic) {
+    const int w = std::max(1, std::min(options.workers, options.num_envs));
+    // Size the vector before starting any worker: they read threads.size().
+    m.threads = std::vector<std::thread>(w);
+    for (int i = 0; i < w; ++i) m.threads[i] = std::thread([this, i] { impl_->worker(i); });
+  }
+}
+
+VecEnv::~VecEnv() {
+  Impl& m = *impl_;
+  {
+    std::lock_guard<std::mutex> lock(m.mutex);
+    m.quit = true;
+  }
+  m.cv_work.notify_all();
+  for (auto& t : m.threads)
+    if (t.joinable()) t.join();
+}
+
+int VecEnv::num_envs() const { return (int)impl_->envs.size(); }
+int VecEnv::obs_dim() const { return impl_->obs_dim; }
+int VecEnv::act_dim() const { return impl_->act_dim; }
+Env& VecEnv::env(int i) { return *impl_->envs.at(i); }
+const Env& VecEnv::env(int i) const { return *impl_->envs.at(i); }
+
+std::vector<float> VecEnv::reset(uint64_t seed) {
+  Impl& m = *impl_;
+  sim::ensure_ode_thread();
+  m.seed = seed;
+  std::fill(m.episode.begin(), m.episode.end(), 0);
+  std::vector<float> obs((size_t)m.envs.size() * m.obs_dim);
+  for (size_t i = 0; i < m.envs.size(); ++i) {
+    Info info;
+    std::vector<float> o = m.envs[i]->reset(m.next_seed((int)i), ResetOptions{}, &info);
+    std::copy(o.begin(), o.end(), obs.begin() + i * m.obs_dim);
+  }
+  return obs;
+}
+
+VecStep VecEnv::step(const std::vector<float>& actions) {
+  Impl& m = *impl_;
+  const size_t n = m.envs.size();
+  if (actions.size() != n * m.act_dim)
+    throw std::invalid_argument("VecEnv::step: expected " + std::to_string(n * m.act_dim) +
+                                " action values, got " + std::to_string(actions.size()));
+  VecStep out;
+  out.obs.assign(n * m.obs_dim, 0.0f);
+  out.final_obs.assign(n * m.obs_dim, 0.0f);
+  out.reward.assign(n, 0.0f);
+  out.terminated.assign(n, 0);
+  out.truncated.assign(n, 0);
+  out.info.resize(n);
+  m.actions = &actions;
+  m.out = &out;
+  if (m.threads.empty()) {
+    sim::ensure_ode_thread();
+    for (size_t i = 0; i < n; ++i) m.step_one((int)i);
+  } else {
+    std::unique_lock<std::mutex> lock(m.mutex);
+    m.pending = (int)m.threads.size();
+    ++m.generation;
+    m.cv_work.notify_all();
+    m.cv_done.wait(lock, [&] { return m.pending == 0; });
+  }
+  m.actions = nullptr;
+  m.out = nullptr;
+  return out;
+}
+
+void VecEnv::fill_batch(StepBatch& batch) const {
+  const Impl& m = *impl_;
+  const sim::World& w = m.envs[0]->world();
+  if (batch.n != (int)m.envs.size() || batch.bodies != w.body_count() || batch.dofs != w.dof_count())
+    batch.resize((int)m.envs.size(), w.body_count(), w.dof_count());
+  for (size_t i = 0; i < m.envs.size(); ++i) m.envs[i]->fill_batch_row(batch, (int)i);
+}
+
+}  // namespace grove::env

@@ -61,6 +61,9 @@ std::unique_ptr<Env> make_task(const TaskConfig& config) {
   c.max_steps = config.max_steps > 0 ? config.max_steps : info->max_steps;
   c.action_mode = config.action_mode;
   c.upright_assist = config.upright_assist;
+  if (config.assist_kp > 0) c.assist_kp = config.assist_kp;
+  if (config.assist_kd > 0) c.assist_kd = config.assist_kd;
+  if (config.assist_max > 0) c.assist_max = config.assist_max;
   // Motor-only models (no PD gains) are driven by torques.
   bool any_pd = false;
   for (const auto& a : spec->actuators) any_pd = any_pd || a.kp > 0;

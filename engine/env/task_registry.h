@@ -23,6 +23,7 @@ struct TaskConfig {
   int max_steps = 0;         // 0 = the task's default
   ActionMode action_mode = ActionMode::PdTargets;  // tasks on motor models use Torques anyway
   bool upright_assist = false;
+  double assist_kp = 0.0, assist_kd = 0.0, assist_max = 0.0;  // 0 = CharacterEnvConfig defaults
   std::vector<double> target_pose;           // hold: empty = the defined pose
   std::shared_ptr<BatchReward> reward;       // skill: required
 };

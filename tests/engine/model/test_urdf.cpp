@@ -204,3 +204,27 @@ TEST(Urdf, MeshSearchPaths) {
   ModelSpec s = load_model_from_string(urdf, d + "/urdf/r.urdf", o);
   EXPECT_EQ(s.meshes.size(), 1u);
 }
+
+TEST(MeshLoader, ObjAndMjcfMeshInertia) {
+  std::string d = temp_dir("obj");
+  write(d + "/meshes/tet.obj",
+        "# tetrahedron\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
+  MeshData m = load_mesh(d + "/meshes/tet.obj", {1, 1, 1}, {});
+  EXPECT_EQ(m.indices.size(), 12u);
+  // A mesh cube in MJCF: mass and inertia equal the analytic solid cube.
+  write(d + "/meshes/cube.stl", cube_stl());
+  ModelSpec s = load_model_from_string(
+      "<mujoco><compiler meshdir='meshes'/><asset><mesh name='cube' file='cube.stl' scale='0.2 0.2 0.2'/>"
+      "<mesh name='tet' file='tet.obj'/></asset>"
+      "<worldbody><body><freejoint/><geom type='mesh' mesh='cube'/></body>"
+      "<body pos='2 0 0'><freejoint/><geom type='mesh' mesh='tet' density='6000'/></body></worldbody></mujoco>",
+      d + "/m.xml");
+  const BodySpec& b = s.bodies[0];
+  EXPECT_NEAR(b.mass, 8.0, 1e-6);
+  EXPECT_NEAR(b.com[0], 0.1, 1e-6);
+  EXPECT_NEAR(b.inertia[0], 8.0 / 6.0 * 0.04, 1e-6);
+  EXPECT_NEAR(b.inertia[3], 0.0, 1e-6);
+  EXPECT_NEAR(s.bodies[1].mass, 1000.0, 1e-6);  // volume 1/6
+  EXPECT_NEAR(s.bodies[1].com[0], 0.25, 1e-6);
+  EXPECT_NEAR(s.geoms[0].size[0], 0.1, 1e-6);  // half extent from the mesh
+}

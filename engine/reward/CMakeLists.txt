@@ -12,3 +12,6 @@ add_subdirectory(sandbox)
 add_dependencies(grove_reward grove-reward-sandbox)
 target_compile_definitions(grove_reward PRIVATE
   GROVE_REWARD_SANDBOX_PATH="$<TARGET_FILE:grove-reward-sandbox>")
+# Every file that includes httplib.h must see the same configuration (the classes change
+# layout with SSL support): https for all of grove_reward, and for anything linking it.
+target_compile_definitions(grove_reward PUBLIC CPPHTTPLIB_OPENSSL_SUPPORT)

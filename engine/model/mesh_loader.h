@@ -11,7 +11,8 @@ namespace grove::model {
 // Loads `path`, merges all its meshes into one triangle list (node transforms
 // applied), multiplies vertices by `scale`. Throws ModelError at `referenced_by`
 // (the element that named the file) when the file is missing, unreadable, or has
-// no triangles.
+// no triangles. COLLADA files keep their own coordinates (the up_axis tag is not
+// applied), like every other format: vertices are read as metres in the geom frame.
 MeshData load_mesh(const std::string& path, const Vec3& scale, const SourceLocation& referenced_by);
 
 }  // namespace grove::model

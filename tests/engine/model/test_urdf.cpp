@@ -228,3 +228,34 @@ TEST(MeshLoader, ObjAndMjcfMeshInertia) {
   EXPECT_NEAR(s.bodies[1].com[0], 0.25, 1e-6);
   EXPECT_NEAR(s.geoms[0].size[0], 0.1, 1e-6);  // half extent from the mesh
 }
+
+TEST(MeshLoader, ColladaKeepsFileCoordinates) {
+  std::string d = temp_dir("dae");
+  write(d + "/meshes/tri.dae", R"DAE(<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset><unit name="meter" meter="1"/><up_axis>Z_UP</up_axis></asset>
+  <library_geometries>
+    <geometry id="tri" name="tri"><mesh>
+      <source id="pos"><float_array id="pa" count="9">0 0 0 1 0 0 0 1 0</float_array>
+        <technique_common><accessor source="#pa" count="3" stride="3">
+          <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
+        </accessor></technique_common></source>
+      <vertices id="v"><input semantic="POSITION" source="#pos"/></vertices>
+      <triangles count="1"><input semantic="VERTEX" source="#v" offset="0"/><p>0 1 2</p></triangles>
+    </mesh></geometry>
+  </library_geometries>
+  <library_visual_scenes><visual_scene id="s"><node id="n"><instance_geometry url="#tri"/></node></visual_scene></library_visual_scenes>
+  <scene><instance_visual_scene url="#s"/></scene>
+</COLLADA>
+)DAE");
+  MeshData m = load_mesh(d + "/meshes/tri.dae", {2, 2, 2}, {});
+  ASSERT_EQ(m.indices.size(), 3u);
+  ASSERT_EQ(m.vertices.size(), 9u);
+  float zmax = 0, ymax = 0;
+  for (size_t i = 0; i < 9; i += 3) {
+    ymax = std::fmax(ymax, m.vertices[i + 1]);
+    zmax = std::fmax(zmax, std::fabs(m.vertices[i + 2]));
+  }
+  EXPECT_FLOAT_EQ(ymax, 2.0f);  // no up-axis rotation applied
+  EXPECT_FLOAT_EQ(zmax, 0.0f);
+}

@@ -128,6 +128,17 @@ std::vector<std::string> check_project(const Project& p) {
   for (const auto& s : p.output.styles)
     if (s != "sim" && s != "studio") bad("output.styles", "unknown style '" + s + "' (sim, studio)");
   if (p.assist.kp < 0 || p.assist.kd < 0) bad("assist", "kp and kd must be >= 0");
+  if (!p.reward.program.empty() && !fs::exists(p.resolve(p.reward.program), ec))
+    bad("reward.program", "file not found: " + p.resolve(p.reward.program));
+  if (p.solver.iterations < 1) bad("solver.iterations", "must be >= 1");
+  if (p.solver.eval_episodes < 0) bad("solver.eval_episodes", "must be >= 0");
+  try {
+    plan::validate(p.solver.mpc);
+  } catch (const std::exception& e) {
+    bad("solver.mpc", e.what());
+  }
+  if (p.llm.config.api_key_env.find_first_of(" =$") != std::string::npos)
+    bad("llm.api_key_env", "must be the NAME of an environment variable (the key itself never goes in a project)");
   return problems;
 }
 

@@ -11,6 +11,7 @@
 
 #include "engine/project/config_fields.h"
 #include "engine/project/project_error.h"
+#include "engine/project/solver_sections.h"
 
 namespace grove::project {
 
@@ -89,6 +90,10 @@ struct Project {
   SimSection sim;
   AssistSection assist;
   OutputSection output;
+  RewardSection reward;
+  LlmSection llm;
+  ScorerSection scorer;
+  SolverSection solver;
 
   std::string file;  // where it was loaded from (not serialised)
 
@@ -101,6 +106,10 @@ struct Project {
     v.section("sim", sim);
     v.section("assist", assist);
     v.section("output", output);
+    v.section("reward", reward);
+    v.section("llm", llm);
+    v.section("scorer", scorer);
+    v.section("solver", solver);
   }
 
   // Paths in the project resolved against the project file's folder.

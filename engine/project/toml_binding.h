@@ -137,6 +137,16 @@ class TomlReader {
       v.push_back(s);
     }
   }
+  void read_value(const toml::node& n, const char* key, std::vector<int>& v) const {
+    const toml::array* a = n.as_array();
+    if (!a) fail(&n, key, std::string("expected an array of integers, got ") + type_name(n));
+    v.clear();
+    for (const auto& e : *a) {
+      int i = 0;
+      read_value(e, key, i);
+      v.push_back(i);
+    }
+  }
   void read_value(const toml::node& n, const char* key, std::vector<double>& v) const {
     const toml::array* a = n.as_array();
     if (!a) fail(&n, key, std::string("expected an array of numbers, got ") + type_name(n));
@@ -181,6 +191,11 @@ class TomlWriter {
   void put(const char* key, const std::vector<std::string>& v) {
     toml::array a;
     for (const auto& s : v) a.push_back(s);
+    table_.insert_or_assign(key, std::move(a));
+  }
+  void put(const char* key, const std::vector<int>& v) {
+    toml::array a;
+    for (int i : v) a.push_back(static_cast<int64_t>(i));
     table_.insert_or_assign(key, std::move(a));
   }
   void put(const char* key, const std::vector<double>& v) {

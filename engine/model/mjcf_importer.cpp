@@ -290,6 +290,7 @@ void Importer::read_compiler(const XMLElement* e) {
 void Importer::read_option(const XMLElement* e) {
   check_attributes(e, "option");
   SourceLocation w = loc(e, "option");
+  spec_.option.where = w;
   if (const char* t = e->Attribute("timestep")) spec_.option.timestep = xml::parse_number(t, "timestep", w);
   if (const char* g = e->Attribute("gravity")) {
     auto v = xml::parse_numbers(g, "gravity", 3, 3, w);

@@ -129,6 +129,7 @@ struct CameraSpec {
 struct OptionSpec {
   double timestep = 0.002;
   Vec3 gravity{0.0, 0.0, -9.81};
+  SourceLocation where;             // the <option> element, when there is one
 };
 
 struct ModelSpec {

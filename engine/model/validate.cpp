@@ -59,7 +59,7 @@ struct Checker {
   }
 
   void run() {
-    SourceLocation model_loc{s->source_file, 0, "option"};
+    SourceLocation model_loc = at(s->option.where, "option");
     finite(model_loc, "timestep", s->option.timestep);
     if (!(s->option.timestep > 0 && s->option.timestep <= 1.0))
       fail(model_loc, "timestep " + format_number(s->option.timestep) + " must be in (0, 1] seconds");

@@ -119,6 +119,8 @@ struct Trainer::Impl {
   WeightsHook weights_hook;
   RewardSwapHook swap_hook;
   IterationHook iteration_hook;
+  EnvSaveHook env_save;
+  EnvLoadHook env_load;
 
   std::mutex m;
   std::condition_variable cv;
@@ -181,7 +183,9 @@ struct Trainer::Impl {
               {"wall_time", wall_now()}};
     c.blobs["algorithm"] = algo->save_state();
     c.blobs["reward_program"] = opt.reward_source;
-    if (envs_resumable()) {
+    if (env_save) {
+      c.blobs["env_state_hook"] = env_save(*env);
+    } else if (envs_resumable()) {
       std::vector<std::string> parts;
       for (int i = 0; i < env->num_envs(); ++i)
         parts.push_back(dynamic_cast<ResumableEnv&>(env->env(i)).save_env_state());
@@ -368,6 +372,10 @@ Trainer::~Trainer() {
   if (impl_->thread.joinable()) stop();
 }
 
+void Trainer::set_env_state_hooks(EnvSaveHook save, EnvLoadHook load) {
+  impl_->env_save = std::move(save);
+  impl_->env_load = std::move(load);
+}
 void Trainer::set_weights_hook(WeightsHook hook) { impl_->weights_hook = std::move(hook); }
 void Trainer::set_reward_swap_hook(RewardSwapHook hook) { impl_->swap_hook = std::move(hook); }
 void Trainer::set_iteration_hook(IterationHook hook) { impl_->iteration_hook = std::move(hook); }
@@ -409,7 +417,14 @@ bool Trainer::resume(std::string* report) {
     throw std::runtime_error("checkpoint " + loaded->path + ": " + e.what());
   }
   auto env_blob = loaded->ckpt.blobs.find("env_state");
-  if (env_blob != loaded->ckpt.blobs.end() && I.envs_resumable()) {
+  auto hook_blob = loaded->ckpt.blobs.find("env_state_hook");
+  if (hook_blob != loaded->ckpt.blobs.end() && I.env_load) {
+    try {
+      I.env_load(*I.env, hook_blob->second);
+    } catch (const std::exception& e) {
+      throw std::runtime_error("checkpoint " + loaded->path + ": env state does not restore: " + e.what());
+    }
+  } else if (env_blob != loaded->ckpt.blobs.end() && I.envs_resumable()) {
     auto parts = unpack(env_blob->second);
     if (static_cast<int>(parts.size()) != I.env->num_envs())
       throw std::runtime_error("checkpoint " + loaded->path + " holds " + std::to_string(parts.size()) +

@@ -92,6 +92,14 @@ class Trainer {
   Trainer(const Trainer&) = delete;
   Trainer& operator=(const Trainer&) = delete;
 
+  // Saves / restores the complete environment state (VecEnv counters, worlds, task
+  // RNGs) for resume checkpoints. When set, it replaces the per-env ResumableEnv
+  // path; the integrator wires it to whatever snapshot API the envs offer, so
+  // learn/ needs no knowledge of them. Both run between iterations.
+  using EnvSaveHook = std::function<std::string(env::VecEnv& env)>;
+  using EnvLoadHook = std::function<void(env::VecEnv& env, const std::string& state)>;
+  void set_env_state_hooks(EnvSaveHook save, EnvLoadHook load);
+
   void set_weights_hook(WeightsHook hook);
   void set_reward_swap_hook(RewardSwapHook hook);
   void set_iteration_hook(IterationHook hook);

@@ -202,7 +202,31 @@ TEST(Trainer, SnapshotsAreConsistent) {
 
 // Acceptance 4: train N iterations uninterrupted vs k, stop, new objects, resume,
 // N - k more; every metric of every iteration identical.
-void check_resume_equals_uninterrupted(const std::string& algo, const KeyValues& kv) {
+// Env-state hooks as an integrator would wire them (here over the test envs' own API).
+void wire_env_hooks(Trainer& t, int* saves, int* loads) {
+  t.set_env_state_hooks(
+      [saves](env::VecEnv& v) {
+        ++*saves;
+        std::string out;
+        for (int i = 0; i < v.num_envs(); ++i) {
+          std::string s = dynamic_cast<ResumableEnv&>(v.env(i)).save_env_state();
+          out += std::to_string(s.size()) + ":" + s;
+        }
+        return out;
+      },
+      [loads](env::VecEnv& v, const std::string& state) {
+        ++*loads;
+        size_t pos = 0;
+        for (int i = 0; i < v.num_envs(); ++i) {
+          const size_t colon = state.find(':', pos);
+          const size_t n = std::stoul(state.substr(pos, colon - pos));
+          dynamic_cast<ResumableEnv&>(v.env(i)).load_env_state(state.substr(colon + 1, n));
+          pos = colon + 1 + n;
+        }
+      });
+}
+
+void check_resume_equals_uninterrupted(const std::string& algo, const KeyValues& kv, bool hooks = false) {
   const int N = 8, K = 3;
   const std::string dir_a = temp_dir("resume_a_" + algo), dir_b = temp_dir("resume_b_" + algo);
   std::vector<std::vector<double>> full, split;
@@ -219,7 +243,10 @@ void check_resume_equals_uninterrupted(const std::string& algo, const KeyValues&
     opt.run_dir = dir_b;
     opt.max_iterations = K;
     auto t = make_trainer(algo, kv, opt);
+    int saves = 0, loads = 0;
+    if (hooks) wire_env_hooks(*t, &saves, &loads);
     t->run_blocking();
+    if (hooks) EXPECT_GT(saves, 0);
     for (auto& s : t->stats()->history) split.push_back(fingerprint(*s));
   }
   {
@@ -229,8 +256,11 @@ void check_resume_equals_uninterrupted(const std::string& algo, const KeyValues&
     // Fresh objects; a different construction seed proves nothing leaks from it.
     set_torch_deterministic(77);
     auto t = std::make_unique<Trainer>(make_algorithm(algo, kv, 2, 1, 4242), test::make_vec<test::PointMassEnv>(3), opt);
+    int saves = 0, loads = 0;
+    if (hooks) wire_env_hooks(*t, &saves, &loads);
     std::string report;
     ASSERT_TRUE(t->resume(&report)) << report;
+    if (hooks) EXPECT_EQ(loads, 1);
     EXPECT_EQ(t->stats()->iteration, K);
     EXPECT_EQ(t->stats()->history.size(), static_cast<size_t>(K));
     t->run_blocking();
@@ -259,6 +289,7 @@ void check_resume_equals_uninterrupted(const std::string& algo, const KeyValues&
 
 TEST(Trainer, ResumeEqualsUninterruptedPpo) { check_resume_equals_uninterrupted("ppo", ppo_kv()); }
 TEST(Trainer, ResumeEqualsUninterruptedDqn) { check_resume_equals_uninterrupted("dqn", dqn_kv()); }
+TEST(Trainer, ResumeEqualsUninterruptedThroughEnvHooks) { check_resume_equals_uninterrupted("ppo", ppo_kv(), true); }
 
 TEST(Trainer, CorruptLatestFallsBackToPrevious) {
   const std::string dir = temp_dir("corrupt");

@@ -44,6 +44,14 @@ void validate(const PreviewConfig& c) {
   if (!std::isfinite(c.episode_seconds) || c.episode_seconds < 0.0)
     throw std::invalid_argument("preview.episode_seconds = " + num(c.episode_seconds) +
                                 ": must be a finite number >= 0");
+  if (!std::isfinite(c.assist.kp) || c.assist.kp < 0.0)
+    throw std::invalid_argument("preview.assist.kp = " + num(c.assist.kp) + ": must be a finite number >= 0");
+  if (!std::isfinite(c.assist.kd) || c.assist.kd < 0.0)
+    throw std::invalid_argument("preview.assist.kd = " + num(c.assist.kd) + ": must be a finite number >= 0");
+  if (!std::isfinite(c.assist.max) || c.assist.max < 0.0)
+    throw std::invalid_argument("preview.assist.max = " + num(c.assist.max) + ": must be a finite number >= 0");
+  if (c.assist.body < 0)
+    throw std::invalid_argument("preview.assist.body = " + std::to_string(c.assist.body) + ": must be >= 0");
   validate(c.planner);
 }
 
@@ -65,6 +73,8 @@ struct Preview::Impl {
   std::shared_ptr<env::BatchReward> reward;
   ComponentWeights weights;
   PhysicsHook hook;
+  UprightAssistConfig assist;
+  double assist_magnitude = 0.0;
   env::StepBatch exec;  // n = 1: the executed state
   std::vector<double> controls;
   int64_t control_steps = 0;
@@ -94,6 +104,15 @@ struct Preview::Impl {
   std::atomic<uint64_t> version{0};
 
   double control_dt = 0.0;
+
+  // What every rollout physics step runs: the assist, then the user's hook.
+  PhysicsHook rollout_hook() const {
+    if (!assist.enabled) return hook;
+    return [a = assist, h = hook](sim::World& w) {
+      apply_upright_assist(w, a);
+      if (h) h(w);
+    };
+  }
 
   // Runs queued commands (caller holds step_mu).
   void apply_commands() {
@@ -165,6 +184,7 @@ struct Preview::Impl {
     f.planner = planner->stats();
     f.realtime_factor = wall_elapsed > 0.0 ? sim_elapsed / wall_elapsed : 0.0;
     f.step_realtime_factor = step_rtf;
+    f.assist_magnitude = assist_magnitude;
     f.diverged = diverged;
     f.error = error;
     std::lock_guard<std::mutex> lock(frame_mu);
@@ -180,6 +200,7 @@ struct Preview::Impl {
     control_steps = 0;
     sim_elapsed = wall_elapsed = 0.0;
     step_rtf = 0.0;
+    assist_magnitude = 0.0;
     failed = diverged = false;
     error.clear();
     reward_total = 0.0f;
@@ -202,7 +223,11 @@ struct Preview::Impl {
     planner->plan(*world, *reward);
     controls = planner->action(world->time());
     world->set_controls(controls, sim::ControlMode::Position);
+    double assist_sum = 0.0;
+    int steps = 0;
     for (int s = 0; s < planner->substeps(); ++s) {
+      assist_sum += apply_upright_assist(*world, assist);
+      ++steps;
       if (hook) hook(*world);
       if (world->step() != sim::Status::Ok) {
         diverged = true;
@@ -213,6 +238,7 @@ struct Preview::Impl {
         break;
       }
     }
+    assist_magnitude = steps > 0 ? assist_sum / steps : 0.0;
     ++control_steps;
     score_executed();
     const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -330,6 +356,8 @@ Preview::Preview(std::shared_ptr<const model::ModelSpec> spec, PreviewConfig con
   m.reward = std::move(reward);
   m.realtime = config_.realtime;
   m.speed = config_.speed;
+  m.assist = config_.assist;
+  m.planner->set_hook(m.rollout_hook());
   std::lock_guard<std::mutex> step_lock(m.step_mu);
   m.do_reset();
   m.publish();
@@ -430,8 +458,8 @@ void Preview::set_hook(PhysicsHook hook) {
     if (m.thread_alive) throw std::logic_error("Preview::set_hook: only before start()");
   }
   std::lock_guard<std::mutex> step_lock(m.step_mu);
-  m.hook = hook;
-  m.planner->set_hook(std::move(hook));
+  m.hook = std::move(hook);
+  m.planner->set_hook(m.rollout_hook());
 }
 
 bool Preview::advance(int control_steps) {

@@ -29,6 +29,7 @@
 #include "engine/env/step_batch.h"
 #include "engine/plan/planner_config.h"
 #include "engine/plan/predictive_sampler.h"
+#include "engine/plan/upright_assist.h"
 #include "engine/sim/world.h"
 
 namespace grove::plan {
@@ -40,6 +41,7 @@ struct PreviewConfig {
   double speed = 1.0;           // pacing multiplier in realtime mode (2 = twice real time)
   double episode_seconds = 10.0;  // for StepBatch::progress; 0 = progress stays 0
   PlannerConfig planner;
+  UprightAssistConfig assist;   // off by default; applied to the real world and every rollout
 
   template <class V> void visit(V& v) {
     v.field("control_hz", control_hz, "control (re-planning) rate in Hz");
@@ -48,6 +50,7 @@ struct PreviewConfig {
     v.field("speed", speed, "wall-clock pacing multiplier in realtime mode");
     v.field("episode_seconds", episode_seconds, "episode length for the reward's progress input (0 = none)");
     v.section("planner", planner);
+    v.section("assist", assist);
   }
 };
 
@@ -72,6 +75,7 @@ struct PreviewFrame {
   PlanStats planner;
   double realtime_factor = 0.0;    // sim seconds / wall seconds since start or reset (excl. pauses)
   double step_realtime_factor = 0.0;  // control_dt / wall time of the last step
+  double assist_magnitude = 0.0;   // mean |upright assist torque| (N m) over the last step
   bool diverged = false;
   std::string error;               // why stepping stopped (reward error, divergence)
 };
@@ -104,7 +108,8 @@ class Preview {
   void reset();   // world to the model's defined pose, planner nominal = hold, stats cleared
 
   // Before start() / advance() only: called before each physics step of the real
-  // world and of every rollout (must only touch the World it is given).
+  // world and of every rollout, after the upright assist (must only touch the World
+  // it is given; runs on the rollout threads concurrently).
   void set_hook(PhysicsHook hook);
 
   // --- headless, on the caller's thread (not while the thread runs) ---

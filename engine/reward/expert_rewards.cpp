@@ -24,7 +24,7 @@ class AntForward : public env::BatchReward {
 };
 
 struct BowBodies {
-  int pelvis = -1, head = -1, lthigh = -1, lshin = -1, rthigh = -1, rshin = -1;
+  int pelvis = -1, torso = -1, head = -1, lthigh = -1, lshin = -1, rthigh = -1, rshin = -1;
 };
 int find_like(const RewardModelInfo& info, std::initializer_list<const char*> names) {
   for (const char* n : names) {
@@ -38,6 +38,7 @@ BowBodies bow_bodies(const RewardModelInfo& info) {
   k.pelvis = find_like(info, {"pelvis", "torso_root", "root", "base"});
   if (k.pelvis < 0 && !info.body_names.empty()) k.pelvis = 0;
   k.head = find_like(info, {"head", "neck", "torso", "chest"});
+  k.torso = find_like(info, {"torso", "chest", "spine"});
   k.lthigh = find_like(info, {"left_thigh", "left_hip", "thigh_left", "L_Hip"});
   k.lshin = find_like(info, {"left_shin", "left_knee", "shin_left", "L_Knee"});
   k.rthigh = find_like(info, {"right_thigh", "right_hip", "thigh_right", "R_Hip"});
@@ -48,7 +49,9 @@ BowBodies bow_bodies(const RewardModelInfo& info) {
 }
 double angle_deg(const env::StepBatch& b, int row, const BowBodies& k) {
   auto p = [&](int body, int c) { return static_cast<double>(b.body_states[(static_cast<size_t>(row) * b.bodies + body) * 13 + c]); };
-  double sx = p(k.head, 0) - p(k.pelvis, 0), sy = p(k.head, 1) - p(k.pelvis, 1), sz = p(k.head, 2) - p(k.pelvis, 2);
+  // The spine from the torso (chest) body when there is one, else from the pelvis.
+  const int base = k.torso >= 0 && k.torso != k.head ? k.torso : k.pelvis;
+  double sx = p(k.head, 0) - p(base, 0), sy = p(k.head, 1) - p(base, 1), sz = p(k.head, 2) - p(base, 2);
   double tx = 0.5 * (p(k.lshin, 0) - p(k.lthigh, 0) + p(k.rshin, 0) - p(k.rthigh, 0));
   double ty = 0.5 * (p(k.lshin, 1) - p(k.lthigh, 1) + p(k.rshin, 1) - p(k.rthigh, 1));
   double tz = 0.5 * (p(k.lshin, 2) - p(k.lthigh, 2) + p(k.rshin, 2) - p(k.rthigh, 2));

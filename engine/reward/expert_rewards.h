@@ -2,7 +2,7 @@
 // training reward to compute the reward distance:
 //   ant_forward:   r = forward velocity of the root body (world +x by default)
 //   humanoid_bow:  r = exp(-((a - 90 deg) / 30 deg)^2), a the angle between the spine
-//                  (pelvis -> head, or the first child of the root) and the thighs
+//                  (torso -> head, else pelvis -> head) and the thighs
 //                  (hip -> knee, both legs averaged): 180 standing, 90 at a right-angle bow.
 #pragma once
 

@@ -344,7 +344,7 @@ struct GlRenderer::Impl {
       gl.UniformMatrix4fv(U(p, "uBones"), GLsizei(bones.size()), GL_FALSE, bones[0].data());
       seti(p, "uSkinned", 1);
       set(p, "uModel", Mat4f(Mat4f::Identity()));
-      if (colors) set(p, "uColor", Vec4f(0.80f, 0.76f, 0.72f, 1.0f));
+      if (colors) set(p, "uColor", Vec4f(0.74f, 0.70f, 0.66f, 1.0f));
       draw_mesh(mannequin_gpu);
       seti(p, "uSkinned", 0);
     }

@@ -83,6 +83,16 @@ Mat3f frame_rows(const Vec3f& x, const Vec3f& y, const Vec3f& z) {
   return m;
 }
 
+// Rows (x, y, z) with z along dir and x as close to hint as possible (never degenerate).
+Mat3f along(const Vec3f& dir, const Vec3f& hint) {
+  const Vec3f z = dir.normalized();
+  Vec3f x = hint - hint.dot(z) * z;
+  if (x.norm() < 1e-3f) x = Vec3f::UnitX() - z.x() * z;
+  if (x.norm() < 1e-3f) x = Vec3f::UnitY() - z.y() * z;
+  x.normalize();
+  return frame_rows(x, z.cross(x), z);
+}
+
 Part ellipsoid(int bone, const Vec3f& c, const Mat3f& axes, const Vec3f& r) {
   Part p;
   p.kind = Part::Ellipsoid;
@@ -114,10 +124,10 @@ Body design_body(const std::vector<Vec3f>& J, const std::vector<int>& parent) {
 
   // Pelvis and hips.
   P.push_back(ellipsoid(PELVIS, hip_mid + up * 0.03f - fwd * 0.01f, torso_axes,
-                        Vec3f(0.105f, hip_half + 0.075f, 0.11f)));
+                        Vec3f(0.105f, hip_half + 0.055f, 0.11f)));
   for (float s : {-1.0f, 1.0f})  // buttocks
-    P.push_back(ellipsoid(PELVIS, hip_mid - fwd * 0.045f + left * (s * 0.065f) - up * 0.005f, torso_axes,
-                          Vec3f(0.075f, 0.08f, 0.085f)));
+    P.push_back(ellipsoid(PELVIS, hip_mid - fwd * 0.045f + left * (s * 0.06f) - up * 0.005f, torso_axes,
+                          Vec3f(0.075f, 0.07f, 0.085f)));
   // Abdomen, ribcage, chest.
   const float torso_len = (sh_mid - J[TORSO]).dot(up);
   P.push_back(ellipsoid(TORSO, J[TORSO] + up * (0.22f * torso_len), torso_axes,
@@ -142,7 +152,7 @@ Body design_body(const std::vector<Vec3f>& J, const std::vector<int>& parent) {
     const Vec3f s = J[ua], e = J[la], w = J[hand];
     P.push_back(ellipsoid(ua, s + up * 0.005f, torso_axes, Vec3f(0.06f, 0.062f, 0.06f)));  // deltoid
     P.push_back(cone(ua, s, e, 0.05f, 0.038f));
-    P.push_back(ellipsoid(ua, s + 0.45f * (e - s), frame_rows((e - s).cross(up).normalized().cross(e - s), (e - s).cross(up), e - s),
+    P.push_back(ellipsoid(ua, s + 0.45f * (e - s), along(e - s, fwd),
                           Vec3f(0.048f, 0.045f, 0.11f)));
     P.push_back(cone(la, e, w, 0.039f, 0.027f));
     P.push_back(cone(la, e + 0.1f * (w - e), e + 0.45f * (w - e), 0.044f, 0.036f));  // forearm muscle
@@ -163,15 +173,15 @@ Body design_body(const std::vector<Vec3f>& J, const std::vector<int>& parent) {
   // Legs: thigh, knee, shin with calf, foot.
   auto leg = [&](int th, int sh, int ft) {
     const Vec3f h = J[th], k = J[sh], a = J[ft];
-    P.push_back(cone(th, h + up * 0.02f, k, 0.09f, 0.055f));
-    P.push_back(cone(th, h + 0.15f * (k - h) + fwd * 0.012f, h + 0.6f * (k - h) + fwd * 0.01f, 0.085f, 0.065f));  // quadriceps
+    P.push_back(cone(th, h + up * 0.02f, k, 0.08f, 0.053f));
+    P.push_back(cone(th, h + 0.15f * (k - h) + fwd * 0.012f, h + 0.6f * (k - h) + fwd * 0.01f, 0.074f, 0.06f));  // quadriceps
     P.push_back(cone(sh, k, a, 0.05f, 0.033f));
     P.push_back(ellipsoid(sh, k + 0.3f * (a - k) - fwd * 0.025f,
-                          frame_rows(fwd, left, (k - a)), Vec3f(0.05f, 0.052f, 0.11f)));  // calf
+                          along(k - a, fwd), Vec3f(0.05f, 0.052f, 0.11f)));  // calf
     const Vec3f heel = a - up * 0.045f - fwd * 0.03f;
     const Vec3f toe = a - up * 0.058f + fwd * 0.15f;
     P.push_back(cone(ft, a + up * 0.01f, heel, 0.035f, 0.036f));
-    P.push_back(ellipsoid(ft, 0.5f * (heel + toe) + up * 0.012f, frame_rows(toe - heel, left, up),
+    P.push_back(ellipsoid(ft, 0.5f * (heel + toe) + up * 0.012f, frame_rows(toe - heel, up.cross(toe - heel), up),
                           Vec3f(0.115f, 0.045f, 0.032f)));
   };
   leg(RT, RS, RF);
@@ -339,6 +349,9 @@ MannequinMesh build_mannequin(const model::ModelSpec& spec, const MannequinBuild
 
   MannequinMesh m;
   surface_nets(body, lo, hi, options.cell, m);
+  for (float v : m.positions)
+    if (!std::isfinite(v)) throw std::logic_error("mannequin builder produced a non-finite vertex");
+  if (m.indices.empty()) throw std::logic_error("mannequin builder produced no triangles");
   skin_weights(body, m);
   m.bone_names = names;
   for (size_t i = 0; i < names.size(); ++i) m.inverse_bind.push_back(bind.bones[body_of[i]].world.inverse());

@@ -58,7 +58,7 @@ void main() {
   float hemi = 0.5 + 0.5 * n.z;
   vec3 H = normalize(uKeyDir + V);
   float spec = pow(max(dot(n, H), 0.0), 24.0) * 0.12;
-  vec3 col = albedo * (vec3(1.00, 0.96, 0.90) * 2.1 * key * sh +
+  vec3 col = albedo * (vec3(1.00, 0.96, 0.90) * 1.55 * key * sh +
                        vec3(0.70, 0.78, 0.95) * 0.45 * fill +
                        mix(vec3(0.10, 0.09, 0.08), vec3(0.20, 0.21, 0.24), hemi)) +
              vec3(1.0, 0.97, 0.92) * spec * sh;

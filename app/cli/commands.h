@@ -32,6 +32,12 @@ GROVE_CLI_PART void add_sim_command(CLI::App& app);
 GROVE_CLI_PART void add_check_command(CLI::App& app);
 GROVE_CLI_PART void add_run_command(CLI::App& app);
 GROVE_CLI_PART void add_bench_command(CLI::App& app);
+GROVE_CLI_PART void add_render_command(CLI::App& app);
+GROVE_CLI_PART void add_score_command(CLI::App& app);
+GROVE_CLI_PART void add_models_command(CLI::App& app);
+GROVE_CLI_PART void add_eval_command(CLI::App& app);
+GROVE_CLI_PART void add_rate_command(CLI::App& app);
+GROVE_CLI_PART void add_reward_command(CLI::App& app);
 
 // Benchmarks: subcommands of `grove bench`, each printing JSON (app/cli/bench_<name>.cpp).
 GROVE_CLI_PART void add_bench_physics(CLI::App& bench);

@@ -1,0 +1,156 @@
+// grove bench render: frames/s per style at 224x224 and 640x480, single frames (one scene
+// re-rendered, read back each time) and batch (distinct poses x ring views through the
+// FrameSource, scene building included). Peer in the same run: MuJoCo's `mujoco-record`
+// (Debian libmujoco-samples, under xvfb-run) rendering its humanoid off-screen at the same
+// size. Prints one JSON document; a measurement, not a test.
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <regex>
+#include <sstream>
+#include <thread>
+#include <unistd.h>
+
+#include "app/cli/commands.h"
+#include "engine/model/kinematics.h"
+#include "engine/model/model_loader.h"
+#include "render/frame_source_gl.h"
+#include "render/gl_context.h"
+#include "render/mannequin.h"
+
+namespace grove::cli {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+namespace fs = std::filesystem;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Poses for the batch: the defined pose with every dof swung by a deterministic pattern.
+std::vector<std::vector<float>> bench_poses(const model::ModelSpec& spec, int n) {
+  const auto layout = model::dof_layout(spec);
+  const auto base = model::default_dof_positions(spec);
+  std::vector<std::vector<float>> out;
+  for (int i = 0; i < n; ++i) {
+    std::vector<double> q = base;
+    for (size_t d = 0; d < q.size(); ++d) {
+      double t = 0.5 + 0.5 * std::sin(0.7 * double(i) + 1.3 * double(d));
+      if (layout[d].limited) q[d] = layout[d].lo + t * (layout[d].hi - layout[d].lo);
+    }
+    out.push_back(model::forward_kinematics(spec, q));
+  }
+  return out;
+}
+
+// mujoco-record writes raw RGB at the model's offscreen size, so the peer gets a copy of the
+// model with <global offwidth/offheight> set to the size under test. Frames/s excludes start-up
+// (measured by a near-empty run).
+nlohmann::json mujoco_peer(int w, int h, double seconds) {
+  const std::string src = "/usr/share/mujoco/model/humanoid/humanoid.xml";
+  if (!fs::exists(src)) return {{"skipped", "no " + src + " (install libmujoco-samples)"}};
+  if (std::system("command -v mujoco-record >/dev/null 2>&1 && command -v xvfb-run >/dev/null 2>&1") != 0)
+    return {{"skipped", "mujoco-record or xvfb-run not installed"}};
+  std::ifstream in(src);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string xml = std::regex_replace(ss.str(), std::regex("offwidth=\"[0-9]+\""), "offwidth=\"" + std::to_string(w) + "\"");
+  xml = std::regex_replace(xml, std::regex("offheight=\"[0-9]+\""), "offheight=\"" + std::to_string(h) + "\"");
+  const fs::path dir = fs::temp_directory_path() / ("grove_bench_render_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path model = dir / "humanoid.xml";
+  std::ofstream(model) << xml;
+  auto run = [&](double duration, int fps) {
+    const std::string cmd = "xvfb-run -a mujoco-record " + model.string() + " " + std::to_string(duration) + " " +
+                            std::to_string(fps) + " " + (dir / "out.rgb").string() + " >/dev/null 2>&1";
+    auto t0 = Clock::now();
+    int rc = std::system(cmd.c_str());
+    double t = seconds_since(t0);
+    std::error_code ec;
+    auto bytes = fs::file_size(dir / "out.rgb", ec);
+    return std::make_tuple(rc, t, ec ? 0.0 : double(bytes) / (3.0 * w * h));
+  };
+  const int fps = 60;
+  auto [rc0, t0, f0] = run(1.0 / fps, fps);
+  auto [rc1, t1, f1] = run(seconds, fps);
+  fs::remove_all(dir);
+  if (rc1 != 0 || f1 <= f0) return {{"skipped", "mujoco-record failed (exit " + std::to_string(rc1) + ")"}};
+  return {{"tool", "mujoco-record"}, {"model", src}, {"frames", f1 - f0}, {"seconds", t1 - t0},
+          {"fps", (f1 - f0) / std::max(t1 - t0, 1e-6)},
+          {"note", "includes simulation; GLX llvmpipe under Xvfb; start-up subtracted"}};
+}
+
+void run_bench(double seconds, bool peer) {
+  const model::ModelSpec spec = model::load_model(std::string(GROVE_SOURCE_DIR) + "/models/humanoid15.xml");
+  render::GlFrameSource gl;
+  const auto poses = bench_poses(spec, 32);
+  nlohmann::json j;
+  j["benchmark"] = "render";
+  j["model"] = spec.name;
+  j["gl"] = gl.renderer().gl_renderer_name() + " / " + gl.renderer().gl_version();
+  j["hardware_threads"] = std::thread::hardware_concurrency();
+  const char* lp = std::getenv("LP_NUM_THREADS");
+  j["LP_NUM_THREADS"] = lp ? lp : "default";
+  for (auto [w, h] : {std::pair{224, 224}, std::pair{640, 480}}) {
+    const std::string size = std::to_string(w) + "x" + std::to_string(h);
+    for (const char* style : {"sim", "studio"}) {
+      reward::FrameRequest req;
+      req.style = style;
+      req.width = w;
+      req.height = h;
+      req.camera = "track";
+      gl.render(spec, poses[0], req);  // warm-up: shaders, targets, mannequin upload
+      int n = 0;
+      auto t0 = Clock::now();
+      while (seconds_since(t0) < seconds || n < 3) gl.render(spec, poses[0], req), ++n;
+      const double single = n / seconds_since(t0);
+      req.camera = "ring:5";
+      n = 0;
+      t0 = Clock::now();
+      while (seconds_since(t0) < seconds || n < 5) {
+        req.view = n % 5;
+        gl.render(spec, poses[size_t(n / 5) % poses.size()], req);
+        ++n;
+      }
+      const double batch = n / seconds_since(t0);
+      j["grove"][size][style] = {{"single_fps", single}, {"batch_fps", batch}};
+    }
+    if (peer) {
+      nlohmann::json p = mujoco_peer(w, h, 2.0);
+      if (p.contains("fps"))
+        for (const char* style : {"sim", "studio"})
+          p["ratio_grove_" + std::string(style) + "_single"] = j["grove"][size][style]["single_fps"].get<double>() / p["fps"].get<double>();
+      j["peer"][size] = p;
+    }
+  }
+  j["targets"] = {{"sim_224_fps", 300}, {"studio_224_fps", 30}};
+  std::cout << j.dump(2) << std::endl;
+}
+
+}  // namespace
+
+void add_bench_render(CLI::App& bench) {
+  auto seconds = std::make_shared<double>(2.0);
+  auto no_peer = std::make_shared<bool>(false);
+  CLI::App* cmd = bench.add_subcommand("render", "Render frames/s per style (224x224, 640x480; single and batch) vs mujoco-record");
+  cmd->add_option("--seconds", *seconds, "time per measurement")->capture_default_str();
+  cmd->add_flag("--no-peer", *no_peer, "skip the mujoco-record peer");
+  cmd->callback([seconds, no_peer] {
+    try {
+      run_bench(*seconds, !*no_peer);
+    } catch (const render::GlUnavailable& e) {
+      throw CliError(kUnavailable, e.what());
+    } catch (const render::AssetError& e) {
+      throw CliError(kUnavailable, e.what());
+    }
+  });
+}
+
+}  // namespace grove::cli

@@ -1,0 +1,221 @@
+// grove render: single frames, trajectories to MP4, contact sheets, style comparisons, batch
+// rendering with a manifest, and (re)building the studio mannequin asset.
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "app/cli/commands.h"
+#include "engine/model/model_loader.h"
+#include "engine/project/project_file.h"
+#include "render/camera.h"
+#include "render/contact_sheet.h"
+#include "render/frame_source_gl.h"
+#include "render/image_io.h"
+#include "render/mannequin_builder.h"
+#include "render/render_job.h"
+#include "render/video_writer.h"
+
+namespace grove::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace grove::render;
+
+struct RenderArgs {
+  std::string target;
+  std::string pose = "zero";
+  std::string states;
+  std::string style = "both";
+  std::string camera = "track";
+  std::string size = "224";
+  std::string out = "renders";
+  std::string batch;
+  std::string overlay;
+  std::string backend;
+  int every = 1;
+  double fps = 30;
+  bool build_mannequin = false;
+};
+
+// Runs fn, mapping library errors to CLI exit codes.
+template <class F>
+void guarded(F&& fn) {
+  try {
+    fn();
+  } catch (const CliError&) {
+    throw;
+  } catch (const GlUnavailable& e) {
+    throw CliError(kUnavailable, e.what());
+  } catch (const AssetError& e) {
+    throw CliError(kUnavailable, e.what());
+  } catch (const model::ModelError& e) {
+    throw CliError(kBadInput, e.what());
+  } catch (const project::ProjectError& e) {
+    throw CliError(kBadInput, e.what());
+  } catch (const std::invalid_argument& e) {
+    throw CliError(kUsage, e.what());
+  }
+}
+
+std::string model_path_of(const std::string& target) {
+  if (fs::path(target).extension() == ".toml") {
+    const project::Project p = project::load_project(target);
+    return p.resolve(p.model.path);
+  }
+  return target;
+}
+
+void progress_bar(int done, int total) {
+  const int width = 30;
+  const int filled = total ? done * width / total : width;
+  std::cerr << "\r[" << std::string(size_t(filled), '#') << std::string(size_t(width - filled), '.') << "] " << done
+            << "/" << total << std::flush;
+  if (done == total) std::cerr << "\n";
+}
+
+SceneOptions overlay_options(const std::string& list, size_t bodies) {
+  SceneOptions o;
+  std::stringstream ss(list);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    if (item == "skeleton") o.skeleton = true;
+    else if (item == "com") o.com = true;
+    else if (item.empty()) continue;
+    else throw std::invalid_argument("unknown overlay '" + item + "' (valid: skeleton, com)");
+  }
+  return o;
+}
+
+void run_render(const RenderArgs& a) {
+  if (!a.batch.empty()) {
+    BatchSpec b = load_batch(a.batch);
+    if (!a.out.empty() && a.out != "renders") b.out_dir = a.out;
+    BatchResult r = run_batch(b, progress_bar);
+    std::cout << r.manifest << "\n";
+    std::cerr << "rendered " << r.rendered << ", already done " << r.skipped << "\n";
+    return;
+  }
+  if (a.build_mannequin) {
+    const std::string model = a.target.empty() ? std::string(GROVE_SOURCE_DIR) + "/models/humanoid15.xml" : model_path_of(a.target);
+    const model::ModelSpec spec = model::load_model(model);
+    const MannequinMesh m = build_mannequin(spec);
+    const std::string out = a.out == "renders" ? default_mannequin_path() : a.out;
+    write_gltf(m, build_scene(spec, defined_pose_states(spec)).bones, out);
+    load_mannequin(out);  // read back through assimp: what the renderer will see
+    std::cout << out << " (" << m.vertex_count() << " vertices, " << m.indices.size() / 3 << " triangles)\n";
+    return;
+  }
+  if (a.target.empty()) throw CliError(kUsage, "render needs a MODEL or PROJECT (or --batch FILE)");
+  int w = 0, h = 0;
+  parse_size(a.size, &w, &h);
+  std::vector<Style> styles;
+  if (a.style == "both") styles = {Style::Sim, Style::Studio};
+  else styles = {parse_style(a.style)};
+  const model::ModelSpec spec = model::load_model(model_path_of(a.target));
+  const std::vector<CameraView> views = expand_cameras({a.camera}, spec);
+  const SceneOptions overlays = overlay_options(a.overlay, spec.bodies.size());
+  if (a.every < 1) throw std::invalid_argument("--every must be >= 1");
+  GlFrameSource gl(a.backend);
+  fs::create_directories(a.out);
+  const std::string cam_tag = [&] {
+    std::string s = a.camera;
+    for (char& c : s) if (c == ':' || c == '/') c = '_';
+    return s;
+  }();
+
+  if (!a.states.empty()) {
+    // A trajectory: one MP4 per style and view (read back to check), plus a contact sheet.
+    const Trajectory traj = read_states_csv(a.states, spec);
+    const std::string stem = fs::path(a.states).stem().string();
+    for (Style s : styles)
+      for (const auto& v : views) {
+        const std::string base = (fs::path(a.out) / (stem + "_" + to_string(s) + "_" + cam_tag +
+                                                     (views.size() > 1 ? "_" + std::to_string(v.view) : ""))).string();
+        VideoWriter video(base + ".mp4", w, h, a.fps);
+        std::vector<SheetCell> sheet;
+        const size_t n = traj.frames.size();
+        const size_t sheet_every = std::max<size_t>(1, (n + 11) / 12);
+        for (size_t f = 0; f < n; f += size_t(a.every)) {
+          const Scene scene = build_scene(spec, traj.frames[f], overlays);
+          const reward::Image img = gl.renderer().render_image(scene, resolve_camera(v.camera, v.view, spec, scene), s, w, h);
+          video.write(img);
+          if (f % sheet_every == 0)
+            sheet.push_back({img, f < traj.times.size() ? "t=" + std::to_string(traj.times[f]).substr(0, 5) + "s" : "#" + std::to_string(f)});
+          progress_bar(int(f / size_t(a.every)) + 1, int((n + size_t(a.every) - 1) / size_t(a.every)));
+        }
+        video.close();
+        const VideoInfo info = probe_video(base + ".mp4");
+        if (info.frames != video.frames() || info.width != w || info.height != h)
+          throw std::runtime_error(base + ".mp4 reads back as " + std::to_string(info.frames) + " frames of " +
+                                   std::to_string(info.width) + "x" + std::to_string(info.height) + ", wrote " +
+                                   std::to_string(video.frames()));
+        write_png(base + "_sheet.png", contact_sheet(sheet, 0, stem + " - " + to_string(s) + " - " + v.label()));
+        std::cout << base << ".mp4 (" << video.codec() << ", " << info.frames << " frames " << w << "x" << h << ")\n"
+                  << base << "_sheet.png\n";
+      }
+    return;
+  }
+
+  // Single pose: one PNG per style and view, a ring sheet, and a side-by-side comparison.
+  const std::vector<float> states = pose_states(spec, a.pose);
+  const Scene scene = build_scene(spec, states, overlays);
+  const std::string stem = a.pose == "zero" ? spec.name + "_zero" : fs::path(a.pose).stem().string();
+  std::vector<std::vector<reward::Image>> frames(views.size());
+  for (Style s : styles) {
+    std::vector<SheetCell> ring;
+    for (size_t i = 0; i < views.size(); ++i) {
+      const auto& v = views[i];
+      const reward::Image img = gl.renderer().render_image(scene, resolve_camera(v.camera, v.view, spec, scene), s, w, h);
+      const std::string path = (fs::path(a.out) / (stem + "_" + to_string(s) + "_" + cam_tag +
+                                                    (views.size() > 1 ? "_" + std::to_string(v.view) : "") + ".png")).string();
+      write_png(path, img);
+      std::cout << path << "\n";
+      frames[i].push_back(img);
+      ring.push_back({img, v.label()});
+    }
+    if (views.size() > 1) {
+      const std::string path = (fs::path(a.out) / (stem + "_" + to_string(s) + "_" + cam_tag + "_sheet.png")).string();
+      write_png(path, contact_sheet(ring, int(views.size())));
+      std::cout << path << "\n";
+    }
+  }
+  if (styles.size() > 1)
+    for (size_t i = 0; i < views.size(); ++i) {
+      std::vector<std::string> caps;
+      for (Style s : styles) caps.push_back(to_string(s));
+      const std::string path = (fs::path(a.out) / (stem + "_compare_" + cam_tag +
+                                                    (views.size() > 1 ? "_" + std::to_string(views[i].view) : "") + ".png")).string();
+      write_png(path, side_by_side(frames[i], caps));
+      std::cout << path << "\n";
+    }
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& app) {
+  auto args = std::make_shared<RenderArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "render",
+      "Render a model off-screen (OSMesa): frames, MP4s of trajectories, contact sheets, style comparisons");
+  cmd->add_option("target", args->target, "model file (MJCF/URDF) or project (.toml)");
+  cmd->add_option("--pose", args->pose, "pose JSON file, or 'zero' for the defined pose")->capture_default_str();
+  cmd->add_option("--states", args->states, "trajectory CSV (grove sim --out): renders an MP4 and a contact sheet");
+  cmd->add_option("--style", args->style, "sim | studio | both")->capture_default_str();
+  cmd->add_option("--camera", args->camera, "free | track | ring:N | a camera of the model")->capture_default_str();
+  cmd->add_option("--size", args->size, "frame size: N (square) or WxH, even, 2..8192")->capture_default_str();
+  cmd->add_option("--out", args->out, "output folder (with --build-mannequin: the .gltf path)")->capture_default_str();
+  cmd->add_option("--every", args->every, "trajectory: render every Nth frame")->capture_default_str();
+  cmd->add_option("--fps", args->fps, "trajectory: video frame rate")->capture_default_str();
+  cmd->add_option("--overlay", args->overlay, "comma list: skeleton, com");
+  cmd->add_option("--backend", args->backend, "headless GL backend (default: $GROVE_GL_BACKEND or osmesa)");
+  cmd->add_option("--batch", args->batch, "batch TOML: poses/trajectories x styles x cameras -> images + manifest.jsonl");
+  cmd->add_flag("--build-mannequin", args->build_mannequin,
+                "rebuild assets/mannequin/mannequin.gltf from the humanoid15 model (or TARGET)");
+  cmd->callback([args] { guarded([&] { run_render(*args); }); });
+}
+
+}  // namespace grove::cli

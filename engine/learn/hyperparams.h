@@ -52,6 +52,7 @@ struct PpoConfig {
   double lr_max = 1e-2;
   double value_coef = 0.5;
   bool clip_value = true;
+  bool normalize_value = true;
   double entropy_coef = 0.0;
   double max_grad_norm = 1.0;
   double init_log_std = 0.0;
@@ -73,6 +74,8 @@ struct PpoConfig {
     v.field("lr_max", lr_max, "upper bound of the adaptive learning rate");
     v.field("value_coef", value_coef, "value loss weight");
     v.field("clip_value", clip_value, "clip the value update like the policy ratio");
+    v.field("normalize_value", normalize_value,
+            "learn values in units of the running return std (rl_games normalize_value)");
     v.field("entropy_coef", entropy_coef, "entropy bonus weight");
     v.field("max_grad_norm", max_grad_norm, "gradient clipping (global L2 norm)");
     v.field("init_log_std", init_log_std, "initial state-independent log std of the Gaussian policy");

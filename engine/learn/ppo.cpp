@@ -34,6 +34,7 @@ class Ppo final : public Algorithm {
       policy_ = nets::GaussianPolicy(obs_dim, act_dim, c.net.hidden, c.net.activation, c.init_log_std);
       value_ = nets::Mlp(obs_dim, c.net.hidden, 1, c.net.activation);
       norm_ = nets::RunningNorm(obs_dim, c.obs_clip);
+      value_norm_ = nets::RunningNorm(1, 1e9);
     }
     std::vector<torch::Tensor> params = policy_->parameters();
     for (auto& p : value_->parameters()) params.push_back(p);
@@ -73,6 +74,7 @@ class Ppo final : public Algorithm {
     nets::write_module(a, "policy", *policy_);
     nets::write_module(a, "value", *value_);
     nets::write_module(a, "norm", *norm_);
+    nets::write_module(a, "value_norm", *value_norm_);
     nets::write_optimizer(a, "optimizer", *opt_);
     nets::write_generator(a, "gen", const_cast<at::Generator&>(gen_));
     nets::write_generator(a, "play_gen", const_cast<at::Generator&>(play_gen_));
@@ -94,6 +96,7 @@ class Ppo final : public Algorithm {
     nets::read_module(a, "policy", *policy_);
     nets::read_module(a, "value", *value_);
     nets::read_module(a, "norm", *norm_);
+    nets::read_module(a, "value_norm", *value_norm_);
     nets::read_optimizer(a, "optimizer", *opt_);
     nets::read_generator(a, "gen", gen_);
     nets::read_generator(a, "play_gen", play_gen_);
@@ -116,12 +119,25 @@ class Ppo final : public Algorithm {
 
   torch::Tensor input(const torch::Tensor& raw) const { return cfg_.normalize_obs ? norm_->normalize(raw) : raw; }
 
+  // Value head output <-> returns. With normalize_value the head predicts
+  // (V - mean) / std of the running return statistics.
+  torch::Tensor value_raw(const torch::Tensor& o) {
+    auto v = value_->forward(o).squeeze(-1);
+    if (!cfg_.normalize_value) return v;
+    auto m = value_norm_->mean.to(torch::kFloat32), sd = (value_norm_->var + 1e-8).sqrt().to(torch::kFloat32);
+    return v * sd + m;
+  }
+  torch::Tensor to_value_units(const torch::Tensor& raw) const {
+    return cfg_.normalize_value ? value_norm_->normalize(raw.unsqueeze(-1)).squeeze(-1) : raw;
+  }
+
   PpoConfig cfg_;
   int obs_dim_, act_dim_;
   double lr_;
   nets::GaussianPolicy policy_{nullptr};
   nets::Mlp value_{nullptr};
   nets::RunningNorm norm_{nullptr};
+  nets::RunningNorm value_norm_{nullptr};  // running mean/var of returns (normalize_value)
   std::unique_ptr<torch::optim::Adam> opt_;
   at::Generator gen_, play_gen_;
   int num_envs_ = 0;
@@ -156,7 +172,7 @@ IterationStats Ppo::iterate(env::VecEnv& env) {
       actions[t] = a;
       mus[t] = mu;
       logps[t] = policy_->log_prob(a, mu);
-      auto v = value_->forward(o).squeeze(-1).contiguous();
+      auto v = value_raw(o).contiguous();
       std::copy(v.data_ptr<float>(), v.data_ptr<float>() + N, values.begin() + static_cast<size_t>(t) * N);
 
       env::VecStep s = env.step(nets::to_vector(a.clamp(-1.0, 1.0)));
@@ -174,13 +190,13 @@ IterationStats Ppo::iterate(env::VecEnv& env) {
       if (!trunc_rows.empty()) {
         auto fin = nets::to_tensor(s.final_obs, N, obs_dim_);
         auto idx = torch::tensor(std::vector<int64_t>(trunc_rows.begin(), trunc_rows.end()), torch::kInt64);
-        auto fv = value_->forward(input(fin.index_select(0, idx))).squeeze(-1).contiguous();
+        auto fv = value_raw(input(fin.index_select(0, idx))).contiguous();
         for (size_t j = 0; j < trunc_rows.size(); ++j)
           next_values[static_cast<size_t>(t) * N + trunc_rows[j]] = fv.data_ptr<float>()[j];
       }
       obs_ = std::move(s.obs);
     }
-    auto last_v = value_->forward(input(nets::to_tensor(obs_, N, obs_dim_))).squeeze(-1).contiguous();
+    auto last_v = value_raw(input(nets::to_tensor(obs_, N, obs_dim_))).contiguous();
     for (int t = 0; t < T; ++t)
       for (int i = 0; i < N; ++i) {
         const size_t k = static_cast<size_t>(t) * N + i;
@@ -198,8 +214,16 @@ IterationStats Ppo::iterate(env::VecEnv& env) {
   const auto t1 = Clock::now();
   const int64_t B = static_cast<int64_t>(T) * N;
   auto O = torch::cat(obs_in, 0), A = torch::cat(actions, 0), LP = torch::cat(logps, 0), MU = torch::cat(mus, 0);
-  auto V = nets::to_tensor(values, B, 1).squeeze(-1), ADV = nets::to_tensor(adv, B, 1).squeeze(-1),
-       RET = nets::to_tensor(ret, B, 1).squeeze(-1);
+  auto ADV = nets::to_tensor(adv, B, 1).squeeze(-1);
+  torch::Tensor V, RET;
+  {
+    // Old values and targets in the units the value head learns in (stats updated with these returns).
+    torch::NoGradGuard ng;
+    auto ret_raw = nets::to_tensor(ret, B, 1);
+    if (cfg_.normalize_value) value_norm_->update(ret_raw);
+    V = to_value_units(nets::to_tensor(values, B, 1).squeeze(-1));
+    RET = to_value_units(ret_raw.squeeze(-1));
+  }
   const int64_t mb = std::max<int64_t>(1, B / cfg_.minibatches);
   std::vector<torch::Tensor> all_params = opt_->param_groups()[0].params();
   double sum_pg = 0, sum_vl = 0, sum_kl = 0, sum_clipfrac = 0, sum_ent = 0;

@@ -1,0 +1,230 @@
+// grove bench physics: single-threaded physics throughput (JSON on stdout).
+//
+//   humanoid15 raw World steps (PD holding the standing pose, contacts on the feet) and
+//   through the hold env (30 Hz policy / 120 Hz physics); MuJoCo's humanoid.xml simulated
+//   in ODE, and - where Debian's mujoco-testspeed is installed - MuJoCo itself on the same
+//   file and timestep in the same run, with the ratio; VecEnv scaling, 1 vs 2 workers.
+// The MuJoCo comparison uses testspeed's scenario on both sides: the model starts standing
+// in its defined pose and, with zero controls, collapses onto the floor; contacts are active
+// throughout (the mean contact count per step is reported for both).
+#include <CLI/CLI.hpp>
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <random>
+#include <regex>
+#include <thread>
+#include <cstdlib>
+#include <ctime>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "app/cli/commands.h"
+#include "engine/env/task_registry.h"
+#include "engine/env/vec_env.h"
+#include "engine/model/model_loader.h"
+#include "engine/sim/ode_runtime.h"
+#include "engine/sim/world.h"
+
+namespace grove::cli {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using nlohmann::ordered_json;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// CPU time of the calling thread: robust against other load on the machine.
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+struct BenchArgs {
+  long long steps = 20000;
+  int envs = 4;
+  std::string mujoco_model = "/usr/share/mujoco/model/humanoid/humanoid.xml";
+};
+
+// Raw World stepping; mean number of bodies in contact per step.
+ordered_json bench_world(std::shared_ptr<const model::ModelSpec> spec, long long steps,
+                         sim::ControlMode mode) {
+  sim::World w(spec);
+  std::vector<double> ctrl(w.actuator_count(), 0.0);
+  if (mode == sim::ControlMode::Position) {
+    std::vector<double> q = w.dof_positions();
+    // PD targets = the defined pose (actuator order = their joints' dofs here)
+    for (int a = 0; a < w.actuator_count() && a < (int)q.size(); ++a) ctrl[a] = q[a];
+  }
+  w.set_controls(ctrl, mode);
+  double contact_sum = 0.0;
+  const auto t0 = Clock::now();
+  const double c0 = thread_cpu_seconds();
+  for (long long i = 0; i < steps; ++i) {
+    w.step();
+    if ((i & 15) == 0) {
+      for (auto c : w.body_contacts()) contact_sum += c;
+    }
+  }
+  const double t = seconds_since(t0), cpu = thread_cpu_seconds() - c0;
+  const float z = w.body_states()[2];
+  return {{"steps", steps},
+          {"seconds", t},
+          {"steps_per_second", steps / t},
+          {"cpu_seconds", cpu},
+          {"steps_per_cpu_second", steps / cpu},
+          {"timestep", spec->option.timestep},
+          {"bodies_in_contact_mean", contact_sum / ((steps + 15) / 16)},
+          {"final_root_height", z},
+          {"diverged", w.status() == sim::Status::Diverged}};
+}
+
+ordered_json bench_env(long long physics_steps) {
+  env::TaskConfig c;
+  c.task = "hold";
+  c.max_steps = 1 << 30;
+  auto e = env::make_task(c);
+  env::Info info;
+  e->reset(1, env::ResetOptions{}, &info);
+  auto* ce = dynamic_cast<env::CharacterEnv*>(e.get());
+  const int sub = ce->substeps();
+  const long long control = physics_steps / sub;
+  std::vector<float> act(e->act_dim(), 0.0f);
+  const auto t0 = Clock::now();
+  const double c0 = thread_cpu_seconds();
+  for (long long i = 0; i < control; ++i) e->step(act);
+  const double t = seconds_since(t0), cpu = thread_cpu_seconds() - c0;
+  return {{"control_steps", control},
+          {"substeps", sub},
+          {"seconds", t},
+          {"physics_steps_per_second", control * sub / t},
+          {"physics_steps_per_cpu_second", control * sub / cpu},
+          {"control_steps_per_second", control / t},
+          {"final_root_height", e->world().body_states()[2]}};
+}
+
+ordered_json bench_vec(int envs, int workers, long long physics_steps) {
+  auto factory = [](int) {
+    env::TaskConfig c;
+    c.task = "hold";
+    c.max_steps = 1 << 30;
+    return env::make_task(c);
+  };
+  env::VecEnvOptions o;
+  o.num_envs = envs;
+  o.workers = workers;
+  o.deterministic = false;
+  env::VecEnv vec(factory, o);
+  vec.reset(1);
+  const int sub = dynamic_cast<env::CharacterEnv&>(vec.env(0)).substeps();
+  const long long rounds = std::max(1LL, physics_steps / sub / envs);
+  std::vector<float> act((size_t)envs * vec.act_dim(), 0.0f);
+  const auto t0 = Clock::now();
+  for (long long i = 0; i < rounds; ++i) vec.step(act);
+  const double t = seconds_since(t0);
+  return {{"envs", envs},
+          {"workers", workers},
+          {"seconds", t},
+          {"physics_steps_per_second", rounds * envs * sub / t}};
+}
+
+// Runs `mujoco-testspeed FILE NSTEP 1 0 0` and parses its steps/s and contacts per step.
+ordered_json bench_mujoco(const std::string& file, long long steps) {
+  const std::string cmd = "mujoco-testspeed '" + file + "' " + std::to_string(steps) + " 1 0 0 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return {{"available", false}, {"reason", "cannot start mujoco-testspeed"}};
+  std::string out;
+  char buf[512];
+  while (fgets(buf, sizeof buf, p)) out += buf;
+  int rc = pclose(p);
+  std::smatch m;
+  ordered_json j;
+  if (rc != 0 || !std::regex_search(out, m, std::regex("Steps per second\\s*:\\s*([0-9.]+)")))
+    return {{"available", false}, {"reason", "mujoco-testspeed failed or printed no 'Steps per second'"},
+            {"output", out}};
+  j["available"] = true;
+  j["command"] = "mujoco-testspeed " + file + " " + std::to_string(steps) + " 1 0 0";
+  j["steps_per_second"] = std::stod(m[1]);
+  if (std::regex_search(out, m, std::regex("Contacts per step\\s*:\\s*([0-9.]+)")))
+    j["contacts_per_step"] = std::stod(m[1]);
+  if (std::regex_search(out, m, std::regex("dt = ([0-9.]+)"))) j["timestep"] = std::stod(m[1]);
+  return j;
+}
+
+bool have_program(const std::string& name) {
+  return std::system(("command -v " + name + " >/dev/null 2>&1").c_str()) == 0;
+}
+
+void run_bench(const BenchArgs& a) {
+  sim::OdeThreadScope ode;
+  ordered_json j;
+  j["benchmark"] = "physics";
+  j["note"] = "single-threaded unless stated; ODE QuickStep 20 iterations. *_per_second are wall "
+              "clock (what mujoco-testspeed reports too); *_per_cpu_second use the thread's CPU "
+              "time and stay meaningful when the machine is busy";
+  auto h15 = std::make_shared<const model::ModelSpec>(
+      model::load_model(env::resolve_model_path("models/humanoid15.xml")));
+  auto h15_120 = std::make_shared<model::ModelSpec>(*h15);
+  h15_120->option.timestep = 1.0 / 120.0;
+  j["humanoid15_world"] = bench_world(h15_120, a.steps, sim::ControlMode::Position);
+  j["humanoid15_world"]["scenario"] = "PD holding the standing pose at 120 Hz, feet on the floor";
+  j["humanoid15_env"] = bench_env(a.steps);
+  j["humanoid15_env"]["scenario"] = "hold task, zero actions, 30 Hz policy / 120 Hz physics";
+  j["humanoid15_target_steps_per_second"] = 20000;
+
+  ordered_json mj;
+  if (std::ifstream(a.mujoco_model).good()) {
+    auto spec = std::make_shared<const model::ModelSpec>(model::load_model(a.mujoco_model));
+    mj["file"] = a.mujoco_model;
+    mj["scenario"] = "starts standing in its defined pose, zero controls, collapses onto the floor "
+                     "(testspeed's scenario); contacts active";
+    mj["ode"] = bench_world(spec, a.steps, sim::ControlMode::Torque);
+    if (have_program("mujoco-testspeed")) {
+      mj["mujoco"] = bench_mujoco(a.mujoco_model, a.steps);
+      if (mj["mujoco"].value("available", false))
+        mj["ratio_ode_over_mujoco"] =
+            mj["ode"]["steps_per_second"].get<double>() / mj["mujoco"]["steps_per_second"].get<double>();
+    } else {
+      mj["mujoco"] = {{"available", false}, {"reason", "mujoco-testspeed not installed (libmujoco-samples)"}};
+    }
+  } else {
+    mj["available"] = false;
+    mj["reason"] = a.mujoco_model + " is absent (Debian package libmujoco-samples)";
+  }
+  j["mujoco_humanoid"] = mj;
+
+  ordered_json v;
+  v["one_worker"] = bench_vec(a.envs, 1, a.steps);
+  v["two_workers"] = bench_vec(a.envs, 2, a.steps);
+  v["ratio"] = v["two_workers"]["physics_steps_per_second"].get<double>() /
+               v["one_worker"]["physics_steps_per_second"].get<double>();
+  v["target_ratio"] = 1.7;
+  v["hardware_threads"] = std::thread::hardware_concurrency();
+  j["vecenv_scaling"] = v;
+  std::cout << j.dump(2) << std::endl;
+}
+
+}  // namespace
+
+void add_bench_physics(CLI::App& bench) {
+  auto args = std::make_shared<BenchArgs>();
+  CLI::App* cmd = bench.add_subcommand(
+      "physics", "ODE steps/s: humanoid15 (world, env), MuJoCo humanoid.xml in ODE vs MuJoCo, VecEnv scaling");
+  cmd->add_option("--steps", args->steps, "physics steps per measurement (default 20000)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--envs", args->envs, "envs for the VecEnv scaling run (default 4)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--mujoco-model", args->mujoco_model, "the MuJoCo model to compare on");
+  cmd->callback([args] { run_bench(*args); });
+}
+
+}  // namespace grove::cli

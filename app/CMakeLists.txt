@@ -51,7 +51,7 @@ if(IMGUI_FOUND AND GLFW3_FOUND AND n_backends EQUAL 2)
   add_executable(grove-studio ${studio_srcs})
   target_include_directories(grove-studio PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(grove-studio PRIVATE grove_studio_core grove_studio_backends grove::project
-                        grove::render Threads::Threads)
+                        grove::render grove::plan grove::learn grove::reward Threads::Threads)
 else()
   message(WARNING "grove-studio not built: needs libimgui-dev (pkg-config imgui), "
                   "libglfw3-dev (pkg-config glfw3) and the ImGui backends in ${GROVE_IMGUI_BACKENDS_DIR}")

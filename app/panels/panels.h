@@ -62,7 +62,7 @@ struct TrainingUi {
   std::string solver = "ppo";
   int num_envs = 8;
   float learning_rate = 3e-4f;
-  int steps_per_iteration = 2048;
+  int steps_per_iteration = 32;  // env steps per env each iteration (PPO rollout_steps)
 };
 void TrainingPanel(const studio::TrainingView& view, TrainingUi& ui, Commands* cmds);
 

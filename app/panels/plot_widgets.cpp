@@ -1,5 +1,6 @@
 #include <imgui.h>
 
+#include <cfloat>
 #include <cstdio>
 
 #include "app/panels/panels.h"
@@ -7,20 +8,25 @@
 namespace grove::panels {
 
 void PlotRing(const char* label, const studio::Ring& ring, float height, const char* unit) {
-  char overlay[96];
+  // The name and the current value go in the overlay, so the plot can use the full width.
+  char overlay[160];
   if (ring.empty()) {
-    std::snprintf(overlay, sizeof overlay, "no data yet");
+    std::snprintf(overlay, sizeof overlay, "%s: no data yet", label);
   } else {
-    std::snprintf(overlay, sizeof overlay, "%.3f%s  [%.2f, %.2f]", ring.last(), unit, ring.min(),
+    std::snprintf(overlay, sizeof overlay, "%s %.3f%s  [%.2f, %.2f]", label, ring.last(), unit, ring.min(),
                   ring.max());
   }
+  ImGui::PushID(label);
   float lo = ring.min(), hi = ring.max();
   if (hi - lo < 1e-6f) {
     lo -= 0.5f;
     hi += 0.5f;
   }
-  ImGui::PlotLines(label, ring.data(), static_cast<int>(ring.size()), ring.offset(), overlay, lo, hi,
-                   ImVec2(-120.0f, height));
+  // ImGui 1.86 PlotLines takes no negative widths: stretch through the item width instead.
+  ImGui::SetNextItemWidth(-FLT_MIN);
+  ImGui::PlotLines("##plot", ring.data(), static_cast<int>(ring.size()), ring.offset(), overlay, lo, hi,
+                   ImVec2(0.0f, height));
+  ImGui::PopID();
 }
 
 bool Unavailable(const std::string& why) {

@@ -23,7 +23,7 @@ void RewardPanel(const studio::RewardView& v, RewardUi& ui, Commands* cmds) {
     const auto& c = v.components[i];
     ImGui::PushID(static_cast<int>(i));
     float w = static_cast<float>(c.weight);
-    ImGui::SetNextItemWidth(110);
+    ImGui::SetNextItemWidth(90);
     if (ImGui::SliderFloat("##w", &w, 0.0f, 2.0f, "w %.2f")) {
       cmds->push(studio::SetWeight{c.name, w});
     }

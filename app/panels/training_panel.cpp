@@ -51,7 +51,7 @@ void TrainingPanel(const studio::TrainingView& v, TrainingUi& ui, Commands* cmds
   edit |= ImGui::InputFloat("lr", &ui.learning_rate, 0, 0, "%.1e");
   ImGui::SameLine();
   ImGui::SetNextItemWidth(70);
-  edit |= ImGui::InputInt("steps/iter", &ui.steps_per_iteration, 0);
+  edit |= ImGui::InputInt("steps/env/iter", &ui.steps_per_iteration, 0);
   if (edit)
     cmds->push(studio::TrainSettings{ui.solver, ui.num_envs, ui.learning_rate, ui.steps_per_iteration});
   ImGui::SetNextItemWidth(70);

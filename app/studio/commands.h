@@ -41,7 +41,7 @@ struct TrainSettings {
   std::string solver = "ppo";
   int num_envs = 8;
   double learning_rate = 3e-4;
-  int steps_per_iteration = 2048;
+  int steps_per_iteration = 32;  // env steps per env each iteration (PPO rollout_steps)
 };
 struct TrainStart { int iterations = 0; };          // 0: until stopped
 struct TrainControl { enum Op { Pause, Resume, Stop } op = Pause; bool checkpoint = true; };

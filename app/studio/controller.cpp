@@ -154,6 +154,8 @@ struct Controller::Impl {
     project.task.instruction = st.instruction.instruction;
     // Relative paths inside the project are relative to its file: rebase them on save-as.
     rebase_paths(path);
+    std::filesystem::path parent = std::filesystem::path(path).parent_path();
+    if (!parent.empty()) std::filesystem::create_directories(parent);
     project::save_project(project, path);
     project.file = path;
     st.project.dirty = false;

@@ -1,99 +1,120 @@
-#include "app/studio/engine_parts.h"
-
+// Parts: project, model and polling. See parts.h for the split over files.
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include "app/studio/commands.h"
+#include "app/studio/parts.h"
+#include "engine/learn/trainer.h"
 #include "engine/model/model_loader.h"
-#include "engine/project/project_file.h"
+#include "engine/plan/preview.h"
+#include "render/frame_source_gl.h"
 #include "render/scene.h"
+#include "engine/reward/score/scorer.h"
 
 namespace grove::studio {
-namespace {
 
-const char* kNoAuthor = "authoring unavailable: engine/reward authors not built yet";
-const char* kNoPreview = "preview unavailable: engine/plan/preview.h not built yet";
-const char* kNoTraining = "training unavailable: engine/learn/trainer.h not built yet";
-const char* kNoScorer = "scoring unavailable: engine/reward/score scorers not built yet";
-const char* kNoExport = "export unavailable: render writers not built yet";
 
-class Parts : public EngineParts {
- public:
-  explicit Parts(LogFn log) : log_(std::move(log)) {}
 
-  void describe(StudioState& st) override {
-    st.instruction.unavailable = kNoAuthor;
-    st.reward.unavailable = kNoAuthor;
-    st.preview.unavailable = kNoPreview;
-    st.training.unavailable = kNoTraining;
-    st.scoring.unavailable = kNoScorer;
-    st.exports.status = kNoExport;
-  }
-  // Loads the project's model; the viewport shows its defined pose until something moves it.
-  void open_project(const project::Project& p, StudioState& st) override {
-    auto& vp = st.viewport;
-    vp.spec.reset();
-    vp.body_states.clear();
-    vp.contacts.clear();
-    vp.model_error.clear();
-    std::string path = p.resolve(p.model.path);
-    try {
-      model::LoadOptions lo;
-      lo.strict = p.model.strict;
-      spec_ = std::make_shared<const model::ModelSpec>(model::load_model(path, lo));
-    } catch (const std::exception& e) {
-      vp.model_error = std::string("model: ") + e.what();
-      throw;
-    }
-    for (const auto& w : spec_->warnings) log_(Level::Warning, w);
-    vp.spec = spec_;
-    vp.body_states = render::defined_pose_states(*spec_);
-    vp.contacts.assign(spec_->bodies.size(), 0);
-    vp.source = "pose";
-    ++vp.version;
-    log_(Level::Info, "model " + spec_->name + ": " + std::to_string(spec_->bodies.size()) +
-                          " bodies, " + std::to_string(spec_->actuators.size()) + " actuators");
-  }
-  void close_project(StudioState& st) override { spec_.reset(); }
-  void store_into(project::Project& p) override {}
-  void test_connection(StudioState& st) override { throw std::runtime_error(kNoAuthor); }
-  void author(const project::Project& p, StudioState& st) override {
-    throw std::runtime_error(kNoAuthor);
-  }
-  void set_program(const std::string&, const std::string&, StudioState&) override {
-    throw std::runtime_error(kNoAuthor);
-  }
-  void set_weight(const std::string&, double, StudioState&) override {}
-  void set_preview(bool on, StudioState& st) override {
-    if (on) throw std::runtime_error(kNoPreview);
-  }
-  void preview_settings(StudioState& st) override {}
-  void sim_control(int op, StudioState& st) override {
-    if (op == SimControl::Play) st.preview.playing = true;
-    if (op == SimControl::Pause) st.preview.playing = false;
-  }
-  void train_start(const project::Project&, int, StudioState&) override {
-    throw std::runtime_error(kNoTraining);
-  }
-  void train_control(int, bool, StudioState&) override {}
-  void play_best(StudioState&) override { throw std::runtime_error(kNoTraining); }
-  void compare_styles(StudioState&) override { throw std::runtime_error(kNoScorer); }
-  void record_video(const std::string&, double, StudioState&) override {
-    throw std::runtime_error(kNoExport);
-  }
-  void contact_sheet(const std::string&, StudioState&) override { throw std::runtime_error(kNoExport); }
-  void render_batch(const project::Project&, StudioState&) override {
-    throw std::runtime_error(kNoExport);
-  }
-  void poll(StudioState&) override {}
-  void shutdown(StudioState&) override {}
+void Parts::describe(StudioState& st) {
+  st.training.unavailable = "training unavailable: open a project and author a reward first";
+  st.preview.unavailable = "";
+  st.scoring.unavailable = "";
+}
 
- private:
-  LogFn log_;
-  std::shared_ptr<const model::ModelSpec> spec_;
-};
+// Loads the project's model; the viewport shows its defined pose until something moves it.
+void Parts::open_project(const project::Project& p, StudioState& st) {
+  auto& vp = st.viewport;
+  vp.spec.reset();
+  vp.body_states.clear();
+  vp.contacts.clear();
+  vp.model_error.clear();
+  project_ = p;
+  std::string path = p.resolve(p.model.path);
+  try {
+    model::LoadOptions lo;
+    lo.strict = p.model.strict;
+    spec_ = std::make_shared<const model::ModelSpec>(model::load_model(path, lo));
+  } catch (const std::exception& e) {
+    vp.model_error = std::string("model: ") + e.what();
+    throw;
+  }
+  for (const auto& w : spec_->warnings) log_(Level::Warning, w);
+  info_ = reward::reward_model_info(*spec_);
+  vp.spec = spec_;
+  vp.body_states = render::defined_pose_states(*spec_);
+  vp.contacts.assign(spec_->bodies.size(), 0);
+  vp.source = "pose";
+  ++vp.version;
+  st.preview.horizon_s = 0.5;
+  // The project's author, endpoint and solver become the panels' settings.
+  st.instruction.author = p.reward.author;
+  st.instruction.base_url = p.llm.config.base_url;
+  st.instruction.model = p.llm.config.model;
+  st.instruction.key_env = p.llm.config.api_key_env;
+  if (p.solver.name != "mpc") st.training.solver = p.solver.name;
+  st.training.num_envs = p.sim.num_envs;
+  st.training.learning_rate = p.solver.ppo.learning_rate;
+  st.training.steps_per_iteration = p.solver.ppo.rollout_steps;
+  log_(Level::Info, "model " + spec_->name + ": " + std::to_string(spec_->bodies.size()) + " bodies, " +
+                        std::to_string(spec_->actuators.size()) + " actuators");
+  make_scorer(st);
+  // A fixed program named by the project ([reward] program) is loaded at once.
+  if (!p.reward.program.empty()) {
+    std::ifstream in(p.resolve(p.reward.program));
+    if (!in) throw std::runtime_error("cannot read reward program " + p.resolve(p.reward.program));
+    std::stringstream ss;
+    ss << in.rdbuf();
+    set_program(ss.str(), "file " + p.reward.program, st);
+  }
+}
 
-}  // namespace
+void Parts::close_project(StudioState& st) {
+  stop_training(true);
+  poll_training(st);
+  stop_preview();
+  st.preview.on = false;
+  preview_on_ = false;
+  spec_.reset();
+  source_.clear();
+  components_.clear();
+  weight_of_.clear();
+  st.reward = RewardView{};
+  st.scoring.score.clear();
+}
 
-std::unique_ptr<EngineParts> make_engine_parts(LogFn log) { return std::make_unique<Parts>(std::move(log)); }
+// What the studio changed goes back into the file: the author and LLM endpoint, the combined
+// reward weights, the solver. (Per-component weights have no key in schema 1.)
+void Parts::store_into(project::Project& p) {
+  p.reward.author = project_.reward.author;
+  p.reward.w_language = project_.reward.w_language;
+  p.reward.w_vision = project_.reward.w_vision;
+  p.reward.w_task = project_.reward.w_task;
+  p.reward.w_assist = project_.reward.w_assist;
+  p.llm = project_.llm;
+  p.solver.name = project_.solver.name;
+  p.solver.iterations = project_.solver.iterations;
+}
+
+void Parts::poll(StudioState& st) {
+  poll_preview(st);
+  poll_training(st);
+  poll_scoring(st);
+  if (batch_.joinable() && !batch_running_) {
+    batch_.join();
+    st.exports.status = batch_rc_ == 0 ? "render batch finished" : "render batch failed (exit " +
+                                                                      std::to_string(batch_rc_) + ")";
+    log_(batch_rc_ == 0 ? Level::Info : Level::Error, st.exports.status);
+  }
+  st.exports.busy = batch_running_;
+  st.exports.outputs = outputs_;
+}
+
+void Parts::shutdown(StudioState& st) {
+  stop_training(true);
+  poll_training(st);
+  stop_preview();
+  if (batch_.joinable()) batch_.join();
+}
 
 }  // namespace grove::studio

@@ -123,7 +123,7 @@ struct TrainingView {
   std::string solver = "ppo";
   int num_envs = 8;
   double learning_rate = 3e-4;
-  int steps_per_iteration = 2048;
+  int steps_per_iteration = 32;  // env steps per env each iteration (PPO rollout_steps)
   enum class Phase { Idle, Running, Paused, Stopping, Done, Failed } phase = Phase::Idle;
   int64_t iteration = 0;
   int64_t target_iterations = 0;  // 0: until stopped

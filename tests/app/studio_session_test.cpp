@@ -51,10 +51,16 @@ struct Session {
   double seconds = 0;
 };
 
+fs::path session_dir(const std::string& name) {
+  fs::path d = fs::temp_directory_path() / ("grove_studio_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
 Session run_script(const std::string& name, const std::string& script, int timeout_s = 90) {
   Session s;
   s.dir = fs::temp_directory_path() / ("grove_studio_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(s.dir);
   fs::create_directories(s.dir);
   std::ofstream(s.dir / "session.txt") << script;
   std::string cmd = "cd '" + s.dir.string() + "' && timeout " + std::to_string(timeout_s) +
@@ -72,7 +78,13 @@ Session run_script(const std::string& name, const std::string& script, int timeo
 
 TEST(StudioSession, ScriptedSessionUnderXvfb) {
   if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb)";
-  const std::string quickstart = std::string(GROVE_SOURCE_DIR) + "/projects/quickstart.toml";
+  // The quickstart project, with its runs going into the test's folder.
+  fs::path dir = session_dir("session");
+  auto qs = grove::project::load_project(std::string(GROVE_SOURCE_DIR) + "/projects/quickstart.toml");
+  qs.model.path = qs.resolve(qs.model.path);
+  qs.output.dir = (dir / "runs").string();
+  const std::string quickstart = (dir / "quickstart.toml").string();
+  grove::project::save_project(qs, quickstart);
   Session s = run_script("session",
                          "# scripted session (tests/app/studio_session_test.cpp)\n"
                          "open " + quickstart + "\n"
@@ -81,7 +93,7 @@ TEST(StudioSession, ScriptedSessionUnderXvfb) {
                          "preview on\n"
                          "wait 1.5\n"
                          "screenshot preview.png\n"
-                         "weight #0 0.25\n"
+                         "weight language 0.5\n"
                          "style studio\n"
                          "train 2\n"
                          "screenshot trained.png\n"
@@ -94,6 +106,11 @@ TEST(StudioSession, ScriptedSessionUnderXvfb) {
   auto p = grove::project::load_project((s.dir / "saved/project.toml").string());
   EXPECT_EQ(p.task.instruction, "raise both arms above your head");
   EXPECT_EQ(p.name, "quickstart");
+  EXPECT_DOUBLE_EQ(p.reward.w_language, 0.5);  // the weight the script changed
+  EXPECT_EQ(p.reward.author, "offline");
+  // Training ran in the background and wrote a checkpoint into the project's output dir.
+  fs::path ckpt = s.dir / "runs" / "studio-quickstart" / "checkpoints";
+  EXPECT_TRUE(fs::exists(ckpt) && !fs::is_empty(ckpt)) << ckpt;
   // Paths were rebased onto the new folder: the model still resolves.
   EXPECT_TRUE(fs::exists(p.resolve(p.model.path))) << p.resolve(p.model.path);
 
@@ -108,6 +125,7 @@ TEST(StudioSession, ScriptedSessionUnderXvfb) {
 
 TEST(StudioSession, BadScriptLineFailsWithItsLineNumber) {
   if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb)";
+  session_dir("badline");
   Session s = run_script("badline", "log hello\nopen /no/such/project.toml\nquit\n", 30);
   EXPECT_EQ(s.rc, 1) << s.output;
   EXPECT_NE(s.output.find("session.txt:2: open /no/such/project.toml:"), std::string::npos) << s.output;

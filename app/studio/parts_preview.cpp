@@ -1,0 +1,109 @@
+// Parts: the MPC preview (engine/plan/preview.h) on its own thread, paced to real time.
+#include <cmath>
+#include <stdexcept>
+
+#include "app/studio/commands.h"
+#include "app/studio/parts.h"
+#include "app/studio/weighted_reward.h"
+#include "engine/plan/preview.h"
+#include "engine/reward/combined_reward.h"
+#include "engine/sim/world.h"
+
+namespace grove::studio {
+void Parts::start_preview(StudioState& st) {
+  stop_preview();
+  if (source_.empty()) throw std::runtime_error("no reward yet: author one (or apply a program) first");
+  plan::PreviewConfig c;
+  c.control_hz = project_.sim.control_hz;
+  c.physics_hz = project_.sim.physics_hz;
+  c.realtime = true;
+  c.speed = st.preview.sim_speed * st.preview.realtime_target;
+  c.episode_seconds = project_.task.episode_seconds;
+  c.planner.rollouts = st.preview.rollouts;
+  c.planner.horizon = st.preview.horizon_s;
+  // One rollout thread: the other core belongs to training; the UI needs little.
+  c.planner.threads = 1;
+  c.planner.seed = project_.sim.seed;
+  // The planner's upright assist (engine/plan/upright_assist.h) with its stable gains: the
+  // project's assist.kp/kd are the trainer env's (explicit torques at 120 Hz diverge at
+  // the project default kp 2000, see upright_assist.h).
+  c.assist.enabled = project_.assist.upright;
+  preview_reward_ = make_reward();
+  preview_ = std::make_unique<plan::Preview>(spec_, c, preview_reward_.combined);
+  preview_->start();
+  if (!st.preview.playing) preview_->pause();
+  preview_seen_ = 0;
+  log_(Level::Info, "preview: " + std::to_string(c.planner.rollouts) + " rollouts, " +
+                        std::to_string(c.planner.horizon) + " s horizon");
+}
+
+void Parts::stop_preview() {
+  if (preview_) preview_->stop();
+  preview_.reset();
+  preview_reward_ = RewardStack{};
+}
+
+void Parts::set_preview(bool on, StudioState& st) {
+  if (on) start_preview(st);
+  else stop_preview();
+  preview_on_ = on;
+  st.preview.on = on;
+  st.preview.status = on ? "" : "preview off";
+}
+
+void Parts::preview_settings(StudioState& st) {
+  // Rollouts and horizon are fixed per planner: rebuild it (the character restarts).
+  if (preview_on_) start_preview(st);
+}
+
+void Parts::sim_control(int op, StudioState& st) {
+  if (op == SimControl::Play) st.preview.playing = true;
+  if (op == SimControl::Pause) st.preview.playing = false;
+  if (!preview_) {
+    if (op == SimControl::Step || op == SimControl::Reset || op == SimControl::Play)
+      log_(Level::Info, "the simulation runs with the preview: turn the MPC preview on");
+    return;
+  }
+  switch (op) {
+    case SimControl::Play: preview_->resume(); break;
+    case SimControl::Pause: preview_->pause(); break;
+    case SimControl::Reset: preview_->reset(); break;
+    case SimControl::Step:
+      // One control step headless (the thread must be stopped for advance()).
+      preview_->stop();
+      preview_->advance(1);
+      st.preview.playing = false;
+      break;
+    default:  // speed
+      preview_->set_realtime(true, st.preview.sim_speed * st.preview.realtime_target);
+  }
+}
+
+void Parts::poll_preview(StudioState& st) {
+  if (!preview_) return;
+  uint64_t v = preview_->version();
+  if (v == preview_seen_) return;
+  preview_seen_ = v;
+  plan::PreviewFrame f = preview_->frame();
+  auto& vp = st.viewport;
+  if (!f.body_states.empty()) {
+    vp.body_states = f.body_states;
+    ++vp.version;
+    vp.source = "preview";
+  }
+  auto& pv = st.preview;
+  pv.sim_time = f.sim_time;
+  pv.realtime_measured = f.realtime_factor;
+  pv.planner_ms = 1e3 * f.planner.plan_seconds;
+  std::string status = f.error.empty() ? std::string(plan::to_string(f.state)) : "stopped: " + f.error;
+  if (!f.error.empty() && status != pv.status) log_(Level::Warning, "preview " + status);
+  pv.status = status;
+  // Live plots: the executed state's components and the weighted total.
+  auto& rv = st.reward;
+  for (size_t i = 0; i < f.component_names.size() && i < f.components.size(); ++i)
+    for (auto& c : rv.components)
+      if (c.name == f.component_names[i]) c.values.push(f.components[i]);
+  rv.total.push(f.reward);
+}
+
+}  // namespace grove::studio

@@ -72,3 +72,14 @@ TEST(Cartpole, SacSmoke) {
   auto [first, last] = curve(*sac, *venv, 60, 3);
   EXPECT_GT(last, 2.0 * first) << first << " -> " << last;
 }
+
+TEST(Cartpole, PpoSmoke) {
+  set_torch_deterministic(1);
+  auto venv = cartpole(8);
+  auto ppo = make_algorithm("ppo",
+                            {{"net.hidden", "64,64"}, {"rollout_steps", "32"}, {"epochs", "4"},
+                             {"learning_rate", "1e-3"}, {"gamma", "0.98"}},
+                            venv->obs_dim(), venv->act_dim(), 2);
+  auto [first, last] = curve(*ppo, *venv, 30, 3);
+  EXPECT_GT(last, 2.0 * first) << first << " -> " << last;
+}

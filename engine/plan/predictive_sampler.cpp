@@ -163,7 +163,7 @@ void PredictiveSampler::simulate(sim::World& world, int k, const sim::Snapshot& 
       world.set_controls(u, sim::ControlMode::Position);
       for (int s = 0; s < substeps_ && !diverged; ++s) {
         if (hook_) hook_(world);
-        diverged = world.step() != sim::Status::Ok;
+        diverged = RolloutPool::step(world) != sim::Status::Ok;
       }
     }
     // A diverged World holds its last good state; later rows repeat it.

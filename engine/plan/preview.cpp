@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "engine/plan/rollout_pool.h"
 #include "engine/sim/ode_runtime.h"
 
 namespace grove::plan {
@@ -229,7 +230,7 @@ struct Preview::Impl {
       assist_sum += apply_upright_assist(*world, assist);
       ++steps;
       if (hook) hook(*world);
-      if (world->step() != sim::Status::Ok) {
+      if (RolloutPool::step(*world) != sim::Status::Ok) {
         diverged = true;
         failed = true;
         std::ostringstream m;

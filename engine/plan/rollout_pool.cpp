@@ -81,6 +81,16 @@ RolloutPool::~RolloutPool() {
   for (auto& t : impl_->threads) t.join();
 }
 
+sim::Status RolloutPool::step(sim::World& world) {
+  if constexpr (kConcurrentWorldSteps) {
+    return world.step();
+  } else {
+    static std::mutex mu;  // guards ODE's shared default threading implementation
+    std::lock_guard<std::mutex> lock(mu);
+    return world.step();
+  }
+}
+
 int RolloutPool::threads() const { return static_cast<int>(impl_->worlds.size()); }
 
 void RolloutPool::run(int count, const Job& job) {

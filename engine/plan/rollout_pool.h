@@ -34,6 +34,15 @@ class RolloutPool {
   int threads() const;
   void run(int count, const Job& job);
 
+  // One physics step of a worker's World. While engine/sim leaves every World on
+  // ODE's default, process-wide threading implementation (its job list has no
+  // locks: concurrent dWorldQuickStep calls crash), steps from different workers
+  // are serialised here; kConcurrentWorldSteps turns that off once each World
+  // owns its own implementation (dThreadingAllocateSelfThreadedImplementation +
+  // dWorldSetStepThreadingImplementation in sim/world_build.cpp).
+  static sim::Status step(sim::World& world);
+  static constexpr bool kConcurrentWorldSteps = false;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -111,13 +111,9 @@ TEST(PredictiveSampler, DeterministicModeRepeatsExactly) {
   EXPECT_NE(a, c) << "a different seed should explore differently";
 }
 
-// Worlds stepped concurrently need a per-World ODE threading implementation
-// (ODE's default one is process-wide and not thread-safe); until engine/sim sets
-// one, this runs only with GROVE_TEST_PARALLEL_ODE=1.
+// Two rollout threads (their World steps serialised by RolloutPool::step until
+// engine/sim gives each World its own ODE threading implementation).
 TEST(PredictiveSampler, ParallelModeAlsoImproves) {
-  const char* on = std::getenv("GROVE_TEST_PARALLEL_ODE");
-  if (!on || std::string(on) != "1")
-    GTEST_SKIP() << "parallel ODE stepping not yet safe in engine/sim (set GROVE_TEST_PARALLEL_ODE=1)";
   auto spec = arm_model();
   const int hand = spec->body_index("hand");
   auto reward = std::make_shared<HeightReward>(std::vector<int>{hand});

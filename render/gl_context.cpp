@@ -25,6 +25,8 @@ OsmesaContext::~OsmesaContext() {
 }
 
 void OsmesaContext::make_current() {
+  // Re-binding is not free in OSMesa (it revalidates the framebuffer): skip when current.
+  if (OSMesaGetCurrentContext() == static_cast<OSMesaContext>(ctx_)) return;
   if (!OSMesaMakeCurrent(static_cast<OSMesaContext>(ctx_), buffer_.data(), GL_UNSIGNED_BYTE, 16, 16))
     throw GlUnavailable("OSMesaMakeCurrent failed");
 }

@@ -133,7 +133,7 @@ Body design_body(const std::vector<Vec3f>& J, const std::vector<int>& parent) {
   P.push_back(ellipsoid(TORSO, J[TORSO] + up * (0.22f * torso_len), torso_axes,
                         Vec3f(0.095f, 0.135f, 0.13f)));
   P.push_back(ellipsoid(TORSO, J[TORSO] + up * (0.62f * torso_len) + fwd * 0.005f, torso_axes,
-                        Vec3f(0.11f, sh_half * 0.78f + 0.02f, 0.16f)));
+                        Vec3f(0.11f, sh_half * 0.72f + 0.02f, 0.16f)));
   for (float s : {-1.0f, 1.0f})  // pectorals
     P.push_back(ellipsoid(TORSO, J[TORSO] + up * (0.70f * torso_len) + fwd * 0.045f + left * (s * 0.07f),
                           torso_axes, Vec3f(0.065f, 0.085f, 0.075f)));
@@ -173,8 +173,8 @@ Body design_body(const std::vector<Vec3f>& J, const std::vector<int>& parent) {
   // Legs: thigh, knee, shin with calf, foot.
   auto leg = [&](int th, int sh, int ft) {
     const Vec3f h = J[th], k = J[sh], a = J[ft];
-    P.push_back(cone(th, h + up * 0.02f, k, 0.08f, 0.053f));
-    P.push_back(cone(th, h + 0.15f * (k - h) + fwd * 0.012f, h + 0.6f * (k - h) + fwd * 0.01f, 0.074f, 0.06f));  // quadriceps
+    P.push_back(cone(th, h + up * 0.02f, k, 0.072f, 0.052f));
+    P.push_back(cone(th, h + 0.15f * (k - h) + fwd * 0.012f, h + 0.6f * (k - h) + fwd * 0.01f, 0.066f, 0.058f));  // quadriceps
     P.push_back(cone(sh, k, a, 0.05f, 0.033f));
     P.push_back(ellipsoid(sh, k + 0.3f * (a - k) - fwd * 0.025f,
                           along(k - a, fwd), Vec3f(0.05f, 0.052f, 0.11f)));  // calf

@@ -36,10 +36,11 @@ float shadow_at(vec3 n) {
   if (p.x <= 0.0 || p.x >= 1.0 || p.y <= 0.0 || p.y >= 1.0 || p.z >= 1.0) return 1.0;
   float bias = 0.0015 + 0.002 * (1.0 - max(dot(n, uKeyDir), 0.0));
   float s = 0.0;
-  for (int y = -2; y <= 2; ++y)
-    for (int x = -2; x <= 2; ++x)
-      s += texture(uShadow, vec3(p.xy + vec2(x, y) * uShadowTexel * 1.2, p.z - bias));
-  return s / 25.0;
+  // 3x3 taps of the hardware-filtered (bilinear) comparison: a soft 4x4-texel penumbra.
+  for (int y = -1; y <= 1; ++y)
+    for (int x = -1; x <= 1; ++x)
+      s += texture(uShadow, vec3(p.xy + vec2(x, y) * uShadowTexel * 1.5, p.z - bias));
+  return s / 9.0;
 }
 
 void main() {

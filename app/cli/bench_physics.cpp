@@ -20,6 +20,9 @@
 #include <thread>
 #include <cstdlib>
 #include <ctime>
+
+#include <sys/resource.h>
+#include <sys/time.h>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -140,12 +143,19 @@ ordered_json bench_vec(int envs, int workers, long long physics_steps) {
 // Runs `mujoco-testspeed FILE NSTEP 1 0 0` and parses its steps/s and contacts per step.
 ordered_json bench_mujoco(const std::string& file, long long steps) {
   const std::string cmd = "mujoco-testspeed '" + file + "' " + std::to_string(steps) + " 1 0 0 2>&1";
+  rusage before{}, after{};
+  getrusage(RUSAGE_CHILDREN, &before);
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return {{"available", false}, {"reason", "cannot start mujoco-testspeed"}};
   std::string out;
   char buf[512];
   while (fgets(buf, sizeof buf, p)) out += buf;
   int rc = pclose(p);
+  getrusage(RUSAGE_CHILDREN, &after);
+  auto secs = [](const timeval& t) { return t.tv_sec + 1e-6 * t.tv_usec; };
+  // CPU time of the testspeed process (includes loading and compiling the model).
+  const double child_cpu = secs(after.ru_utime) - secs(before.ru_utime) + secs(after.ru_stime) -
+                           secs(before.ru_stime);
   std::smatch m;
   ordered_json j;
   if (rc != 0 || !std::regex_search(out, m, std::regex("Steps per second\\s*:\\s*([0-9.]+)")))
@@ -154,6 +164,10 @@ ordered_json bench_mujoco(const std::string& file, long long steps) {
   j["available"] = true;
   j["command"] = "mujoco-testspeed " + file + " " + std::to_string(steps) + " 1 0 0";
   j["steps_per_second"] = std::stod(m[1]);
+  if (child_cpu > 0) {
+    j["process_cpu_seconds"] = child_cpu;
+    j["steps_per_cpu_second"] = steps / child_cpu;  // a lower bound: includes model compile
+  }
   if (std::regex_search(out, m, std::regex("Contacts per step\\s*:\\s*([0-9.]+)")))
     j["contacts_per_step"] = std::stod(m[1]);
   if (std::regex_search(out, m, std::regex("dt = ([0-9.]+)"))) j["timestep"] = std::stod(m[1]);
@@ -190,9 +204,13 @@ void run_bench(const BenchArgs& a) {
     mj["ode"] = bench_world(spec, a.steps, sim::ControlMode::Torque);
     if (have_program("mujoco-testspeed")) {
       mj["mujoco"] = bench_mujoco(a.mujoco_model, a.steps);
-      if (mj["mujoco"].value("available", false))
+      if (mj["mujoco"].value("available", false)) {
         mj["ratio_ode_over_mujoco"] =
             mj["ode"]["steps_per_second"].get<double>() / mj["mujoco"]["steps_per_second"].get<double>();
+        if (mj["mujoco"].contains("steps_per_cpu_second"))
+          mj["ratio_ode_over_mujoco_cpu"] = mj["ode"]["steps_per_cpu_second"].get<double>() /
+                                            mj["mujoco"]["steps_per_cpu_second"].get<double>();
+      }
     } else {
       mj["mujoco"] = {{"available", false}, {"reason", "mujoco-testspeed not installed (libmujoco-samples)"}};
     }

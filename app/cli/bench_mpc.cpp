@@ -80,6 +80,7 @@ nlohmann::json run_once(std::shared_ptr<const model::ModelSpec> spec, const std:
   const double top = head_top_offset(*spec, head);
 
   double first_above = -1.0, above_seconds = 0.0, best_margin = -1e9;
+  double first_above_origin = -1.0, above_origin_seconds = 0.0;  // lenient: above the head body's origin
   const double dt = 1.0 / config.control_hz;
   const auto wall0 = std::chrono::steady_clock::now();
   const double cpu0 = cpu_seconds();
@@ -87,6 +88,10 @@ nlohmann::json run_once(std::shared_ptr<const model::ModelSpec> spec, const std:
     if (head >= 0 && lh >= 0 && rh >= 0) {
       auto z = [&](int b) { return f.body_states[static_cast<size_t>(b) * 13 + 2]; };
       const double margin = std::min(z(lh), z(rh)) - (z(head) + top);
+      if (margin + top > 0.0) {
+        above_origin_seconds += dt;
+        if (first_above_origin < 0.0) first_above_origin = f.sim_time;
+      }
       best_margin = std::max(best_margin, margin);
       if (margin > 0.0) {
         above_seconds += dt;
@@ -124,6 +129,9 @@ nlohmann::json run_once(std::shared_ptr<const model::ModelSpec> spec, const std:
       {"both_hands_above_head_first_at", first_above >= 0 ? nlohmann::json(first_above) : nlohmann::json()},
       {"both_hands_above_head_seconds", above_seconds},
       {"best_lower_hand_above_head_top_m", best_margin},
+      {"both_hands_above_head_origin_first_at",
+       first_above_origin >= 0 ? nlohmann::json(first_above_origin) : nlohmann::json()},
+      {"both_hands_above_head_origin_seconds", above_origin_seconds},
       {"head_top_above_head_origin_m", top},
       {"assist_magnitude_last", f.assist_magnitude},
   };

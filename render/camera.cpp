@@ -64,8 +64,9 @@ CameraPose track_camera(const Scene& scene) {
   o.yaw_deg = -35.0f;
   o.pitch_deg = 12.0f;
   o.target = scene.root;
-  float extent = std::max({scene.bounds_max.z() - scene.floor_z, 0.5f});
-  o.distance = 1.25f * std::max(extent, 1.0f) / std::tan(rad(o.fovy_deg) * 0.5f) * 0.85f;
+  // Frame about 1.4x the figure's height (top of its geoms above the floor).
+  const float extent = std::max(scene.bounds_max.z() - scene.floor_z, 1.0f);
+  o.distance = 1.4f * extent / (2.0f * std::tan(rad(o.fovy_deg) * 0.5f));
   return o.pose();
 }
 

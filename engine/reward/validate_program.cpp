@@ -161,6 +161,7 @@ RewardSandbox::RewardSandbox(ValidationLimits limits) : limits_(limits), impl_(s
 RewardSandbox::~RewardSandbox() = default;
 
 static const char* kResultMarker = "@@GROVE-RESULT@@";
+static const char* kReadyMarker = "@@GROVE-READY@@";
 
 ValidationResult RewardSandbox::validate(const std::string& source, const RewardModelInfo& info,
                                          const env::StepBatch* batch) {
@@ -185,8 +186,9 @@ ValidationResult RewardSandbox::validate(const std::string& source, const Reward
     return r;
   }
   const int cpu_s = static_cast<int>(std::ceil(lim.timeout_s)) + 1;
-  auto deadline = ChildProcess::Clock::now() + std::chrono::milliseconds(static_cast<int64_t>(lim.timeout_s * 1000));
+  auto ms = [](double s) { return std::chrono::milliseconds(static_cast<int64_t>(s * 1000)); };
   ChildProcess& c = impl_->child;
+  std::string line;
   if (!c.running()) {
     std::string err;
     if (!c.start({sandbox_path(), "--memory-mb", std::to_string(lim.memory_mb), "--cpu-seconds",
@@ -197,8 +199,17 @@ ValidationResult RewardSandbox::validate(const std::string& source, const Reward
                 " (build the grove-reward-sandbox target or set GROVE_REWARD_SANDBOX)";
       return r;
     }
+    // Start-up (loading LibTorch, a warm-up compile) has its own limit: on a loaded
+    // machine it can take seconds that must not count against the program.
+    if (!c.read_marked_line(kReadyMarker, ChildProcess::Clock::now() + ms(lim.startup_timeout_s), &line)) {
+      c.kill_and_wait();
+      r.stage = "sandbox";
+      r.error = "the reward sandbox did not start within " + std::to_string(lim.startup_timeout_s) + " s" +
+                (c.err().empty() ? std::string() : ": " + c.err().substr(0, 2000));
+      return r;
+    }
   }
-  std::string line;
+  auto deadline = ChildProcess::Clock::now() + ms(lim.timeout_s);
   bool ok = c.send(encode_request(source, r.normalization, *batch, lim.repeats) + "\n", deadline) &&
             c.read_marked_line(kResultMarker, deadline, &line);
   ValidationResult got;

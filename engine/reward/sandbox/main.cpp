@@ -30,6 +30,21 @@ int main(int argc, char** argv) {
   setrlimit(RLIMIT_AS, &as);
   rlimit core{0, 0};
   setrlimit(RLIMIT_CORE, &core);
+  // Warm up (the first TorchScript compile initialises the JIT), then say we are ready.
+  {
+    grove::reward::NormalizeResult warm;
+    warm.ok = true;
+    warm.entry = "warm";
+    warm.source = "def warm(body_pos: Tensor) -> Tensor:\n    return body_pos * 2.0\n";
+    warm.line_map = {1, 2};
+    grove::env::StepBatch none;
+    try {
+      grove::reward::dry_run_in_process("", warm, none, 0);
+    } catch (...) {
+    }
+  }
+  std::fputs("@@GROVE-READY@@\n", stdout);
+  std::fflush(stdout);
   std::string input;
   while (std::getline(std::cin, input)) {
     if (input.empty()) continue;

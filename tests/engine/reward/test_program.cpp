@@ -88,7 +88,8 @@ TEST(Validate, HostileProgramsEndWithinTheirLimits) {
     double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     EXPECT_FALSE(r.ok) << c.src;
     EXPECT_EQ(r.stage, c.stage) << c.src << "\n" << r.report();
-    EXPECT_LT(s, 6.0) << c.src;
+    // The program's own limit, plus a sandbox restart after the previous kill.
+    EXPECT_LT(s, lim.timeout_s + lim.startup_timeout_s) << c.src;
     EXPECT_FALSE(r.error.empty());
   }
 }

@@ -68,7 +68,9 @@ nlohmann::json mujoco_peer(int w, int h, double seconds) {
   const fs::path model = dir / "humanoid.xml";
   std::ofstream(model) << xml;
   auto run = [&](double duration, int fps) {
-    const std::string cmd = "xvfb-run -a mujoco-record " + model.string() + " " + std::to_string(duration) + " " +
+    std::ostringstream dur;
+    dur << duration;  // "2", "0.1": mujoco-record rejects some fixed-point spellings
+    const std::string cmd = "xvfb-run -a mujoco-record " + model.string() + " " + dur.str() + " " +
                             std::to_string(fps) + " " + (dir / "out.rgb").string() + " >/dev/null 2>&1";
     auto t0 = Clock::now();
     int rc = std::system(cmd.c_str());
@@ -77,8 +79,9 @@ nlohmann::json mujoco_peer(int w, int h, double seconds) {
     auto bytes = fs::file_size(dir / "out.rgb", ec);
     return std::make_tuple(rc, t, ec ? 0.0 : double(bytes) / (3.0 * w * h));
   };
-  const int fps = 60;
-  auto [rc0, t0, f0] = run(1.0 / fps, fps);
+  // mujoco-record fails for durations under one frame; 0.1 s is its start-up run.
+  const int fps = 30;
+  auto [rc0, t0, f0] = run(0.1, fps);
   auto [rc1, t1, f1] = run(seconds, fps);
   fs::remove_all(dir);
   if (rc1 != 0 || f1 <= f0) return {{"skipped", "mujoco-record failed (exit " + std::to_string(rc1) + ")"}};

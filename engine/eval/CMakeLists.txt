@@ -1,2 +1,2 @@
-# reward_distance needs nothing; add deps here as other metrics land.
-grove_library(eval)
+# Metrics over runs and models (reward distance, matrix score, rating sessions, skill checks).
+grove_library(eval grove::reward)

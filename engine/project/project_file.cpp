@@ -1,7 +1,5 @@
 #include "engine/project/project_file.h"
 
-#include <fcntl.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -10,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "engine/project/run_folder.h"
 #include "engine/project/toml_binding.h"
 
 namespace grove::project {
@@ -79,26 +78,7 @@ std::string to_toml(const Project& project) {
 }
 
 void save_project(const Project& project, const std::string& path) {
-  std::string text = to_toml(project);
-  std::string tmp = path + ".tmp";
-  int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd < 0) throw ProjectError(path + ": cannot write (" + std::strerror(errno) + ")");
-  size_t off = 0;
-  while (off < text.size()) {
-    ssize_t n = ::write(fd, text.data() + off, text.size() - off);
-    if (n <= 0) {
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      throw ProjectError(path + ": write failed");
-    }
-    off += static_cast<size_t>(n);
-  }
-  ::fsync(fd);
-  ::close(fd);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    ::unlink(tmp.c_str());
-    throw ProjectError(path + ": cannot replace the file (" + std::strerror(errno) + ")");
-  }
+  write_file_atomic(path, to_toml(project));
 }
 
 std::vector<std::string> check_project(const Project& p) {

@@ -59,12 +59,12 @@ struct SimSection {
 
 struct AssistSection {
   bool upright = true;
-  double kp = 2000.0;
-  double kd = 100.0;
+  double kp = 0.0;  // 0 = the task's default gains
+  double kd = 0.0;
   template <class V> void visit(V& v) {
     v.field("upright", upright, "virtual pelvis torque toward upright (reported every step)");
-    v.field("kp", kp, "assist stiffness, N m / rad");
-    v.field("kd", kd, "assist damping, N m s / rad");
+    v.field("kp", kp, "assist stiffness, N m / rad (0 = the task default)");
+    v.field("kd", kd, "assist damping, N m s / rad (0 = the task default)");
   }
 };
 

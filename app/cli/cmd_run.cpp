@@ -1,0 +1,89 @@
+// grove run PROJECT: the whole pipeline headless (author -> solve -> evaluate ->
+// videos, plots, report). grove train PROJECT [--resume RUN]: the same with an RL
+// solver, resumable from a run folder's checkpoints.
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <memory>
+
+#include "app/cli/commands.h"
+#include "app/cli/run_common.h"
+#include "engine/project/run_pipeline.h"
+
+namespace grove::cli {
+
+namespace {
+
+struct RunArgs {
+  std::string project;
+  std::string out;
+  std::string solver;
+  std::string resume;
+  int64_t iterations = 0;
+  double seconds = 0.0;
+  bool no_video = false;
+  bool quiet = false;
+};
+
+void add_common(CLI::App* cmd, RunArgs& a) {
+  cmd->add_option("PROJECT", a.project, "project file (.toml)")->required();
+  cmd->add_option("--out", a.out, "runs folder (default: the project's output.dir)");
+  cmd->add_option("--iterations", a.iterations, "training iterations (overrides solver.iterations)");
+  cmd->add_flag("--no-video", a.no_video, "skip the result videos (plots and report are still written)");
+  cmd->add_flag("-q,--quiet", a.quiet, "no progress bar");
+}
+
+int execute(const RunArgs& a, bool training) {
+  project::Project p = load_project_or_fail(a.project);
+  project::RunOptions o;
+  o.runs_root = a.out;
+  o.solver = a.solver;
+  o.iterations = a.iterations;
+  o.seconds = a.seconds;
+  if (training && o.solver.empty() && p.solver.name == "mpc")
+    throw CliError(kUsage, a.project + ": solver.name is \"mpc\"; grove train needs ppo, sac or dqn (use --solver)");
+  if (!a.resume.empty()) {
+    if (!std::filesystem::is_directory(a.resume))
+      throw CliError(kBadInput, a.resume + ": --resume needs a run folder (runs/NAME-DATE)");
+    o.run_dir = a.resume;
+    o.resume = true;
+  }
+  CliRunObserver observer(a.quiet);
+  project::RunResult r;
+  try {
+    r = project::run_project(p, o, &observer);
+  } catch (const project::ProjectError& e) {
+    observer.bar().finish();
+    throw CliError(kBadInput, e.what());
+  }
+  return finish_run(p, r, observer, !a.no_video);
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app) {
+  auto a = std::make_shared<RunArgs>();
+  auto* run = app.add_subcommand("run", "Run a project end to end: author the reward, solve, evaluate, write videos and a report");
+  add_common(run, *a);
+  run->add_option("--solver", a->solver, "override solver.name: mpc | ppo | sac | dqn");
+  run->add_option("--seconds", a->seconds, "mpc: simulated seconds (overrides the project)");
+  run->footer("Writes <output.dir>/<name>-<date>/: project.toml, reward/, metrics.csv, result/ (states.csv, videos),\n"
+              "plots/, report.md, report.json (and checkpoints/ + tensorboard/ for ppo/sac/dqn).\n"
+              "Exit code 1 when a skill check of the instruction failed.");
+  run->callback([a] {
+    int rc = execute(*a, false);
+    if (rc != kOk) throw CliError(rc, "a skill check failed (see the summary above)");
+  });
+
+  auto b = std::make_shared<RunArgs>();
+  auto* train = app.add_subcommand("train", "Train a policy for a project (ppo | sac | dqn), resumable");
+  add_common(train, *b);
+  train->add_option("--solver", b->solver, "override solver.name: ppo | sac | dqn");
+  train->add_option("--resume", b->resume, "continue the run in this folder from its last good checkpoint");
+  train->callback([b] {
+    int rc = execute(*b, true);
+    if (rc != kOk) throw CliError(rc, "a skill check failed (see the summary above)");
+  });
+}
+
+}  // namespace grove::cli

@@ -1,0 +1,101 @@
+#include "engine/project/reward_setup.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/model/model_spec.h"
+#include "engine/project/run_folder.h"
+#include "engine/reward/combined_reward.h"
+#include "engine/reward/llm_author.h"
+#include "engine/reward/offline_author.h"
+#include "engine/reward/reward_program.h"
+#include "engine/reward/validate_program.h"
+
+namespace grove::project {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ProjectError(path + ": cannot read the reward program");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string refusal_text(const reward::AuthorResult& r) {
+  std::string msg = r.author + " author: " + r.message;
+  if (!r.validation.ok && !r.validation.error.empty()) msg += "\n" + r.validation.error;
+  if (!r.suggestions.empty()) {
+    msg += "\nsupported phrasings close to it:";
+    for (const auto& s : r.suggestions) msg += "\n  - " + s;
+  }
+  return msg;
+}
+
+}  // namespace
+
+RunReward setup_reward(const Project& project, const model::ModelSpec& spec, const std::string& run_dir,
+                       RunObserver* observer) {
+  reward::RewardModelInfo info = reward::reward_model_info(spec);
+  RunReward out;
+  if (observer) observer->progress("author", 0.0, project.reward.author);
+  if (!project.reward.program.empty()) {
+    // A fixed program: validated in the sandbox like any authored one.
+    std::string path = project.resolve(project.reward.program);
+    out.source = read_text(path);
+    out.author = "file";
+    out.provenance = "read from " + path;
+    reward::ValidationResult v = reward::validate_program(out.source, info);
+    if (!v.ok) throw ProjectError(path + ": reward program rejected (" + v.stage + "): " + v.error);
+  } else {
+    std::unique_ptr<reward::RewardAuthor> author;
+    if (project.reward.author == "llm") {
+      reward::LlmConfig cfg = project.llm.config;
+      cfg.run_dir = run_dir;
+      if (cfg.cache_dir.empty() && !run_dir.empty())
+        cfg.cache_dir = (fs::path(project.resolve(project.output.dir)) / ".llm_cache").string();
+      author = std::make_unique<reward::LlmAuthor>(cfg);
+    } else {
+      author = std::make_unique<reward::OfflineAuthor>();
+    }
+    reward::AuthorResult r = author->author(project.task.instruction, info);
+    if (!r.ok) throw ProjectError("cannot author a reward for \"" + project.task.instruction + "\": " + refusal_text(r));
+    out.source = r.source;
+    out.author = r.author;
+    out.provenance = r.provenance;
+  }
+  std::unique_ptr<reward::RewardProgram> program = reward::RewardProgram::create(out.source, info);
+  std::istringstream rewrites(program->normalization().rewrites_text());
+  for (std::string line; std::getline(rewrites, line);)
+    if (!line.empty()) out.rewrites.push_back(line);
+  out.program = std::move(program);
+  reward::RewardWeights w;
+  w.language = project.reward.w_language;
+  w.vision = project.reward.w_vision;
+  w.task = project.reward.w_task;
+  w.assist = project.reward.w_assist;
+  out.combined = std::make_shared<reward::CombinedReward>(std::shared_ptr<env::BatchReward>(out.program), w);
+  if (observer) observer->progress("author", 1.0, out.author);
+  if (!run_dir.empty()) save_reward_version(out, run_dir);
+  return out;
+}
+
+void save_reward_version(const RunReward& reward, const std::string& run_dir) {
+  fs::path dir = fs::path(run_dir) / "reward";
+  fs::create_directories(dir);
+  std::string stem = "program_v" + std::to_string(reward.version);
+  write_file_atomic((dir / (stem + ".py")).string(), reward.source);
+  nlohmann::json meta = {{"version", reward.version},
+                         {"author", reward.author},
+                         {"provenance", reward.provenance},
+                         {"rewrites", reward.rewrites}};
+  write_file_atomic((dir / (stem + ".json")).string(), meta.dump(2) + "\n");
+}
+
+}  // namespace grove::project

@@ -1,0 +1,184 @@
+#include <chrono>
+#include <cmath>
+
+#include "engine/env/task_registry.h"
+#include "engine/env/vec_env.h"
+#include "engine/learn/sha256.h"
+#include "engine/learn/trainer.h"
+#include "engine/model/model_spec.h"
+#include "engine/project/run_pipeline.h"
+#include "engine/project/solvers.h"
+#include "engine/reward/combined_reward.h"
+#include "engine/reward/reward_inputs.h"
+#include "engine/sim/world.h"
+
+namespace grove::project {
+
+namespace {
+
+env::TaskConfig task_config(const Project& p, std::shared_ptr<const model::ModelSpec> spec, RunReward* reward) {
+  env::TaskConfig tc;
+  tc.task = p.task.name;
+  tc.spec = std::move(spec);
+  tc.control_hz = p.sim.control_hz;
+  tc.physics_hz = p.sim.physics_hz;
+  tc.max_steps = std::max(1, static_cast<int>(std::lround(p.task.episode_seconds * p.sim.control_hz)));
+  tc.upright_assist = p.assist.upright;
+  tc.assist_kp = p.assist.kp;
+  tc.assist_kd = p.assist.kd;
+  if (p.task.name == "skill") {
+    if (!reward || !reward->combined) throw ProjectError(p.file + ": task 'skill' needs a reward program");
+    tc.reward = reward->combined;
+  }
+  return tc;
+}
+
+learn::KeyValues algorithm_config(const Project& p) {
+  const std::string& n = p.solver.name;
+  if (n == "ppo") return learn::to_kv(p.solver.ppo);
+  if (n == "sac") return learn::to_kv(p.solver.sac);
+  return learn::to_kv(p.solver.dqn);
+}
+
+// Episodes of the trained policy (deterministic actions); the first is the result video.
+void evaluate_policy(const Project& p, const env::TaskConfig& tc, learn::Algorithm& algo, RunResult& result,
+                     RunObserver* observer) {
+  std::unique_ptr<env::Env> e = env::make_task(tc);
+  eval::SkillCheckModel info = skill_check_model(e->world().spec());
+  int episodes = std::max(1, p.solver.eval_episodes);
+  int bodies = e->world().body_count();
+  std::map<std::string, int> passed;
+  std::vector<std::string> order;
+  double return_sum = 0.0;
+  for (int ep = 0; ep < episodes; ++ep) {
+    env::Info info0;
+    std::vector<float> obs = e->reset(static_cast<uint64_t>(p.sim.seed) + 100000 + ep, env::ResetOptions{}, &info0);
+    std::vector<float> traj = e->world().body_states();
+    double ret = 0.0;
+    NamedValues last_terms;
+    for (int step = 0; step < tc.max_steps; ++step) {
+      std::vector<float> act = algo.act(obs, 1, true);
+      env::StepResult r = e->step(act);
+      ret += r.reward;
+      std::vector<float> s = e->world().body_states();
+      traj.insert(traj.end(), s.begin(), s.end());
+      last_terms.clear();
+      for (const auto& t : r.info.terms) last_terms.emplace_back(t.first, t.second);
+      obs = std::move(r.obs);
+      if (r.terminated || r.truncated) break;
+    }
+    return_sum += ret;
+    eval::TrajectoryView view{traj.data(), static_cast<int>(traj.size() / (bodies * 13)), bodies, 1.0 / p.sim.control_hz};
+    auto checks = eval::run_skill_checks(p.task.instruction, p.task.name, info, view);
+    for (const auto& c : checks) {
+      if (!passed.count(c.name)) order.push_back(c.name);
+      passed[c.name] += c.passed ? 1 : 0;
+    }
+    if (ep == 0) {
+      result.trajectory = traj;
+      result.frames = view.frames;
+      result.final_components = last_terms;
+      result.checks = checks;
+    }
+    if (observer) observer->progress("eval", double(ep + 1) / episodes, "episode " + std::to_string(ep + 1));
+  }
+  // Over all evaluation episodes: the fraction that passed each check.
+  for (auto& c : result.checks) {
+    double frac = double(passed[c.name]) / episodes;
+    c.detail += " [first episode]; passed in " + std::to_string(passed[c.name]) + "/" + std::to_string(episodes) +
+                " evaluation episodes";
+    c.value = frac;
+    c.passed = frac >= 0.8;
+  }
+  result.solver_stats.emplace_back("eval_episodes", episodes);
+  result.solver_stats.emplace_back("eval_mean_return", return_sum / episodes);
+}
+
+}  // namespace
+
+void solve_rl(const Project& p, std::shared_ptr<const model::ModelSpec> spec, RunReward* reward,
+              const SolveOptions& options, RunResult& result, RunObserver* observer) {
+  env::TaskConfig tc = task_config(p, spec, reward);
+  env::VecEnvOptions vo;
+  vo.num_envs = p.sim.num_envs;
+  vo.workers = p.sim.workers;
+  vo.deterministic = p.sim.deterministic;
+  auto vec = std::make_unique<env::VecEnv>([tc](int) { return env::make_task(tc); }, vo);
+  if (p.sim.deterministic) learn::set_torch_deterministic(static_cast<uint64_t>(p.sim.seed));
+  else learn::set_torch_threads(std::max(1, p.sim.workers));
+  std::unique_ptr<learn::Algorithm> algo;
+  try {
+    algo = learn::make_algorithm(p.solver.name, algorithm_config(p), vec->obs_dim(), vec->act_dim(),
+                                 static_cast<uint64_t>(p.sim.seed));
+  } catch (const std::invalid_argument& e) {
+    throw ProjectError(p.file + ": solver." + p.solver.name + ": " + e.what());
+  }
+  learn::TrainerOptions to;
+  to.run_dir = options.run_dir;
+  to.max_iterations = options.iterations > 0 ? options.iterations : p.solver.iterations;
+  to.checkpoint_every = p.solver.checkpoint_every;
+  to.seed = static_cast<uint64_t>(p.sim.seed);
+  Project hashed = p;
+  hashed.solver.iterations = 0;  // a longer budget may resume a shorter run
+  to.project_hash = learn::sha256_hex(to_toml(hashed));
+  if (reward) to.reward_source = reward->source;
+  to.reward_weights = {{"language", p.reward.w_language}, {"vision", p.reward.w_vision},
+                       {"task", p.reward.w_task}, {"assist", p.reward.w_assist}};
+  learn::Trainer trainer(std::move(algo), std::move(vec), to);
+  if (reward && reward->combined) {
+    std::shared_ptr<reward::CombinedReward> combined = reward->combined;
+    trainer.set_weights_hook([combined](const std::map<std::string, double>& w) {
+      reward::RewardWeights rw = combined->weights();
+      if (w.count("language")) rw.language = w.at("language");
+      if (w.count("vision")) rw.vision = w.at("vision");
+      if (w.count("task")) rw.task = w.at("task");
+      if (w.count("assist")) rw.assist = w.at("assist");
+      combined->set_weights(rw);
+    });
+  }
+  if (observer) {
+    int64_t total = to.max_iterations;
+    trainer.set_iteration_hook([observer, total](const learn::TrainerStats& s) {
+      char detail[160];
+      std::snprintf(detail, sizeof detail, "it %lld/%lld return %.3f %.0f steps/s",
+                    static_cast<long long>(s.iteration), static_cast<long long>(total), s.mean_episode_return,
+                    s.steps_per_second);
+      observer->progress("train", double(s.iteration) / double(total), detail);
+    });
+  }
+  if (options.resume) {
+    std::string report;
+    bool resumed = trainer.resume(&report);
+    result.messages.push_back(resumed ? "resumed: " + report : "nothing to resume, starting fresh: " + report);
+  }
+  auto t0 = std::chrono::steady_clock::now();
+  trainer.run_blocking();
+  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::shared_ptr<const learn::TrainerStats> stats = trainer.stats();
+  if (stats->state == learn::TrainerState::Failed) throw ProjectError("training failed: " + stats->error);
+  for (const auto& m : stats->messages) result.messages.push_back(m);
+  result.curve_x = "iteration";
+  for (const auto& h : stats->history) {
+    CurvePoint c;
+    c.x = static_cast<double>(h->iteration);
+    c.env_steps = h->env_steps;
+    c.value = h->mean_episode_return;
+    c.components = h->components;
+    c.has_expert = h->has_expert;
+    c.expert = h->mean_expert_reward;
+    result.curve.push_back(std::move(c));
+  }
+  result.env_steps = stats->env_steps;
+  result.solver_stats = {{"iterations", static_cast<double>(stats->iteration)},
+                         {"env_steps", static_cast<double>(stats->env_steps)},
+                         {"steps_per_second", stats->steps_per_second},
+                         {"best_smoothed_return", stats->best_smoothed_return},
+                         {"mean_assist_nm", stats->assist_magnitude}};
+  result.body_names.clear();
+  for (const auto& b : spec->bodies) result.body_names.push_back(b.name);
+  result.frame_dt = 1.0 / p.sim.control_hz;
+  evaluate_policy(p, tc, trainer.algorithm(), result, observer);
+  result.sim_seconds = result.frames * result.frame_dt;
+}
+
+}  // namespace grove::project

@@ -1,0 +1,33 @@
+// The solvers a run can use, behind one call each. Both fill the RunResult's
+// trajectory, curves and final components; the pipeline does the rest.
+//   mpc: predictive-sampling MPC (plan/preview.h) from the defined pose for
+//        solver.mpc_seconds (or task.episode_seconds) of simulated time.
+//   ppo | sac | dqn: a Trainer (learn/trainer.h) on a VecEnv of the task for
+//        solver.iterations, then evaluation episodes with the deterministic policy.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "engine/project/project_file.h"
+#include "engine/project/reward_setup.h"
+#include "engine/project/run_observer.h"
+#include "engine/project/run_result.h"
+
+namespace grove::model { struct ModelSpec; }
+
+namespace grove::project {
+
+struct SolveOptions {
+  std::string run_dir;       // "" = write nothing (tests)
+  bool resume = false;       // rl: continue from run_dir/checkpoints
+  int64_t iterations = 0;    // rl: override solver.iterations when > 0
+  double seconds = 0.0;      // mpc: override the simulated time when > 0
+};
+
+void solve_mpc(const Project& project, std::shared_ptr<const model::ModelSpec> spec, RunReward* reward,
+               const SolveOptions& options, RunResult& result, RunObserver* observer);
+void solve_rl(const Project& project, std::shared_ptr<const model::ModelSpec> spec, RunReward* reward,
+              const SolveOptions& options, RunResult& result, RunObserver* observer);
+
+}  // namespace grove::project

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <unistd.h>
 
 #include "engine/eval/matrix_score.h"
 
@@ -11,7 +12,7 @@ using namespace grove::eval;
 
 namespace {
 std::string write(const std::string& name, const std::string& text) {
-  auto p = std::filesystem::temp_directory_path() / ("grove_eval_" + name);
+  auto p = std::filesystem::temp_directory_path() / ("grove_eval_" + std::to_string(::getpid()) + "_" + name);
   std::ofstream(p) << text;
   return p.string();
 }

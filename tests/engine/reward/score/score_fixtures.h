@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
+#include <unistd.h>
 #include <string>
 #include <vector>
 
@@ -102,7 +103,9 @@ inline const char* tiny_merges() {
 }
 
 inline std::string temp_dir(const std::string& name) {
-  auto p = std::filesystem::temp_directory_path() / ("grove_score_" + name);
+  // Per process: CTest runs test cases of one binary in parallel.
+  auto p = std::filesystem::temp_directory_path() /
+           ("grove_score_" + name + "_" + std::to_string(static_cast<long>(::getpid())));
   std::filesystem::remove_all(p);
   std::filesystem::create_directories(p);
   return p.string();

@@ -7,6 +7,7 @@
 #include "engine/reward/score/clip_tokenizer.h"
 #include "engine/reward/score/model_store.h"
 #include "engine/reward/score/unicode_class.h"
+#include "tests/engine/reward/score/score_fixtures.h"
 
 namespace fs = std::filesystem;
 using namespace grove::reward::score;
@@ -29,7 +30,7 @@ int byte_id(unsigned char b) {
 }
 
 ClipTokenizer tiny_tokenizer() {
-  fs::path p = fs::temp_directory_path() / "grove_test_tiny_vocab.txt.gz";
+  fs::path p = fs::path(grove::test::temp_dir("tok")) / "tiny_vocab.txt.gz";
   write_gzip(p.string(), kMerges);
   return ClipTokenizer(p.string());
 }
@@ -103,7 +104,7 @@ TEST(ClipTokenizer, ContextLengthAndTruncation) {
 }
 
 TEST(ClipTokenizer, BadVocabularyIsRefused) {
-  fs::path p = fs::temp_directory_path() / "grove_test_bad_vocab.txt.gz";
+  fs::path p = fs::path(grove::test::temp_dir("badtok")) / "bad_vocab.txt.gz";
   write_gzip(p.string(), "#version: 0.2\n\n");
   EXPECT_THROW(ClipTokenizer{p.string()}, std::runtime_error);
   EXPECT_THROW(ClipTokenizer{"/nonexistent/vocab.gz"}, std::runtime_error);

@@ -252,3 +252,28 @@ TEST(PoseAngles, EulerXyzRoundTripAndLocalRotations) {
   EXPECT_EQ(smpl_joint_for_body("right_hand"), 21);
   EXPECT_EQ(smpl_joint_for_body("left_foot"), 7);
 }
+
+TEST(ScoreChain, Pose2ClipMVariantSmplInput) {
+  Chain c;
+  PoseLibrary lib(c.spec);
+  lib.add_random(60, 5, [](const std::vector<double>& q) { return test::toy_forward(q); });
+  DatasetOptions o;
+  o.out_dir = c.dir + "/dataset_m";
+  o.variant = "pose2clip-m";
+  o.views = 2;
+  o.progress = false;
+  DatasetSummary d = build_pose2clip_dataset(c.spec, lib, *c.clip, c.frames, o);
+  EXPECT_EQ(d.input_dim, 73);
+  Pose2ClipTrainOptions to;
+  to.epochs = 3;
+  to.batch_size = 32;
+  to.progress = false;
+  train_pose2clip(load_pose2clip_dataset(o.out_dir), c.dir + "/p2cm.pt", to);
+  auto m = std::shared_ptr<const Pose2ClipModel>(Pose2ClipModel::load(c.dir + "/p2cm.pt"));
+  EXPECT_EQ(m->variant(), "pose2clip-m");
+  EXPECT_EQ(m->input_dim(), 73);
+  Pose2ClipScorer scorer(m, c.text);
+  std::vector<float> s = scorer.score(c.batch(4, 2));
+  ASSERT_EQ(s.size(), 4u);
+  for (float v : s) EXPECT_TRUE(std::isfinite(v));
+}

@@ -84,9 +84,11 @@ nlohmann::json mujoco_peer(int w, int h, double seconds) {
   auto [rc0, t0, f0] = run(0.1, fps);
   auto [rc1, t1, f1] = run(seconds, fps);
   fs::remove_all(dir);
-  if (rc1 != 0 || f1 <= f0) return {{"skipped", "mujoco-record failed (exit " + std::to_string(rc1) + ")"}};
+  // mujoco-record sometimes exits 1 after writing every frame: judge it by the frames written.
+  if (f1 <= f0) return {{"skipped", "mujoco-record wrote no frames (exit " + std::to_string(rc1) + ")"}};
   return {{"tool", "mujoco-record"}, {"model", src}, {"frames", f1 - f0}, {"seconds", t1 - t0},
           {"fps", (f1 - f0) / std::max(t1 - t0, 1e-6)},
+          {"exit_codes", {rc0, rc1}},
           {"note", "includes simulation; GLX llvmpipe under Xvfb; start-up subtracted"}};
 }
 

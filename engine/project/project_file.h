@@ -11,6 +11,7 @@
 
 #include "engine/project/config_fields.h"
 #include "engine/project/project_error.h"
+#include "engine/project/registry.h"
 #include "engine/project/solver_sections.h"
 
 namespace grove::project {
@@ -32,7 +33,7 @@ struct TaskSection {
   double episode_seconds = 10.0;
   std::string target_pose;  // pose JSON for the hold task; empty = the model's defined pose
   template <class V> void visit(V& v) {
-    v.field("name", Choice{&name, {"skill", "hold", "ant_forward", "cartpole"}},
+    v.field("name", Choice{&name, registry_names("task")},
             "task: skill (instruction reward), hold, ant_forward, cartpole");
     v.field("instruction", instruction, "the open-vocabulary instruction (skill task)");
     v.field("episode_seconds", episode_seconds, "episode length in simulated seconds");

@@ -11,6 +11,7 @@
 #include "engine/learn/hyperparams.h"
 #include "engine/plan/planner_config.h"
 #include "engine/project/config_fields.h"
+#include "engine/project/registry.h"
 #include "engine/reward/llm_config.h"
 #include "engine/reward/score/scorer.h"
 
@@ -25,7 +26,7 @@ struct RewardSection {
   double w_assist = 0.0;      // penalty on the upright assist magnitude
   bool regenerate = true;     // seed 000 C.1 regeneration rule (needs a scorer)
   template <class V> void visit(V& v) {
-    v.field("author", Choice{&author, {"offline", "llm"}}, "who writes the reward program: offline | llm");
+    v.field("author", Choice{&author, registry_names("author")}, "who writes the reward program: offline | llm");
     v.field("program", program, "use this reward program file (TorchScript) instead of authoring one");
     v.field("w_language", w_language, "weight of the language (program) reward R_L");
     v.field("w_vision", w_vision, "weight of the vision score R_V (needs [scorer] enabled)");
@@ -73,7 +74,7 @@ struct SolverSection {
   learn::SacConfig sac;
   learn::DqnConfig dqn;
   template <class V> void visit(V& v) {
-    v.field("name", Choice{&name, {"mpc", "ppo", "sac", "dqn"}}, "solver: mpc (instant preview) | ppo | sac | dqn");
+    v.field("name", Choice{&name, registry_names("solver")}, "solver: mpc (instant preview) | ppo | sac | dqn");
     v.field("iterations", iterations, "training iterations (ppo, sac, dqn)");
     v.field("checkpoint_every", checkpoint_every, "iterations between resume checkpoints");
     v.field("eval_episodes", eval_episodes, "evaluation episodes after training");

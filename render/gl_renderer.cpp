@@ -262,9 +262,14 @@ struct GlRenderer::Impl {
     return t;
   }
 
-  void ensure_shadow_map() {
-    if (shadow_fbo) return;
-    const int n = opt.shadow_map_size;
+  int shadow_size = 0;
+  // Shadow map resolution follows the frame: about 2.3x its larger side, capped by the option.
+  void ensure_shadow_map(int w, int h) {
+    const int want = std::min(opt.shadow_map_size, std::max(512, std::max(w, h) * 9 / 4));
+    if (shadow_fbo && shadow_size == want) return;
+    if (shadow_fbo) gl.DeleteFramebuffers(1, &shadow_fbo), shadow_fbo = 0;
+    if (shadow_tex) gl.DeleteTextures(1, &shadow_tex), shadow_tex = 0;
+    const int n = shadow_size = want;
     gl.GenTextures(1, &shadow_tex);
     gl.BindTexture(GL_TEXTURE_2D, shadow_tex);
     gl.TexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, n, n, 0, GL_DEPTH_COMPONENT, GL_FLOAT, nullptr);
@@ -455,7 +460,7 @@ struct GlRenderer::Impl {
       key = (-0.8f * f - 0.75f * r + 1.1f * Vec3f::UnitZ()).normalized();
       fill = (-0.8f * f + 0.9f * r + 0.35f * Vec3f::UnitZ()).normalized();
       rim = (1.0f * f + 0.35f * r + 0.7f * Vec3f::UnitZ()).normalized();
-      ensure_shadow_map();
+      ensure_shadow_map(w, h);
       const float R = radius + 0.6f;
       CameraPose lc;
       lc.eye = center + key * (3 * R);
@@ -463,7 +468,7 @@ struct GlRenderer::Impl {
       lc.up = std::abs(key.z()) > 0.99f ? Vec3f(1, 0, 0) : Vec3f(0, 0, 1);
       light_vp = ortho(-R, R, -R, R, 0.5f * R, 6 * R) * lc.view();
       gl.BindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);
-      gl.Viewport(0, 0, opt.shadow_map_size, opt.shadow_map_size);
+      gl.Viewport(0, 0, shadow_size, shadow_size);
       gl.Clear(GL_DEPTH_BUFFER_BIT);
       gl.UseProgram(depth.id);
       set(depth, "uViewProj", light_vp);
@@ -492,7 +497,7 @@ struct GlRenderer::Impl {
       set(p, "uCenter", center);
       gl.Uniform2f(U(p, "uViewport"), float(w), float(h));
       set(p, "uFloorFade", std::max(3.0f * radius, 2.5f));
-      set(p, "uShadowTexel", 1.0f / float(opt.shadow_map_size));
+      set(p, "uShadowTexel", 1.0f / float(shadow_size));
       gl.ActiveTexture(GL_TEXTURE0);
       gl.BindTexture(GL_TEXTURE_2D, shadow_tex);
       seti(p, "uShadow", 0);

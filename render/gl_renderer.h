@@ -29,7 +29,7 @@ inline constexpr int kMaxFrameSize = 8192;
 
 struct RendererOptions {
   int msaa_samples = 4;          // studio style anti-aliasing (0 = off)
-  int shadow_map_size = 1024;    // studio style key-light shadow map
+  int shadow_map_size = 2048;    // studio style key-light shadow map, upper bound (it follows the frame size)
   std::string mannequin_path;    // "" = default_mannequin_path()
 };
 

@@ -12,6 +12,8 @@
 #include "engine/reward/llm_author.h"
 #include "engine/reward/offline_author.h"
 #include "engine/reward/reward_program.h"
+#include "engine/reward/score/scorer.h"
+#include "engine/reward/score/scorer_reward.h"
 #include "engine/reward/validate_program.h"
 
 namespace grove::project {
@@ -40,8 +42,40 @@ std::string refusal_text(const reward::AuthorResult& r) {
 
 }  // namespace
 
+namespace {
+
+std::unique_ptr<reward::RewardAuthor> make_author(const Project& project, const std::string& run_dir) {
+  if (project.reward.author == "llm") {
+    reward::LlmConfig cfg = project.llm.config;
+    cfg.run_dir = run_dir;
+    if (cfg.cache_dir.empty() && !run_dir.empty())
+      cfg.cache_dir = (fs::path(project.resolve(project.output.dir)) / ".llm_cache").string();
+    return std::make_unique<reward::LlmAuthor>(cfg);
+  }
+  return std::make_unique<reward::OfflineAuthor>();
+}
+
+void attach_vision(const Project& project, const model::ModelSpec& spec, const VisionDeps& deps, RunReward& out) {
+  std::shared_ptr<reward::score::Scorer> scorer = deps.scorer;
+  if (!scorer) {
+    if (!project.scorer.enabled) return;
+    reward::score::ScorerDeps sd;
+    sd.frames = deps.frames;
+    try {
+      scorer = reward::score::make_scorer(project.scorer.config, sd);
+    } catch (const std::exception& e) {
+      throw ProjectError(project.file + ": [scorer] " + project.scorer.config.kind + ": " + e.what());
+    }
+  }
+  // The ScorerReward keeps a pointer to the spec: the caller's spec outlives the run.
+  out.combined->set_vision(std::make_shared<reward::score::ScorerReward>(scorer, spec, project.task.instruction));
+  out.vision = true;
+}
+
+}  // namespace
+
 RunReward setup_reward(const Project& project, const model::ModelSpec& spec, const std::string& run_dir,
-                       RunObserver* observer) {
+                       RunObserver* observer, const VisionDeps& vision) {
   reward::RewardModelInfo info = reward::reward_model_info(spec);
   RunReward out;
   if (observer) observer->progress("author", 0.0, project.reward.author);
@@ -54,16 +88,7 @@ RunReward setup_reward(const Project& project, const model::ModelSpec& spec, con
     reward::ValidationResult v = reward::validate_program(out.source, info);
     if (!v.ok) throw ProjectError(path + ": reward program rejected (" + v.stage + "): " + v.error);
   } else {
-    std::unique_ptr<reward::RewardAuthor> author;
-    if (project.reward.author == "llm") {
-      reward::LlmConfig cfg = project.llm.config;
-      cfg.run_dir = run_dir;
-      if (cfg.cache_dir.empty() && !run_dir.empty())
-        cfg.cache_dir = (fs::path(project.resolve(project.output.dir)) / ".llm_cache").string();
-      author = std::make_unique<reward::LlmAuthor>(cfg);
-    } else {
-      author = std::make_unique<reward::OfflineAuthor>();
-    }
+    std::unique_ptr<reward::RewardAuthor> author = make_author(project, run_dir);
     reward::AuthorResult r = author->author(project.task.instruction, info);
     if (!r.ok) throw ProjectError("cannot author a reward for \"" + project.task.instruction + "\": " + refusal_text(r));
     out.source = r.source;
@@ -81,7 +106,31 @@ RunReward setup_reward(const Project& project, const model::ModelSpec& spec, con
   w.task = project.reward.w_task;
   w.assist = project.reward.w_assist;
   out.combined = std::make_shared<reward::CombinedReward>(std::shared_ptr<env::BatchReward>(out.program), w);
+  attach_vision(project, spec, vision, out);
   if (observer) observer->progress("author", 1.0, out.author);
+  if (!run_dir.empty()) save_reward_version(out, run_dir);
+  return out;
+}
+
+RunReward regenerate_reward(const Project& project, const model::ModelSpec& spec, const std::string& run_dir,
+                            const RunReward& old) {
+  reward::RewardModelInfo info = reward::reward_model_info(spec);
+  RunReward out = old;
+  out.version = old.version + 1;
+  if (old.author == "file") {
+    out.provenance = "regeneration asked, but the program is a fixed file: kept (" + old.provenance + ")";
+  } else {
+    reward::AuthorResult r = make_author(project, run_dir)->author(project.task.instruction, info);
+    if (!r.ok) throw ProjectError("regeneration: the author failed: " + refusal_text(r));
+    out.source = r.source;
+    out.provenance = "regenerated (seed 000 C.1: vision score fell 8 times in a row below 0.1): " + r.provenance;
+    if (r.source == old.source) out.provenance += " [identical to the previous version: this author is deterministic]";
+  }
+  out.program = std::shared_ptr<reward::RewardProgram>(reward::RewardProgram::create(out.source, info));
+  out.rewrites.clear();
+  std::istringstream rewrites(out.program->normalization().rewrites_text());
+  for (std::string line; std::getline(rewrites, line);)
+    if (!line.empty()) out.rewrites.push_back(line);
   if (!run_dir.empty()) save_reward_version(out, run_dir);
   return out;
 }

@@ -13,7 +13,8 @@
 #include "engine/project/run_observer.h"
 
 namespace grove::model { struct ModelSpec; }
-namespace grove::reward { class CombinedReward; class RewardProgram; }
+namespace grove::reward { class CombinedReward; class FrameSource; class RewardProgram; }
+namespace grove::reward::score { class Scorer; }
 
 namespace grove::project {
 
@@ -26,13 +27,30 @@ struct RunReward {
   std::shared_ptr<reward::RewardProgram> program;
   std::shared_ptr<reward::CombinedReward> combined;  // what envs and planners call
   int version = 1;
+  bool vision = false;       // a scorer feeds R_V
+};
+
+// What the vision term needs from outside the engine: frames for clip/chat scorers
+// (render/ provides them), or a ready scorer (tests, the studio).
+struct VisionDeps {
+  reward::FrameSource* frames = nullptr;
+  std::shared_ptr<reward::score::Scorer> scorer;  // wins over [scorer] when set
 };
 
 // Throws ProjectError when the author refuses or fails (the message carries the
-// author's words and, for the offline author, the nearest supported phrasings).
-// run_dir may be empty (nothing saved).
+// author's words and, for the offline author, the nearest supported phrasings), or
+// when [scorer] is enabled but its model is missing (the message names the
+// `grove models install` command). run_dir may be empty (nothing saved).
 RunReward setup_reward(const Project& project, const model::ModelSpec& spec,
-                       const std::string& run_dir, RunObserver* observer);
+                       const std::string& run_dir, RunObserver* observer, const VisionDeps& vision = {});
+
+// The regeneration rule fired (seed 000 C.1): ask the author again and compile the
+// new program as version old.version + 1 (saved in the run folder). The language
+// term of old.combined is not touched: the caller swaps it in between iterations.
+// The offline author is deterministic, so it answers with the same program; the
+// provenance says so.
+RunReward regenerate_reward(const Project& project, const model::ModelSpec& spec, const std::string& run_dir,
+                            const RunReward& old);
 
 // Writes run_dir/reward/program_vN.py and program_vN.json for reward.version.
 void save_reward_version(const RunReward& reward, const std::string& run_dir);

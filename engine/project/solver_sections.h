@@ -55,10 +55,9 @@ struct LlmSection {
 struct ScorerSection {
   bool enabled = false;  // no CLIP weights ship with grove: opt in after `grove models install`
   reward::score::ScorerConfig config;
-  double rate_hz = 2.0;  // how often the vision score is refreshed during a run
+  // R_V is computed on every reward evaluation; pose2clip is the fast path (no rendering).
   template <class V> void visit(V& v) {
-    v.field("enabled", enabled, "use a vision-language scorer for R_V");
-    v.field("rate_hz", rate_hz, "vision score refresh rate during a run");
+    v.field("enabled", enabled, "use a vision-language scorer for R_V (scored every step)");
     config.visit(v);
   }
 };

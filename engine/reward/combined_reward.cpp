@@ -1,5 +1,7 @@
 #include "engine/reward/combined_reward.h"
 
+#include <cmath>
+
 namespace grove::reward {
 
 CombinedReward::CombinedReward(std::shared_ptr<env::BatchReward> language, RewardWeights weights,
@@ -18,6 +20,19 @@ void CombinedReward::set_vision_scores(std::vector<float> v) {
   std::lock_guard<std::mutex> l(mu_);
   vision_ = std::move(v);
 }
+void CombinedReward::set_vision(std::shared_ptr<env::BatchReward> vision) {
+  std::lock_guard<std::mutex> l(mu_);
+  vision_reward_ = std::move(vision);
+}
+
+double CombinedReward::take_vision_mean() {
+  std::lock_guard<std::mutex> l(mu_);
+  double m = vision_count_ > 0 ? vision_sum_ / static_cast<double>(vision_count_) : std::nan("");
+  vision_sum_ = 0.0;
+  vision_count_ = 0;
+  return m;
+}
+
 void CombinedReward::set_assist(std::vector<float> v) {
   std::lock_guard<std::mutex> l(mu_);
   assist_ = std::move(v);
@@ -38,13 +53,14 @@ std::vector<std::string> CombinedReward::component_names() const {
 }
 
 env::RewardTerms CombinedReward::evaluate(const env::StepBatch& b) {
-  std::shared_ptr<env::BatchReward> lang, task;
+  std::shared_ptr<env::BatchReward> lang, task, vision_reward;
   RewardWeights w;
   std::vector<float> vision, assist;
   {
     std::lock_guard<std::mutex> l(mu_);
     lang = language_;
     task = task_;
+    vision_reward = vision_reward_;
     w = weights_;
     vision = vision_;
     assist = assist_;
@@ -60,6 +76,7 @@ env::RewardTerms CombinedReward::evaluate(const env::StepBatch& b) {
   if (lang) lt = lang->evaluate(b);
   std::vector<float> rl = fit(lt.total), rv = fit(vision), rt(n, 0.0f), ra = fit(assist);
   if (task) rt = fit(task->evaluate(b).total);
+  if (vision_reward) rv = fit(vision_reward->evaluate(b).total);
   for (size_t i = 0; i < n; ++i)
     out.total[i] = static_cast<float>(w.language * rl[i] + w.vision * rv[i] + w.task * rt[i] - w.assist * ra[i]);
   out.names = {"language", "vision", "task", "assist"};
@@ -70,6 +87,10 @@ env::RewardTerms CombinedReward::evaluate(const env::StepBatch& b) {
   }
   std::lock_guard<std::mutex> l(mu_);
   last_names_ = out.names;
+  if (vision_reward || !vision.empty()) {
+    for (float v : rv) vision_sum_ += v;
+    vision_count_ += static_cast<int64_t>(n);
+  }
   return out;
 }
 

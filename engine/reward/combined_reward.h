@@ -12,6 +12,7 @@
 #pragma once
 
 #include <memory>
+#include <cstdint>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -37,13 +38,20 @@ class CombinedReward : public env::BatchReward {
   void set_weights(const RewardWeights& w);
   RewardWeights weights() const;
   void set_vision_scores(std::vector<float> per_env);  // size n, or empty for 0
+  // A scorer as R_V, evaluated on every batch (wins over set_vision_scores); null = none.
+  void set_vision(std::shared_ptr<env::BatchReward> vision);
+  // Mean R_V over every env and call since the previous take (the "average R_V across
+  // all parallel environments" of the regeneration rule); NaN when none was computed.
+  double take_vision_mean();
   void set_assist(std::vector<float> per_env);
   void swap_language(std::shared_ptr<env::BatchReward> language);
   int language_version() const;  // increments on every swap
 
  private:
   mutable std::mutex mu_;
-  std::shared_ptr<env::BatchReward> language_, task_;
+  std::shared_ptr<env::BatchReward> language_, task_, vision_reward_;
+  double vision_sum_ = 0.0;
+  int64_t vision_count_ = 0;
   RewardWeights weights_;
   std::vector<float> vision_, assist_;
   std::vector<std::string> last_names_;

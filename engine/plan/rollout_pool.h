@@ -34,14 +34,13 @@ class RolloutPool {
   int threads() const;
   void run(int count, const Job& job);
 
-  // One physics step of a worker's World. While engine/sim leaves every World on
-  // ODE's default, process-wide threading implementation (its job list has no
-  // locks: concurrent dWorldQuickStep calls crash), steps from different workers
-  // are serialised here; kConcurrentWorldSteps turns that off once each World
-  // owns its own implementation (dThreadingAllocateSelfThreadedImplementation +
-  // dWorldSetStepThreadingImplementation in sim/world_build.cpp).
+  // One physics step of a worker's World. Every World owns its ODE threading
+  // implementation (sim/world_build.cpp, see sim/ode_runtime.h), so steps of different
+  // workers run concurrently; kConcurrentWorldSteps = false would serialise them again
+  // (only useful to rule ODE out when chasing a crash). Concurrent steps are valid but not
+  // bit-reproducible (ODE's shared QuickStep generator): the deterministic mode is one thread.
   static sim::Status step(sim::World& world);
-  static constexpr bool kConcurrentWorldSteps = false;
+  static constexpr bool kConcurrentWorldSteps = true;
 
  private:
   struct Impl;

@@ -12,7 +12,20 @@
 //     around its own step, so worlds stepped one after another on one thread are each
 //     reproducible and independent of one another ("deterministic mode"). Worlds stepped
 //     concurrently on several threads race on that generator: results are valid physics but
-//     not bit-reproducible ("parallel mode").
+//     not bit-reproducible ("parallel mode"). The race is harmless otherwise: the generator
+//     is one 32-bit integer (aligned loads/stores, never torn on the supported targets) and
+//     every value it can hold is a valid state, so the worst case is that a World's
+//     constraint order comes from another World's sequence (non-reproducible), never
+//     corrupt memory or non-finite numbers.
+//   - Every World owns its stepping threading implementation (a self-threaded one, allocated
+//     in World::Impl::build and freed after detaching in ~Impl). ODE's default implementation
+//     is one process-wide object with an unlocked job list; sharing it made concurrent
+//     dWorldQuickStep calls of different Worlds crash. Each world also has its own stepper
+//     memory arenas (ODE allocates them per world, from a stateless malloc-based manager),
+//     and collision of the primitive geoms (sphere, capsule, box, cylinder, plane) only
+//     touches the space and geoms of the World being stepped, so different Worlds may be
+//     stepped (and built, and destroyed) on different threads at the same time. One World
+//     must still be used by one thread at a time.
 //   - Debian's ODE keeps one global trimesh collision cache: collisions involving trimesh
 //     geoms are serialised process-wide through trimesh_collision_mutex().
 //

@@ -120,7 +120,13 @@ World::Impl::~Impl() {
   for (dGeomID g : geoms) dGeomDestroy(g);
   if (space) dSpaceDestroy(space);
   for (dTriMeshDataID d : trimesh_data) dGeomTriMeshDataDestroy(d);
-  if (world) dWorldDestroy(world);  // destroys bodies and joints
+  if (world) {
+    // Detach the world's own threading implementation before freeing it (ODE's demos do
+    // the same): the world drops its references to it, then it is released.
+    if (threading) dWorldSetStepThreadingImplementation(world, nullptr, nullptr);
+    dWorldDestroy(world);  // destroys bodies and joints
+  }
+  if (threading) dThreadingFreeImplementation(threading);
 }
 
 void World::Impl::build() {
@@ -133,6 +139,15 @@ void World::Impl::build() {
     if (!std::isfinite(g)) throw std::invalid_argument("World: gravity is not finite");
 
   world = dWorldCreate();
+  // Own threading implementation per World (see world_impl.h): concurrent steps of different
+  // Worlds then share nothing inside ODE's stepper. Memory: every world already has its own
+  // stepper arena context (allocated lazily on the first step from the default malloc-based
+  // manager, which is stateless), so no per-world memory manager is needed.
+  threading = dThreadingAllocateSelfThreadedImplementation();
+  if (!threading) throw std::runtime_error("World: ODE could not allocate a threading implementation");
+  dWorldSetStepThreadingImplementation(world, dThreadingImplementationGetFunctions(threading), threading);
+  // Islands are stepped one after another on the calling thread (no pool is attached anyway).
+  dWorldSetStepIslandsProcessingMaxThreadCount(world, 1);
   dWorldSetGravity(world, s.option.gravity[0], s.option.gravity[1], s.option.gravity[2]);
   dWorldSetQuickStepNumIterations(world, std::max(1, options.solver_iterations));
   dWorldSetERP(world, 0.2);

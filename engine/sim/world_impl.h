@@ -74,6 +74,10 @@ struct World::Impl {
   double h = 0.002;
 
   dWorldID world = nullptr;
+  // This World's own (self-threaded) stepping implementation. ODE's default one is a single
+  // process-wide object whose job list has no locks: two worlds stepped at the same time
+  // on different threads through it corrupt it (crash in ObtainStepperMemArena).
+  dThreadingImplementationID threading = nullptr;
   dSpaceID space = nullptr;
   dJointGroupID contact_group = nullptr;
 

@@ -38,6 +38,7 @@ GROVE_CLI_PART void add_models_command(CLI::App& app);
 GROVE_CLI_PART void add_eval_command(CLI::App& app);
 GROVE_CLI_PART void add_rate_command(CLI::App& app);
 GROVE_CLI_PART void add_reward_command(CLI::App& app);
+GROVE_CLI_PART void add_play_command(CLI::App& app);
 GROVE_CLI_PART void add_list_command(CLI::App& app);
 
 // Benchmarks: subcommands of `grove bench`, each printing JSON (app/cli/bench_<name>.cpp).

@@ -16,7 +16,8 @@ int main(int argc, char** argv) {
   // One line per subcommand (weak while parts land: see commands.h).
   for (auto add : {add_info_command, add_sim_command, add_check_command, add_run_command,
                    add_bench_command, add_render_command, add_score_command, add_models_command,
-                   add_eval_command, add_rate_command, add_reward_command, add_list_command})
+                   add_eval_command, add_rate_command, add_reward_command, add_list_command,
+                   add_play_command})
     if (add) add(app);
   try {
     app.parse(argc, argv);

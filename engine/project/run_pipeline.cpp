@@ -100,6 +100,10 @@ void expert_distance(RunResult& r, bool task_term_is_expert) {
 
 }  // namespace
 
+bool attach_expert_reward(const Project& project, const model::ModelSpec& spec, RunReward& reward) {
+  return attach_expert(project, spec, reward);
+}
+
 eval::SkillCheckModel skill_check_model(const model::ModelSpec& spec) {
   eval::SkillCheckModel m;
   m.info = reward::reward_model_info(spec);

@@ -17,6 +17,7 @@ namespace grove::model { struct ModelSpec; }
 
 #include "engine/eval/skill_checks.h"
 #include "engine/project/project_file.h"
+#include "engine/project/reward_setup.h"
 #include "engine/project/run_observer.h"
 #include "engine/project/run_result.h"
 
@@ -34,6 +35,11 @@ struct RunOptions {
 // Throws ProjectError (bad project, refused instruction, failed solver) with a
 // message naming what was wrong.
 RunResult run_project(const Project& project, const RunOptions& options, RunObserver* observer = nullptr);
+
+// Wraps reward.combined so the instruction's expert reward (bow: the torso-thigh
+// angle score) is logged as its "task" term, as run_project does. Returns false
+// (reward unchanged) when the instruction has no expert for this model.
+bool attach_expert_reward(const Project& project, const model::ModelSpec& spec, RunReward& reward);
 
 // What the skill checks need to know of a model (names, rest pose, head height).
 eval::SkillCheckModel skill_check_model(const model::ModelSpec& spec);

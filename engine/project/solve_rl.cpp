@@ -40,36 +40,54 @@ learn::KeyValues algorithm_config(const Project& p) {
   return learn::to_kv(p.solver.dqn);
 }
 
-// Episodes of the trained policy (deterministic actions); the first is the result video.
-void evaluate_policy(const Project& p, const env::TaskConfig& tc, learn::Algorithm& algo, RunResult& result,
-                     RunObserver* observer) {
+}  // namespace
+
+void evaluate_policy(const Project& p, std::shared_ptr<const model::ModelSpec> spec, RunReward* reward,
+                     learn::Algorithm& algo, int episodes_in, RunResult& result, RunObserver* observer) {
+  env::TaskConfig tc = task_config(p, spec, reward);
   std::unique_ptr<env::Env> e = env::make_task(tc);
   eval::SkillCheckModel info = skill_check_model(e->world().spec());
-  int episodes = std::max(1, p.solver.eval_episodes);
+  int episodes = std::max(1, episodes_in > 0 ? episodes_in : p.solver.eval_episodes);
   int bodies = e->world().body_count();
   std::map<std::string, int> passed;
   std::vector<std::string> order;
-  double return_sum = 0.0;
+  double return_sum = 0.0, length_sum = 0.0;
+  result.checks.clear();
   for (int ep = 0; ep < episodes; ++ep) {
     env::Info info0;
     std::vector<float> obs = e->reset(static_cast<uint64_t>(p.sim.seed) + 100000 + ep, env::ResetOptions{}, &info0);
     std::vector<float> traj = e->world().body_states();
     double ret = 0.0;
+    int steps = 0;
+    bool fell = false;
     NamedValues last_terms;
     for (int step = 0; step < tc.max_steps; ++step) {
       std::vector<float> act = algo.act(obs, 1, true);
       env::StepResult r = e->step(act);
       ret += r.reward;
+      ++steps;
       std::vector<float> s = e->world().body_states();
       traj.insert(traj.end(), s.begin(), s.end());
       last_terms.clear();
       for (const auto& t : r.info.terms) last_terms.emplace_back(t.first, t.second);
       obs = std::move(r.obs);
+      if (r.terminated) fell = true;
       if (r.terminated || r.truncated) break;
     }
     return_sum += ret;
+    length_sum += steps;
     eval::TrajectoryView view{traj.data(), static_cast<int>(traj.size() / (bodies * 13)), bodies, 1.0 / p.sim.control_hz};
     auto checks = eval::run_skill_checks(p.task.instruction, p.task.name, info, view);
+    if (p.task.name == "cartpole") {
+      // Balance: the episode ran to its time limit without the pole falling or the cart leaving the rail.
+      eval::SkillCheck c{"balance"};
+      c.passed = !fell && steps >= tc.max_steps;
+      c.value = steps / p.sim.control_hz;
+      char d[160];
+      std::snprintf(d, sizeof d, "pole up for %.2f s of %.2f s", steps / p.sim.control_hz, tc.max_steps / p.sim.control_hz);
+      c.detail = d;
+      checks.push_back(c);
+    }
     for (const auto& c : checks) {
       if (!passed.count(c.name)) order.push_back(c.name);
       passed[c.name] += c.passed ? 1 : 0;
@@ -90,11 +108,14 @@ void evaluate_policy(const Project& p, const env::TaskConfig& tc, learn::Algorit
     c.value = frac;
     c.passed = frac >= 0.8;
   }
+  result.body_names.clear();
+  for (const auto& b : spec->bodies) result.body_names.push_back(b.name);
+  result.frame_dt = 1.0 / p.sim.control_hz;
+  result.sim_seconds = result.frames * result.frame_dt;
   result.solver_stats.emplace_back("eval_episodes", episodes);
   result.solver_stats.emplace_back("eval_mean_return", return_sum / episodes);
+  result.solver_stats.emplace_back("eval_mean_length", length_sum / episodes);
 }
-
-}  // namespace
 
 void solve_rl(const Project& p, std::shared_ptr<const model::ModelSpec> spec, RunReward* reward,
               const SolveOptions& options, RunResult& result, RunObserver* observer) {
@@ -174,11 +195,7 @@ void solve_rl(const Project& p, std::shared_ptr<const model::ModelSpec> spec, Ru
                          {"steps_per_second", stats->steps_per_second},
                          {"best_smoothed_return", stats->best_smoothed_return},
                          {"mean_assist_nm", stats->assist_magnitude}};
-  result.body_names.clear();
-  for (const auto& b : spec->bodies) result.body_names.push_back(b.name);
-  result.frame_dt = 1.0 / p.sim.control_hz;
-  evaluate_policy(p, tc, trainer.algorithm(), result, observer);
-  result.sim_seconds = result.frames * result.frame_dt;
+  evaluate_policy(p, spec, reward, trainer.algorithm(), 0, result, observer);
 }
 
 }  // namespace grove::project

@@ -15,6 +15,7 @@
 #include "engine/project/run_result.h"
 
 namespace grove::model { struct ModelSpec; }
+namespace grove::learn { class Algorithm; }
 
 namespace grove::project {
 
@@ -29,5 +30,16 @@ void solve_mpc(const Project& project, std::shared_ptr<const model::ModelSpec> s
                const SolveOptions& options, RunResult& result, RunObserver* observer);
 void solve_rl(const Project& project, std::shared_ptr<const model::ModelSpec> spec, RunReward* reward,
               const SolveOptions& options, RunResult& result, RunObserver* observer);
+
+// Evaluation of a trained policy (used by solve_rl after training and by
+// `grove play`): `episodes` episodes (<= 0: solver.eval_episodes) of the project's
+// task with deterministic actions, reset seeds sim.seed + 100000 + episode. Fills
+// result.trajectory / frames / frame_dt / body_names / sim_seconds from the first
+// episode, final_components from its last step, and result.checks with the
+// fraction of episodes that passed each skill check (passed when >= 80%); the
+// cartpole task gets a "balance" check (the pole stayed up for the whole episode).
+// Adds eval_episodes, eval_mean_return and eval_mean_length to solver_stats.
+void evaluate_policy(const Project& project, std::shared_ptr<const model::ModelSpec> spec, RunReward* reward,
+                     learn::Algorithm& algorithm, int episodes, RunResult& result, RunObserver* observer);
 
 }  // namespace grove::project

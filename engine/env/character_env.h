@@ -37,6 +37,7 @@
 #include <vector>
 
 #include "engine/env/env.h"
+#include "engine/env/state_blob.h"
 #include "engine/sim/world.h"
 
 namespace grove::env {
@@ -68,6 +69,12 @@ class CharacterEnv : public Env {
   const sim::World& world() const override { return *world_; }
   sim::World& world() override { return *world_; }
   void fill_batch_row(StepBatch& batch, int row) const override;
+  // World snapshot (bodies, held controls and mode, external loads, contacts, the World's
+  // QuickStep generator), the env RNG, episode step counter, start height and task state.
+  // A blob from another task type, model or config (rates, max_steps, action mode) is
+  // rejected with a std::runtime_error naming the difference.
+  std::string save_state() const override;
+  void load_state(const std::string& state) override;
 
   const CharacterEnvConfig& config() const { return config_; }
   int substeps() const { return substeps_; }
@@ -85,6 +92,9 @@ class CharacterEnv : public Env {
   virtual bool task_terminated() const { return false; }
   virtual int task_obs_dim() const { return 0; }
   virtual void task_obs(float* out) const {}
+  // Mutable task state for save_state()/load_state() (the built-in tasks have none).
+  virtual void task_save_state(StateWriter& out) const {}
+  virtual void task_load_state(StateReader& in) {}
   // The defined pose's dof values (reference angles).
   const std::vector<double>& default_dofs() const { return q0_; }
 

@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -55,6 +56,18 @@ class Env {
   virtual sim::World& world() = 0;
   // Fills row `row` of a StepBatch with this env's current state.
   virtual void fill_batch_row(StepBatch& batch, int row) const = 0;
+  // Everything that determines this env's future transitions (the World snapshot, RNG
+  // state, episode counters, held controls, task state) as an opaque byte string.
+  // load_state() on an env of the same kind, model and config continues bit-identically
+  // (deterministic mode). load_state() throws std::runtime_error on a malformed blob or
+  // one from a different env, leaving the env unchanged. The defaults throw: the env
+  // is not resumable.
+  virtual std::string save_state() const {
+    throw std::runtime_error("this env does not support save_state()");
+  }
+  virtual void load_state(const std::string&) {
+    throw std::runtime_error("this env does not support load_state()");
+  }
 };
 
 // One transition of all N envs. Envs that end are reset automatically (Gymnasium

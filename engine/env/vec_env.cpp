@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "engine/env/state_blob.h"
 #include "engine/sim/ode_runtime.h"
 #include "engine/sim/world.h"
 
@@ -161,6 +162,48 @@ void VecEnv::fill_batch(StepBatch& batch) const {
   if (batch.n != (int)m.envs.size() || batch.bodies != w.body_count() || batch.dofs != w.dof_count())
     batch.resize((int)m.envs.size(), w.body_count(), w.dof_count());
   for (size_t i = 0; i < m.envs.size(); ++i) m.envs[i]->fill_batch_row(batch, (int)i);
+}
+
+std::string VecEnv::save_state() const {
+  const Impl& m = *impl_;
+  StateWriter w("grove.VecEnv", 1);
+  w.u64(m.envs.size());
+  w.u64((uint64_t)m.obs_dim);
+  w.u64((uint64_t)m.act_dim);
+  w.u64(m.seed);
+  for (uint64_t e : m.episode) w.u64(e);
+  for (const auto& e : m.envs) w.str(e->save_state());
+  return w.bytes();
+}
+
+void VecEnv::load_state(const std::string& state) {
+  Impl& m = *impl_;
+  StateReader r(state, "grove.VecEnv", 1, "VecEnv::load_state");
+  const uint64_t n = r.u64(), od = r.u64(), ad = r.u64();
+  if (n != m.envs.size())
+    r.fail("the state holds " + std::to_string(n) + " envs, this VecEnv has " + std::to_string(m.envs.size()));
+  if (od != (uint64_t)m.obs_dim || ad != (uint64_t)m.act_dim)
+    r.fail("the state is for obs/act sizes " + std::to_string(od) + "/" + std::to_string(ad) + ", this VecEnv has " +
+           std::to_string(m.obs_dim) + "/" + std::to_string(m.act_dim));
+  const uint64_t seed = r.u64();
+  std::vector<uint64_t> episode(n);
+  for (uint64_t& e : episode) e = r.u64();
+  std::vector<std::string> parts(n);
+  for (std::string& p : parts) p = r.str();
+  r.finish();
+  sim::ensure_ode_thread();
+  // All or nothing: keep the current states to put back if one env rejects its part.
+  std::vector<std::string> before(n);
+  for (size_t i = 0; i < n; ++i) before[i] = m.envs[i]->save_state();
+  size_t i = 0;
+  try {
+    for (; i < n; ++i) m.envs[i]->load_state(parts[i]);
+  } catch (const std::exception& e) {
+    for (size_t k = 0; k < i; ++k) m.envs[k]->load_state(before[k]);
+    throw std::runtime_error("VecEnv::load_state: env " + std::to_string(i) + ": " + e.what());
+  }
+  m.seed = seed;
+  m.episode = std::move(episode);
 }
 
 }  // namespace grove::env

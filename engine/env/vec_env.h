@@ -41,6 +41,17 @@ class VecEnv {
   // The current state of all envs as one batch (for reward programs, the planner).
   void fill_batch(StepBatch& batch) const;
 
+  // Exact resume: every env's save_state() plus the VecEnv's own state (the reset seed and
+  // the per-env episode counters that choose the autoreset seeds). load_state() into a
+  // VecEnv of the same size, envs and config continues bit-identically in deterministic
+  // mode (parallel mode: valid but not reproducible, like any parallel run). It throws
+  // std::runtime_error on a malformed or mismatched blob and then leaves every env as it
+  // was. Call between step()s (never concurrently with one). Wire it into the trainer with
+  // Trainer::set_env_state_hooks([](VecEnv& e) { return e.save_state(); },
+  //                              [](VecEnv& e, const std::string& s) { e.load_state(s); }).
+  std::string save_state() const;
+  void load_state(const std::string& state);
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -18,64 +18,33 @@
 #include "render/frame_source_gl.h"
 #include "render/image_io.h"
 #include "render/scene.h"
+#include "engine/sim/state_csv.h"
 
 namespace grove::render {
 
 namespace fs = std::filesystem;
 
 Trajectory read_states_csv(const std::string& path, const model::ModelSpec& spec) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument("cannot open states file " + path);
-  const size_t bodies = spec.bodies.size();
-  std::string line;
-  if (!std::getline(in, line)) throw std::invalid_argument(path + ": empty states file");
-  std::vector<std::string> header;
-  {
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) {
-      cell.erase(std::remove_if(cell.begin(), cell.end(), [](char c) { return c == ' ' || c == '\r' || c == '"'; }), cell.end());
-      header.push_back(cell);
-    }
+  // One trajectory format for the whole project: engine/sim/state_csv.h.
+  sim::StateTrajectory st;
+  try {
+    st = sim::read_state_csv(path);
+  } catch (const sim::StateCsvError& e) {
+    throw std::invalid_argument(e.what());
   }
-  int time_col = -1;
-  std::vector<int> data_cols;
-  for (size_t i = 0; i < header.size(); ++i) {
-    std::string h = header[i];
-    std::transform(h.begin(), h.end(), h.begin(), ::tolower);
-    if (h == "time" || h == "t") time_col = int(i);
-    else if (h == "step" || h == "frame" || h == "steps" || h == "index") continue;
-    else data_cols.push_back(int(i));
-  }
-  const size_t width = data_cols.size();
-  if (width != bodies * 13 && width != bodies * 7)
-    throw std::invalid_argument(path + ":1: " + std::to_string(width) + " state columns; model '" + spec.name +
-                                "' needs " + std::to_string(bodies) + " bodies x 13 (or x 7)");
-  const size_t per = width / bodies;
+  if (st.bodies() != static_cast<int>(spec.bodies.size()))
+    throw std::invalid_argument(path + ": " + std::to_string(st.bodies()) + " bodies; model '" + spec.name + "' has " +
+                                std::to_string(spec.bodies.size()));
+  for (int b = 0; b < st.bodies(); ++b)
+    if (st.body_names[b] != spec.bodies[b].name)
+      throw std::invalid_argument(path + ": body " + std::to_string(b) + " is '" + st.body_names[b] + "', model '" +
+                                  spec.name + "' has '" + spec.bodies[b].name + "' there");
+  if (st.frames() == 0) throw std::invalid_argument(path + ": no frames");
   Trajectory t;
-  int lineno = 1;
-  while (std::getline(in, line)) {
-    ++lineno;
-    if (line.empty() || line == "\r") continue;
-    std::vector<double> vals;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) {
-      char* end = nullptr;
-      double v = std::strtod(cell.c_str(), &end);
-      if (end == cell.c_str()) throw std::invalid_argument(path + ":" + std::to_string(lineno) + ": not a number: '" + cell + "'");
-      vals.push_back(v);
-    }
-    if (vals.size() != header.size())
-      throw std::invalid_argument(path + ":" + std::to_string(lineno) + ": " + std::to_string(vals.size()) +
-                                  " values, the header has " + std::to_string(header.size()));
-    std::vector<float> st(bodies * 13, 0.0f);
-    for (size_t b = 0; b < bodies; ++b)
-      for (size_t k = 0; k < per; ++k) st[b * 13 + k] = float(vals[size_t(data_cols[b * per + k])]);
-    t.frames.push_back(std::move(st));
-    if (time_col >= 0) t.times.push_back(vals[size_t(time_col)]);
-  }
-  if (t.frames.empty()) throw std::invalid_argument(path + ": no frames");
+  const size_t stride = spec.bodies.size() * 13;
+  for (int f = 0; f < st.frames(); ++f)
+    t.frames.emplace_back(st.states.begin() + f * stride, st.states.begin() + (f + 1) * stride);
+  t.times = st.times;
   return t;
 }
 

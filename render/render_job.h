@@ -17,9 +17,8 @@ struct Trajectory {
   std::vector<std::vector<float>> frames;
   std::vector<double> times;  // seconds, when the file has them
 };
-// Reads a states CSV: a header row, then one row per frame; columns named time/t/step/frame
-// are bookkeeping, the rest are body states in model order (bodies x 13 values per row, or
-// bodies x 7 with pos + quat only). Throws std::invalid_argument naming file and line.
+// Reads a trajectory CSV (engine/sim/state_csv.h, as `grove sim --out` writes it) and checks
+// its bodies against the model. Throws std::invalid_argument naming file, line and column.
 Trajectory read_states_csv(const std::string& path, const model::ModelSpec& spec);
 
 // "zero" (or "") = the defined pose; otherwise a pose JSON file (engine/model/pose_file.h).

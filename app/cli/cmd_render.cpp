@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "app/cli/commands.h"
+#include "app/cli/progress.h"
 #include "engine/model/model_loader.h"
 #include "engine/project/project_file.h"
 #include "render/camera.h"
@@ -16,6 +17,7 @@
 #include "render/image_io.h"
 #include "render/mannequin_builder.h"
 #include "render/render_job.h"
+#include "render/trajectory_video.h"
 #include "render/video_writer.h"
 
 namespace grove::cli {
@@ -69,13 +71,6 @@ std::string model_path_of(const std::string& target) {
   return target;
 }
 
-void progress_bar(int done, int total) {
-  const int width = 30;
-  const int filled = total ? done * width / total : width;
-  std::cerr << "\r[" << std::string(size_t(filled), '#') << std::string(size_t(width - filled), '.') << "] " << done
-            << "/" << total << std::flush;
-  if (done == total) std::cerr << "\n";
-}
 
 SceneOptions overlay_options(const std::string& list, size_t bodies) {
   SceneOptions o;
@@ -94,7 +89,9 @@ void run_render(const RenderArgs& a) {
   if (!a.batch.empty()) {
     BatchSpec b = load_batch(a.batch);
     if (!a.out.empty() && a.out != "renders") b.out_dir = a.out;
-    BatchResult r = run_batch(b, progress_bar);
+    ProgressBar bar;
+    BatchResult r = run_batch(b, [&](int done, int total) { bar.update("render", done, total); });
+    bar.finish();
     std::cout << r.manifest << "\n";
     std::cerr << "rendered " << r.rendered << ", already done " << r.skipped << "\n";
     return;
@@ -135,27 +132,24 @@ void run_render(const RenderArgs& a) {
       for (const auto& v : views) {
         const std::string base = (fs::path(a.out) / (stem + "_" + to_string(s) + "_" + cam_tag +
                                                      (views.size() > 1 ? "_" + std::to_string(v.view) : ""))).string();
-        VideoWriter video(base + ".mp4", w, h, a.fps);
-        std::vector<SheetCell> sheet;
-        const size_t n = traj.frames.size();
-        const size_t sheet_every = std::max<size_t>(1, (n + 11) / 12);
-        for (size_t f = 0; f < n; f += size_t(a.every)) {
-          const Scene scene = build_scene(spec, traj.frames[f], overlays);
-          const reward::Image img = gl.renderer().render_image(scene, resolve_camera(v.camera, v.view, spec, scene), s, w, h);
-          video.write(img);
-          if (f % sheet_every == 0)
-            sheet.push_back({img, f < traj.times.size() ? "t=" + std::to_string(traj.times[f]).substr(0, 5) + "s" : "#" + std::to_string(f)});
-          progress_bar(int(f / size_t(a.every)) + 1, int((n + size_t(a.every) - 1) / size_t(a.every)));
-        }
-        video.close();
-        const VideoInfo info = probe_video(base + ".mp4");
-        if (info.frames != video.frames() || info.width != w || info.height != h)
-          throw std::runtime_error(base + ".mp4 reads back as " + std::to_string(info.frames) + " frames of " +
-                                   std::to_string(info.width) + "x" + std::to_string(info.height) + ", wrote " +
-                                   std::to_string(video.frames()));
-        write_png(base + "_sheet.png", contact_sheet(sheet, 0, stem + " - " + to_string(s) + " - " + v.label()));
-        std::cout << base << ".mp4 (" << video.codec() << ", " << info.frames << " frames " << w << "x" << h << ")\n"
-                  << base << "_sheet.png\n";
+        TrajectoryVideoRequest rq;
+        rq.style = s;
+        rq.camera = v.camera;
+        rq.view = v.view;
+        rq.width = w, rq.height = h;
+        rq.fps = a.fps;
+        rq.every = a.every;
+        rq.overlays = overlays;
+        rq.video_path = base + ".mp4";
+        rq.sheet_path = base + "_sheet.png";
+        rq.sheet_title = stem + " - " + to_string(s) + " - " + v.label();
+        rq.times = traj.times;
+        ProgressBar bar;
+        const TrajectoryVideo out = render_trajectory_video(
+            gl, spec, traj.frames, rq, [&](int done, int total) { bar.update("video", done, total); });
+        bar.finish();
+        std::cout << out.video_path << " (" << out.codec << ", " << out.frames << " frames " << w << "x" << h << ")\n"
+                  << out.sheet_path << "\n";
       }
     return;
   }

@@ -3,6 +3,8 @@
 // bad input. GROVE_UPDATE_GOLDEN=1 rewrites the golden PNGs instead of comparing.
 #include <gtest/gtest.h>
 
+#include "engine/sim/state_csv.h"
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -127,16 +129,12 @@ TEST(Video, Mp4WrittenAndReadBack) {
   // A trajectory CSV in the states layout (time + bodies x 13), rendered to MP4.
   const fs::path csv = dir / "states.csv";
   {
-    std::ofstream out(csv);
-    out << "time";
-    for (size_t b = 0; b < spec.bodies.size(); ++b)
-      for (int k = 0; k < 13; ++k) out << "," << spec.bodies[b].name << "_" << k;
-    out << "\n";
-    for (int f = 0; f < 24; ++f) {
-      out << f / 30.0;
-      for (float v : test_pose(spec, f)) out << "," << v;
-      out << "\n";
-    }
+    // Written the way `grove sim --out` writes it (engine/sim/state_csv.h).
+    std::vector<std::string> names;
+    for (const auto& b : spec.bodies) names.push_back(b.name);
+    grove::sim::StateCsvWriter out(csv.string(), names);
+    for (int f = 0; f < 24; ++f) out.write(f, f / 30.0, test_pose(spec, f).data());
+    out.close();
   }
   const Trajectory traj = read_states_csv(csv.string(), spec);
   ASSERT_EQ(traj.frames.size(), 24u);

@@ -56,12 +56,13 @@ struct BenchArgs {
   long long steps = 20000;
   int envs = 4;
   std::string mujoco_model = "/usr/share/mujoco/model/humanoid/humanoid.xml";
+  int fast_iterations = 10;
 };
 
 // Raw World stepping; mean number of bodies in contact per step.
 ordered_json bench_world(std::shared_ptr<const model::ModelSpec> spec, long long steps,
-                         sim::ControlMode mode) {
-  sim::World w(spec);
+                         sim::ControlMode mode, sim::WorldOptions options = {}) {
+  sim::World w(spec, options);
   std::vector<double> ctrl(w.actuator_count(), 0.0);
   if (mode == sim::ControlMode::Position) {
     std::vector<double> q = w.dof_positions();
@@ -86,6 +87,7 @@ ordered_json bench_world(std::shared_ptr<const model::ModelSpec> spec, long long
           {"cpu_seconds", cpu},
           {"steps_per_cpu_second", steps / cpu},
           {"timestep", spec->option.timestep},
+          {"solver_iterations", options.solver_iterations},
           {"bodies_in_contact_mean", contact_sum / ((steps + 15) / 16)},
           {"final_root_height", z},
           {"diverged", w.status() == sim::Status::Diverged}};
@@ -115,6 +117,20 @@ ordered_json bench_env(long long physics_steps) {
           {"final_root_height", e->world().body_states()[2]}};
 }
 
+double process_cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + 1e-6 * u.ru_utime.tv_usec + u.ru_stime.tv_sec + 1e-6 * u.ru_stime.tv_usec;
+}
+
+// 1-, 5- and 15-minute load averages (empty when /proc/loadavg is unreadable).
+std::vector<double> load_average() {
+  std::ifstream f("/proc/loadavg");
+  double a = 0, b = 0, c = 0;
+  if (!(f >> a >> b >> c)) return {};
+  return {a, b, c};
+}
+
 ordered_json bench_vec(int envs, int workers, long long physics_steps) {
   auto factory = [](int) {
     env::TaskConfig c;
@@ -131,13 +147,19 @@ ordered_json bench_vec(int envs, int workers, long long physics_steps) {
   const int sub = dynamic_cast<env::CharacterEnv&>(vec.env(0)).substeps();
   const long long rounds = std::max(1LL, physics_steps / sub / envs);
   std::vector<float> act((size_t)envs * vec.act_dim(), 0.0f);
+  vec.step(act);  // warm-up: workers started, first-step allocations done
   const auto t0 = Clock::now();
+  const double c0 = process_cpu_seconds();
   for (long long i = 0; i < rounds; ++i) vec.step(act);
-  const double t = seconds_since(t0);
+  const double t = seconds_since(t0), cpu = process_cpu_seconds() - c0;
+  const double steps = (double)rounds * envs * sub;
   return {{"envs", envs},
           {"workers", workers},
           {"seconds", t},
-          {"physics_steps_per_second", rounds * envs * sub / t}};
+          {"cpu_seconds", cpu},
+          {"cpu_utilization", cpu / t},  // ideal: = workers on an idle machine
+          {"physics_steps_per_second", steps / t},
+          {"physics_steps_per_cpu_second", steps / cpu}};
 }
 
 // Runs `mujoco-testspeed FILE NSTEP 1 0 0` and parses its steps/s and contacts per step.
@@ -182,9 +204,20 @@ void run_bench(const BenchArgs& a) {
   sim::OdeThreadScope ode;
   ordered_json j;
   j["benchmark"] = "physics";
-  j["note"] = "single-threaded unless stated; ODE QuickStep 20 iterations. *_per_second are wall "
-              "clock (what mujoco-testspeed reports too); *_per_cpu_second use the thread's CPU "
-              "time and stay meaningful when the machine is busy";
+  j["note"] = "single-threaded unless stated. *_per_second are wall clock (what mujoco-testspeed "
+              "reports too); *_per_cpu_second use CPU time and stay meaningful when the machine is busy";
+  {
+    sim::WorldOptions d;
+    j["settings"] = {{"solver", "ODE dWorldQuickStep (SOR)"},
+                     {"solver_iterations_default", d.solver_iterations},
+                     {"solver_iterations_fast", a.fast_iterations},
+                     {"space", "dSimpleSpace (all pairs; < 30 geoms)"},
+                     {"max_contacts_per_geom_pair", 4},
+                     {"threading", "one self-threaded ODE implementation per World"},
+                     {"quaternion_canonicalisation", "every step (exact snapshot/restore)"},
+                     {"ode_configuration", sim::ode_configuration()}};
+  }
+  j["loadavg"] = load_average();
   auto h15 = std::make_shared<const model::ModelSpec>(
       model::load_model(env::resolve_model_path("models/humanoid15.xml")));
   auto h15_120 = std::make_shared<model::ModelSpec>(*h15);
@@ -202,14 +235,22 @@ void run_bench(const BenchArgs& a) {
     mj["scenario"] = "starts standing in its defined pose, zero controls, collapses onto the floor "
                      "(testspeed's scenario); contacts active";
     mj["ode"] = bench_world(spec, a.steps, sim::ControlMode::Torque);
+    // The same scenario with fewer QuickStep iterations (MuJoCo's Newton solver converges in a
+    // few iterations; ODE's SOR sweep count is the main cost). Reported separately, with the
+    // outcome (final root height, bodies in contact) to compare against the default.
+    sim::WorldOptions fast;
+    fast.solver_iterations = a.fast_iterations;
+    mj["ode_fast"] = bench_world(spec, a.steps, sim::ControlMode::Torque, fast);
     if (have_program("mujoco-testspeed")) {
       mj["mujoco"] = bench_mujoco(a.mujoco_model, a.steps);
       if (mj["mujoco"].value("available", false)) {
         mj["ratio_ode_over_mujoco"] =
             mj["ode"]["steps_per_second"].get<double>() / mj["mujoco"]["steps_per_second"].get<double>();
-        if (mj["mujoco"].contains("steps_per_cpu_second"))
-          mj["ratio_ode_over_mujoco_cpu"] = mj["ode"]["steps_per_cpu_second"].get<double>() /
-                                            mj["mujoco"]["steps_per_cpu_second"].get<double>();
+        if (mj["mujoco"].contains("steps_per_cpu_second")) {
+          const double mcpu = mj["mujoco"]["steps_per_cpu_second"].get<double>();
+          mj["ratio_ode_over_mujoco_cpu"] = mj["ode"]["steps_per_cpu_second"].get<double>() / mcpu;
+          mj["ratio_ode_fast_over_mujoco_cpu"] = mj["ode_fast"]["steps_per_cpu_second"].get<double>() / mcpu;
+        }
       }
     } else {
       mj["mujoco"] = {{"available", false}, {"reason", "mujoco-testspeed not installed (libmujoco-samples)"}};
@@ -221,12 +262,32 @@ void run_bench(const BenchArgs& a) {
   j["mujoco_humanoid"] = mj;
 
   ordered_json v;
+  const std::vector<double> load_before = load_average();
   v["one_worker"] = bench_vec(a.envs, 1, a.steps);
   v["two_workers"] = bench_vec(a.envs, 2, a.steps);
+  const std::vector<double> load_after = load_average();
+  // Wall-clock ratio: the real speed-up, meaningful only on an otherwise idle machine.
   v["ratio"] = v["two_workers"]["physics_steps_per_second"].get<double>() /
                v["one_worker"]["physics_steps_per_second"].get<double>();
+  // CPU-time ratio: ~1.0 when parallel mode adds no per-step overhead (the speed-up an idle
+  // machine would show is then ~ the worker count); robust against other load.
+  v["cpu_efficiency_ratio"] = v["two_workers"]["physics_steps_per_cpu_second"].get<double>() /
+                              v["one_worker"]["physics_steps_per_cpu_second"].get<double>();
   v["target_ratio"] = 1.7;
-  v["hardware_threads"] = std::thread::hardware_concurrency();
+  const unsigned hw = std::thread::hardware_concurrency();
+  v["hardware_threads"] = hw;
+  v["loadavg_before"] = load_before;
+  v["loadavg_after"] = load_after;
+  // Our own run adds up to 2 to the 1-minute load; more than that means other work.
+  if (!load_before.empty() && load_before[0] > std::max(0.5, (double)hw - 1.5)) {
+    v["machine_loaded"] = true;
+    v["load_note"] = "1-minute load average " + std::to_string(load_before[0]) + " on " + std::to_string(hw) +
+                     " hardware threads before the run: other processes compete for the cores, so the "
+                     "wall-clock ratio understates the scaling; see cpu_efficiency_ratio and "
+                     "two_workers.cpu_utilization";
+  } else {
+    v["machine_loaded"] = false;
+  }
   j["vecenv_scaling"] = v;
   std::cout << j.dump(2) << std::endl;
 }
@@ -242,6 +303,9 @@ void add_bench_physics(CLI::App& bench) {
   cmd->add_option("--envs", args->envs, "envs for the VecEnv scaling run (default 4)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--mujoco-model", args->mujoco_model, "the MuJoCo model to compare on");
+  cmd->add_option("--fast-iterations", args->fast_iterations,
+                  "QuickStep iterations of the 'ode_fast' humanoid.xml run (default 10)")
+      ->check(CLI::PositiveNumber);
   cmd->callback([args] { run_bench(*args); });
 }
 

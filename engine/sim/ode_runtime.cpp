@@ -112,6 +112,12 @@ long ode_message_count() {
 unsigned long ode_random_seed() { return dRandGetSeed(); }
 void set_ode_random_seed(unsigned long seed) { dRandSetSeed(seed); }
 
+std::string ode_configuration() {
+  ode_init();
+  const char* c = dGetConfiguration();
+  return c ? c : "";
+}
+
 std::mutex& trimesh_collision_mutex() { return runtime().trimesh; }
 
 }  // namespace grove::sim

@@ -86,6 +86,9 @@ long ode_message_count();
 unsigned long ode_random_seed();
 void set_ode_random_seed(unsigned long seed);
 
+// ODE's build configuration string (dGetConfiguration), for benchmark reports.
+std::string ode_configuration();
+
 // Held around collision detection of worlds that contain trimesh geoms.
 std::mutex& trimesh_collision_mutex();
 

@@ -26,6 +26,11 @@ struct ViewportUi {
   int want_width = 0, want_height = 0;
   unsigned texture = 0;          // the last rendered viewport image (GL texture name)
   int tex_width = 0, tex_height = 0;
+  bool flip_v = false;           // true when the texture's rows are bottom-up (GL framebuffer)
+  // Where the panel placed the image this frame (window pixels, top-left origin); the app
+  // blits the texture there under the UI instead of sampling it (much cheaper in software GL).
+  bool blit = true;
+  float image_x = 0, image_y = 0, image_w = 0, image_h = 0;  // image_w 0: not shown
   std::string render_status;     // "" or why the viewport cannot render
   double render_ms = 0.0;
 };

@@ -59,6 +59,7 @@ void ViewportPanel(const studio::ViewportView& view, const studio::PreviewView& 
   ImGui::TextDisabled("%s  t=%.2f s  %.1f ms", view.source.c_str(), sim.sim_time, ui.render_ms);
 
   // ---- image ----
+  ui.image_w = 0;
   ImVec2 avail = ImGui::GetContentRegionAvail();
   ui.want_width = std::max(2, static_cast<int>(avail.x) & ~1);
   ui.want_height = std::max(2, static_cast<int>(avail.y) & ~1);
@@ -74,11 +75,23 @@ void ViewportPanel(const studio::ViewportView& view, const studio::PreviewView& 
     ImGui::TextDisabled(view.spec ? "rendering..." : "no model: open a project");
     return;
   }
-  // The texture holds GL rows bottom-up: flip v.
-  ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(ui.texture)),
-               ImVec2(static_cast<float>(ui.tex_width), static_cast<float>(ui.tex_height)),
-               ImVec2(0, 1), ImVec2(1, 0));
-  if (!ImGui::IsItemHovered()) return;
+  ImVec2 size(static_cast<float>(ui.tex_width), static_cast<float>(ui.tex_height));
+  if (ui.blit) {
+    // The app copies the image here under the UI; this only reserves the space (and gets
+    // the hover for the mouse).
+    ImVec2 p = ImGui::GetCursorScreenPos();
+    ui.image_x = p.x;
+    ui.image_y = p.y;
+    ui.image_w = size.x;
+    ui.image_h = size.y;
+    ImGui::InvisibleButton("##viewport_image", size,
+                           ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+                               ImGuiButtonFlags_MouseButtonMiddle);
+  } else {
+    ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(ui.texture)), size,
+                 ImVec2(0, ui.flip_v ? 1.0f : 0.0f), ImVec2(1, ui.flip_v ? 0.0f : 1.0f));
+  }
+  if (!ImGui::IsItemHovered() && !ImGui::IsItemActive()) return;
   // ---- mouse: orbit (left), pan (right / middle), zoom (wheel) ----
   ImGuiIO& io = ImGui::GetIO();
   if (ImGui::IsMouseDragging(ImGuiMouseButton_Left) || ImGui::IsMouseDragging(ImGuiMouseButton_Right) ||

@@ -57,6 +57,7 @@ struct ViewStyle { std::string style = "sim"; };    // sim | studio
 struct ViewOverlay { std::string name; bool on = true; };  // skeleton | contacts | com
 struct ViewCamera { std::string name = "free"; };   // free | track | a model camera
 struct Quit {};
+struct MeasureFrames {};                            // restart the --report frame statistics here
 struct LogMessage { std::string text; };
 
 using Command =
@@ -64,7 +65,7 @@ using Command =
                  Author, SetProgram, SetWeight, SetPreview, PreviewSettings, SimControl, SimSpeed,
                  TrainSettings, TrainStart, TrainControl, PlayBest, CompareStyles, RecordVideo,
                  ContactSheet, RenderBatch, Screenshot, ViewStyle, ViewOverlay, ViewCamera, Quit,
-                 LogMessage>;
+                 MeasureFrames, LogMessage>;
 
 // A short human-readable name ("open", "weight", ...), for logs and errors.
 std::string command_name(const Command& c);

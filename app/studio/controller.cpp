@@ -292,6 +292,7 @@ struct Controller::Impl {
   void on(const ViewOverlay&) {}
   void on(const ViewCamera&) {}
   void on(const Quit&) {}
+  void on(const MeasureFrames&) {}
 
   void require_project() const {
     if (!have_project) throw std::runtime_error("no project open (open one or create a new one)");

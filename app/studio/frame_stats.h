@@ -11,13 +11,17 @@ struct FrameSummary {
   int warmup = 0;        // frames ignored at the start (window mapping, font atlas, first upload)
   double mean_ms = 0, p50_ms = 0, p95_ms = 0, p99_ms = 0, max_ms = 0, min_ms = 0;
   double fps = 0;        // frames / wall time over the measured frames
+  // CPU time of the UI thread per frame (CLOCK_THREAD_CPUTIME_ID): what a frame costs when
+  // the thread has a core to itself; wall times also include waiting for the CPU.
+  double cpu_mean_ms = 0, cpu_p95_ms = 0;
+  double cpu_bound_fps = 0;  // 1000 / cpu_mean_ms
 };
 
 class FrameStats {
  public:
   explicit FrameStats(int warmup = 10) : warmup_(warmup) {}
-  // Records one frame's duration in seconds.
-  void add(double seconds);
+  // Records one frame's wall duration in seconds (and its UI-thread CPU seconds, if >= 0).
+  void add(double seconds, double cpu_seconds = -1.0);
   int count() const { return static_cast<int>(times_.size()); }
   FrameSummary summary() const;
 
@@ -25,7 +29,11 @@ class FrameStats {
   int warmup_;
   int seen_ = 0;
   std::vector<double> times_;
+  std::vector<double> cpu_;
 };
+
+// CPU seconds the calling thread has used so far.
+double thread_cpu_seconds();
 
 // The percentile (0..100) of `values` by linear interpolation; 0 for an empty list.
 double percentile(std::vector<double> values, double p);

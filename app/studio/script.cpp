@@ -47,7 +47,7 @@ bool on_off(const std::string& w) {
 const char* kKnown =
     "open, new, save, instruction, author, program, test-connection, preview, rollouts, horizon, "
     "realtime, sim, speed, weight, train, train-start, wait, style, overlay, camera, screenshot, "
-    "video, sheet, compare-styles, render-batch, log, quit";
+    "video, sheet, compare-styles, render-batch, measure, log, quit";
 
 // One line (without comment) -> a step. Throws std::invalid_argument with the reason.
 ScriptStep parse_line(const std::string& text) {
@@ -170,6 +170,9 @@ ScriptStep parse_line(const std::string& text) {
     st.command = RenderBatch{};
   } else if (verb == "log") {
     st.command = LogMessage{rest};
+  } else if (verb == "measure") {
+    want(0, 0, "measure");
+    st.command = MeasureFrames{};
   } else if (verb == "quit") {
     want(0, 0, "quit");
     st.command = Quit{};

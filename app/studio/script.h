@@ -12,6 +12,7 @@
 //   wait SECONDS                   let the studio run (frames keep drawing)
 //   style sim|studio   overlay skeleton|contacts|com on|off   camera free|track|NAME
 //   screenshot PATH    video PATH [SECONDS]   sheet PATH   compare-styles   render-batch
+//   measure            restart the --report frame statistics (benchmarks: after set-up)
 //   log TEXT           quit
 //
 // Every line waits until its command is finished (or failed) before the next one starts.

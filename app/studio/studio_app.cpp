@@ -63,7 +63,8 @@ void Layout(int w, int h, const StudioState& st, UiState& ui, Commands& cmds) {
 
   place(left, menu, cw, h - menu - logh);
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(4, 4));
-  if (ImGui::Begin("Viewport", nullptr, fixed | ImGuiWindowFlags_NoScrollbar))
+  // No background: the viewport image is blitted under the UI (ViewportRenderer::blit).
+  if (ImGui::Begin("Viewport", nullptr, fixed | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoBackground))
     panels::ViewportPanel(st.viewport, st.preview, ui.viewport, &cmds);
   ImGui::End();
   ImGui::PopStyleVar();
@@ -144,7 +145,7 @@ int run_studio(const AppOptions& opt) {
   Controller controller(copt);
   if (!settings_warning.empty()) controller.log(Level::Warning, settings_warning);
   controller.log(Level::Info, "GL: " + window->gl_renderer());
-  ViewportRenderer viewport(window->context(), window->gl());
+  ViewportRenderer viewport(window->gl());
   Commands cmds;
   if (!opt.project.empty()) cmds.push(OpenProject{opt.project});
 
@@ -160,6 +161,7 @@ int run_studio(const AppOptions& opt) {
   int exit_code = 0;
   const auto t0 = Clock::now();
   auto last = t0;
+  double last_cpu = thread_cpu_seconds();
   int frame = 0;
 
   while (true) {
@@ -199,6 +201,10 @@ int run_studio(const AppOptions& opt) {
         if (v->name == "com") ui.viewport.com = v->on;
       }
       if (auto* v = std::get_if<ViewCamera>(&q.command)) ui.viewport.camera = v->name;
+      if (std::holds_alternative<MeasureFrames>(q.command)) {
+        stats = FrameStats(0);
+        controller.log(Level::Info, "frame statistics restarted");
+      }
       if (std::holds_alternative<Quit>(q.command) && !quitting) {
         quitting = true;
         quit_started = Clock::now();
@@ -227,7 +233,8 @@ int run_studio(const AppOptions& opt) {
     }
     viewport.render(st.viewport, ui.viewport);
     UploadCompare(window->gl(), st.scoring, ui.scoring);
-    window->end_frame();
+    const int fb_h = window->height();
+    window->end_frame([&] { viewport.blit(ui.viewport, fb_h); });
     if (pending_shot) {
       int w = 0, h = 0;
       reward::Image img;
@@ -248,8 +255,10 @@ int run_studio(const AppOptions& opt) {
     window->swap();
 
     auto t = Clock::now();
-    stats.add(std::chrono::duration<double>(t - last).count());
+    double cpu = thread_cpu_seconds();
+    stats.add(std::chrono::duration<double>(t - last).count(), cpu - last_cpu);
     last = t;
+    last_cpu = cpu;
     ++frame;
     if (opt.frames > 0 && frame >= opt.frames && !quitting) {
       quitting = true;

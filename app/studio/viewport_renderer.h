@@ -1,36 +1,56 @@
-// ViewportRenderer: draws the viewport's scene through the shared render::GlRenderer into a
-// texture the Viewport panel shows. Runs on the UI thread (it owns the window's GL context)
-// and re-renders only when the picture would change (new body states, camera, style, size).
+// ViewportRenderer: the viewport's scene through the shared render::GlRenderer, drawn on a
+// worker thread with its own headless GL context (render::create_offscreen_context), so a
+// slow frame (studio style on a software rasteriser: shadows, MSAA) never stalls the UI.
+// The UI thread hands it the newest request (cheap) and uploads each finished image into
+// a window texture the Viewport panel shows.
 #pragma once
 
+#include <condition_variable>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "app/panels/panels.h"
 #include "app/studio/studio_state.h"
 
-namespace grove::render { class GlRenderer; class GlContext; struct GlApi; struct Scene; struct CameraPose; }
+namespace grove::render { struct GlApi; }
 
 namespace grove::studio {
 
 class ViewportRenderer {
  public:
-  ViewportRenderer(render::GlContext& context, const render::GlApi& gl);
+  explicit ViewportRenderer(const render::GlApi& window_gl);
   ~ViewportRenderer();
-  // Updates ui.texture / tex size / render_status / render_ms.
+  ViewportRenderer(const ViewportRenderer&) = delete;
+  ViewportRenderer& operator=(const ViewportRenderer&) = delete;
+  // UI thread, once a frame: queues a new picture when something visible changed, and
+  // uploads the latest finished one. Updates ui.texture / tex size / render_status / render_ms.
   void render(const ViewportView& view, panels::ViewportUi& ui);
-  std::string status() const { return status_; }
+  // Copies the image into the bound window framebuffer at the rect the panel reserved
+  // (call under the UI: Window::end_frame's underlay). fb_h flips to GL's bottom-up rows.
+  void blit(const panels::ViewportUi& ui, int fb_h);
 
  private:
-  bool ensure_target(int w, int h);
-  render::GlContext& context_;
+  struct Request;
+  struct Result;
+  void run();
+
   const render::GlApi& gl_;
-  std::unique_ptr<render::GlRenderer> renderer_;
-  std::string status_;       // the renderer could not start
-  std::string frame_error_;  // the last frame failed (bad states, missing asset)
-  unsigned fbo_ = 0, tex_ = 0;
-  int w_ = 0, h_ = 0;
+  unsigned tex_ = 0;
+  unsigned read_fbo_ = 0;  // tex_ as a read framebuffer, for blit()
   std::string last_key_;
+  uint64_t uploaded_ = 0;
+
+  std::mutex mu_;
+  std::condition_variable cv_;
+  std::unique_ptr<Request> pending_;   // newest request, replaced by newer ones
+  std::unique_ptr<Result> done_;       // newest finished image
+  uint64_t next_id_ = 0;
+  bool stop_ = false;
+  std::string status_;                 // the worker could not start
+  std::thread worker_;
 };
 
 }  // namespace grove::studio

@@ -2,6 +2,7 @@
 // render::GlContext implementation the shared renderer draws through.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -42,7 +43,9 @@ class Window {
   bool should_close() const;
   void cancel_close();
   void begin_frame();   // poll events, new ImGui frame
-  void end_frame();     // ImGui render into the back buffer (does not swap)
+  // ImGui render into the back buffer (does not swap). `underlay` draws first (after the
+  // clear), under the UI: the viewport image is blitted there (a copy, no shading).
+  void end_frame(const std::function<void()>& underlay = {});
   void swap();
   // Framebuffer size in pixels.
   int width() const;

@@ -144,3 +144,27 @@ TEST(StudioSession, FramesReportHasFrameTimes) {
     EXPECT_NE(report.find(key), std::string::npos) << key << " missing in " << report;
   fs::remove_all(dir);
 }
+
+// Closing while training (a script `quit` takes the same path as the window's close
+// button): the studio stops the run, which writes a checkpoint, and exits 0.
+TEST(StudioSession, QuitWhileTrainingStopsWithCheckpoint) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb)";
+  fs::path dir = session_dir("quit");
+  auto qs = grove::project::load_project(std::string(GROVE_SOURCE_DIR) + "/projects/quickstart.toml");
+  qs.model.path = qs.resolve(qs.model.path);
+  qs.output.dir = (dir / "runs").string();
+  grove::project::save_project(qs, (dir / "quickstart.toml").string());
+  Session s = run_script("quit",
+                         "open " + (dir / "quickstart.toml").string() + "\n"
+                         "author offline\n"
+                         "train-start 0\n"
+                         "wait 2\n"
+                         "quit\n");
+  ASSERT_EQ(s.rc, 0) << s.output;
+  fs::path ckpt = s.dir / "runs" / "studio-quickstart" / "checkpoints";
+  ASSERT_TRUE(fs::exists(ckpt)) << ckpt;
+  bool latest = false;
+  for (auto& e : fs::directory_iterator(ckpt)) latest |= e.path().filename().string().rfind("latest", 0) == 0;
+  EXPECT_TRUE(latest) << "no latest checkpoint in " << ckpt;
+  fs::remove_all(s.dir);
+}

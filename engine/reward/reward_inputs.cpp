@@ -1,5 +1,7 @@
 #include "engine/reward/reward_inputs.h"
 
+#include "engine/model/kinematics.h"
+
 #include <cmath>
 #include <sstream>
 
@@ -15,39 +17,17 @@ int RewardModelInfo::body_index(const std::string& n) const {
 
 namespace {
 using V3 = std::array<double, 3>;
-using Q4 = std::array<double, 4>;  // w x y z
-Q4 qmul(const Q4& a, const Q4& b) {
-  return {a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
-          a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
-          a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
-          a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]};
-}
-V3 qrot(const Q4& q, const V3& v) {
-  Q4 p{0, v[0], v[1], v[2]};
-  Q4 c{q[0], -q[1], -q[2], -q[3]};
-  Q4 r = qmul(qmul(q, p), c);
-  return {r[1], r[2], r[3]};
-}
 }  // namespace
 
 RewardModelInfo reward_model_info(const model::ModelSpec& spec) {
   RewardModelInfo info;
   info.name = spec.name;
-  std::vector<Q4> wq(spec.bodies.size());
+  // The defined pose through the model's own forward kinematics (joints at their ref values).
+  const std::vector<float> rest = model::forward_kinematics(spec, model::default_dof_positions(spec));
   for (size_t i = 0; i < spec.bodies.size(); ++i) {
-    const auto& b = spec.bodies[i];
-    info.body_names.push_back(b.name);
-    info.body_parents.push_back(b.parent);
-    Q4 q{b.quat[0], b.quat[1], b.quat[2], b.quat[3]};
-    if (b.parent < 0) {
-      info.rest_pos.push_back({b.pos[0], b.pos[1], b.pos[2]});
-      wq[i] = q;
-    } else {
-      V3 off = qrot(wq[b.parent], {b.pos[0], b.pos[1], b.pos[2]});
-      const V3& pp = info.rest_pos[b.parent];
-      info.rest_pos.push_back({pp[0] + off[0], pp[1] + off[1], pp[2] + off[2]});
-      wq[i] = qmul(wq[b.parent], q);
-    }
+    info.body_names.push_back(spec.bodies[i].name);
+    info.body_parents.push_back(spec.bodies[i].parent);
+    info.rest_pos.push_back({rest[i * 13], rest[i * 13 + 1], rest[i * 13 + 2]});
   }
   // Dofs in sim/world.h order: hinge/slide 1, ball 3 (x/y/z), free and fixed none.
   for (const auto& j : spec.joints) {

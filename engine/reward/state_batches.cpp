@@ -1,5 +1,7 @@
 #include "engine/reward/state_batches.h"
 
+#include "engine/model/spatial.h"
+
 #include <cmath>
 #include <random>
 
@@ -8,16 +10,9 @@ namespace grove::reward {
 namespace {
 using V3 = std::array<double, 3>;
 using Q4 = std::array<double, 4>;  // w x y z
-Q4 qmul(const Q4& a, const Q4& b) {
-  return {a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
-          a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
-          a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
-          a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]};
-}
-V3 qrot(const Q4& q, const V3& v) {
-  Q4 r = qmul(qmul(q, {0, v[0], v[1], v[2]}), {q[0], -q[1], -q[2], -q[3]});
-  return {r[1], r[2], r[3]};
-}
+// Quaternion helpers shared with the model importers (engine/model/spatial.h).
+Q4 qmul(const Q4& a, const Q4& b) { return model::qmul(a, b); }
+V3 qrot(const Q4& q, const V3& v) { return model::qrotate(q, v); }
 Q4 from_rotvec(const V3& v) {
   double a = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
   if (a < 1e-12) return {1, 0, 0, 0};

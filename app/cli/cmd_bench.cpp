@@ -13,7 +13,7 @@ void add_bench_command(CLI::App& app) {
   bench->require_subcommand(1);
   for (auto add : {add_bench_physics, add_bench_render, add_bench_reward, add_bench_mpc,
                    add_bench_learn, add_bench_score})
-    if (add) add(*bench);
+    add(*bench);
 }
 
 }  // namespace grove::cli

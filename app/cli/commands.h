@@ -23,30 +23,27 @@ struct CliError : std::runtime_error {
   int code;
 };
 
-// Each subcommand file defines one of these. While the tree is built in parallel,
-// GROVE_CLI_PART marks them weak so `grove` links with the commands that exist;
-// main.cpp registers the ones present. (Made strong once every command has landed.)
-#define GROVE_CLI_PART __attribute__((weak))
-GROVE_CLI_PART void add_info_command(CLI::App& app);
-GROVE_CLI_PART void add_sim_command(CLI::App& app);
-GROVE_CLI_PART void add_check_command(CLI::App& app);
-GROVE_CLI_PART void add_run_command(CLI::App& app);
-GROVE_CLI_PART void add_bench_command(CLI::App& app);
-GROVE_CLI_PART void add_render_command(CLI::App& app);
-GROVE_CLI_PART void add_score_command(CLI::App& app);
-GROVE_CLI_PART void add_models_command(CLI::App& app);
-GROVE_CLI_PART void add_eval_command(CLI::App& app);
-GROVE_CLI_PART void add_rate_command(CLI::App& app);
-GROVE_CLI_PART void add_reward_command(CLI::App& app);
-GROVE_CLI_PART void add_play_command(CLI::App& app);
-GROVE_CLI_PART void add_list_command(CLI::App& app);
+// Each subcommand file defines one of these; main.cpp registers them in help order.
+void add_info_command(CLI::App& app);
+void add_sim_command(CLI::App& app);
+void add_check_command(CLI::App& app);
+void add_run_command(CLI::App& app);
+void add_bench_command(CLI::App& app);
+void add_render_command(CLI::App& app);
+void add_score_command(CLI::App& app);
+void add_models_command(CLI::App& app);
+void add_eval_command(CLI::App& app);
+void add_rate_command(CLI::App& app);
+void add_reward_command(CLI::App& app);
+void add_play_command(CLI::App& app);
+void add_list_command(CLI::App& app);
 
 // Benchmarks: subcommands of `grove bench`, each printing JSON (app/cli/bench_<name>.cpp).
-GROVE_CLI_PART void add_bench_physics(CLI::App& bench);
-GROVE_CLI_PART void add_bench_render(CLI::App& bench);
-GROVE_CLI_PART void add_bench_reward(CLI::App& bench);
-GROVE_CLI_PART void add_bench_mpc(CLI::App& bench);
-GROVE_CLI_PART void add_bench_learn(CLI::App& bench);
-GROVE_CLI_PART void add_bench_score(CLI::App& bench);
+void add_bench_physics(CLI::App& bench);
+void add_bench_render(CLI::App& bench);
+void add_bench_reward(CLI::App& bench);
+void add_bench_mpc(CLI::App& bench);
+void add_bench_learn(CLI::App& bench);
+void add_bench_score(CLI::App& bench);
 
 }  // namespace grove::cli

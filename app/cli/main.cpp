@@ -13,12 +13,12 @@ int main(int argc, char** argv) {
       "Exit codes: 0 ok, 1 failure, 2 usage error, 3 invalid input file, 4 resource unavailable.\n"
       "Run 'grove SUBCOMMAND --help' for each subcommand's options.");
   using namespace grove::cli;
-  // One line per subcommand (weak while parts land: see commands.h).
+  // One entry per subcommand file, in the order `grove --help` lists them.
   for (auto add : {add_info_command, add_sim_command, add_check_command, add_run_command,
                    add_bench_command, add_render_command, add_score_command, add_models_command,
                    add_eval_command, add_rate_command, add_reward_command, add_list_command,
                    add_play_command})
-    if (add) add(app);
+    add(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

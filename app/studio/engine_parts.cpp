@@ -70,6 +70,7 @@ void Parts::open_project(const project::Project& p, StudioState& st) {
 }
 
 void Parts::close_project(StudioState& st) {
+  stop_play();
   stop_training(true);
   poll_training(st);
   stop_preview();
@@ -111,6 +112,7 @@ void Parts::poll(StudioState& st) {
 }
 
 void Parts::shutdown(StudioState& st) {
+  stop_play();
   stop_training(true);
   poll_training(st);
   stop_preview();

@@ -105,6 +105,16 @@ class Parts : public EngineParts {
   int train_target_ = 0;
   size_t trainer_messages_ = 0;  // trainer messages already logged
 
+  // Play best: the best checkpoint's policy acting in one env of the task, on its own
+  // thread, paced to real time; the viewport shows it (parts_training.cpp).
+  std::thread play_;
+  std::atomic<bool> play_stop_{false};
+  std::mutex play_mu_;
+  std::vector<float> play_states_;
+  uint64_t play_version_ = 0, play_seen_ = 0;
+  std::string play_error_;
+  void stop_play();
+
   // Scoring and off-screen frames.
   std::unique_ptr<render::GlFrameSource> frames_;
   std::unique_ptr<reward::score::Scorer> scorer_;

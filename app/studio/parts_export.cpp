@@ -14,6 +14,7 @@
 #include "engine/learn/trainer.h"
 #include "engine/plan/preview.h"
 #include "engine/reward/score/scorer.h"
+#include "engine/sim/state_csv.h"
 #include "render/contact_sheet.h"
 #include "render/frame_source_gl.h"
 #include "render/image_io.h"
@@ -43,6 +44,7 @@ std::unique_ptr<EngineParts> make_engine_parts(LogFn log) { return std::make_uni
 Parts::Parts(LogFn log) : log_(std::move(log)) {}
 
 Parts::~Parts() {
+  stop_play();
   if (batch_.joinable()) batch_.join();
 }
 
@@ -200,13 +202,11 @@ void Parts::render_batch(const project::Project& p, StudioState& st) {
   fs::path out = fs::path(p.resolve(p.output.dir)) / ("studio-" + p.name) / "renders";
   fs::create_directories(out);
   {
-    std::ofstream csv(out / "current_states.csv");
-    csv << "time";
-    size_t n = st.viewport.body_states.size();
-    for (size_t i = 0; i < n; ++i) csv << ",s" << i;
-    csv << "\n0";
-    for (float v : st.viewport.body_states) csv << "," << v;
-    csv << "\n";
+    std::vector<std::string> names;
+    for (const auto& b : spec_->bodies) names.push_back(b.name);
+    sim::StateCsvWriter csv((out / "current_states.csv").string(), names);
+    csv.write(0, 0.0, st.viewport.body_states.data());
+    csv.close();
   }
   {
     std::ofstream b(out / "batch.toml");

@@ -12,6 +12,7 @@
 namespace grove::studio {
 void Parts::start_preview(StudioState& st) {
   stop_preview();
+  stop_play();
   if (source_.empty()) throw std::runtime_error("no reward yet: author one (or apply a program) first");
   plan::PreviewConfig c;
   c.control_hz = project_.sim.control_hz;

@@ -3,7 +3,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <chrono>
 #include <stdexcept>
+#include <thread>
 
 #include "app/studio/commands.h"
 #include "app/studio/parts.h"
@@ -36,6 +38,7 @@ TrainingView::Phase phase_of(learn::TrainerState s) {
 void Parts::train_start(const project::Project& p, int iterations, StudioState& st) {
   if (source_.empty()) throw std::runtime_error("no reward yet: author one first");
   if (trainer_ && trainer_->running()) throw std::runtime_error("training is already running");
+  stop_play();
   auto& tv = st.training;
   // The project's task through the task registry; every env gets its own program instance
   // (TorchScript modules are used by one thread at a time) behind the studio's weights.
@@ -141,11 +144,78 @@ void Parts::stop_training(bool checkpoint) {
   log_(Level::Info, "training stopped" + std::string(checkpoint ? " (checkpoint written)" : ""));
 }
 
+// The best checkpoint (else the latest) acting deterministically in one env of the task.
 void Parts::play_best(StudioState& st) {
-  throw std::runtime_error("play best: needs the task environment to replay the policy");
+  if (trainer_ && trainer_->running()) {
+    if (train_target_ > 0 && st.training.iteration >= train_target_) trainer_->wait();  // ending by itself
+    else throw std::runtime_error("play best: stop training first");
+  }
+  namespace fs = std::filesystem;
+  fs::path dir = fs::path(st.training.run_dir) / "checkpoints";
+  std::string path;
+  for (const char* name : {"best.ckpt", "latest.ckpt"})
+    if (path.empty() && fs::exists(dir / name)) path = (dir / name).string();
+  if (path.empty()) throw std::runtime_error("play best: no checkpoint in " + dir.string());
+  std::shared_ptr<learn::Algorithm> algo(learn::load_algorithm_from_checkpoint(path).release());
+  stop_play();
+  stop_preview();
+  preview_on_ = false;
+  st.preview.on = false;
+  env::TaskConfig tc;
+  tc.task = project_.task.name;
+  tc.spec = spec_;
+  tc.control_hz = project_.sim.control_hz;
+  tc.physics_hz = project_.sim.physics_hz;
+  tc.max_steps = std::max(1, static_cast<int>(project_.task.episode_seconds * project_.sim.control_hz));
+  tc.upright_assist = project_.assist.upright;
+  tc.reward = make_reward().combined;
+  std::shared_ptr<env::Env> e(env::make_task(tc).release());
+  double dt = 1.0 / project_.sim.control_hz;
+  play_stop_ = false;
+  play_ = std::thread([this, algo, e, dt] {
+    try {
+      env::Info info;
+      std::vector<float> obs = e->reset(static_cast<uint64_t>(project_.sim.seed), env::ResetOptions{false}, &info);
+      auto next = std::chrono::steady_clock::now();
+      while (!play_stop_) {
+        env::StepResult r = e->step(algo->act(obs, 1, true));
+        obs = r.obs;
+        if (r.terminated || r.truncated) obs = e->reset(static_cast<uint64_t>(project_.sim.seed), env::ResetOptions{false}, &info);
+        {
+          std::lock_guard<std::mutex> lock(play_mu_);
+          play_states_ = e->world().body_states();
+          ++play_version_;
+        }
+        next += std::chrono::microseconds(static_cast<int64_t>(dt * 1e6));
+        std::this_thread::sleep_until(next);
+      }
+    } catch (const std::exception& ex) {
+      std::lock_guard<std::mutex> lock(play_mu_);
+      play_error_ = ex.what();
+    }
+  });
+  log_(Level::Info, "playing " + path);
+}
+
+void Parts::stop_play() {
+  play_stop_ = true;
+  if (play_.joinable()) play_.join();
 }
 
 void Parts::poll_training(StudioState& st) {
+  {
+    std::lock_guard<std::mutex> lock(play_mu_);
+    if (play_version_ != play_seen_ && !play_states_.empty()) {
+      play_seen_ = play_version_;
+      st.viewport.body_states = play_states_;
+      st.viewport.source = "policy";
+      ++st.viewport.version;
+    }
+    if (!play_error_.empty()) {
+      log_(Level::Error, "play best: " + play_error_);
+      play_error_.clear();
+    }
+  }
   if (!trainer_) return;
   auto s = trainer_->stats();
   if (!s) return;

@@ -47,7 +47,7 @@ bool on_off(const std::string& w) {
 const char* kKnown =
     "open, new, save, instruction, author, program, test-connection, preview, rollouts, horizon, "
     "realtime, sim, speed, weight, train, train-start, wait, style, overlay, camera, screenshot, "
-    "video, sheet, compare-styles, render-batch, measure, log, quit";
+    "video, sheet, compare-styles, render-batch, play-best, measure, log, quit";
 
 // One line (without comment) -> a step. Throws std::invalid_argument with the reason.
 ScriptStep parse_line(const std::string& text) {
@@ -170,6 +170,9 @@ ScriptStep parse_line(const std::string& text) {
     st.command = RenderBatch{};
   } else if (verb == "log") {
     st.command = LogMessage{rest};
+  } else if (verb == "play-best") {
+    want(0, 0, "play-best");
+    st.command = PlayBest{};
   } else if (verb == "measure") {
     want(0, 0, "measure");
     st.command = MeasureFrames{};
@@ -256,10 +259,13 @@ ScriptRunner::Status ScriptRunner::step(const StudioState& state, const Acks& ac
           fail(s, "training failed: " + t.status);
           return Status::Failed;
         }
-        if (t.phase == P::Running || t.phase == P::Stopping || t.phase == P::Paused) {
-          if (t.iteration < s.train_iterations) return Status::Running;
-        } else if (t.phase == P::Idle) {
-          return Status::Running;  // not started yet
+        // The run has N as its limit: wait until it has ended by itself (its last
+        // checkpoint written), so the next line sees a finished run.
+        if (t.phase == P::Running || t.phase == P::Stopping || t.phase == P::Paused || t.phase == P::Idle)
+          return Status::Running;
+        if (t.iteration < s.train_iterations) {
+          fail(s, "training ended after " + std::to_string(t.iteration) + " iterations: " + t.status);
+          return Status::Failed;
         }
       }
       waiting_ = false;

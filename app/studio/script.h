@@ -9,6 +9,7 @@
 //   weight NAME VALUE
 //   train N                        start training for N iterations and wait for them
 //   train-start N                  start without waiting    train pause|resume|stop
+//   play-best                      the best checkpoint's policy in the viewport
 //   wait SECONDS                   let the studio run (frames keep drawing)
 //   style sim|studio   overlay skeleton|contacts|com on|off   camera free|track|NAME
 //   screenshot PATH    video PATH [SECONDS]   sheet PATH   compare-styles   render-batch

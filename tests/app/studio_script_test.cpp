@@ -109,7 +109,10 @@ TEST(StudioScript, WaitLetsTimePassAndTrainWaitsForIterations) {
   EXPECT_EQ(r.step(st, acks, q, 1.2), ScriptRunner::Status::Running);
   EXPECT_TRUE(q.drain().empty());
   st.training.iteration = 3;
-  EXPECT_EQ(r.step(st, acks, q, 1.3), ScriptRunner::Status::Done);  // quit pushed, script ends
+  EXPECT_EQ(r.step(st, acks, q, 1.3), ScriptRunner::Status::Running);  // still finishing
+  EXPECT_TRUE(q.drain().empty());
+  st.training.phase = TrainingView::Phase::Done;
+  EXPECT_EQ(r.step(st, acks, q, 1.4), ScriptRunner::Status::Done);  // quit pushed, script ends
   EXPECT_TRUE(std::holds_alternative<Quit>(q.drain().at(0).command));
 }
 

@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "engine/env/vec_env.h"
+#include "engine/learn/algorithm_base.h"
 #include "engine/learn/algorithms_internal.h"
 #include "engine/learn/episode_stats.h"
 #include "engine/learn/gae.h"
@@ -25,10 +26,10 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-class Ppo final : public Algorithm {
+class Ppo final : public AlgorithmBase {
  public:
   Ppo(const PpoConfig& c, int obs_dim, int act_dim, uint64_t seed)
-      : cfg_(c), obs_dim_(obs_dim), act_dim_(act_dim), lr_(c.learning_rate) {
+      : AlgorithmBase("ppo", obs_dim, act_dim), cfg_(c), lr_(c.learning_rate) {
     {
       nets::InitGuard guard(seed);
       policy_ = nets::GaussianPolicy(obs_dim, act_dim, c.net.hidden, c.net.activation, c.init_log_std);
@@ -45,17 +46,7 @@ class Ppo final : public Algorithm {
 
   std::string name() const override { return "ppo"; }
   KeyValues config_kv() const override { return to_kv(cfg_); }
-  int obs_dim() const override { return obs_dim_; }
-  int act_dim() const override { return act_dim_; }
-  int64_t iterations() const override { return iter_; }
-  int64_t env_steps() const override { return steps_; }
 
-  void start(env::VecEnv& env, uint64_t seed) override {
-    check_env(env);
-    num_envs_ = env.num_envs();
-    obs_ = env.reset(seed);
-    stats_.reset(num_envs_);
-  }
 
   IterationStats iterate(env::VecEnv& env) override;
 
@@ -110,13 +101,6 @@ class Ppo final : public Algorithm {
   }
 
  private:
-  void check_env(env::VecEnv& env) const {
-    if (env.obs_dim() != obs_dim_ || env.act_dim() != act_dim_)
-      throw std::invalid_argument("ppo: the VecEnv has obs_dim " + std::to_string(env.obs_dim()) + ", act_dim " +
-                                  std::to_string(env.act_dim()) + "; the networks were made for " +
-                                  std::to_string(obs_dim_) + ", " + std::to_string(act_dim_));
-  }
-
   torch::Tensor input(const torch::Tensor& raw) const { return cfg_.normalize_obs ? norm_->normalize(raw) : raw; }
 
   // Value head output <-> returns. With normalize_value the head predicts
@@ -132,7 +116,6 @@ class Ppo final : public Algorithm {
   }
 
   PpoConfig cfg_;
-  int obs_dim_, act_dim_;
   double lr_;
   nets::GaussianPolicy policy_{nullptr};
   nets::Mlp value_{nullptr};
@@ -140,10 +123,6 @@ class Ppo final : public Algorithm {
   nets::RunningNorm value_norm_{nullptr};  // running mean/var of returns (normalize_value)
   std::unique_ptr<torch::optim::Adam> opt_;
   at::Generator gen_, play_gen_;
-  int num_envs_ = 0;
-  int64_t iter_ = 0, steps_ = 0;
-  std::vector<float> obs_;
-  EpisodeStats stats_;
 };
 
 IterationStats Ppo::iterate(env::VecEnv& env) {

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "engine/env/vec_env.h"
+#include "engine/learn/algorithm_base.h"
 #include "engine/learn/algorithms_internal.h"
 #include "engine/learn/episode_stats.h"
 #include "engine/learn/networks.h"
@@ -19,10 +20,10 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-class Sac final : public Algorithm {
+class Sac final : public AlgorithmBase {
  public:
   Sac(const SacConfig& c, int obs_dim, int act_dim, uint64_t seed)
-      : cfg_(c), obs_dim_(obs_dim), act_dim_(act_dim), replay_(c.replay_capacity, obs_dim, act_dim),
+      : AlgorithmBase("sac", obs_dim, act_dim), cfg_(c), replay_(c.replay_capacity, obs_dim, act_dim),
         rng_(seed ^ 0x5ac5ac5ac5ac5acull) {
     {
       nets::InitGuard guard(seed);
@@ -51,18 +52,7 @@ class Sac final : public Algorithm {
 
   std::string name() const override { return "sac"; }
   KeyValues config_kv() const override { return to_kv(cfg_); }
-  int obs_dim() const override { return obs_dim_; }
-  int act_dim() const override { return act_dim_; }
-  int64_t iterations() const override { return iter_; }
-  int64_t env_steps() const override { return steps_; }
 
-  void start(env::VecEnv& env, uint64_t seed) override {
-    if (env.obs_dim() != obs_dim_ || env.act_dim() != act_dim_)
-      throw std::invalid_argument("sac: the VecEnv's dims differ from the networks'");
-    num_envs_ = env.num_envs();
-    obs_ = env.reset(seed);
-    stats_.reset(num_envs_);
-  }
 
   IterationStats iterate(env::VecEnv& env) override;
 
@@ -158,7 +148,6 @@ class Sac final : public Algorithm {
   }
 
   SacConfig cfg_;
-  int obs_dim_, act_dim_;
   nets::Mlp actor_{nullptr}, q1_{nullptr}, q2_{nullptr}, q1_target_{nullptr}, q2_target_{nullptr};
   nets::RunningNorm norm_{nullptr};
   torch::Tensor log_alpha_;
@@ -167,10 +156,7 @@ class Sac final : public Algorithm {
   at::Generator gen_, play_gen_;
   ReplayBuffer replay_;
   std::mt19937_64 rng_;
-  int num_envs_ = 0;
-  int64_t iter_ = 0, steps_ = 0, grad_steps_ = 0;
-  std::vector<float> obs_;
-  EpisodeStats stats_;
+  int64_t grad_steps_ = 0;
 };
 
 IterationStats Sac::iterate(env::VecEnv& env) {

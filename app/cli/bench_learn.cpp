@@ -119,7 +119,14 @@ void run(const LearnArgs& a) {
   out["ppo"] = ppo;
   double s1 = ppo[0]["collect_steps_per_s"].get<double>(), s2 = ppo[1]["collect_steps_per_s"].get<double>();
   out["collect_speedup_2_workers"] = s1 > 0 ? s2 / s1 : 0.0;
-  if (!a.no_mpc) out["mpc"] = bench_mpc(env::resolve_model_path(a.model), a.mpc_seconds);
+  if (!a.no_mpc) {
+    // The PPO numbers are kept when the MPC half cannot run (e.g. no reward sandbox).
+    try {
+      out["mpc"] = bench_mpc(env::resolve_model_path(a.model), a.mpc_seconds);
+    } catch (const std::exception& e) {
+      out["mpc"] = {{"error", e.what()}};
+    }
+  }
   out["loadavg_after"] = loadavg();
   std::cout << out.dump(2) << std::endl;
 }

@@ -146,6 +146,10 @@ void solve_rl(const Project& p, std::shared_ptr<const model::ModelSpec> spec, Ru
   to.reward_weights = {{"language", p.reward.w_language}, {"vision", p.reward.w_vision},
                        {"task", p.reward.w_task}, {"assist", p.reward.w_assist}};
   learn::Trainer trainer(std::move(algo), std::move(vec), to);
+  // Exact resume: the VecEnv's complete state (worlds, task RNGs, episode counters,
+  // autoreset seeds) travels in every checkpoint.
+  trainer.set_env_state_hooks([](env::VecEnv& e) { return e.save_state(); },
+                              [](env::VecEnv& e, const std::string& s) { e.load_state(s); });
   if (reward && reward->combined) {
     std::shared_ptr<reward::CombinedReward> combined = reward->combined;
     trainer.set_weights_hook([combined](const std::map<std::string, double>& w) {

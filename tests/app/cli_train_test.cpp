@@ -1,0 +1,214 @@
+// grove train / --resume / play through the binary (GROVE_CLI) on the cartpole DQN
+// project: resume continues the iteration counter, kill -9 then --resume works,
+// corrupt checkpoints are rejected with a clear message and the previous good one
+// is used, and deterministic mode repeats its metrics.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
+
+#include "tests/app/cli_test_util.h"
+
+using namespace grove::clitest;
+
+namespace {
+
+// A fast cartpole DQN project: a checkpoint every iteration, small warm-up.
+fs::path fast_dqn(const fs::path& dir) {
+  return project_copy("cartpole_dqn", dir,
+                      {{"checkpoint_every = 10", "checkpoint_every = 1"},
+                       {"eval_episodes = 5", "eval_episodes = 1"},
+                       {"warmup_steps = 500", "warmup_steps = 128"}});
+}
+
+std::string train(const fs::path& project, const fs::path& out, int iterations, const std::string& extra = "") {
+  return "train '" + project.string() + "' -q --no-video --iterations " + std::to_string(iterations) + " --out '" +
+         out.string() + "' " + extra;
+}
+
+// Column `name` of metrics.csv as text.
+std::vector<std::string> column(const fs::path& csv, const std::string& name) {
+  std::vector<std::string> out;
+  std::ifstream in(csv);
+  std::string line;
+  int idx = -1;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    for (std::string c; std::getline(s, c, ',');) cells.push_back(c);
+    if (idx < 0) {
+      for (size_t i = 0; i < cells.size(); ++i)
+        if (cells[i] == name) idx = static_cast<int>(i);
+      if (idx < 0) return out;
+      continue;
+    }
+    if (idx < static_cast<int>(cells.size())) out.push_back(cells[idx]);
+  }
+  return out;
+}
+
+// grove train exits 1 when a skill check of the (short) training failed: still a finished run.
+::testing::AssertionResult finished(const CliResult& r) {
+  if ((r.code == 0 || r.code == 1) && r.output.find("  run:") != std::string::npos)
+    return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "exit " << r.code << "\n" << r.output;
+}
+
+void flip_byte(const fs::path& p, size_t from_end) {
+  std::string bytes = read_text(p);
+  ASSERT_GT(bytes.size(), from_end);
+  bytes[bytes.size() - from_end] ^= 0x5a;
+  write_text(p, bytes);
+}
+
+}  // namespace
+
+TEST(CliTrain, ResumeContinuesTheIterationCounter) {
+  fs::path dir = temp_dir("train");
+  fs::path proj = fast_dqn(dir);
+  CliResult a = run_grove(train(proj, dir / "runs", 3));
+  ASSERT_TRUE(finished(a));
+  fs::path run = only_run(dir / "runs");
+  ASSERT_TRUE(fs::exists(run / "checkpoints/latest.ckpt")) << a.output;
+  EXPECT_EQ(column(run / "metrics.csv", "iteration"), (std::vector<std::string>{"1", "2", "3"}));
+
+  CliResult b = run_grove(train(proj, dir / "runs", 6, "--resume '" + run.string() + "'"));
+  ASSERT_TRUE(finished(b));
+  EXPECT_NE(b.output.find("resumed from"), std::string::npos) << b.output;
+  EXPECT_NE(b.output.find("at iteration 3"), std::string::npos) << b.output;
+  EXPECT_EQ(column(run / "metrics.csv", "iteration"), (std::vector<std::string>{"1", "2", "3", "4", "5", "6"}));
+  auto steps = column(run / "metrics.csv", "env_steps");
+  ASSERT_EQ(steps.size(), 6u);
+  EXPECT_EQ(std::stoll(steps[5]), 6 * std::stoll(steps[0]));  // 4 envs x 32 steps per iteration
+  EXPECT_TRUE(fs::exists(run / "report.json"));
+
+  // grove play on the run: its best (else latest) checkpoint, evaluation, the balance check.
+  CliResult p = run_grove("play '" + run.string() + "' -q --episodes 2");
+  EXPECT_TRUE(p.code == 0 || p.code == 1) << p.output;
+  EXPECT_NE(p.output.find("eval_mean_return"), std::string::npos) << p.output;
+  EXPECT_NE(p.output.find("balance"), std::string::npos) << p.output;
+  CliResult v = run_grove("play '" + (run / "checkpoints/latest.ckpt").string() + "' -q --episodes 1 --video --out '" +
+                      (dir / "play").string() + "'");
+  EXPECT_TRUE(v.code == 0 || v.code == 1) << v.output;
+  EXPECT_TRUE(fs::exists(dir / "play/report.json")) << v.output;
+  EXPECT_TRUE(fs::exists(dir / "play/plots/return.png")) << v.output;
+  fs::remove_all(dir);
+}
+
+TEST(CliTrain, CorruptCheckpointsAreRejectedAndThePreviousOneUsed) {
+  fs::path dir = temp_dir("corrupt");
+  fs::path proj = fast_dqn(dir);
+  CliResult a = run_grove(train(proj, dir / "runs", 4));
+  ASSERT_TRUE(finished(a));
+  fs::path run = only_run(dir / "runs");
+  fs::path latest = run / "checkpoints/latest.ckpt", prev = run / "checkpoints/latest.prev.ckpt";
+  ASSERT_TRUE(fs::exists(latest) && fs::exists(prev));
+
+  // A flipped byte in the payload: the SHA-256 manifest catches it.
+  flip_byte(latest, 100);
+  CliResult b = run_grove(train(proj, dir / "runs", 6, "--resume '" + run.string() + "'"));
+  ASSERT_TRUE(finished(b));
+  EXPECT_NE(b.output.find(latest.string()), std::string::npos) << b.output;
+  EXPECT_NE(b.output.find("resumed from"), std::string::npos) << b.output;
+  EXPECT_NE(b.output.find("latest.prev.ckpt at iteration"), std::string::npos) << b.output;
+  EXPECT_EQ(column(run / "metrics.csv", "iteration").size(), 6u);
+
+  // A truncated file (a crash mid-write outside the atomic writer).
+  std::string bytes = read_text(latest);
+  write_text(latest, bytes.substr(0, bytes.size() / 2));
+  CliResult c = run_grove(train(proj, dir / "runs", 7, "--resume '" + run.string() + "'"));
+  ASSERT_TRUE(finished(c));
+  EXPECT_NE(c.output.find(latest.string()), std::string::npos) << c.output;
+  EXPECT_NE(c.output.find("latest.prev.ckpt at iteration"), std::string::npos) << c.output;
+
+  // grove play names the corrupt file and falls back.
+  flip_byte(latest, 50);
+  CliResult p = run_grove("play '" + latest.string() + "' -q --episodes 1");
+  EXPECT_TRUE(p.code == 0 || p.code == 1) << p.output;
+  EXPECT_NE(p.output.find("rejected checkpoint"), std::string::npos) << p.output;
+  EXPECT_NE(p.output.find(latest.string()), std::string::npos) << p.output;
+  EXPECT_NE(p.output.find("eval_mean_return"), std::string::npos) << p.output;
+  fs::remove_all(dir);
+}
+
+TEST(CliTrain, KillNineDuringTrainingThenResume) {
+  fs::path dir = temp_dir("kill");
+  fs::path proj = fast_dqn(dir);
+  fs::path runs = dir / "runs";
+  fs::create_directories(runs);
+  pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::chdir(source_root().c_str());
+    FILE* devnull = std::fopen("/dev/null", "w");
+    if (devnull) ::dup2(fileno(devnull), 1), ::dup2(fileno(devnull), 2);
+    ::execl(GROVE_CLI, GROVE_CLI, "train", proj.c_str(), "-q", "--no-video", "--iterations", "100000", "--out",
+            runs.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Wait for the first checkpoint, then a little more training, then SIGKILL.
+  fs::path run;
+  auto t0 = std::chrono::steady_clock::now();
+  bool have = false;
+  while (std::chrono::steady_clock::now() - t0 < std::chrono::seconds(90)) {
+    for (const auto& e : fs::directory_iterator(runs))
+      if (fs::exists(e.path() / "checkpoints/latest.prev.ckpt")) run = e.path(), have = true;
+    if (have) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(have) << "no checkpoint within 90 s";
+  ASSERT_TRUE(WIFSIGNALED(status));
+  size_t rows_at_kill = column(run / "metrics.csv", "iteration").size();
+  ASSERT_GE(rows_at_kill, 2u);
+
+  int target = static_cast<int>(rows_at_kill) + 3;
+  CliResult b = run_grove(train(proj, runs, target, "--resume '" + run.string() + "'"));
+  ASSERT_TRUE(finished(b));
+  EXPECT_NE(b.output.find("resumed from"), std::string::npos) << b.output;
+  auto it = column(run / "metrics.csv", "iteration");
+  ASSERT_EQ(it.size(), static_cast<size_t>(target));
+  for (int i = 0; i < target; ++i) EXPECT_EQ(it[i], std::to_string(i + 1));
+  // No temp file of the killed writer survives the next start.
+  for (const auto& e : fs::directory_iterator(run / "checkpoints"))
+    EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
+  fs::remove_all(dir);
+}
+
+TEST(CliTrain, DeterministicModeRepeatsItsMetrics) {
+  fs::path dir = temp_dir("det");
+  fs::path proj = fast_dqn(dir);
+  ASSERT_TRUE(finished(run_grove(train(proj, dir / "a", 5))));
+  ASSERT_TRUE(finished(run_grove(train(proj, dir / "b", 5))));
+  auto a = deterministic_metrics(only_run(dir / "a") / "metrics.csv");
+  auto b = deterministic_metrics(only_run(dir / "b") / "metrics.csv");
+  ASSERT_EQ(a.size(), 5u);
+  EXPECT_EQ(a, b);
+  fs::remove_all(dir);
+}
+
+// Needs exact env restore in checkpoints (VecEnv::save_state/load_state wired into
+// solve_rl through Trainer::set_env_state_hooks).
+TEST(CliTrain, ResumedRunEndsWithTheUninterruptedRunsMetrics) {
+  fs::path dir = temp_dir("exact");
+  fs::path proj = fast_dqn(dir);
+  ASSERT_TRUE(finished(run_grove(train(proj, dir / "straight", 6))));
+  ASSERT_TRUE(finished(run_grove(train(proj, dir / "split", 3))));
+  fs::path split = only_run(dir / "split");
+  CliResult r = run_grove(train(proj, dir / "split", 6, "--resume '" + split.string() + "'"));
+  ASSERT_TRUE(finished(r));
+  EXPECT_EQ(r.output.find("not bit-exact"), std::string::npos) << r.output;
+  auto a = deterministic_metrics(only_run(dir / "straight") / "metrics.csv");
+  auto b = deterministic_metrics(split / "metrics.csv");
+  ASSERT_EQ(a.size(), 6u);
+  EXPECT_EQ(a, b);
+  fs::remove_all(dir);
+}

@@ -193,6 +193,19 @@ ordered_json bench_mujoco(const std::string& file, long long steps) {
   if (std::regex_search(out, m, std::regex("Contacts per step\\s*:\\s*([0-9.]+)")))
     j["contacts_per_step"] = std::stod(m[1]);
   if (std::regex_search(out, m, std::regex("dt = ([0-9.]+)"))) j["timestep"] = std::stod(m[1]);
+  // The same command with one step: its CPU time is loading and compiling the model, which
+  // the per-step figure below leaves out (the fair comparison with ODE's stepping loop).
+  if (child_cpu > 0) {
+    getrusage(RUSAGE_CHILDREN, &before);
+    const std::string once = "mujoco-testspeed '" + file + "' 1 1 0 0 >/dev/null 2>&1";
+    if (std::system(once.c_str()) == 0) {
+      getrusage(RUSAGE_CHILDREN, &after);
+      const double load_cpu = secs(after.ru_utime) - secs(before.ru_utime) + secs(after.ru_stime) -
+                              secs(before.ru_stime);
+      j["load_cpu_seconds"] = load_cpu;
+      if (child_cpu - load_cpu > 0) j["steps_per_cpu_second_excluding_load"] = steps / (child_cpu - load_cpu);
+    }
+  }
   return j;
 }
 
@@ -250,6 +263,12 @@ void run_bench(const BenchArgs& a) {
           const double mcpu = mj["mujoco"]["steps_per_cpu_second"].get<double>();
           mj["ratio_ode_over_mujoco_cpu"] = mj["ode"]["steps_per_cpu_second"].get<double>() / mcpu;
           mj["ratio_ode_fast_over_mujoco_cpu"] = mj["ode_fast"]["steps_per_cpu_second"].get<double>() / mcpu;
+        }
+        if (mj["mujoco"].contains("steps_per_cpu_second_excluding_load")) {
+          const double mcpu = mj["mujoco"]["steps_per_cpu_second_excluding_load"].get<double>();
+          mj["ratio_ode_over_mujoco_cpu_excluding_load"] = mj["ode"]["steps_per_cpu_second"].get<double>() / mcpu;
+          mj["ratio_ode_fast_over_mujoco_cpu_excluding_load"] =
+              mj["ode_fast"]["steps_per_cpu_second"].get<double>() / mcpu;
         }
       }
     } else {

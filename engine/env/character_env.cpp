@@ -1,5 +1,7 @@
 #include "engine/env/character_env.h"
 
+#include "engine/sim/upright_assist.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -132,27 +134,7 @@ std::vector<float> CharacterEnv::reset(uint64_t seed, const ResetOptions& option
 model::Vec3 CharacterEnv::assist_torque() const {
   std::vector<float> s(world_->body_count() * sim::kBodyStateWidth);
   world_->body_states(s.data());
-  const double x = s[3], y = s[4], z = s[5], w = s[6];
-  // Root z axis in the world: third column of R(q).
-  const double ux = 2 * (x * z + w * y), uy = 2 * (y * z - w * x), uz = 1 - 2 * (x * x + y * y);
-  // Tilt axis = up_body x z_world, |axis| = sin(tilt).
-  double ax = uy, ay = -ux;
-  double sn = std::sqrt(ax * ax + ay * ay);
-  double tilt = std::atan2(sn, uz);
-  double tx = 0, ty = 0;
-  if (sn > 1e-9) {
-    tx = config_.assist_kp * tilt * ax / sn;
-    ty = config_.assist_kp * tilt * ay / sn;
-  }
-  // Damp roll/pitch rates only (yaw is the character's business).
-  tx -= config_.assist_kd * s[10];
-  ty -= config_.assist_kd * s[11];
-  double n = std::sqrt(tx * tx + ty * ty);
-  if (n > config_.assist_max && n > 0) {
-    tx *= config_.assist_max / n;
-    ty *= config_.assist_max / n;
-  }
-  return {tx, ty, 0.0};
+  return sim::upright_assist_torque(s.data(), {config_.assist_kp, config_.assist_kd, config_.assist_max});
 }
 
 StepResult CharacterEnv::step(const std::vector<float>& action) {

@@ -37,6 +37,7 @@
 #include <vector>
 
 #include "engine/env/env.h"
+#include "engine/sim/upright_assist.h"
 #include "engine/env/state_blob.h"
 #include "engine/sim/world.h"
 
@@ -50,9 +51,9 @@ struct CharacterEnvConfig {
   int max_steps = 300;         // control steps per episode (truncation)
   ActionMode action_mode = ActionMode::PdTargets;
   bool upright_assist = false;
-  double assist_kp = 300.0;    // N m / rad
-  double assist_kd = 30.0;     // N m s / rad
-  double assist_max = 150.0;   // N m
+  double assist_kp = sim::UprightAssistGains{}.kp;    // N m / rad (defaults: sim/upright_assist.h)
+  double assist_kd = sim::UprightAssistGains{}.kd;    // N m s / rad
+  double assist_max = sim::UprightAssistGains{}.max;  // N m
   double init_noise = 0.02;    // rad (or m): uniform perturbation of the dofs at reset (randomize)
   sim::WorldOptions world;
 };

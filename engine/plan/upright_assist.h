@@ -9,15 +9,16 @@
 // stay honest.
 #pragma once
 
+#include "engine/sim/upright_assist.h"
 #include "engine/sim/world.h"
 
 namespace grove::plan {
 
 struct UprightAssistConfig {
   bool enabled = false;
-  double kp = 300.0;   // N m / rad
-  double kd = 30.0;    // N m s / rad
-  double max = 150.0;  // N m, bound on |tau|
+  double kp = sim::UprightAssistGains{}.kp;    // N m / rad (defaults: sim/upright_assist.h)
+  double kd = sim::UprightAssistGains{}.kd;    // N m s / rad
+  double max = sim::UprightAssistGains{}.max;  // N m, bound on |tau|
   int body = 0;        // the body pushed upright (0 = the root)
 
   template <class V> void visit(V& v) {

@@ -7,6 +7,7 @@
 #include "engine/learn/trainer.h"
 #include "engine/model/model_spec.h"
 #include "engine/project/run_pipeline.h"
+#include "engine/project/regeneration_driver.h"
 #include "engine/project/solvers.h"
 #include "engine/reward/combined_reward.h"
 #include "engine/reward/reward_inputs.h"
@@ -161,16 +162,25 @@ void solve_rl(const Project& p, std::shared_ptr<const model::ModelSpec> spec, Ru
       combined->set_weights(rw);
     });
   }
-  if (observer) {
-    int64_t total = to.max_iterations;
-    trainer.set_iteration_hook([observer, total](const learn::TrainerStats& s) {
-      char detail[160];
-      std::snprintf(detail, sizeof detail, "it %lld/%lld return %.3f %.0f steps/s",
-                    static_cast<long long>(s.iteration), static_cast<long long>(total), s.mean_episode_return,
-                    s.steps_per_second);
-      observer->progress("train", double(s.iteration) / double(total), detail);
-    });
+  // Seed 000 C.1: with a vision scorer, a falling R_V makes the author write a new
+  // program, swapped in between iterations.
+  std::unique_ptr<RegenerationDriver> regen;
+  if (reward && reward->vision && p.reward.regenerate) {
+    regen = std::make_unique<RegenerationDriver>(p, *spec, options.run_dir, reward);
+    trainer.set_reward_swap_hook([&regen](const std::string& source) { return regen->install(source); });
   }
+  int64_t total = to.max_iterations;
+  trainer.set_iteration_hook([observer, total, &regen, &trainer](const learn::TrainerStats& s) {
+    if (regen) {
+      std::string source = regen->after_iteration();
+      if (!source.empty()) trainer.swap_reward_program(source);
+    }
+    if (!observer) return;
+    char detail[160];
+    std::snprintf(detail, sizeof detail, "it %lld/%lld return %.3f %.0f steps/s", static_cast<long long>(s.iteration),
+                  static_cast<long long>(total), s.mean_episode_return, s.steps_per_second);
+    observer->progress("train", double(s.iteration) / double(total), detail);
+  });
   if (options.resume) {
     std::string report;
     bool resumed = trainer.resume(&report);
@@ -182,6 +192,13 @@ void solve_rl(const Project& p, std::shared_ptr<const model::ModelSpec> spec, Ru
   std::shared_ptr<const learn::TrainerStats> stats = trainer.stats();
   if (stats->state == learn::TrainerState::Failed) throw ProjectError("training failed: " + stats->error);
   for (const auto& m : stats->messages) result.messages.push_back(m);
+  if (regen)
+    for (const auto& m : regen->messages()) result.messages.push_back(m);
+  if (reward && reward->version > 1) {
+    result.reward_versions = reward->version;
+    result.reward_source = reward->source;
+    result.reward_provenance = reward->provenance;
+  }
   result.curve_x = "iteration";
   for (const auto& h : stats->history) {
     CurvePoint c;

@@ -63,13 +63,16 @@ Session run_script(const std::string& name, const std::string& script, int timeo
   s.dir = fs::temp_directory_path() / ("grove_studio_" + name + "_" + std::to_string(::getpid()));
   fs::create_directories(s.dir);
   std::ofstream(s.dir / "session.txt") << script;
-  std::string cmd = "cd '" + s.dir.string() + "' && timeout " + std::to_string(timeout_s) +
-                    " xvfb-run -a -s '-screen 0 1280x720x24' '" GROVE_STUDIO "' --script session.txt" +
-                    " --settings '" + (s.dir / "studio.toml").string() + "' > out.txt 2>&1";
+  // The studio's own exit code goes to rc.txt: xvfb-run's can differ from it (it exits 5
+  // when cleaning up its temporary folder fails, which happens with parallel sessions).
+  std::string cmd = "cd '" + s.dir.string() + "' && rm -f rc.txt && timeout " + std::to_string(timeout_s) +
+                    " xvfb-run -a -s '-screen 0 1280x720x24' sh -c '\"$0\" \"$@\"; echo $? > rc.txt' '" GROVE_STUDIO
+                    "' --script session.txt --settings '" + (s.dir / "studio.toml").string() + "' > out.txt 2>&1";
   auto t0 = std::chrono::steady_clock::now();
   int status = std::system(cmd.c_str());
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   s.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  if (fs::exists(s.dir / "rc.txt")) s.rc = std::stoi("0" + read(s.dir / "rc.txt"));
   s.output = read(s.dir / "out.txt");
   return s;
 }

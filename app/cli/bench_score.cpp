@@ -1,8 +1,9 @@
 // grove bench score: per-pose cost of render + CLIP versus Pose2CLIP, batched
 // (GROVE credits Pose2CLIP with skipping the renderer entirely). Uses the
-// installed CLIP ViT-B/32 and Pose2CLIP when present; otherwise the tiny
-// CLIP-shaped test model and an untrained Pose2CLIP of the real architecture,
-// and says so in the JSON.
+// installed CLIP ViT-B/32 and Pose2CLIP when present; otherwise CLIP's
+// ViT-B/32 architecture with random weights (the same cost as the released
+// model) and an untrained Pose2CLIP of the real architecture, and says so in the
+// JSON. --tiny swaps in the tiny test model (fast, but understates CLIP's cost).
 #include <CLI/CLI.hpp>
 
 #include <nlohmann/json.hpp>
@@ -15,6 +16,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/score_common.h"
+#include "engine/reward/score/clip_architecture.h"
 #include "engine/reward/score/clip_scorer.h"
 #include "engine/reward/score/pose2clip_scorer.h"
 #include "engine/reward/score/pose_angles.h"
@@ -33,6 +35,7 @@ struct BenchArgs {
   int envs = 1024;
   int repeats = 3;
   std::string style = "studio";
+  int views = 1;
   bool force_tiny = false;
 };
 
@@ -48,21 +51,32 @@ void run_bench(const BenchArgs& a) {
     const fs::path tmp = fs::temp_directory_path() / "grove_bench_score";
     fs::create_directories(tmp);
 
-    // CLIP: real when installed, else the tiny test model.
+    // CLIP: real when installed, else its architecture with random weights (or the tiny test model).
     std::shared_ptr<ClipText> text;
     bool real_clip = !a.force_tiny && store.installed("clip-vit-b32") && store.installed("clip-bpe-vocab");
     if (real_clip) {
       auto model = std::shared_ptr<ClipModel>(ClipModel::load(store.resolve("clip-vit-b32")));
       text = std::make_shared<ClipText>(model, std::make_shared<const ClipTokenizer>(store.resolve("clip-bpe-vocab")));
       j["clip_model"] = "clip-vit-b32";
+    } else if (!a.force_tiny) {
+      const ClipArchitecture arch = ClipArchitecture::vit_b32();
+      const std::string p = (tmp / "clip_vit_b32_random.pt").string();
+      std::cerr << "grove bench score: no CLIP installed; building " << arch.describe() << " with random weights\n";
+      write_random_clip_model(p, arch);
+      auto model = std::shared_ptr<ClipModel>(ClipModel::load(p));
+      fs::remove(p);  // ~600 MB; loaded into memory already
+      text = std::make_shared<ClipText>(model, std::make_shared<const ClipTokenizer>(ClipTokenizer::from_merges_text(kTinyMerges)));
+      j["clip_model"] = "ViT-B/32 architecture, random weights (timing only)";
+      j["clip_architecture"] = arch.describe();
+      j["note"] = "no real CLIP installed (grove models install clip-vit-b32 clip-bpe-vocab): the encoder has the "
+                  "released ViT-B/32 shape and cost, but its scores are meaningless";
     } else {
       const std::string p = (tmp / "tiny_clip.pt").string();
       write_tiny_clip_model(p, TinyClipOptions{});
       auto model = std::shared_ptr<ClipModel>(ClipModel::load(p));
       text = std::make_shared<ClipText>(model, std::make_shared<const ClipTokenizer>(ClipTokenizer::from_merges_text(kTinyMerges)));
       j["clip_model"] = "tiny-test-model";
-      j["note"] = "no real CLIP installed (grove models install clip-vit-b32 clip-bpe-vocab): the tiny CLIP-shaped "
-                  "test model understates the real encoder's cost, so the ratio is a lower bound";
+      j["note"] = "the tiny CLIP-shaped test model understates the real encoder's cost, so the ratio is a lower bound";
     }
     const int d = text->model().feature_dim();
 
@@ -108,7 +122,7 @@ void run_bench(const BenchArgs& a) {
     render::GlFrameSource frames;
     ClipScorerOptions co;
     co.style = a.style;
-    co.views = 1;
+    co.views = a.views;
     co.batch_size = 32;
     ClipScorer clip(text, &frames, co);
     clip.score(b);  // warm-up (context, shaders, text embedding)
@@ -121,7 +135,7 @@ void run_bench(const BenchArgs& a) {
         req.style = a.style;
         frames.render(spec, s, req);
       }
-    const double render_per_pose = seconds_since(t0) / (a.repeats * b.n);
+    const double render_per_view = seconds_since(t0) / (a.repeats * b.n);
     t0 = Clock::now();
     for (int r = 0; r < a.repeats; ++r) clip.score(b);
     const double clip_per_pose = seconds_since(t0) / (a.repeats * b.n);
@@ -148,7 +162,8 @@ void run_bench(const BenchArgs& a) {
     j["poses"] = a.poses;
     j["style"] = a.style;
     j["image_size"] = 224;
-    j["render_per_pose_ms"] = render_per_pose * 1e3;
+    j["views_per_pose"] = a.views;
+    j["render_per_view_ms"] = render_per_view * 1e3;
     j["render_clip_per_pose_ms"] = clip_per_pose * 1e3;
     j["pose2clip_per_pose_ms"] = p2c_per_pose * 1e3;
     j["pose2clip_batched_envs"] = a.envs;
@@ -169,7 +184,10 @@ void add_bench_score(CLI::App& bench) {
   cmd->add_option("--envs", a->envs, "batch size for the batched Pose2CLIP measurement");
   cmd->add_option("--repeats", a->repeats, "timed repetitions of render + CLIP");
   cmd->add_option("--style", a->style, "render style: studio | sim");
-  cmd->add_flag("--tiny", a->force_tiny, "use the tiny test models even when real ones are installed");
+  cmd->add_option("--views", a->views, "rendered views per pose for render + CLIP (seed 000 renders 5)")
+      ->check(CLI::Range(1, 16));
+  cmd->add_flag("--tiny", a->force_tiny,
+                "use the tiny test models (fast, understates CLIP's cost) even when real ones are installed");
   cmd->callback([a] { run_bench(*a); });
 }
 

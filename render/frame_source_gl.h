@@ -20,6 +20,9 @@ class GlFrameSource : public reward::FrameSource {
   // studio mannequin is missing.
   reward::Image render(const model::ModelSpec& spec, const std::vector<float>& body_states,
                        const reward::FrameRequest& request) override;
+  // Consecutive jobs of one style and size go through GlRenderer::render_images (one atlas).
+  std::vector<reward::Image> render_batch(const model::ModelSpec& spec,
+                                          const std::vector<reward::FrameJob>& jobs) override;
   GlRenderer& renderer() { return *renderer_; }
 
  private:

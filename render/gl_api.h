@@ -17,6 +17,7 @@ using GlProcLoader = std::function<GlProc(const char*)>;
   X(PFNGLGETERRORPROC, GetError)                                                \
   X(PFNGLGETINTEGERVPROC, GetIntegerv)                                          \
   X(PFNGLVIEWPORTPROC, Viewport)                                                \
+  X(PFNGLSCISSORPROC, Scissor)                                                  \
   X(PFNGLCLEARPROC, Clear)                                                      \
   X(PFNGLCLEARCOLORPROC, ClearColor)                                            \
   X(PFNGLENABLEPROC, Enable)                                                    \

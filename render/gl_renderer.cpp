@@ -234,7 +234,9 @@ struct GlRenderer::Impl {
 
   Target& target(int slot, int w, int h, int samples) {
     Target& t = targets[slot];
-    if (t.w == w && t.h == h && t.samples == samples) return t;
+    if (t.w >= w && t.h >= h && t.samples == samples) return t;
+    // Grow only: frames of different sizes and atlases of different shapes share one target.
+    if (t.samples == samples) w = std::max(w, t.w), h = std::max(h, t.h);
     release(t);
     t.w = w, t.h = h, t.samples = samples;
     auto storage = [&](GLenum fmt) {
@@ -355,8 +357,9 @@ struct GlRenderer::Impl {
     }
   }
 
-  void draw_backdrop(Program& p, int w, int h) {
+  void draw_backdrop(Program& p, int x0, int y0, int w, int h) {
     gl.UseProgram(p.id);
+    gl.Uniform2f(U(p, "uOrigin"), float(x0), float(y0));
     gl.Uniform2f(U(p, "uViewport"), float(w), float(h));
     gl.DepthMask(GL_FALSE);
     gl.Disable(GL_DEPTH_TEST);
@@ -426,14 +429,26 @@ struct GlRenderer::Impl {
     gl.Disable(GL_BLEND);
   }
 
+  int samples_for(Style style) const { return style == Style::Studio ? opt.msaa_samples : 0; }
+  Target& target_for(Style style, int w, int h) { return target(style == Style::Studio ? 1 : 0, w, h, samples_for(style)); }
+
   // Draws the whole frame into the target of its style; returns it.
   Target& draw(const Scene& scene, const CameraPose& cam, Style style, int w, int h, RenderStats* stats) {
     check_frame_size(w, h);
     ctx.make_current();
+    Target& t = target_for(style, w, h);
+    draw_view(scene, cam, style, t, 0, 0, w, h, stats);
+    return t;
+  }
+
+  // Draws one view into the w x h tile at (x0, y0) of t (GL coordinates, origin bottom-left).
+  // A tile renders the same pixels as a frame of its own: viewport and scissor move it, and
+  // every screen-space term is taken relative to the tile's origin.
+  void draw_view(const Scene& scene, const CameraPose& cam, Style style, Target& t, int x0, int y0, int w, int h,
+                 RenderStats* stats) {
     std::vector<int> map;
     const MannequinMesh* man = style == Style::Studio ? mannequin_for(scene, &map) : nullptr;
     if (stats) stats->used_mannequin = man != nullptr;
-    const int samples = style == Style::Studio ? opt.msaa_samples : 0;
     const float aspect = float(w) / float(h);
     const Vec3f center = scene.center();
     const float radius = std::max(scene.radius(), 0.3f);
@@ -479,13 +494,14 @@ struct GlRenderer::Impl {
       gl.Disable(GL_POLYGON_OFFSET_FILL);
     }
 
-    Target& t = target(style == Style::Studio ? 1 : 0, w, h, samples);
     gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo);
-    gl.Viewport(0, 0, w, h);
+    gl.Viewport(x0, y0, w, h);
+    gl.Scissor(x0, y0, w, h);
+    gl.Enable(GL_SCISSOR_TEST);
     gl.ClearColor(0, 0, 0, 1);
     gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     Program& p = style == Style::Studio ? mesh_studio : mesh_sim;
-    draw_backdrop(style == Style::Studio ? bg_studio : bg_sim, w, h);
+    draw_backdrop(style == Style::Studio ? bg_studio : bg_sim, x0, y0, w, h);
     gl.UseProgram(p.id);
     set(p, "uViewProj", view_proj);
     set(p, "uLightViewProj", light_vp);
@@ -495,6 +511,7 @@ struct GlRenderer::Impl {
       set(p, "uFillDir", fill);
       set(p, "uRimDir", rim);
       set(p, "uCenter", center);
+      gl.Uniform2f(U(p, "uOrigin"), float(x0), float(y0));
       gl.Uniform2f(U(p, "uViewport"), float(w), float(h));
       set(p, "uFloorFade", std::max(3.0f * radius, 2.5f));
       set(p, "uShadowTexel", 1.0f / float(shadow_size));
@@ -513,9 +530,42 @@ struct GlRenderer::Impl {
     seti(p, "uFloor", 0);
     draw_items(p, scene, man, map, true);
     draw_overlays(scene, view_proj, w, h);
+    gl.Disable(GL_SCISSOR_TEST);
     gl.BindVertexArray(0);
-    return t;
   }
+
+  // Reads the w x h tiles of a drawn atlas back as images (top row first), resolving MSAA.
+  void read_tiles(Target& t, int cols, int count, int w, int h, std::vector<reward::Image>& out) {
+    const int rows = (count + cols - 1) / cols;
+    const int aw = (count < cols ? count : cols) * w, ah = rows * h;
+    GLuint read_fbo = t.fbo;
+    if (t.samples > 0) {
+      gl.BindFramebuffer(GL_READ_FRAMEBUFFER, t.fbo);
+      gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, t.resolve_fbo);
+      gl.BlitFramebuffer(0, 0, aw, ah, 0, 0, aw, ah, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+      read_fbo = t.resolve_fbo;
+    }
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, read_fbo);
+    gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
+    gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    rgba.resize(size_t(aw) * ah * 4);
+    gl.ReadPixels(0, 0, aw, ah, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    for (int k = 0; k < count; ++k) {
+      const int x0 = (k % cols) * w, y0 = (k / cols) * h;
+      reward::Image img;
+      img.width = w;
+      img.height = h;
+      img.rgb.resize(size_t(w) * h * 3);
+      for (int y = 0; y < h; ++y) {
+        const uint8_t* src = &rgba[(size_t(y0 + h - 1 - y) * aw + x0) * 4];
+        uint8_t* dst = &img.rgb[size_t(y) * w * 3];
+        for (int x = 0; x < w; ++x) dst[3 * x] = src[4 * x], dst[3 * x + 1] = src[4 * x + 1], dst[3 * x + 2] = src[4 * x + 2];
+      }
+      out.push_back(std::move(img));
+    }
+  }
+  std::vector<uint8_t> rgba;  // read-back scratch
 };
 
 GlRenderer::GlRenderer(GlContext& context, RendererOptions options)
@@ -538,31 +588,41 @@ RenderStats GlRenderer::render_to_bound_framebuffer(const Scene& scene, const Ca
 
 reward::Image GlRenderer::render_image(const Scene& scene, const CameraPose& camera, Style style, int width,
                                        int height, RenderStats* stats) {
-  auto& gl = impl_->gl;
-  Target& t = impl_->draw(scene, camera, style, width, height, stats);
-  GLuint read_fbo = t.fbo;
-  if (t.samples > 0) {
-    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, t.fbo);
-    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, t.resolve_fbo);
-    gl.BlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    read_fbo = t.resolve_fbo;
+  return std::move(render_images({{&scene, camera}}, style, width, height, stats).front());
+}
+
+std::vector<reward::Image> GlRenderer::render_images(const std::vector<View>& views, Style style, int width,
+                                                     int height, RenderStats* stats) {
+  check_frame_size(width, height);
+  auto& I = *impl_;
+  I.ctx.make_current();
+  std::vector<reward::Image> out;
+  if (views.empty()) return out;
+  out.reserve(views.size());
+  // Tiles per atlas: llvmpipe pays a fixed cost per read-back (a full pipeline flush), so many
+  // small frames are drawn side by side and read back at once. Multisampled atlases are kept
+  // smaller (4 samples per pixel).
+  GLint max_rb = 0;
+  I.gl.GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_rb);
+  const int side = std::min(I.samples_for(style) > 0 ? kAtlasSideMultisampled : kAtlasSide, std::max(int(max_rb), 2));
+  // Measured (grove bench render): 224x224 sim frames gain ~17% from a 2048 atlas, 640x480 ones
+  // lose ~20% (bigger bins, more clearing), so only frames of at most a quarter side are tiled.
+  const int n = int(views.size());
+  const bool tile = side / width >= 4 && side / height >= 4;
+  const int cols = tile ? std::clamp(side / width, 1, n) : 1;
+  const int rows = tile ? std::clamp(side / height, 1, (n + cols - 1) / cols) : 1;
+  Target& t = I.target_for(style, cols * width, rows * height);
+  for (int start = 0; start < n; start += cols * rows) {
+    const int count = std::min(cols * rows, n - start);
+    for (int k = 0; k < count; ++k) {
+      const View& v = views[size_t(start + k)];
+      RenderStats s;
+      I.draw_view(*v.scene, v.camera, style, t, (k % cols) * width, (k / cols) * height, width, height, &s);
+      if (stats && start + k == 0) *stats = s;
+    }
+    I.read_tiles(t, cols, count, width, height, out);
   }
-  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, read_fbo);
-  gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
-  gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
-  std::vector<uint8_t> rgba(size_t(width) * height * 4);
-  gl.ReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-  gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
-  reward::Image img;
-  img.width = width;
-  img.height = height;
-  img.rgb.resize(size_t(width) * height * 3);
-  for (int y = 0; y < height; ++y) {
-    const uint8_t* src = &rgba[size_t(height - 1 - y) * width * 4];
-    uint8_t* dst = &img.rgb[size_t(y) * width * 3];
-    for (int x = 0; x < width; ++x) dst[3 * x] = src[4 * x], dst[3 * x + 1] = src[4 * x + 1], dst[3 * x + 2] = src[4 * x + 2];
-  }
-  return img;
+  return out;
 }
 
 std::string GlRenderer::gl_version() const {

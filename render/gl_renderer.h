@@ -52,6 +52,17 @@ class GlRenderer {
   reward::Image render_image(const Scene& scene, const CameraPose& camera, Style style, int width,
                              int height, RenderStats* stats = nullptr);
 
+  // Many frames of one style and size: drawn as tiles of an atlas and read back together,
+  // pixel-identical to rendering each alone. stats (if given) describes the first view.
+  struct View {
+    const Scene* scene = nullptr;
+    CameraPose camera;
+  };
+  std::vector<reward::Image> render_images(const std::vector<View>& views, Style style, int width, int height,
+                                           RenderStats* stats = nullptr);
+  static constexpr int kAtlasSide = 2048;             // pixels per side of a batch atlas
+  static constexpr int kAtlasSideMultisampled = 1024; // the same with MSAA (4 samples per pixel)
+
   std::string gl_version() const;
   std::string gl_renderer_name() const;
 

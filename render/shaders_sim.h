@@ -38,10 +38,11 @@ void main() {
 )GLSL";
 
 inline constexpr const char* kSimBackdropFS = R"GLSL(#version 330 core
+uniform vec2 uOrigin;    // the tile's lower-left corner in the target (batch atlases)
 uniform vec2 uViewport;
 out vec4 oColor;
 void main() {
-  float t = gl_FragCoord.y / uViewport.y;
+  float t = (gl_FragCoord.y - uOrigin.y) / uViewport.y;
   oColor = vec4(mix(vec3(0.55, 0.65, 0.75), vec3(0.30, 0.42, 0.58), t), 1.0);
 }
 )GLSL";

@@ -22,6 +22,7 @@ uniform vec3 uKeyDir;
 uniform vec3 uFillDir;
 uniform vec3 uRimDir;
 uniform vec3 uCenter;
+uniform vec2 uOrigin;    // the tile's lower-left corner in the target (batch atlases)
 uniform vec2 uViewport;
 uniform float uFloorFade;
 uniform sampler2DShadow uShadow;
@@ -67,7 +68,7 @@ void main() {
   col = pow(col, vec3(1.0 / 2.2));
   if (uFloor != 0) {
     // The floor is seen only through its shadow and a gentle falloff into the backdrop.
-    vec3 bg = backdrop(gl_FragCoord.xy, uViewport);
+    vec3 bg = backdrop(gl_FragCoord.xy - uOrigin, uViewport);
     float d = length(vWorld.xy - uCenter.xy);
     float fade = smoothstep(uFloorFade * 0.35, uFloorFade, d);
     vec3 lit = bg * 0.96 * mix(0.45, 1.0, sh);
@@ -79,9 +80,10 @@ void main() {
 
 inline constexpr const char* kStudioBackdropFS =
     "#version 330 core\n" GROVE_STUDIO_BACKDROP R"GLSL(
+uniform vec2 uOrigin;
 uniform vec2 uViewport;
 out vec4 oColor;
-void main() { oColor = vec4(backdrop(gl_FragCoord.xy, uViewport), 1.0); }
+void main() { oColor = vec4(backdrop(gl_FragCoord.xy - uOrigin, uViewport), 1.0); }
 )GLSL";
 
 #undef GROVE_STUDIO_BACKDROP

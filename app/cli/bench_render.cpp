@@ -1,6 +1,7 @@
-// grove bench render: frames/s per style at 224x224 and 640x480, single frames (one scene
-// re-rendered, read back each time) and batch (distinct poses x ring views through the
-// FrameSource, scene building included). Peer in the same run: MuJoCo's `mujoco-record`
+// grove bench render: frames/s per style at 224x224 and 640x480: single (one scene
+// re-rendered, read back each time), sequential (32 distinct poses x 5 ring views, one
+// FrameSource::render call each, scene building included) and batch (the same 160 frames
+// through one FrameSource::render_batch call: atlas tiles, one read-back per atlas). Peer in the same run: MuJoCo's `mujoco-record`
 // (Debian libmujoco-samples, under xvfb-run) rendering its humanoid off-screen at the same
 // size. Prints one JSON document; a measurement, not a test.
 #include <CLI/CLI.hpp>
@@ -124,8 +125,24 @@ void run_bench(double seconds, bool peer) {
         gl.render(spec, poses[size_t(n / 5) % poses.size()], req);
         ++n;
       }
+      const double sequential = n / seconds_since(t0);
+      // The same frames through FrameSource::render_batch (atlas tiles, one read-back each).
+      std::vector<reward::FrameJob> jobs;
+      for (const auto& pose : poses)
+        for (int v = 0; v < 5; ++v) {
+          reward::FrameJob job;
+          job.body_states = &pose;
+          job.request = req;
+          job.request.view = v;
+          jobs.push_back(job);
+        }
+      gl.render_batch(spec, jobs);  // warm-up: atlas target
+      n = 0;
+      t0 = Clock::now();
+      while (seconds_since(t0) < seconds || n == 0) n += int(gl.render_batch(spec, jobs).size());
       const double batch = n / seconds_since(t0);
-      j["grove"][size][style] = {{"single_fps", single}, {"batch_fps", batch}};
+      j["grove"][size][style] = {{"single_fps", single}, {"sequential_fps", sequential}, {"batch_fps", batch},
+                                 {"batch_frames_per_call", jobs.size()}};
     }
     if (peer) {
       nlohmann::json p = mujoco_peer(w, h, 2.0);
@@ -136,6 +153,7 @@ void run_bench(double seconds, bool peer) {
     }
   }
   j["targets"] = {{"sim_224_fps", 300}, {"studio_224_fps", 30}};
+  j["targets_note"] = "batch_fps is what scorers and batch jobs get; single_fps is one frame per call";
   std::cout << j.dump(2) << std::endl;
 }
 

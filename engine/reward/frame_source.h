@@ -24,12 +24,26 @@ struct FrameRequest {
   int height = 224;
 };
 
+// One frame of a batch: a pose (not owned; must outlive the call) and how to draw it.
+struct FrameJob {
+  const std::vector<float>* body_states = nullptr;
+  FrameRequest request;
+};
+
 class FrameSource {
  public:
   virtual ~FrameSource() = default;
   // body_states: [bodies x 13] in model order (sim/world.h layout).
   virtual Image render(const model::ModelSpec& spec, const std::vector<float>& body_states,
                        const FrameRequest& request) = 0;
+  // Many frames at once, in order; scorers ask this way so a renderer can amortise its
+  // per-frame costs (the GL source draws them as tiles of one atlas). Same pixels as render().
+  virtual std::vector<Image> render_batch(const model::ModelSpec& spec, const std::vector<FrameJob>& jobs) {
+    std::vector<Image> out;
+    out.reserve(jobs.size());
+    for (const FrameJob& j : jobs) out.push_back(render(spec, *j.body_states, j.request));
+    return out;
+  }
 };
 
 }  // namespace grove::reward

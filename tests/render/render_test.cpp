@@ -106,6 +106,69 @@ TEST(FrameSource, Returns224NonBlankFramesInBothStyles) {
   }
 }
 
+// A batch is drawn as atlas tiles; every frame must equal the one rendered alone,
+// across styles, sizes, ring views and more frames than one atlas holds.
+TEST(FrameSource, BatchEqualsFramesRenderedAlone) {
+  const auto spec = humanoid();
+  GlFrameSource gl;
+  std::vector<std::vector<float>> poses;
+  for (int k = 0; k < 14; ++k) poses.push_back(test_pose(spec, k));
+  std::vector<reward::FrameJob> jobs;
+  auto add = [&](const char* style, int size, int views) {
+    for (const auto& p : poses)
+      for (int v = 0; v < views; ++v) {
+        reward::FrameJob j;
+        j.body_states = &p;
+        j.request.style = style;
+        j.request.camera = "ring:5";
+        j.request.view = v;
+        j.request.width = j.request.height = size;
+        jobs.push_back(j);
+      }
+  };
+  add("sim", 256, 5);     // 70 frames: two 8x8 atlases
+  add("studio", 96, 1);   // multisampled atlas
+  add("sim", 640, 1);     // too big to tile: one frame per read-back
+  const std::vector<reward::Image> batch = gl.render_batch(spec, jobs);
+  ASSERT_EQ(batch.size(), jobs.size());
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    const reward::Image alone = gl.render(spec, *jobs[i].body_states, jobs[i].request);
+    ASSERT_EQ(batch[i].width, alone.width);
+    ASSERT_EQ(batch[i].height, alone.height);
+    // A tile's vertices land at large window offsets, so edge pixels may snap differently by a
+    // sub-pixel step; anything beyond a few edge pixels is a wrong tile.
+    size_t differing = 0;
+    for (size_t k = 0; k < alone.rgb.size(); k += 3) {
+      int d = 0;
+      for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(batch[i].rgb[k + c]) - int(alone.rgb[k + c])));
+      differing += d > 2;
+    }
+    EXPECT_LE(double(differing) / (alone.width * alone.height), 0.002)
+        << "frame " << i << " (" << jobs[i].request.style << ", view " << jobs[i].request.view << ")";
+  }
+  // Different poses and views really are different frames (the tiles were not mixed up).
+  EXPECT_NE(batch[0].rgb, batch[1].rgb);
+  EXPECT_NE(batch[0].rgb, batch[5].rgb);
+}
+
+TEST(FrameSource, BadJobFailsTheBatchWithAClearError) {
+  const auto spec = humanoid();
+  GlFrameSource gl;
+  const auto pose = test_pose(spec, 0);
+  std::vector<reward::FrameJob> jobs(2);
+  jobs[0].body_states = &pose;
+  jobs[1].body_states = &pose;
+  jobs[1].request.style = "watercolour";
+  try {
+    gl.render_batch(spec, jobs);
+    FAIL() << "an unknown style must be refused";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("watercolour"), std::string::npos) << e.what();
+  }
+  jobs[1] = reward::FrameJob{};
+  EXPECT_THROW(gl.render_batch(spec, jobs), std::invalid_argument);
+}
+
 TEST(FrameSource, StudioStyleUsesTheMannequinForHumanoid15Only) {
   auto ctx = create_offscreen_context();
   GlRenderer r(*ctx);

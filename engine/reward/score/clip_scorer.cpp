@@ -87,22 +87,35 @@ std::vector<float> ClipScorer::pose_features(const ScoreBatch& batch) {
   if (!batch.spec) throw std::runtime_error("ScoreBatch without a model");
   const size_t row = static_cast<size_t>(batch.bodies) * sim::kBodyStateWidth;
   if (batch.body_states.size() != row * batch.n) throw std::runtime_error("ScoreBatch body_states size mismatch");
-  std::vector<Image> images;
-  images.reserve(static_cast<size_t>(batch.n) * options_.views);
-  for (int i = 0; i < batch.n; ++i) {
-    std::vector<float> states(batch.body_states.begin() + i * row, batch.body_states.begin() + (i + 1) * row);
-    for (int v = 0; v < options_.views; ++v) {
-      FrameRequest req;
-      req.style = options_.style;
-      req.camera = options_.camera;
-      req.view = v;
-      req.width = req.height = options_.image_size;
-      images.push_back(frames_->render(*batch.spec, states, req));
-    }
+  // Render and encode in chunks of batch_size poses: the frame source draws each chunk's
+  // views as one batch, and memory stays bounded for thousands of envs.
+  std::vector<float> f;
+  size_t image_count = 0;
+  const int chunk = options_.batch_size;
+  for (int start = 0; start < batch.n; start += chunk) {
+    const int end = std::min(batch.n, start + chunk);
+    std::vector<std::vector<float>> states;
+    states.reserve(end - start);
+    for (int i = start; i < end; ++i)
+      states.emplace_back(batch.body_states.begin() + i * row, batch.body_states.begin() + (i + 1) * row);
+    std::vector<FrameJob> jobs;
+    for (const auto& st : states)
+      for (int v = 0; v < options_.views; ++v) {
+        FrameJob j;
+        j.body_states = &st;
+        j.request.style = options_.style;
+        j.request.camera = options_.camera;
+        j.request.view = v;
+        j.request.width = j.request.height = options_.image_size;
+        jobs.push_back(j);
+      }
+    const std::vector<Image> images = frames_->render_batch(*batch.spec, jobs);
+    const std::vector<float> part = image_features(images);
+    f.insert(f.end(), part.begin(), part.end());
+    image_count += images.size();
   }
-  std::vector<float> f = image_features(images);
-  if (options_.views == 1 || images.empty()) return f;
-  const int d = static_cast<int>(f.size() / images.size());
+  if (options_.views == 1 || image_count == 0) return f;
+  const int d = static_cast<int>(f.size() / image_count);
   std::vector<float> mean(static_cast<size_t>(batch.n) * d, 0.0f);
   for (int i = 0; i < batch.n; ++i)
     for (int v = 0; v < options_.views; ++v)

@@ -177,16 +177,19 @@ DatasetSummary build_pose2clip_dataset(const model::ModelSpec& spec, const PoseL
     int shard_room = o.shard_size - shard_count;
     end = std::min(end, start + shard_room);
     pixels.clear();
+    std::vector<FrameJob> jobs;
     for (int i = start; i < end; ++i) {
       for (int v = 0; v < views; ++v) {
-        FrameRequest req;
-        req.style = o.style;
-        req.camera = o.camera;
-        req.view = v;
-        req.width = req.height = o.image_size;
-        clip_preprocess(frames.render(spec, library.poses()[i].body_states, req), s, pixels);
+        FrameJob j;
+        j.body_states = &library.poses()[i].body_states;
+        j.request.style = o.style;
+        j.request.camera = o.camera;
+        j.request.view = v;
+        j.request.width = j.request.height = o.image_size;
+        jobs.push_back(j);
       }
     }
+    for (const Image& img : frames.render_batch(spec, jobs)) clip_preprocess(img, s, pixels);
     std::vector<float> f = clip.encode_images(pixels, (end - start) * views);
     normalize_rows(f, d);
     for (int i = start; i < end; ++i) {

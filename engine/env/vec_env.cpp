@@ -1,6 +1,7 @@
 #include "engine/env/vec_env.h"
 
 #include <algorithm>
+#include <atomic>
 #include <condition_variable>
 #include <mutex>
 #include <stdexcept>
@@ -19,15 +20,33 @@ struct VecEnv::Impl {
   uint64_t seed = 0;
   int obs_dim = 0, act_dim = 0;
 
-  // Parallel mode: persistent workers, one contiguous slice of envs each.
+  // Parallel mode: W slices of envs; the calling thread steps slice 0 and W - 1 persistent
+  // helpers the others. A control step is ~0.2 ms of physics, so a condition-variable wake-up
+  // per step (tens of microseconds) would eat the gain: both sides spin briefly first and
+  // only then block.
+  int slices = 1;
   std::vector<std::thread> threads;
   std::mutex mutex;
   std::condition_variable cv_work, cv_done;
-  uint64_t generation = 0;
-  int pending = 0;
-  bool quit = false;
+  std::atomic<uint64_t> generation{0};
+  std::atomic<int> pending{0};
+  std::atomic<bool> quit{false};
   const std::vector<float>* actions = nullptr;
   VecStep* out = nullptr;
+
+  static constexpr int kSpinRounds = 4000;  // ~50-100 us of pause instructions
+  static void relax() {
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#else
+    std::this_thread::yield();
+#endif
+  }
+
+  void step_slice(int w) {
+    const int n = (int)envs.size();
+    for (int i = n * w / slices; i < n * (w + 1) / slices; ++i) step_one(i);
+  }
 
   uint64_t next_seed(int i) {
     // env i, episode k: seed + i + n * k (reset(seed) gives env i seed + i).
@@ -53,21 +72,35 @@ struct VecEnv::Impl {
 
   void worker(int w) {
     sim::OdeThreadScope ode;  // per-thread ODE data
-    const int n = (int)envs.size(), W = (int)threads.size();
-    const int lo = n * w / W, hi = n * (w + 1) / W;
     uint64_t seen = 0;
     for (;;) {
-      {
+      for (int k = 0; k < kSpinRounds && generation.load(std::memory_order_acquire) == seen && !quit; ++k) relax();
+      if (generation.load(std::memory_order_acquire) == seen && !quit) {
         std::unique_lock<std::mutex> lock(mutex);
-        cv_work.wait(lock, [&] { return quit || generation != seen; });
-        if (quit) return;
-        seen = generation;
+        cv_work.wait(lock, [&] { return quit || generation.load(std::memory_order_acquire) != seen; });
       }
-      for (int i = lo; i < hi; ++i) step_one(i);
-      {
+      if (quit) return;
+      seen = generation.load(std::memory_order_acquire);
+      step_slice(w);
+      if (pending.fetch_sub(1, std::memory_order_acq_rel) == 1) {
         std::lock_guard<std::mutex> lock(mutex);
-        if (--pending == 0) cv_done.notify_one();
+        cv_done.notify_one();
       }
+    }
+  }
+
+  void step_parallel() {
+    pending.store((int)threads.size(), std::memory_order_release);
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      generation.fetch_add(1, std::memory_order_acq_rel);
+    }
+    cv_work.notify_all();
+    step_slice(0);
+    for (int k = 0; k < kSpinRounds && pending.load(std::memory_order_acquire) != 0; ++k) relax();
+    if (pending.load(std::memory_order_acquire) != 0) {
+      std::unique_lock<std::mutex> lock(mutex);
+      cv_done.wait(lock, [&] { return pending.load(std::memory_order_acquire) == 0; });
     }
   }
 };
@@ -88,10 +121,8 @@ VecEnv::VecEnv(EnvFactory factory, VecEnvOptions options) : impl_(std::make_uniq
       throw std::invalid_argument("VecEnv: envs differ in observation or action size");
   m.episode.assign(m.envs.size(), 0);
   if (!options.deterministic) {
-    const int w = std::max(1, std::min(options.workers, options.num_envs));
-    // Size the vector before starting any worker: they read threads.size().
-    m.threads = std::vector<std::thread>(w);
-    for (int i = 0; i < w; ++i) m.threads[i] = std::thread([this, i] { impl_->worker(i); });
+    m.slices = std::max(1, std::min(options.workers, options.num_envs));
+    for (int i = 1; i < m.slices; ++i) m.threads.emplace_back([this, i] { impl_->worker(i); });
   }
 }
 
@@ -141,15 +172,11 @@ VecStep VecEnv::step(const std::vector<float>& actions) {
   out.info.resize(n);
   m.actions = &actions;
   m.out = &out;
+  sim::ensure_ode_thread();
   if (m.threads.empty()) {
-    sim::ensure_ode_thread();
     for (size_t i = 0; i < n; ++i) m.step_one((int)i);
   } else {
-    std::unique_lock<std::mutex> lock(m.mutex);
-    m.pending = (int)m.threads.size();
-    ++m.generation;
-    m.cv_work.notify_all();
-    m.cv_done.wait(lock, [&] { return m.pending == 0; });
+    m.step_parallel();
   }
   m.actions = nullptr;
   m.out = nullptr;

@@ -3,7 +3,8 @@
 // Modes: deterministic (default) steps the envs one after another on the calling
 // thread, so ODE's process-wide QuickStep random generator is used in a fixed
 // order and the same seed gives the same numbers; parallel steps them on
-// `workers` threads (faster, not bit-reproducible across runs).
+// `workers` threads at once: the calling thread and workers - 1 helpers (faster, not
+// bit-reproducible across runs).
 #pragma once
 
 #include <functional>
@@ -16,7 +17,7 @@ namespace grove::env {
 
 struct VecEnvOptions {
   int num_envs = 1;
-  int workers = 1;            // threads in parallel mode
+  int workers = 1;            // threads stepping at once in parallel mode (caller included)
   bool deterministic = true;  // one stepping thread, reproducible
 };
 

@@ -2,7 +2,7 @@
 # LibTorch is private; only reward_program.cpp (and score/ files) include its headers.
 # The sandbox main is built only into grove-reward-sandbox; the core sources only into
 # grove_reward_core (sandbox/CMakeLists.txt), which grove_reward links.
-set(GROVE_REWARD_CORE reward_program.cpp normalize.cpp reward_inputs.cpp validate_program.cpp
+set(GROVE_REWARD_CORE reward_program.cpp normalize.cpp python_text.cpp reward_inputs.cpp validate_program.cpp
   sandbox_protocol.cpp state_batches.cpp subprocess.cpp)
 list(TRANSFORM GROVE_REWARD_CORE PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/sandbox/main.cpp ${GROVE_REWARD_CORE}

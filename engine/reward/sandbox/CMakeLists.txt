@@ -3,7 +3,7 @@
 # LibTorch translation units are compiled once.
 set(R ${CMAKE_CURRENT_SOURCE_DIR}/..)
 add_library(grove_reward_core STATIC
-  ${R}/reward_program.cpp ${R}/normalize.cpp ${R}/reward_inputs.cpp ${R}/validate_program.cpp
+  ${R}/reward_program.cpp ${R}/normalize.cpp ${R}/python_text.cpp ${R}/reward_inputs.cpp ${R}/validate_program.cpp
   ${R}/sandbox_protocol.cpp ${R}/state_batches.cpp ${R}/subprocess.cpp)
 target_include_directories(grove_reward_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(grove_reward_core PUBLIC grove::model nlohmann_json::nlohmann_json Threads::Threads

@@ -97,4 +97,19 @@ void set_torch_deterministic(uint64_t seed);
 // Sets the LibTorch intra-op thread count (parallel mode).
 void set_torch_threads(int threads);
 
+// Scope of experience collection: small-batch policy inference between VecEnv steps
+// gains nothing from a second intra-op thread, which would only compete with the
+// VecEnv's parallel workers for the cores (measured: 2-worker collection ran at 0.9x of
+// one worker). One thread inside, the previous count restored on exit.
+class CollectionThreads {
+ public:
+  CollectionThreads();
+  ~CollectionThreads();
+  CollectionThreads(const CollectionThreads&) = delete;
+  CollectionThreads& operator=(const CollectionThreads&) = delete;
+
+ private:
+  int saved_;
+};
+
 }  // namespace grove::learn

@@ -134,23 +134,26 @@ IterationStats Dqn::iterate(env::VecEnv& env) {
   const int N = num_envs_;
   const auto t0 = Clock::now();
   stats_.begin_iteration();
-  for (int t = 0; t < cfg_.steps_per_iteration; ++t) {
-    std::vector<int> bins = choose(obs_, N, epsilon(), rng_);
-    std::vector<float> act(bins.size()), act_idx(bins.size());
-    for (size_t k = 0; k < bins.size(); ++k) {
-      act[k] = bin_value(bins[k]);
-      act_idx[k] = static_cast<float>(bins[k]);
+  {
+    CollectionThreads one_thread;
+    for (int t = 0; t < cfg_.steps_per_iteration; ++t) {
+      std::vector<int> bins = choose(obs_, N, epsilon(), rng_);
+      std::vector<float> act(bins.size()), act_idx(bins.size());
+      for (size_t k = 0; k < bins.size(); ++k) {
+        act[k] = bin_value(bins[k]);
+        act_idx[k] = static_cast<float>(bins[k]);
+      }
+      env::VecStep s = env.step(act);
+      stats_.record(s);
+      for (int i = 0; i < N; ++i) {
+        const bool done = s.terminated[i] || s.truncated[i];
+        const float* next = done ? &s.final_obs[static_cast<size_t>(i) * obs_dim_] : &s.obs[static_cast<size_t>(i) * obs_dim_];
+        replay_.add(&obs_[static_cast<size_t>(i) * obs_dim_], &act_idx[static_cast<size_t>(i) * act_dim_], s.reward[i],
+                    next, s.terminated[i]);
+      }
+      obs_ = std::move(s.obs);
+      steps_ += N;
     }
-    env::VecStep s = env.step(act);
-    stats_.record(s);
-    for (int i = 0; i < N; ++i) {
-      const bool done = s.terminated[i] || s.truncated[i];
-      const float* next = done ? &s.final_obs[static_cast<size_t>(i) * obs_dim_] : &s.obs[static_cast<size_t>(i) * obs_dim_];
-      replay_.add(&obs_[static_cast<size_t>(i) * obs_dim_], &act_idx[static_cast<size_t>(i) * act_dim_], s.reward[i],
-                  next, s.terminated[i]);
-    }
-    obs_ = std::move(s.obs);
-    steps_ += N;
   }
   const double collect_s = seconds_since(t0);
 

@@ -20,6 +20,13 @@ void set_torch_deterministic(uint64_t seed) {
 
 void set_torch_threads(int threads) { at::set_num_threads(std::max(1, threads)); }
 
+CollectionThreads::CollectionThreads() : saved_(at::get_num_threads()) {
+  if (saved_ != 1) at::set_num_threads(1);
+}
+CollectionThreads::~CollectionThreads() {
+  if (saved_ != 1) at::set_num_threads(saved_);
+}
+
 namespace nets {
 
 namespace {

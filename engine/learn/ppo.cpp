@@ -139,6 +139,7 @@ IterationStats Ppo::iterate(env::VecEnv& env) {
   torch::Tensor old_log_std;
   {
     torch::NoGradGuard ng;
+    CollectionThreads one_thread;
     old_log_std = policy_->log_std.detach().clone();
     const auto std_dev = torch::exp(old_log_std);
     for (int t = 0; t < T; ++t) {

@@ -164,30 +164,33 @@ IterationStats Sac::iterate(env::VecEnv& env) {
   const int N = num_envs_;
   const auto t0 = Clock::now();
   stats_.begin_iteration();
-  for (int t = 0; t < cfg_.steps_per_iteration; ++t) {
-    std::vector<float> act;
-    {
-      torch::NoGradGuard ng;
-      auto raw = nets::to_tensor(obs_, N, obs_dim_);
-      if (cfg_.normalize_obs) norm_->update(raw);
-      if (steps_ < cfg_.warmup_steps) {
-        act = nets::to_vector(torch::rand({N, act_dim_}, gen_) * 2.0 - 1.0);
-      } else {
-        torch::Tensor a, lp;
-        sample(input(raw), false, gen_, &a, &lp);
-        act = nets::to_vector(a);
+  {
+    CollectionThreads one_thread;
+    for (int t = 0; t < cfg_.steps_per_iteration; ++t) {
+      std::vector<float> act;
+      {
+        torch::NoGradGuard ng;
+        auto raw = nets::to_tensor(obs_, N, obs_dim_);
+        if (cfg_.normalize_obs) norm_->update(raw);
+        if (steps_ < cfg_.warmup_steps) {
+          act = nets::to_vector(torch::rand({N, act_dim_}, gen_) * 2.0 - 1.0);
+        } else {
+          torch::Tensor a, lp;
+          sample(input(raw), false, gen_, &a, &lp);
+          act = nets::to_vector(a);
+        }
       }
+      env::VecStep s = env.step(act);
+      stats_.record(s);
+      for (int i = 0; i < N; ++i) {
+        const bool done = s.terminated[i] || s.truncated[i];
+        const float* next = done ? &s.final_obs[static_cast<size_t>(i) * obs_dim_] : &s.obs[static_cast<size_t>(i) * obs_dim_];
+        replay_.add(&obs_[static_cast<size_t>(i) * obs_dim_], &act[static_cast<size_t>(i) * act_dim_], s.reward[i], next,
+                    s.terminated[i]);
+      }
+      obs_ = std::move(s.obs);
+      steps_ += N;
     }
-    env::VecStep s = env.step(act);
-    stats_.record(s);
-    for (int i = 0; i < N; ++i) {
-      const bool done = s.terminated[i] || s.truncated[i];
-      const float* next = done ? &s.final_obs[static_cast<size_t>(i) * obs_dim_] : &s.obs[static_cast<size_t>(i) * obs_dim_];
-      replay_.add(&obs_[static_cast<size_t>(i) * obs_dim_], &act[static_cast<size_t>(i) * act_dim_], s.reward[i], next,
-                  s.terminated[i]);
-    }
-    obs_ = std::move(s.obs);
-    steps_ += N;
   }
   const double collect_s = seconds_since(t0);
 

@@ -17,7 +17,8 @@ namespace grove::studio {
 // ring is plotted in place, oldest first).
 class Ring {
  public:
-  explicit Ring(size_t capacity = 600) : data_(capacity, 0.0f) {}
+  Ring() : Ring(600) {}
+  explicit Ring(size_t capacity) : data_(capacity, 0.0f) {}
   void push(float v);
   void clear() { head_ = size_ = 0; }
   size_t size() const { return size_; }

@@ -246,7 +246,9 @@ void check_resume_equals_uninterrupted(const std::string& algo, const KeyValues&
     int saves = 0, loads = 0;
     if (hooks) wire_env_hooks(*t, &saves, &loads);
     t->run_blocking();
-    if (hooks) EXPECT_GT(saves, 0);
+    if (hooks) {
+      EXPECT_GT(saves, 0);
+    }
     for (auto& s : t->stats()->history) split.push_back(fingerprint(*s));
   }
   {
@@ -260,7 +262,9 @@ void check_resume_equals_uninterrupted(const std::string& algo, const KeyValues&
     if (hooks) wire_env_hooks(*t, &saves, &loads);
     std::string report;
     ASSERT_TRUE(t->resume(&report)) << report;
-    if (hooks) EXPECT_EQ(loads, 1);
+    if (hooks) {
+      EXPECT_EQ(loads, 1);
+    }
     EXPECT_EQ(t->stats()->iteration, K);
     EXPECT_EQ(t->stats()->history.size(), static_cast<size_t>(K));
     t->run_blocking();

@@ -60,7 +60,9 @@ TEST(Registry, SolversAndScorersAreKnownToTheirLibraries) {
   std::set<std::string> algos;
   for (const auto& a : learn::algorithm_names()) algos.insert(a);
   for (const auto& s : project::registry_names("solver")) {
-    if (s != "mpc") EXPECT_TRUE(algos.count(s)) << s;
+    if (s != "mpc") {
+      EXPECT_TRUE(algos.count(s)) << s;
+    }
   }
   std::set<std::string> scorers;
   for (const auto& s : reward::score::scorer_names()) scorers.insert(s);

@@ -25,10 +25,12 @@ std::string csv_field(const std::string& s) {
   for (char c : s) out += (c == '"') ? std::string("\"\"") : std::string(1, c);
   return out + "\"";
 }
-nlohmann::json row_json(const MetricsRow& r) {
-  nlohmann::json j = {{"iteration", r.iteration}, {"env_steps", r.env_steps}, {"wall_time", r.wall_time}};
+// ordered_json keeps keys in insertion order, so a resumed run reads its columns back in the
+// order they were first written and metrics.csv keeps its header.
+nlohmann::ordered_json row_json(const MetricsRow& r) {
+  nlohmann::ordered_json j = {{"iteration", r.iteration}, {"env_steps", r.env_steps}, {"wall_time", r.wall_time}};
   // JSON has no NaN: non-finite values are written as null.
-  for (const auto& [k, v] : r.values) j[k] = std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+  for (const auto& [k, v] : r.values) j[k] = std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
   return j;
 }
 }  // namespace
@@ -42,9 +44,9 @@ std::vector<MetricsRow> MetricsLog::read_jsonl(const std::string& path) {
   std::string line;
   while (std::getline(in, line)) {
     if (line.empty()) continue;
-    nlohmann::json j;
+    nlohmann::ordered_json j;
     try {
-      j = nlohmann::json::parse(line);
+      j = nlohmann::ordered_json::parse(line);
     } catch (const std::exception&) {
       break;  // a torn last line after a crash: keep what precedes it
     }
@@ -66,8 +68,6 @@ MetricsLog::MetricsLog(std::string run_dir, int64_t resume_after) : dir_(std::mo
     for (auto& r : read_jsonl(jsonl_path()))
       if (r.iteration <= resume_after) rows_.push_back(std::move(r));
   }
-  // nlohmann orders object keys alphabetically; the column order after a resume
-  // is therefore alphabetical, which is fine for every reader.
   for (const auto& r : rows_)
     for (const auto& kv : r.values)
       if (std::find(columns_.begin(), columns_.end(), kv.first) == columns_.end()) columns_.push_back(kv.first);

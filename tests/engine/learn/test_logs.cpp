@@ -87,3 +87,23 @@ TEST(MetricsLog, WidensColumnsAndTruncatesOnResume) {
   EXPECT_DOUBLE_EQ(rows[2].wall_time, 3.5);
   fs::remove_all(dir);
 }
+
+TEST(MetricsLog, ResumeKeepsTheColumnOrder) {
+  const std::string dir = temp_dir("metrics_order");
+  {
+    MetricsLog log(dir);
+    log.append({1, 10, 1.0, {{"zeta", 1.0}, {"alpha", 2.0}}});
+    log.append({2, 20, 2.0, {{"zeta", 1.5}, {"alpha", 2.5}}});
+  }
+  {
+    MetricsLog log(dir, 1);  // resume after iteration 1: rows come back from metrics.jsonl
+    log.append({2, 20, 2.0, {{"zeta", 1.5}, {"alpha", 2.5}}});
+  }
+  std::ifstream csv(dir + "/metrics.csv");
+  std::string header, row1;
+  std::getline(csv, header);
+  std::getline(csv, row1);
+  EXPECT_EQ(header, "iteration,env_steps,wall_time,zeta,alpha");
+  EXPECT_EQ(row1, "1,10,1,1,2");
+  fs::remove_all(dir);
+}

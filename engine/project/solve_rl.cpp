@@ -34,6 +34,21 @@ env::TaskConfig task_config(const Project& p, std::shared_ptr<const model::Model
   return tc;
 }
 
+// What a resume must agree on: everything that shapes the training trajectory. Names, the
+// output folder and videos, the budget, checkpoint cadence, evaluation and the LLM endpoint
+// (the reward source itself is in the checkpoint) may change between the run and its resume.
+std::string training_hash(const Project& p) {
+  Project h = p;
+  h.name.clear();
+  h.description.clear();
+  h.output = OutputSection{};
+  h.llm = LlmSection{};
+  h.solver.iterations = 0;
+  h.solver.checkpoint_every = 0;
+  h.solver.eval_episodes = 0;
+  return learn::sha256_hex(to_toml(h));
+}
+
 learn::KeyValues algorithm_config(const Project& p) {
   const std::string& n = p.solver.name;
   if (n == "ppo") return learn::to_kv(p.solver.ppo);
@@ -140,9 +155,7 @@ void solve_rl(const Project& p, std::shared_ptr<const model::ModelSpec> spec, Ru
   to.max_iterations = options.iterations > 0 ? options.iterations : p.solver.iterations;
   to.checkpoint_every = p.solver.checkpoint_every;
   to.seed = static_cast<uint64_t>(p.sim.seed);
-  Project hashed = p;
-  hashed.solver.iterations = 0;  // a longer budget may resume a shorter run
-  to.project_hash = learn::sha256_hex(to_toml(hashed));
+  to.project_hash = training_hash(p);
   if (reward) to.reward_source = reward->source;
   to.reward_weights = {{"language", p.reward.w_language}, {"vision", p.reward.w_vision},
                        {"task", p.reward.w_task}, {"assist", p.reward.w_assist}};

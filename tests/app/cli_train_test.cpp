@@ -100,6 +100,33 @@ TEST(CliTrain, ResumeContinuesTheIterationCounter) {
   fs::remove_all(dir);
 }
 
+// Resume checks the settings that shape training, not names, outputs or budgets.
+TEST(CliTrain, ResumeAcceptsOutputChangesAndRefusesDynamicsChanges) {
+  fs::path dir = temp_dir("train_hash");
+  fs::path proj = fast_dqn(dir);
+  ASSERT_TRUE(finished(run_grove(train(proj, dir / "runs", 2))));
+  fs::path run = only_run(dir / "runs");
+  std::string text = read_text(proj);
+  auto replace = [](std::string s, const std::string& from, const std::string& to) {
+    const size_t at = s.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return at == std::string::npos ? s : s.replace(at, from.size(), to);
+  };
+  std::string cosmetic = replace(text, "description = \"cartpole balance (DQN)\"", "description = \"renamed\"");
+  cosmetic = replace(cosmetic, "eval_episodes = 1", "eval_episodes = 2");
+  cosmetic = replace(cosmetic, "video = true", "video = false");
+  write_text(proj, cosmetic);
+  CliResult b = run_grove(train(proj, dir / "runs", 3, "--resume '" + run.string() + "'"));
+  ASSERT_TRUE(finished(b));
+  EXPECT_NE(b.output.find("resumed from"), std::string::npos) << b.output;
+
+  write_text(proj, replace(cosmetic, "seed = 1", "seed = 2"));
+  CliResult c = run_grove(train(proj, dir / "runs", 4, "--resume '" + run.string() + "'"));
+  EXPECT_NE(c.code, 0);
+  EXPECT_NE(c.output.find("belongs to another project"), std::string::npos) << c.output;
+  fs::remove_all(dir);
+}
+
 TEST(CliTrain, CorruptCheckpointsAreRejectedAndThePreviousOneUsed) {
   fs::path dir = temp_dir("corrupt");
   fs::path proj = fast_dqn(dir);

@@ -1,12 +1,13 @@
 // grove bench render: frames/s per style at 224x224 and 640x480: single (one scene
 // re-rendered, read back each time), sequential (32 distinct poses x 5 ring views, one
 // FrameSource::render call each, scene building included) and batch (the same 160 frames
-// through one FrameSource::render_batch call: atlas tiles, one read-back per atlas). Peer in the same run: MuJoCo's `mujoco-record`
+// through FrameSource::render_batch, 32 per call: atlas tiles, one read-back per atlas). Peer in the same run: MuJoCo's `mujoco-record`
 // (Debian libmujoco-samples, under xvfb-run) rendering its humanoid off-screen at the same
 // size. Prints one JSON document; a measurement, not a test.
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -136,13 +137,24 @@ void run_bench(double seconds, bool peer) {
           job.request.view = v;
           jobs.push_back(job);
         }
-      gl.render_batch(spec, jobs);  // warm-up: atlas target
+      // Calls of 32 frames, a CLIP encoder batch (the clip scorer's default): one call for all
+      // 160 would mostly measure the kernel zeroing fresh pages for the images it returns.
+      const size_t per_call = 32;
+      auto batch_pass = [&] {
+        int frames = 0;
+        for (size_t a = 0; a < jobs.size(); a += per_call) {
+          std::vector<reward::FrameJob> part(jobs.begin() + a, jobs.begin() + std::min(jobs.size(), a + per_call));
+          frames += int(gl.render_batch(spec, part).size());
+        }
+        return frames;
+      };
+      batch_pass();  // warm-up: atlas target
       n = 0;
       t0 = Clock::now();
-      while (seconds_since(t0) < seconds || n == 0) n += int(gl.render_batch(spec, jobs).size());
+      while (seconds_since(t0) < seconds || n == 0) n += batch_pass();
       const double batch = n / seconds_since(t0);
       j["grove"][size][style] = {{"single_fps", single}, {"sequential_fps", sequential}, {"batch_fps", batch},
-                                 {"batch_frames_per_call", jobs.size()}};
+                                 {"batch_frames_per_call", per_call}};
     }
     if (peer) {
       nlohmann::json p = mujoco_peer(w, h, 2.0);

@@ -22,6 +22,7 @@
 
 #include "app/cli/bench_mpc.h"
 #include "app/cli/commands.h"
+#include "app/cli/process_info.h"
 #include "engine/env/task_registry.h"
 #include "engine/env/vec_env.h"
 #include "engine/learn/algorithm.h"
@@ -109,6 +110,9 @@ ordered_json bench_ppo(const LearnArgs& a, int workers) {
 void run(const LearnArgs& a) {
   ordered_json out;
   out["benchmark"] = "learn";
+  const BlasInfo blas = loaded_blas();
+  out["blas"] = blas.path;
+  if (blas.reference) out["blas_warning"] = "reference BLAS: LibTorch runs ~15x slower; install libopenblas0-openmp";
   out["model"] = a.model;
   out["task"] = a.task;
   out["algorithm"] = "ppo";

@@ -15,6 +15,7 @@
 #include <random>
 
 #include "app/cli/commands.h"
+#include "app/cli/process_info.h"
 #include "app/cli/score_common.h"
 #include "engine/reward/score/clip_architecture.h"
 #include "engine/reward/score/clip_scorer.h"
@@ -45,6 +46,9 @@ const char* kTinyMerges = "#version: 0.2\na r\nar m\narm s</w>\nu p</w>\n";
 
 void run_bench(const BenchArgs& a) {
   nlohmann::json j = {{"benchmark", "score"}};
+  const BlasInfo blas = loaded_blas();
+  j["blas"] = blas.path;
+  if (blas.reference) j["blas_warning"] = "reference BLAS: LibTorch runs ~15x slower; install libopenblas0-openmp";
   score_cli::guarded([&] {
     const model::ModelSpec spec = model::load_model(score_cli::model_path("humanoid15"));
     ModelStore store;

@@ -4,9 +4,11 @@
 #include <CLI/CLI.hpp>
 
 #include <filesystem>
+#include <iostream>
 #include <memory>
 
 #include "app/cli/commands.h"
+#include "app/cli/process_info.h"
 #include "app/cli/run_common.h"
 #include "engine/project/run_pipeline.h"
 
@@ -47,6 +49,13 @@ int execute(const RunArgs& a, bool training) {
       throw CliError(kBadInput, a.resume + ": --resume needs a run folder (runs/NAME-DATE)");
     o.run_dir = a.resume;
     o.resume = true;
+  }
+  const std::string solver = o.solver.empty() ? p.solver.name : o.solver;
+  if (solver != "mpc") {
+    const BlasInfo blas = loaded_blas();
+    if (blas.reference)
+      std::cerr << "grove: warning: LibTorch is using the reference BLAS (" << blas.path
+                << "); training runs ~15x slower. Install libopenblas0-openmp (scripts/setup.sh does).\n";
   }
   CliRunObserver observer(a.quiet);
   project::RunResult r;

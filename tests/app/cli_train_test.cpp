@@ -4,6 +4,8 @@
 // is used, and deterministic mode repeats its metrics.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include <signal.h>
 #include <sys/types.h>
 #include <sys/wait.h>
@@ -124,6 +126,26 @@ TEST(CliTrain, ResumeAcceptsOutputChangesAndRefusesDynamicsChanges) {
   CliResult c = run_grove(train(proj, dir / "runs", 4, "--resume '" + run.string() + "'"));
   EXPECT_NE(c.code, 0);
   EXPECT_NE(c.output.find("belongs to another project"), std::string::npos) << c.output;
+  fs::remove_all(dir);
+}
+
+// With Debian's reference BLAS forced in, training says it will be slow (and still runs).
+TEST(CliTrain, WarnsWhenLibTorchGetsTheReferenceBlas) {
+  const fs::path ref = "/usr/lib/x86_64-linux-gnu/blas/libblas.so.3";
+  if (!fs::exists(ref)) GTEST_SKIP() << "no reference BLAS at " << ref;
+  fs::path dir = temp_dir("train_blas");
+  fs::path proj = fast_dqn(dir);
+  const char* old = std::getenv("LD_LIBRARY_PATH");
+  const std::string saved = old ? old : "";
+  setenv("LD_LIBRARY_PATH", ref.parent_path().c_str(), 1);
+  CliResult r = run_grove(train(proj, dir / "runs", 1));
+  if (old) setenv("LD_LIBRARY_PATH", saved.c_str(), 1);
+  else unsetenv("LD_LIBRARY_PATH");
+  EXPECT_TRUE(finished(r));
+  EXPECT_NE(r.output.find("reference BLAS"), std::string::npos) << r.output;
+  // The normal environment gets no such warning.
+  CliResult n = run_grove(train(proj, dir / "runs2", 1));
+  EXPECT_EQ(n.output.find("reference BLAS"), std::string::npos) << n.output;
   fs::remove_all(dir);
 }
 

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/env/vec_env.h"
@@ -38,6 +39,20 @@ class AlgorithmBase : public Algorithm {
       throw std::invalid_argument(tag_ + ": the VecEnv has obs_dim " + std::to_string(env.obs_dim()) + ", act_dim " +
                                   std::to_string(env.act_dim()) + "; the networks were made for " +
                                   std::to_string(obs_dim_) + ", " + std::to_string(act_dim_));
+  }
+
+  // What iterate() returns: this iteration's episodes and counters, the method's own
+  // diagnostics and the time of its two phases.
+  IterationStats iteration_stats(std::vector<std::pair<std::string, double>> diagnostics, double collect_seconds,
+                                 double update_seconds) const {
+    IterationStats out;
+    stats_.fill(out);
+    out.iteration = iter_;
+    out.env_steps = steps_;
+    out.diagnostics = std::move(diagnostics);
+    out.collect_seconds = collect_seconds;
+    out.update_seconds = update_seconds;
+    return out;
   }
 
   std::string tag_;

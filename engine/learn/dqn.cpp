@@ -195,19 +195,13 @@ IterationStats Dqn::iterate(env::VecEnv& env) {
     }
   }
   ++iter_;
-  IterationStats out;
-  stats_.fill(out);
-  out.iteration = iter_;
-  out.env_steps = steps_;
   const double u = updates ? updates : 1;
-  out.diagnostics = {{"q_loss", sum_loss / u},
-                     {"q_mean", sum_q / u},
-                     {"epsilon", epsilon()},
-                     {"replay_size", static_cast<double>(replay_.size())},
-                     {"gradient_steps", static_cast<double>(grad_steps_)}};
-  out.collect_seconds = collect_s;
-  out.update_seconds = seconds_since(t1);
-  return out;
+  return iteration_stats({{"q_loss", sum_loss / u},
+                          {"q_mean", sum_q / u},
+                          {"epsilon", epsilon()},
+                          {"replay_size", static_cast<double>(replay_.size())},
+                          {"gradient_steps", static_cast<double>(grad_steps_)}},
+                         collect_s, seconds_since(t1));
 }
 
 }  // namespace

@@ -262,21 +262,15 @@ IterationStats Ppo::iterate(env::VecEnv& env) {
   }
   ++iter_;
 
-  IterationStats out;
-  stats_.fill(out);
-  out.iteration = iter_;
-  out.env_steps = steps_;
   const double u = updates ? updates : 1;
-  out.diagnostics = {{"policy_loss", sum_pg / u},
-                     {"value_loss", sum_vl / u},
-                     {"entropy", sum_ent / u},
-                     {"kl", sum_kl / u},
-                     {"clip_fraction", sum_clipfrac / u},
-                     {"lr", lr_},
-                     {"action_std", torch::exp(policy_->log_std).mean().item<double>()}};
-  out.collect_seconds = collect_s;
-  out.update_seconds = seconds_since(t1);
-  return out;
+  return iteration_stats({{"policy_loss", sum_pg / u},
+                          {"value_loss", sum_vl / u},
+                          {"entropy", sum_ent / u},
+                          {"kl", sum_kl / u},
+                          {"clip_fraction", sum_clipfrac / u},
+                          {"lr", lr_},
+                          {"action_std", torch::exp(policy_->log_std).mean().item<double>()}},
+                         collect_s, seconds_since(t1));
 }
 
 }  // namespace

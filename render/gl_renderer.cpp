@@ -8,6 +8,8 @@
 #include <optional>
 #include <unordered_map>
 
+#include "render/atlas.h"
+#include "render/gl_program.h"
 #include "render/mannequin.h"
 #include "render/primitives.h"
 #include "render/shaders_common.h"
@@ -140,35 +142,9 @@ struct GlRenderer::Impl {
   }
 
   // ---- GL object helpers ----
-  GLuint shader(GLenum type, const char* src) {
-    GLuint s = gl.CreateShader(type);
-    gl.ShaderSource(s, 1, &src, nullptr);
-    gl.CompileShader(s);
-    GLint ok = 0;
-    gl.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-      char log[2048];
-      gl.GetShaderInfoLog(s, sizeof log, nullptr, log);
-      throw GlUnavailable(std::string("shader compile failed: ") + log);
-    }
-    return s;
-  }
   Program program(const char* vs, const char* fs) {
     Program p;
-    p.id = gl.CreateProgram();
-    GLuint a = shader(GL_VERTEX_SHADER, vs), b = shader(GL_FRAGMENT_SHADER, fs);
-    gl.AttachShader(p.id, a);
-    gl.AttachShader(p.id, b);
-    gl.LinkProgram(p.id);
-    gl.DeleteShader(a);
-    gl.DeleteShader(b);
-    GLint ok = 0;
-    gl.GetProgramiv(p.id, GL_LINK_STATUS, &ok);
-    if (!ok) {
-      char log[2048];
-      gl.GetProgramInfoLog(p.id, sizeof log, nullptr, log);
-      throw GlUnavailable(std::string("shader link failed: ") + log);
-    }
+    p.id = link_program(gl, vs, fs);
     return p;
   }
   GLint U(Program& p, const char* name) {
@@ -534,7 +510,7 @@ struct GlRenderer::Impl {
     gl.BindVertexArray(0);
   }
 
-  // Reads the w x h tiles of a drawn atlas back as images (top row first), resolving MSAA.
+  // Reads the w x h tiles of a drawn atlas back as images, resolving MSAA.
   void read_tiles(Target& t, int cols, int count, int w, int h, std::vector<reward::Image>& out) {
     const int rows = (count + cols - 1) / cols;
     const int aw = (count < cols ? count : cols) * w, ah = rows * h;
@@ -551,19 +527,7 @@ struct GlRenderer::Impl {
     rgba.resize(size_t(aw) * ah * 4);
     gl.ReadPixels(0, 0, aw, ah, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
     gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
-    for (int k = 0; k < count; ++k) {
-      const int x0 = (k % cols) * w, y0 = (k / cols) * h;
-      reward::Image img;
-      img.width = w;
-      img.height = h;
-      img.rgb.resize(size_t(w) * h * 3);
-      for (int y = 0; y < h; ++y) {
-        const uint8_t* src = &rgba[(size_t(y0 + h - 1 - y) * aw + x0) * 4];
-        uint8_t* dst = &img.rgb[size_t(y) * w * 3];
-        for (int x = 0; x < w; ++x) dst[3 * x] = src[4 * x], dst[3 * x + 1] = src[4 * x + 1], dst[3 * x + 2] = src[4 * x + 2];
-      }
-      out.push_back(std::move(img));
-    }
+    split_atlas(rgba, aw, cols, count, w, h, out);
   }
   std::vector<uint8_t> rgba;  // read-back scratch
 };
@@ -599,21 +563,17 @@ std::vector<reward::Image> GlRenderer::render_images(const std::vector<View>& vi
   std::vector<reward::Image> out;
   if (views.empty()) return out;
   out.reserve(views.size());
-  // Tiles per atlas: llvmpipe pays a fixed cost per read-back (a full pipeline flush), so many
-  // small frames are drawn side by side and read back at once. Multisampled atlases are kept
-  // smaller (4 samples per pixel).
+  // Small frames are drawn as tiles of an atlas (render/atlas.h); multisampled atlases are
+  // kept smaller (4 samples per pixel).
   GLint max_rb = 0;
   I.gl.GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_rb);
   const int side = std::min(I.samples_for(style) > 0 ? kAtlasSideMultisampled : kAtlasSide, std::max(int(max_rb), 2));
-  // Measured (grove bench render): 224x224 sim frames gain ~17% from a 2048 atlas, 640x480 ones
-  // lose ~20% (bigger bins, more clearing), so only frames of at most a quarter side are tiled.
   const int n = int(views.size());
-  const bool tile = side / width >= 4 && side / height >= 4;
-  const int cols = tile ? std::clamp(side / width, 1, n) : 1;
-  const int rows = tile ? std::clamp(side / height, 1, (n + cols - 1) / cols) : 1;
-  Target& t = I.target_for(style, cols * width, rows * height);
-  for (int start = 0; start < n; start += cols * rows) {
-    const int count = std::min(cols * rows, n - start);
+  const AtlasLayout layout = atlas_layout(n, width, height, side);
+  const int cols = layout.cols;
+  Target& t = I.target_for(style, cols * width, layout.rows * height);
+  for (int start = 0; start < n; start += layout.per_atlas()) {
+    const int count = std::min(layout.per_atlas(), n - start);
     for (int k = 0; k < count; ++k) {
       const View& v = views[size_t(start + k)];
       RenderStats s;

@@ -9,7 +9,9 @@ namespace grove::render {
 namespace {
 constexpr float kPi = 3.14159265358979f;
 void push(CpuMesh& m, float x, float y, float z, float nx, float ny, float nz) {
-  m.vertices.insert(m.vertices.end(), {x, y, z, nx, ny, nz});
+  // push_back rather than insert(end, {...}): GCC 12 warns falsely (-Wstringop-overflow) on the
+  // latter into an empty vector.
+  for (float v : {x, y, z, nx, ny, nz}) m.vertices.push_back(v);
 }
 // Rings of a sphere between polar angles; returns index of the first vertex.
 unsigned rings(CpuMesh& m, int slices, int stacks, float th0, float th1, float zshift) {

@@ -82,8 +82,11 @@ TEST(Spline, ShiftKeepsTheCurveAndHoldsTheEnd) {
     // overlap (cubic end slopes depend on the neighbours, so only the knots match).
     ControlSpline w = before;
     w.shift_to(1.0);
-    if (interp == Interpolation::Linear)
-      for (double t = 1.0; t <= 2.0; t += 0.125) EXPECT_NEAR(w.evaluate(t)[0], before.evaluate(t)[0], 1e-6) << t;
+    if (interp == Interpolation::Linear) {
+      for (double t = 1.0; t <= 2.0; t += 0.125) {
+        EXPECT_NEAR(w.evaluate(t)[0], before.evaluate(t)[0], 1e-6) << t;
+      }
+    }
   }
 }
 

@@ -130,8 +130,11 @@ class LlmAuthorTest : public ::testing::Test {
   // Transcript written, and the key in no file under the run folder.
   void check_run_folder() {
     ASSERT_TRUE(fs::exists(run_ / "run" / "llm_transcript.jsonl"));
-    for (const auto& e : fs::recursive_directory_iterator(run_))
-      if (e.is_regular_file()) EXPECT_EQ(read_all(e.path()).find(kKey), std::string::npos) << e.path();
+    for (const auto& e : fs::recursive_directory_iterator(run_)) {
+      if (e.is_regular_file()) {
+        EXPECT_EQ(read_all(e.path()).find(kKey), std::string::npos) << e.path();
+      }
+    }
   }
   AuthorResult run(const LlmConfig& c, double limit_s) {
     LlmAuthor a(c);

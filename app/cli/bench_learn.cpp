@@ -48,8 +48,8 @@ std::string loadavg() {
 }
 
 struct LearnArgs {
-  int iterations = 3;
-  int envs = 8;
+  int iterations = 10;  // 3 iterations of 8 envs were too short: collection scaling read 0.9-1.06x
+  int envs = 16;
   int rollout_steps = 32;
   double mpc_seconds = 2.0;
   bool no_mpc = false;
@@ -57,7 +57,7 @@ struct LearnArgs {
   std::string task = "hold";
 };
 
-ordered_json bench_ppo(const LearnArgs& a, int workers) {
+ordered_json bench_ppo(const LearnArgs& a, int workers, int torch_threads) {
   env::TaskConfig tc;
   tc.task = a.task;
   tc.model = a.model;
@@ -68,7 +68,7 @@ ordered_json bench_ppo(const LearnArgs& a, int workers) {
   vo.deterministic = workers == 1;
   auto vec = std::make_unique<env::VecEnv>([tc](int) { return env::make_task(tc); }, vo);
   if (workers == 1) learn::set_torch_deterministic(1);
-  else learn::set_torch_threads(workers);
+  else learn::set_torch_threads(torch_threads);
   learn::KeyValues kv = {{"net.hidden", "400,200,100"},
                          {"learning_rate", "5e-4"},
                          {"rollout_steps", std::to_string(a.rollout_steps)}};
@@ -91,6 +91,7 @@ ordered_json bench_ppo(const LearnArgs& a, int workers) {
   ordered_json j;
   j["workers"] = workers;
   j["mode"] = workers == 1 ? "deterministic" : "parallel";
+  j["torch_threads"] = workers == 1 ? 1 : torch_threads;
   j["num_envs"] = a.envs;
   j["rollout_steps"] = a.rollout_steps;
   j["iterations"] = a.iterations;
@@ -119,10 +120,19 @@ void run(const LearnArgs& a) {
   out["network"] = {400, 200, 100};
   out["loadavg_before"] = loadavg();
   ordered_json ppo = ordered_json::array();
-  for (int w : {1, 2}) ppo.push_back(bench_ppo(a, w));
+  // 1 worker; 2 env workers with LibTorch on 2 and on 1 intra-op thread (the update's
+  // minibatches are small, so a second thread may cost more than it gives).
+  ppo.push_back(bench_ppo(a, 1, 1));
+  ppo.push_back(bench_ppo(a, 2, 2));
+  ppo.push_back(bench_ppo(a, 2, 1));
   out["ppo"] = ppo;
-  double s1 = ppo[0]["collect_steps_per_s"].get<double>(), s2 = ppo[1]["collect_steps_per_s"].get<double>();
-  out["collect_speedup_2_workers"] = s1 > 0 ? s2 / s1 : 0.0;
+  auto ratio = [&](size_t i, const char* key) {
+    const double base = ppo[0][key].get<double>();
+    return base > 0 ? ppo[i][key].get<double>() / base : 0.0;
+  };
+  out["collect_speedup_2_workers"] = ratio(1, "collect_steps_per_s");
+  out["overall_speedup_2_workers_torch_2"] = ratio(1, "overall_steps_per_s");
+  out["overall_speedup_2_workers_torch_1"] = ratio(2, "overall_steps_per_s");
   if (!a.no_mpc) {
     // The PPO numbers are kept when the MPC half cannot run (e.g. no reward sandbox).
     try {
@@ -141,9 +151,9 @@ void add_bench_learn(CLI::App& bench) {
   auto a = std::make_shared<LearnArgs>();
   CLI::App* cmd = bench.add_subcommand(
       "learn", "PPO collection/update env steps/s on humanoid15 (1 and 2 workers) and MPC rollouts/s + real-time factor");
-  cmd->add_option("--iterations", a->iterations, "timed PPO iterations per worker count (default 3)")
+  cmd->add_option("--iterations", a->iterations, "timed PPO iterations per worker count (default 10)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--envs", a->envs, "envs in the VecEnv (default 8)")->check(CLI::PositiveNumber);
+  cmd->add_option("--envs", a->envs, "envs in the VecEnv (default 16)")->check(CLI::PositiveNumber);
   cmd->add_option("--rollout-steps", a->rollout_steps, "PPO rollout steps per env (default 32)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--task", a->task, "humanoid15 task: hold (default) or skill-free tasks of the registry");

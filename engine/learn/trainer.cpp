@@ -176,6 +176,7 @@ struct Trainer::Impl {
               {"env_steps", algo->env_steps()},
               {"seed", opt.seed},
               {"project_hash", opt.project_hash},
+              {"project_settings", opt.project_settings},
               {"smoothed_return", std::isfinite(work.smoothed_return) ? nlohmann::json(work.smoothed_return) : nlohmann::json(nullptr)},
               {"best_smoothed_return", std::isfinite(work.best_smoothed_return) ? nlohmann::json(work.best_smoothed_return) : nlohmann::json(nullptr)},
               {"reward_weights", opt.reward_weights},
@@ -405,9 +406,19 @@ bool Trainer::resume(std::string* report) {
     throw std::runtime_error("checkpoint " + loaded->path + " is for algorithm '" + algo_name + "', this run uses '" +
                              I.algo->name() + "'");
   const std::string hash = meta.value("project_hash", "");
-  if (!I.opt.project_hash.empty() && !hash.empty() && hash != I.opt.project_hash)
-    throw std::runtime_error("checkpoint " + loaded->path + " belongs to another project (hash " + hash + ", this " +
-                             I.opt.project_hash + ")");
+  if (!I.opt.project_hash.empty() && !hash.empty() && hash != I.opt.project_hash) {
+    const std::string stored = meta.value("project_settings", "");
+    if (!I.opt.project_differences || stored.empty())
+      throw std::runtime_error("checkpoint " + loaded->path + " belongs to another project (hash " + hash + ", this " +
+                               I.opt.project_hash + ")");
+    const std::vector<std::string> diff = I.opt.project_differences(stored);
+    if (!diff.empty()) {
+      std::string list;
+      for (const auto& d : diff) list += (list.empty() ? "" : "; ") + d;
+      throw std::runtime_error("checkpoint " + loaded->path + " belongs to another project: " + list +
+                               " (checkpoint -> this project)");
+    }
+  }
   // start() resets the envs (fixing the VecEnv size), load_state() overwrites the rest.
   I.algo->start(*I.env, I.opt.seed);
   I.algo_started = true;

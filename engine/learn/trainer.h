@@ -46,6 +46,11 @@ struct TrainerOptions {
   bool write_metrics = true;        // metrics.csv / metrics.jsonl
   bool write_tensorboard = true;
   std::string project_hash;         // stored in checkpoints, checked on resume when non-empty
+  std::string project_settings;     // the text the hash is of, stored in checkpoints
+  // On a hash mismatch: given the checkpoint's project_settings, the settings that differ
+  // ("sim.seed: 1 -> 2"). Empty means compatible (keys only added or removed, e.g. by a newer
+  // schema) and the resume goes on. Unset: any mismatch refuses.
+  std::function<std::vector<std::string>(const std::string& stored_settings)> project_differences;
   std::string reward_source;        // reward program source stored in checkpoints
   std::map<std::string, double> reward_weights;  // current weights, stored in checkpoints
 };

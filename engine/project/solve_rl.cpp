@@ -8,6 +8,7 @@
 #include "engine/model/model_spec.h"
 #include "engine/project/run_pipeline.h"
 #include "engine/project/regeneration_driver.h"
+#include "engine/project/settings_diff.h"
 #include "engine/project/solvers.h"
 #include "engine/reward/combined_reward.h"
 #include "engine/reward/reward_inputs.h"
@@ -37,7 +38,7 @@ env::TaskConfig task_config(const Project& p, std::shared_ptr<const model::Model
 // What a resume must agree on: everything that shapes the training trajectory. Names, the
 // output folder and videos, the budget, checkpoint cadence, evaluation and the LLM endpoint
 // (the reward source itself is in the checkpoint) may change between the run and its resume.
-std::string training_hash(const Project& p) {
+std::string training_settings(const Project& p) {
   Project h = p;
   h.name.clear();
   h.description.clear();
@@ -46,7 +47,7 @@ std::string training_hash(const Project& p) {
   h.solver.iterations = 0;
   h.solver.checkpoint_every = 0;
   h.solver.eval_episodes = 0;
-  return learn::sha256_hex(to_toml(h));
+  return to_toml(h);
 }
 
 learn::KeyValues algorithm_config(const Project& p) {
@@ -155,7 +156,11 @@ void solve_rl(const Project& p, std::shared_ptr<const model::ModelSpec> spec, Ru
   to.max_iterations = options.iterations > 0 ? options.iterations : p.solver.iterations;
   to.checkpoint_every = p.solver.checkpoint_every;
   to.seed = static_cast<uint64_t>(p.sim.seed);
-  to.project_hash = training_hash(p);
+  to.project_settings = training_settings(p);
+  to.project_hash = learn::sha256_hex(to.project_settings);
+  to.project_differences = [now = to.project_settings](const std::string& stored) {
+    return settings_differences(stored, now);
+  };
   if (reward) to.reward_source = reward->source;
   to.reward_weights = {{"language", p.reward.w_language}, {"vision", p.reward.w_vision},
                        {"task", p.reward.w_task}, {"assist", p.reward.w_assist}};

@@ -126,6 +126,7 @@ TEST(CliTrain, ResumeAcceptsOutputChangesAndRefusesDynamicsChanges) {
   CliResult c = run_grove(train(proj, dir / "runs", 4, "--resume '" + run.string() + "'"));
   EXPECT_NE(c.code, 0);
   EXPECT_NE(c.output.find("belongs to another project"), std::string::npos) << c.output;
+  EXPECT_NE(c.output.find("sim.seed: 1 -> 2"), std::string::npos) << c.output;
   fs::remove_all(dir);
 }
 

@@ -324,6 +324,42 @@ TEST(Trainer, CorruptLatestFallsBackToPrevious) {
   fs::remove_all(dir);
 }
 
+// A hash mismatch asks the project which settings differ: none (a key only added) resumes,
+// a changed value refuses and the message names it; without the callback any mismatch refuses.
+TEST(Trainer, ProjectMismatchIsJudgedKeyByKey) {
+  const std::string dir = temp_dir("project_diff");
+  TrainerOptions opt;
+  opt.run_dir = dir;
+  opt.max_iterations = 2;
+  opt.checkpoint_every = 1;
+  opt.project_hash = "hash-a";
+  opt.project_settings = "stored settings";
+  make_trainer("ppo", ppo_kv(), opt)->run_blocking();
+
+  opt.max_iterations = 3;
+  opt.project_hash = "hash-b";
+  std::string seen;
+  opt.project_differences = [&](const std::string& stored) {
+    seen = stored;
+    return std::vector<std::string>{};
+  };
+  auto compatible = make_trainer("ppo", ppo_kv(), opt);
+  ASSERT_TRUE(compatible->resume());
+  EXPECT_EQ(seen, "stored settings");
+  EXPECT_EQ(compatible->stats()->iteration, 2);
+
+  opt.project_differences = [](const std::string&) { return std::vector<std::string>{"sim.seed: 1 -> 2"}; };
+  try {
+    make_trainer("ppo", ppo_kv(), opt)->resume();
+    FAIL() << "a changed setting must refuse the resume";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("sim.seed: 1 -> 2"), std::string::npos) << e.what();
+  }
+  opt.project_differences = nullptr;
+  EXPECT_THROW(make_trainer("ppo", ppo_kv(), opt)->resume(), std::runtime_error);
+  fs::remove_all(dir);
+}
+
 TEST(Trainer, ResumeWithoutCheckpointStartsFresh) {
   TrainerOptions opt;
   opt.run_dir = temp_dir("fresh");

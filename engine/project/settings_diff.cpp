@@ -1,0 +1,48 @@
+#include "engine/project/settings_diff.h"
+
+#include <map>
+#include <sstream>
+#include <utility>
+
+#include "engine/project/toml_binding.h"
+
+namespace grove::project {
+namespace {
+
+// Leaf keys as dotted paths with their values printed as TOML, in document order.
+void flatten(const toml::table& t, const std::string& prefix, std::vector<std::pair<std::string, std::string>>& out) {
+  for (const auto& [key, node] : t) {
+    const std::string path = prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
+    if (const toml::table* sub = node.as_table()) {
+      flatten(*sub, path, out);
+      continue;
+    }
+    std::ostringstream v;
+    node.visit([&](const auto& n) { v << n; });
+    out.emplace_back(path, v.str());
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> settings_differences(const std::string& before_toml, const std::string& after_toml) {
+  toml::table before, after;
+  try {
+    before = toml::parse(before_toml);
+    after = toml::parse(after_toml);
+  } catch (const toml::parse_error& e) {
+    return {std::string("the stored settings do not parse (") + std::string(e.description()) + ")"};
+  }
+  std::vector<std::pair<std::string, std::string>> a, b;
+  flatten(before, "", a);
+  flatten(after, "", b);
+  std::map<std::string, std::string> now(b.begin(), b.end());
+  std::vector<std::string> out;
+  for (const auto& [key, value] : a) {
+    auto it = now.find(key);
+    if (it != now.end() && it->second != value) out.push_back(key + ": " + value + " -> " + it->second);
+  }
+  return out;
+}
+
+}  // namespace grove::project

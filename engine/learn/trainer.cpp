@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
@@ -197,14 +198,26 @@ struct Trainer::Impl {
 
   void write_latest() {
     CheckpointStore* s = checkpoints();
-    if (!s || algo->iterations() == last_checkpoint_iteration) return;
+    if (!s) return;
+    flush_best();
+    if (algo->iterations() == last_checkpoint_iteration) return;
     work.last_checkpoint = s->save_latest(make_checkpoint("latest"));
     last_checkpoint_iteration = algo->iterations();
   }
 
+  // The smoothed return improves on most early iterations, and writing `best` each time (a few
+  // MB, fsynced and hashed) took ~10% of a PPO run. The best state is serialised in memory when
+  // it happens and written with the next `latest` (checkpoint cadence, commands, stop).
   void write_best() {
-    if (CheckpointStore* s = checkpoints()) s->save_best(make_checkpoint("best"));
+    if (checkpoints()) pending_best = make_checkpoint("best");
   }
+  void flush_best() {
+    CheckpointStore* s = checkpoints();
+    if (!s || !pending_best) return;
+    s->save_best(*pending_best);
+    pending_best.reset();
+  }
+  std::optional<Checkpoint> pending_best;
 
   void open_logs() {
     if (opt.run_dir.empty()) return;
@@ -343,6 +356,10 @@ struct Trainer::Impl {
     } catch (const std::exception& e) {
       work.state = TrainerState::Failed;
       work.error = e.what();
+      try {
+        flush_best();  // keep the best policy found before the failure
+      } catch (const std::exception&) {
+      }
       publish();
     }
   }

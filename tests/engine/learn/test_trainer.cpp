@@ -360,6 +360,38 @@ TEST(Trainer, ProjectMismatchIsJudgedKeyByKey) {
   fs::remove_all(dir);
 }
 
+// `best` is kept in memory when the smoothed return improves and written with the next
+// `latest`, not on every improving iteration; what lands on disk is the best iteration's state.
+TEST(Trainer, BestIsWrittenAtCheckpointCadence) {
+  const std::string dir = temp_dir("best_cadence");
+  TrainerOptions opt;
+  opt.run_dir = dir;
+  opt.max_iterations = 12;
+  opt.checkpoint_every = 10;
+  auto t = make_trainer("ppo", ppo_kv(), opt);
+  const std::string best = dir + "/checkpoints/best.ckpt";
+  std::vector<bool> on_disk;
+  std::vector<double> smoothed;
+  t->set_iteration_hook([&](const TrainerStats& s) {
+    on_disk.push_back(fs::exists(best));
+    smoothed.push_back(s.smoothed_return);
+  });
+  t->run_blocking();
+  ASSERT_EQ(on_disk.size(), 12u);
+  // Episodes (and so a best) appear well before the first checkpoint at iteration 10.
+  ASSERT_TRUE(std::isfinite(smoothed[5])) << "episodes must finish early for the test to mean anything";
+  for (int i = 0; i < 9; ++i) EXPECT_FALSE(on_disk[i]) << "iteration " << i + 1;
+  EXPECT_TRUE(on_disk[9]);  // written with latest at iteration 10
+  ASSERT_TRUE(fs::exists(best));
+  const Checkpoint c = load_checkpoint_file(best);
+  double top = -1e300;
+  for (double v : smoothed)
+    if (std::isfinite(v)) top = std::max(top, v);
+  EXPECT_DOUBLE_EQ(c.meta["best_smoothed_return"].get<double>(), top);
+  EXPECT_DOUBLE_EQ(c.meta["smoothed_return"].get<double>(), top);  // the state of the best iteration
+  fs::remove_all(dir);
+}
+
 TEST(Trainer, ResumeWithoutCheckpointStartsFresh) {
   TrainerOptions opt;
   opt.run_dir = temp_dir("fresh");

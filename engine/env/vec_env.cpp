@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
+#include <exception>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -81,7 +82,12 @@ struct VecEnv::Impl {
       }
       if (quit) return;
       seen = generation.load(std::memory_order_acquire);
-      step_slice(w);
+      try {
+        step_slice(w);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!failure) failure = std::current_exception();
+      }
       if (pending.fetch_sub(1, std::memory_order_acq_rel) == 1) {
         std::lock_guard<std::mutex> lock(mutex);
         cv_done.notify_one();
@@ -96,13 +102,23 @@ struct VecEnv::Impl {
       generation.fetch_add(1, std::memory_order_acq_rel);
     }
     cv_work.notify_all();
-    step_slice(0);
-    for (int k = 0; k < kSpinRounds && pending.load(std::memory_order_acquire) != 0; ++k) relax();
-    if (pending.load(std::memory_order_acquire) != 0) {
-      std::unique_lock<std::mutex> lock(mutex);
-      cv_done.wait(lock, [&] { return pending.load(std::memory_order_acquire) == 0; });
+    std::exception_ptr mine;
+    try {
+      step_slice(0);
+    } catch (...) {
+      mine = std::current_exception();
     }
+    // Wait for the helpers even when this slice failed: they write into the caller's VecStep.
+    for (int k = 0; k < kSpinRounds && pending.load(std::memory_order_acquire) != 0; ++k) relax();
+    std::unique_lock<std::mutex> lock(mutex);
+    cv_done.wait(lock, [&] { return pending.load(std::memory_order_acquire) == 0; });
+    std::exception_ptr theirs = failure;
+    failure = nullptr;
+    lock.unlock();
+    if (mine) std::rethrow_exception(mine);
+    if (theirs) std::rethrow_exception(theirs);  // an env's error reaches the caller, not std::terminate
   }
+  std::exception_ptr failure;  // first exception of a helper this step (guarded by mutex)
 };
 
 VecEnv::VecEnv(EnvFactory factory, VecEnvOptions options) : impl_(std::make_unique<Impl>()) {

@@ -256,5 +256,52 @@ TEST(VecEnv, ParallelModeRuns) {
   EXPECT_GT(b.body_states[2], 0.0f);
 }
 
+// An env whose step throws on demand (a reward program failing, say), wrapping a real task.
+class ThrowingEnv : public Env {
+ public:
+  ThrowingEnv(std::unique_ptr<Env> inner, const bool* fail) : inner_(std::move(inner)), fail_(fail) {}
+  int obs_dim() const override { return inner_->obs_dim(); }
+  int act_dim() const override { return inner_->act_dim(); }
+  std::vector<float> reset(uint64_t seed, const ResetOptions& o, Info* info) override { return inner_->reset(seed, o, info); }
+  StepResult step(const std::vector<float>& a) override {
+    if (*fail_) throw std::runtime_error("reward program failed in this env");
+    return inner_->step(a);
+  }
+  const sim::World& world() const override { return inner_->world(); }
+  sim::World& world() override { return inner_->world(); }
+  void fill_batch_row(StepBatch& b, int row) const override { inner_->fill_batch_row(b, row); }
+
+ private:
+  std::unique_ptr<Env> inner_;
+  const bool* fail_;
+};
+
+// A throwing env in either slice (the caller's or a helper's) reaches the caller as the
+// exception, after every slice has finished; the VecEnv stays usable.
+TEST(VecEnv, ParallelModePassesEnvErrorsToTheCaller) {
+  for (int bad : {0, 3}) {
+    bool flags[4] = {false, false, false, false};
+    auto factory = [&](int i) { return std::make_unique<ThrowingEnv>(make_task(config_for("cartpole")), &flags[i]); };
+    VecEnvOptions opt;
+    opt.num_envs = 4;
+    opt.workers = 2;
+    opt.deterministic = false;
+    VecEnv vec(factory, opt);
+    vec.reset(1);
+    const std::vector<float> act(4 * vec.act_dim(), 0.0f);
+    vec.step(act);
+    flags[bad] = true;
+    try {
+      vec.step(act);
+      FAIL() << "env " << bad << " threw; step must rethrow";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("reward program failed"), std::string::npos) << e.what();
+    }
+    flags[bad] = false;
+    VecStep s = vec.step(act);
+    EXPECT_EQ(s.reward.size(), 4u);
+  }
+}
+
 }  // namespace
 }  // namespace grove::env

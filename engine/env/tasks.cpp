@@ -79,9 +79,9 @@ void CartpoleTask::task_reset(std::mt19937_64& rng) {
 }
 
 float CartpoleTask::task_reward(const std::vector<float>&, Info* info) {
+  // No expert reward: the alive bonus is constant, so the expert reward distance of seed 000
+  // C.2 would read 0 ("converged from the start") for every run.
   info->terms = {{"alive", 1.0f}};
-  info->expert_reward = 1.0f;
-  info->has_expert = true;
   return 1.0f;
 }
 

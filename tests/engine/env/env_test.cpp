@@ -167,6 +167,15 @@ TEST(AntForward, ExpertRewardIsForwardVelocity) {
   EXPECT_FLOAT_EQ(r.info.expert_reward, s[7]);
 }
 
+TEST(Cartpole, HasNoExpertReward) {
+  auto env = make_task(config_for("cartpole"));
+  Info info;
+  env->reset(0, ResetOptions{}, &info);
+  StepResult r = env->step(std::vector<float>(env->act_dim(), 0.0f));
+  EXPECT_FALSE(r.info.has_expert);
+  EXPECT_FLOAT_EQ(r.reward, 1.0f);
+}
+
 TEST(SkillTask, ForwardsRewardTermsIntoInfo) {
   auto env = make_task(config_for("skill"));
   Info info;

@@ -1,6 +1,7 @@
 #include "app/studio/controller.h"
 
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <exception>
 #include <filesystem>
@@ -41,6 +42,11 @@ struct Controller::Impl {
 
   void add_log(Level level, const std::string& text) {
     st.log.push_back({level, now(), text});
+    if (opt.echo_log) {
+      static const char* const names[] = {"info", "warning", "error", "llm"};
+      std::printf("[%8.2f s] %s: %s\n", st.log.back().time, names[static_cast<int>(level)], text.c_str());
+      std::fflush(stdout);
+    }
     if (st.log.size() > 2000) st.log.erase(st.log.begin(), st.log.begin() + 500);
     ++st.log_version;
   }

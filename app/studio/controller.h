@@ -20,6 +20,7 @@ namespace grove::studio {
 struct ControllerOptions {
   Settings settings;
   std::string settings_path;  // where recent projects / LLM settings are saved ("" = never)
+  bool echo_log = false;      // also print log lines to stdout (scripted runs: the log is the record)
 };
 
 class Controller {

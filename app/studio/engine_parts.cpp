@@ -46,7 +46,10 @@ void Parts::open_project(const project::Project& p, StudioState& st) {
   vp.contacts.assign(spec_->bodies.size(), 0);
   vp.source = "pose";
   ++vp.version;
-  st.preview.horizon_s = 0.5;
+  // The preview plans with the project's MPC settings (the tuned ones `grove run` uses); the
+  // panel's rollouts and horizon start from them.
+  st.preview.rollouts = p.solver.mpc.rollouts;
+  st.preview.horizon_s = p.solver.mpc.horizon;
   // The project's author, endpoint and solver become the panels' settings.
   st.instruction.author = p.reward.author;
   st.instruction.base_url = p.llm.config.base_url;

@@ -20,6 +20,7 @@ void Parts::start_preview(StudioState& st) {
   c.realtime = true;
   c.speed = st.preview.sim_speed * st.preview.realtime_target;
   c.episode_seconds = project_.task.episode_seconds;
+  c.planner = project_.solver.mpc;  // knots, noise, interpolation, temperature as in `grove run`
   c.planner.rollouts = st.preview.rollouts;
   c.planner.horizon = st.preview.horizon_s;
   // One rollout thread: the other core belongs to training; the UI needs little.

@@ -134,6 +134,7 @@ int run_studio(const AppOptions& opt) {
   ControllerOptions copt;
   copt.settings = load_settings(settings_path, &settings_warning);
   copt.settings_path = settings_path;
+  copt.echo_log = script.has_value();
 
   std::unique_ptr<Window> window;
   try {

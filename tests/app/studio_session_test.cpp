@@ -104,6 +104,9 @@ TEST(StudioSession, ScriptedSessionUnderXvfb) {
                          "quit\n");
   ASSERT_EQ(s.rc, 0) << s.output;
   EXPECT_LT(s.seconds, 80.0);
+  // The preview plans with the project's MPC settings, as `grove run` does.
+  EXPECT_NE(s.output.find("preview: " + std::to_string(qs.solver.mpc.rollouts) + " rollouts"), std::string::npos)
+      << s.output;
 
   // The saved project loads with the same reader the CLI uses, with the changes.
   auto p = grove::project::load_project((s.dir / "saved/project.toml").string());

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "app/cli/commands.h"
+#include "app/cli/library_errors.h"
 #include "app/cli/progress.h"
 #include "engine/model/model_loader.h"
 #include "engine/project/project_file.h"
@@ -42,26 +43,6 @@ struct RenderArgs {
   double fps = 30;
   bool build_mannequin = false;
 };
-
-// Runs fn, mapping library errors to CLI exit codes.
-template <class F>
-void guarded(F&& fn) {
-  try {
-    fn();
-  } catch (const CliError&) {
-    throw;
-  } catch (const GlUnavailable& e) {
-    throw CliError(kUnavailable, e.what());
-  } catch (const AssetError& e) {
-    throw CliError(kUnavailable, e.what());
-  } catch (const model::ModelError& e) {
-    throw CliError(kBadInput, e.what());
-  } catch (const project::ProjectError& e) {
-    throw CliError(kBadInput, e.what());
-  } catch (const std::invalid_argument& e) {
-    throw CliError(kUsage, e.what());
-  }
-}
 
 std::string model_path_of(const std::string& target) {
   if (fs::path(target).extension() == ".toml") {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "app/cli/commands.h"
+#include "app/cli/library_errors.h"
 #include "engine/model/kinematics.h"
 #include "engine/model/model_error.h"
 #include "engine/model/model_loader.h"
@@ -33,24 +34,7 @@ inline std::vector<float> pose_states(const model::ModelSpec& spec, const std::s
   return model::forward_kinematics(spec, p.dofs, p.root_pos, p.root_quat);
 }
 
-// Runs fn, mapping library errors to exit codes (missing weights: kUnavailable).
-template <class F>
-void guarded(F&& fn) {
-  try {
-    fn();
-  } catch (const CliError&) {
-    throw;
-  } catch (const reward::score::ModelUnavailable& e) {
-    throw CliError(kUnavailable, e.what());
-  } catch (const render::GlUnavailable& e) {
-    throw CliError(kUnavailable, e.what());
-  } catch (const render::AssetError& e) {
-    throw CliError(kUnavailable, e.what());
-  } catch (const model::ModelError& e) {
-    throw CliError(kBadInput, e.what());
-  } catch (const std::invalid_argument& e) {
-    throw CliError(kUsage, e.what());
-  }
-}
+// Library errors to exit codes: app/cli/library_errors.h.
+using cli::guarded;
 
 }  // namespace grove::cli::score_cli

@@ -69,7 +69,7 @@
     <!-- 0 pelvis: the root. Standing height of the pelvis origin: 0.975 m (feet 5 mm above the floor). -->
     <body name="pelvis" pos="0 0 0.975">
       <freejoint name="root"/>
-      <camera name="track" mode="track" pos="0 -3.2 0.1" xyaxes="1 0 0 0 0.1 1"/>
+      <camera name="follow" mode="track" pos="0 -3.2 0.1" xyaxes="1 0 0 0 0.1 1"/>
       <site name="pelvis_site" pos="0 0 0"/>
       <geom name="pelvis" type="capsule" fromto="0 -0.07 -0.02 0 0.07 -0.02" size="0.11" mass="9.6"/>
 

@@ -101,8 +101,10 @@ CameraPose model_camera(const model::ModelSpec& spec, const Scene& scene, int in
 
 std::vector<std::string> camera_names(const model::ModelSpec& spec) {
   std::vector<std::string> names{"free", "track", "ring:N"};
+  // A model camera named like a built-in is shadowed by it (resolve_camera tries built-ins first).
   for (const auto& c : spec.cameras)
-    if (!c.name.empty()) names.push_back(c.name);
+    if (!c.name.empty() && c.name != "free" && c.name != "track" && c.name.rfind("ring:", 0) != 0)
+      names.push_back(c.name);
   return names;
 }
 

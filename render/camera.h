@@ -43,7 +43,8 @@ CameraPose track_camera(const Scene& scene);
 CameraPose ring_camera(const Scene& scene, int count, int view);
 CameraPose model_camera(const model::ModelSpec& spec, const Scene& scene, int camera_index);
 
-// Every camera name valid for this model ("free", "track", "ring:N", then the model's).
+// Every camera name valid for this model ("free", "track", "ring:N", then the model's own,
+// less any named like a built-in: those are shadowed).
 std::vector<std::string> camera_names(const model::ModelSpec& spec);
 // "ring:5" -> 5; not a ring -> 0; malformed ring ("ring:0", "ring:x") -> UnknownCamera.
 int ring_count(const std::string& name);

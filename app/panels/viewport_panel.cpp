@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "app/panels/panels.h"
+#include "render/camera.h"
 
 namespace grove::panels {
 namespace {
@@ -37,10 +38,9 @@ void ViewportPanel(const studio::ViewportView& view, const studio::PreviewView& 
   ImGui::SetNextItemWidth(90);
   if (ImGui::BeginCombo("##camera", ui.camera.c_str())) {
     std::vector<std::string> names{"free", "track"};
-    if (view.spec)
-      for (const auto& c : view.spec->cameras) names.push_back(c.name);
+    if (view.spec) names = render::camera_names(*view.spec);
     for (const auto& n : names)
-      if (ImGui::Selectable(n.c_str(), n == ui.camera)) cmds->push(studio::ViewCamera{n});
+      if (n != "ring:N" && ImGui::Selectable(n.c_str(), n == ui.camera)) cmds->push(studio::ViewCamera{n});
     ImGui::EndCombo();
   }
   // transport

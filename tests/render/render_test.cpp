@@ -5,6 +5,7 @@
 
 #include "engine/sim/state_csv.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -167,6 +168,22 @@ TEST(FrameSource, BadJobFailsTheBatchWithAClearError) {
   }
   jobs[1] = reward::FrameJob{};
   EXPECT_THROW(gl.render_batch(spec, jobs), std::invalid_argument);
+}
+
+// humanoid15's own tracking camera is reachable by its name; a model camera named like a
+// built-in is not listed (the built-in wins).
+TEST(Cameras, ModelCamerasAreListedOnceAndReachable) {
+  auto spec = humanoid();
+  const auto names = camera_names(spec);
+  EXPECT_EQ(std::count(names.begin(), names.end(), "track"), 1);
+  EXPECT_NE(std::find(names.begin(), names.end(), "follow"), names.end());
+  const Scene scene = build_scene(spec, test_pose(spec, 0));
+  const CameraPose follow = resolve_camera("follow", 0, spec, scene);
+  const CameraPose track = resolve_camera("track", 0, spec, scene);
+  EXPECT_GT((follow.eye - track.eye).norm(), 1e-3f) << "the model camera is not the built-in";
+  spec.cameras.front().name = "track";
+  const auto shadowed = camera_names(spec);
+  EXPECT_EQ(std::count(shadowed.begin(), shadowed.end(), "track"), 1);
 }
 
 TEST(FrameSource, StudioStyleUsesTheMannequinForHumanoid15Only) {

@@ -11,21 +11,12 @@
 #include "engine/env/task_registry.h"
 #include "engine/env/vec_env.h"
 #include "engine/sim/ode_runtime.h"
+#include "tests/engine/sim/sim_test_util.h"
 
 namespace grove::env {
 namespace {
 
-class OdeMessagesFail {
- public:
-  OdeMessagesFail() {
-    prev_ = sim::set_ode_message_sink(
-        [](const sim::OdeMessage& m) { ADD_FAILURE() << "ODE message: " << m.text; });
-  }
-  ~OdeMessagesFail() { sim::set_ode_message_sink(prev_); }
-
- private:
-  sim::OdeMessageSink prev_;
-};
+using sim::testing::OdeMessagesFail;  // tests/engine/sim/sim_test_util.h
 
 std::unique_ptr<VecEnv> make_vec(const std::string& task, int n, int max_steps = 0) {
   TaskConfig c;

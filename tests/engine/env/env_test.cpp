@@ -10,22 +10,13 @@
 #include "engine/env/task_registry.h"
 #include "engine/env/vec_env.h"
 #include "engine/sim/ode_runtime.h"
+#include "tests/engine/sim/sim_test_util.h"
 #include "engine/sim/world.h"
 
 namespace grove::env {
 namespace {
 
-class OdeMessagesFail {
- public:
-  OdeMessagesFail() {
-    prev_ = sim::set_ode_message_sink(
-        [](const sim::OdeMessage& m) { ADD_FAILURE() << "ODE message: " << m.text; });
-  }
-  ~OdeMessagesFail() { sim::set_ode_message_sink(prev_); }
-
- private:
-  sim::OdeMessageSink prev_;
-};
+using sim::testing::OdeMessagesFail;  // tests/engine/sim/sim_test_util.h
 
 // A reward program stand-in: reward = pelvis height, one component.
 class HeightReward : public BatchReward {

@@ -6,7 +6,9 @@
 //   file and timestep in the same run, with the ratio; VecEnv scaling, 1 vs 2 workers.
 // The MuJoCo comparison uses testspeed's scenario on both sides: the model starts standing
 // in its defined pose and, with zero controls, collapses onto the floor; contacts are active
-// throughout (the mean contact count per step is reported for both).
+// throughout (the mean contact count per step is reported for both). A sweep over QuickStep
+// iteration counts reports, for each, ODE's speed and its joint constraint drift: the price of
+// approaching MuJoCo's speed. --only runs one part.
 #include <CLI/CLI.hpp>
 
 #include <array>
@@ -56,7 +58,9 @@ struct BenchArgs {
   long long steps = 20000;
   int envs = 4;
   std::string mujoco_model = "/usr/share/mujoco/model/humanoid/humanoid.xml";
-  int fast_iterations = 10;
+  std::vector<int> sweep = {5, 8, 10, 12, 15, 20, 30};  // QuickStep iterations on humanoid.xml
+  std::string only;                                     // empty: every part
+  int repeats = 3;                                      // ODE and MuJoCo humanoid.xml headline runs
 };
 
 // Raw World stepping; mean number of bodies in contact per step.
@@ -70,13 +74,16 @@ ordered_json bench_world(std::shared_ptr<const model::ModelSpec> spec, long long
     for (int a = 0; a < w.actuator_count() && a < (int)q.size(); ++a) ctrl[a] = q[a];
   }
   w.set_controls(ctrl, mode);
-  double contact_sum = 0.0;
+  double contact_sum = 0.0, anchor_sum = 0.0, anchor_max = 0.0;
   const auto t0 = Clock::now();
   const double c0 = thread_cpu_seconds();
   for (long long i = 0; i < steps; ++i) {
     w.step();
     if ((i & 15) == 0) {
       for (auto c : w.body_contacts()) contact_sum += c;
+      const double e = w.joint_anchor_error();
+      anchor_sum += e;
+      anchor_max = std::max(anchor_max, e);
     }
   }
   const double t = seconds_since(t0), cpu = thread_cpu_seconds() - c0;
@@ -90,6 +97,8 @@ ordered_json bench_world(std::shared_ptr<const model::ModelSpec> spec, long long
           {"solver_iterations", options.solver_iterations},
           {"bodies_in_contact_mean", contact_sum / ((steps + 15) / 16)},
           {"final_root_height", z},
+          {"joint_anchor_error_mean_m", anchor_sum / ((steps + 15) / 16)},
+          {"joint_anchor_error_max_m", anchor_max},
           {"diverged", w.status() == sim::Status::Diverged}};
 }
 
@@ -213,73 +222,86 @@ bool have_program(const std::string& name) {
   return std::system(("command -v " + name + " >/dev/null 2>&1").c_str()) == 0;
 }
 
-void run_bench(const BenchArgs& a) {
-  sim::OdeThreadScope ode;
+ordered_json bench_humanoid15(const BenchArgs& a) {
   ordered_json j;
-  j["benchmark"] = "physics";
-  j["note"] = "single-threaded unless stated. *_per_second are wall clock (what mujoco-testspeed "
-              "reports too); *_per_cpu_second use CPU time and stay meaningful when the machine is busy";
-  {
-    sim::WorldOptions d;
-    j["settings"] = {{"solver", "ODE dWorldQuickStep (SOR)"},
-                     {"solver_iterations_default", d.solver_iterations},
-                     {"solver_iterations_fast", a.fast_iterations},
-                     {"space", "dSimpleSpace (all pairs; < 30 geoms)"},
-                     {"max_contacts_per_geom_pair", 4},
-                     {"threading", "one self-threaded ODE implementation per World"},
-                     {"quaternion_canonicalisation", "every step (exact snapshot/restore)"},
-                     {"ode_configuration", sim::ode_configuration()}};
-  }
-  j["loadavg"] = load_average();
   auto h15 = std::make_shared<const model::ModelSpec>(
       model::load_model(env::resolve_model_path("models/humanoid15.xml")));
   auto h15_120 = std::make_shared<model::ModelSpec>(*h15);
   h15_120->option.timestep = 1.0 / 120.0;
-  j["humanoid15_world"] = bench_world(h15_120, a.steps, sim::ControlMode::Position);
-  j["humanoid15_world"]["scenario"] = "PD holding the standing pose at 120 Hz, feet on the floor";
-  j["humanoid15_env"] = bench_env(a.steps);
-  j["humanoid15_env"]["scenario"] = "hold task, zero actions, 30 Hz policy / 120 Hz physics";
-  j["humanoid15_target_steps_per_second"] = 20000;
+  j["world"] = bench_world(h15_120, a.steps, sim::ControlMode::Position);
+  j["world"]["scenario"] = "PD holding the standing pose at 120 Hz, feet on the floor";
+  j["env"] = bench_env(a.steps);
+  j["env"]["scenario"] = "hold task, zero actions, 30 Hz policy / 120 Hz physics";
+  j["target_steps_per_second"] = 20000;
+  return j;
+}
 
+// MuJoCo's steps per CPU second without its model compile (the fair peer of ODE's stepping
+// loop), falling back to the figure that includes it.
+double mujoco_cpu_rate(const ordered_json& mujoco) {
+  if (mujoco.contains("steps_per_cpu_second_excluding_load"))
+    return mujoco["steps_per_cpu_second_excluding_load"].get<double>();
+  return mujoco.value("steps_per_cpu_second", 0.0);
+}
+
+ordered_json bench_mujoco_humanoid(const BenchArgs& a) {
   ordered_json mj;
-  if (std::ifstream(a.mujoco_model).good()) {
-    auto spec = std::make_shared<const model::ModelSpec>(model::load_model(a.mujoco_model));
-    mj["file"] = a.mujoco_model;
-    mj["scenario"] = "starts standing in its defined pose, zero controls, collapses onto the floor "
-                     "(testspeed's scenario); contacts active";
-    mj["ode"] = bench_world(spec, a.steps, sim::ControlMode::Torque);
-    // The same scenario with fewer QuickStep iterations (MuJoCo's Newton solver converges in a
-    // few iterations; ODE's SOR sweep count is the main cost). Reported separately, with the
-    // outcome (final root height, bodies in contact) to compare against the default.
-    sim::WorldOptions fast;
-    fast.solver_iterations = a.fast_iterations;
-    mj["ode_fast"] = bench_world(spec, a.steps, sim::ControlMode::Torque, fast);
-    if (have_program("mujoco-testspeed")) {
-      mj["mujoco"] = bench_mujoco(a.mujoco_model, a.steps);
-      if (mj["mujoco"].value("available", false)) {
-        mj["ratio_ode_over_mujoco"] =
-            mj["ode"]["steps_per_second"].get<double>() / mj["mujoco"]["steps_per_second"].get<double>();
-        if (mj["mujoco"].contains("steps_per_cpu_second")) {
-          const double mcpu = mj["mujoco"]["steps_per_cpu_second"].get<double>();
-          mj["ratio_ode_over_mujoco_cpu"] = mj["ode"]["steps_per_cpu_second"].get<double>() / mcpu;
-          mj["ratio_ode_fast_over_mujoco_cpu"] = mj["ode_fast"]["steps_per_cpu_second"].get<double>() / mcpu;
-        }
-        if (mj["mujoco"].contains("steps_per_cpu_second_excluding_load")) {
-          const double mcpu = mj["mujoco"]["steps_per_cpu_second_excluding_load"].get<double>();
-          mj["ratio_ode_over_mujoco_cpu_excluding_load"] = mj["ode"]["steps_per_cpu_second"].get<double>() / mcpu;
-          mj["ratio_ode_fast_over_mujoco_cpu_excluding_load"] =
-              mj["ode_fast"]["steps_per_cpu_second"].get<double>() / mcpu;
-        }
-      }
-    } else {
-      mj["mujoco"] = {{"available", false}, {"reason", "mujoco-testspeed not installed (libmujoco-samples)"}};
-    }
-  } else {
+  if (!std::ifstream(a.mujoco_model).good()) {
     mj["available"] = false;
     mj["reason"] = a.mujoco_model + " is absent (Debian package libmujoco-samples)";
+    return mj;
   }
-  j["mujoco_humanoid"] = mj;
+  auto spec = std::make_shared<const model::ModelSpec>(model::load_model(a.mujoco_model));
+  mj["file"] = a.mujoco_model;
+  mj["scenario"] = "starts standing in its defined pose, zero controls, collapses onto the floor "
+                   "(testspeed's scenario); contacts active";
+  // Best of `repeats` on both sides: this machine's neighbours make single runs vary by ~20%.
+  const auto best = [&](auto run, const char* key) {
+    ordered_json top;
+    for (int r = 0; r < a.repeats; ++r) {
+      ordered_json x = run();
+      if (!x.contains(key)) return x;  // a failed peer run: report it as it is
+      if (top.is_null() || x[key].template get<double>() > top[key].template get<double>()) top = x;
+    }
+    top["statistic"] = "best of " + std::to_string(a.repeats) + " runs";
+    return top;
+  };
+  mj["ode"] = best([&] { return bench_world(spec, a.steps, sim::ControlMode::Torque); }, "steps_per_cpu_second");
+  if (have_program("mujoco-testspeed")) {
+    mj["mujoco"] = best([&] { return bench_mujoco(a.mujoco_model, a.steps); }, "steps_per_second");
+  } else {
+    mj["mujoco"] = {{"available", false}, {"reason", "mujoco-testspeed not installed (libmujoco-samples)"}};
+  }
+  const bool peer = mj["mujoco"].value("available", false);
+  const double mcpu = peer ? mujoco_cpu_rate(mj["mujoco"]) : 0.0;
+  if (peer) {
+    mj["ratio_ode_over_mujoco"] =
+        mj["ode"]["steps_per_second"].get<double>() / mj["mujoco"]["steps_per_second"].get<double>();
+    if (mcpu > 0) mj["ratio_ode_over_mujoco_cpu"] = mj["ode"]["steps_per_cpu_second"].get<double>() / mcpu;
+  }
+  // Speed against accuracy: the same scenario at other QuickStep iteration counts. SOR sweeps
+  // are most of ODE's cost; fewer of them leave more constraint drift (the joint anchor error:
+  // MuJoCo's generalised coordinates have none). The frontier shows where ODE would meet
+  // MuJoCo's speed and what that costs.
+  ordered_json sweep = ordered_json::array();
+  for (int it : a.sweep) {
+    sim::WorldOptions o;
+    o.solver_iterations = it;
+    ordered_json r = bench_world(spec, a.steps, sim::ControlMode::Torque, o);
+    ordered_json row{{"solver_iterations", it},
+                     {"steps_per_cpu_second", r["steps_per_cpu_second"]},
+                     {"joint_anchor_error_mean_m", r["joint_anchor_error_mean_m"]},
+                     {"joint_anchor_error_max_m", r["joint_anchor_error_max_m"]},
+                     {"bodies_in_contact_mean", r["bodies_in_contact_mean"]},
+                     {"diverged", r["diverged"]}};
+    if (mcpu > 0) row["ratio_ode_over_mujoco_cpu"] = r["steps_per_cpu_second"].get<double>() / mcpu;
+    sweep.push_back(row);
+  }
+  mj["ode_iteration_sweep"] = sweep;
+  return mj;
+}
 
+ordered_json bench_vecenv_scaling(const BenchArgs& a) {
   ordered_json v;
   const std::vector<double> load_before = load_average();
   v["one_worker"] = bench_vec(a.envs, 1, a.steps);
@@ -307,7 +329,30 @@ void run_bench(const BenchArgs& a) {
   } else {
     v["machine_loaded"] = false;
   }
-  j["vecenv_scaling"] = v;
+  return v;
+}
+
+void run_bench(const BenchArgs& a) {
+  sim::OdeThreadScope ode;
+  ordered_json j;
+  j["benchmark"] = "physics";
+  j["note"] = "single-threaded unless stated. *_per_second are wall clock (what mujoco-testspeed "
+              "reports too); *_per_cpu_second use CPU time and stay meaningful when the machine is busy";
+  {
+    sim::WorldOptions d;
+    j["settings"] = {{"solver", "ODE dWorldQuickStep (SOR)"},
+                     {"solver_iterations_default", d.solver_iterations},
+                     {"space", "dSimpleSpace (all pairs; < 30 geoms)"},
+                     {"max_contacts_per_geom_pair", 4},
+                     {"threading", "one self-threaded ODE implementation per World"},
+                     {"quaternion_canonicalisation", "every step (exact snapshot/restore)"},
+                     {"ode_configuration", sim::ode_configuration()}};
+  }
+  j["loadavg"] = load_average();
+  const auto part = [&a](const char* name) { return a.only.empty() || a.only == name; };
+  if (part("humanoid15")) j["humanoid15"] = bench_humanoid15(a);
+  if (part("mujoco")) j["mujoco_humanoid"] = bench_mujoco_humanoid(a);
+  if (part("vecenv")) j["vecenv_scaling"] = bench_vecenv_scaling(a);
   std::cout << j.dump(2) << std::endl;
 }
 
@@ -322,9 +367,16 @@ void add_bench_physics(CLI::App& bench) {
   cmd->add_option("--envs", args->envs, "envs for the VecEnv scaling run (default 4)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--mujoco-model", args->mujoco_model, "the MuJoCo model to compare on");
-  cmd->add_option("--fast-iterations", args->fast_iterations,
-                  "QuickStep iterations of the 'ode_fast' humanoid.xml run (default 10)")
-      ->check(CLI::PositiveNumber);
+  cmd->add_option("--sweep", args->sweep,
+                  "QuickStep iteration counts for the humanoid.xml speed/accuracy sweep "
+                  "(default 5,8,10,12,15,20,30)")
+      ->delimiter(',')
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--repeats", args->repeats,
+                  "runs of the humanoid.xml ODE and MuJoCo measurements; the best counts (default 3)")
+      ->check(CLI::Range(1, 100));
+  cmd->add_option("--only", args->only, "run one part: humanoid15, mujoco or vecenv (default: all)")
+      ->check(CLI::IsMember({"humanoid15", "mujoco", "vecenv"}));
   cmd->callback([args] { run_bench(*args); });
 }
 

@@ -84,6 +84,9 @@ class World {
   // Count of detected instabilities (MuJoCo-style warning counter).
   int divergence_warnings() const;
   std::string last_warning() const;
+  // Largest distance (m) between the two bodies' anchor points over the point joints (hinge,
+  // universal, ball): the constraint drift the solver left this step (0 in an exact solution).
+  double joint_anchor_error() const;
 
   std::vector<float> body_states() const;              // [bodies x 13]
   void body_states(float* out) const;                   // same into a caller buffer

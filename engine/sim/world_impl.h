@@ -146,16 +146,10 @@ struct World::Impl {
   void read_raw(std::vector<double>& out) const;
   void write_raw(const double* in);
   // Moves every body quaternion to a nearby fixed point of ODE's normalisation, so that
-  // writing it back (restore) stores exactly the same bits. Called after every step and
-  // every kinematic placement; changes the state by at most an ulp per component.
+  // writing it back (restore) stores exactly the same bits (ode_quaternion.h). Called after
+  // every step and every kinematic placement; changes the state by at most an ulp per component.
   void canonicalize();
   bool check_finite(std::string* why) const;
 };
-
-// Quaternion write that survives ODE's re-normalisation bit for bit (searches inputs).
-void set_body_quaternion_exact(dBodyID b, const double q[4]);
-// Sets the body's quaternion to a fixed point of ODE's normalisation next to it; false if
-// none was found among the neighbours (then the normalised value stays).
-bool canonicalize_quaternion(dBodyID b);
 
 }  // namespace grove::sim

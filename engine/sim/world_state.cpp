@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "engine/sim/ode_quaternion.h"
 #include "engine/sim/ode_runtime.h"
 #include "engine/sim/world_impl.h"
 
@@ -106,67 +107,6 @@ void World::Impl::read_raw(std::vector<double>& out) const {
   }
 }
 
-void set_body_quaternion_exact(dBodyID b, const double q[4]) {
-  // dBodySetQuaternion re-normalises, which is not idempotent in the last bit. Search the
-  // inputs next to q (a common scale, +-1 ulp per component, then wider scales) for one that
-  // ODE stores as exactly q; if none is found the plain (normalised) write stands and
-  // the continuation differs in the last bit (the snapshot tests would show it).
-  double in[4] = {q[0], q[1], q[2], q[3]};
-  auto attempt = [&] {
-    dQuaternion qq{in[0], in[1], in[2], in[3]};
-    dBodySetQuaternion(b, qq);
-    const dReal* r = dBodyGetQuaternion(b);
-    return r[0] == q[0] && r[1] == q[1] && r[2] == q[2] && r[3] == q[3];
-  };
-  if (attempt()) return;
-  for (int s = -6; s <= 6; ++s) {
-    const double f = 1.0 + s * std::ldexp(1.0, -53);
-    for (int k = 0; k < 4; ++k) in[k] = q[k] * f;
-    if (attempt()) return;
-  }
-  for (int m = 0; m < 81; ++m) {
-    int code = m;
-    for (int k = 0; k < 4; ++k, code /= 3) {
-      const int d = code % 3 - 1;
-      in[k] = d == 0 ? q[k] : std::nextafter(q[k], d > 0 ? 2.0 : -2.0);
-    }
-    if (attempt()) return;
-  }
-  // Coarser scales: ODE's own step normalises a quaternion whose norm is off by ~1e-6.
-  for (int s = 1; s <= 256; ++s)
-    for (int sign : {1, -1}) {
-      const double f = 1.0 + sign * s * std::ldexp(1.0, -36);
-      for (int k = 0; k < 4; ++k) in[k] = q[k] * f;
-      if (attempt()) return;
-    }
-  for (int k = 0; k < 4; ++k) in[k] = q[k];
-  attempt();
-}
-
-bool canonicalize_quaternion(dBodyID b) {
-  const dReal* r = dBodyGetQuaternion(b);
-  const double x[4] = {r[0], r[1], r[2], r[3]};
-  double c[4] = {x[0], x[1], x[2], x[3]};
-  auto fixed_point = [&] {
-    dQuaternion qq{c[0], c[1], c[2], c[3]};
-    dBodySetQuaternion(b, qq);
-    const dReal* o = dBodyGetQuaternion(b);
-    return o[0] == c[0] && o[1] == c[1] && o[2] == c[2] && o[3] == c[3];
-  };
-  if (fixed_point()) return true;  // ~85% of ODE's outputs already are
-  for (int m = 1; m < 81; ++m) {
-    int code = m;
-    for (int k = 0; k < 4; ++k, code /= 3) {
-      const int d = code % 3 - 1;
-      c[k] = d == 0 ? x[k] : std::nextafter(x[k], d > 0 ? 2.0 : -2.0);
-    }
-    if (fixed_point()) return true;
-  }
-  for (int k = 0; k < 4; ++k) c[k] = x[k];
-  fixed_point();
-  return false;
-}
-
 void World::Impl::canonicalize() {
   for (dBodyID b : bodies) canonicalize_quaternion(b);
 }
@@ -201,6 +141,27 @@ bool World::Impl::check_finite(std::string* why) const {
     }
   }
   return true;
+}
+
+double World::joint_anchor_error() const {
+  double worst = 0.0;
+  for (const JointGroup& g : impl_->groups) {
+    if (!g.joint) continue;
+    dVector3 a{0, 0, 0}, b{0, 0, 0};
+    switch (dJointGetType(g.joint)) {
+      case dJointTypeHinge: dJointGetHingeAnchor(g.joint, a); dJointGetHingeAnchor2(g.joint, b); break;
+      case dJointTypeUniversal:
+        dJointGetUniversalAnchor(g.joint, a);
+        dJointGetUniversalAnchor2(g.joint, b);
+        break;
+      case dJointTypeBall: dJointGetBallAnchor(g.joint, a); dJointGetBallAnchor2(g.joint, b); break;
+      default: continue;
+    }
+    const double d = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                               (a[2] - b[2]) * (a[2] - b[2]));
+    if (std::isfinite(d)) worst = std::max(worst, d);
+  }
+  return worst;
 }
 
 // ---- public API: stepping and state -------------------------------------------------

@@ -85,3 +85,30 @@ TEST(CliInfo, Humanoid15HasFifteenBodiesInSmplOrderAnd28Dof) {
   EXPECT_NE(t.output.find("bodies (15)"), std::string::npos) << t.output;
   EXPECT_NE(t.output.find("dofs: 28"), std::string::npos) << t.output;
 }
+
+// bench physics --only mujoco: just that part, and its iteration sweep trades speed for joint
+// drift (3 QuickStep iterations leave far more than 40). Needs MuJoCo's humanoid.xml.
+TEST(CliBench, PhysicsSweepShowsDriftFallingWithIterations) {
+  const fs::path file = "/usr/share/mujoco/model/humanoid/humanoid.xml";
+  if (!fs::exists(file)) GTEST_SKIP() << file << " is absent (apt-get install libmujoco-samples)";
+  CliResult r = run_grove("bench physics --only mujoco --steps 600 --repeats 1 --sweep 3,40");
+  ASSERT_EQ(r.code, 0) << r.output;
+  auto j = nlohmann::json::parse(r.output.substr(r.output.find('{')));
+  EXPECT_FALSE(j.contains("humanoid15"));
+  EXPECT_FALSE(j.contains("vecenv_scaling"));
+  const auto& mj = j.at("mujoco_humanoid");
+  EXPECT_FALSE(mj.at("ode").at("diverged").get<bool>());
+  const auto& sweep = mj.at("ode_iteration_sweep");
+  ASSERT_EQ(sweep.size(), 2u);
+  EXPECT_EQ(sweep[0].at("solver_iterations").get<int>(), 3);
+  EXPECT_EQ(sweep[1].at("solver_iterations").get<int>(), 40);
+  const double coarse = sweep[0].at("joint_anchor_error_mean_m").get<double>();
+  const double fine = sweep[1].at("joint_anchor_error_mean_m").get<double>();
+  EXPECT_GT(coarse, 5 * fine) << r.output;
+  if (mj.at("mujoco").value("available", false)) {
+    EXPECT_GT(mj.at("ratio_ode_over_mujoco").get<double>(), 0.0);
+    EXPECT_TRUE(sweep[0].contains("ratio_ode_over_mujoco_cpu"));
+  }
+  CliResult bad = run_grove("bench physics --only everything");
+  EXPECT_EQ(bad.code, 2) << bad.output;
+}

@@ -152,6 +152,33 @@ TEST(World, JointLimitsHold) {
   }
 }
 
+// The drift between a joint's two anchor points: none at the defined pose, and it shrinks as
+// QuickStep iterates more (a free-falling humanoid whose every joint is driven).
+TEST(World, JointAnchorErrorFallsWithSolverIterations) {
+  OdeMessagesFail guard;
+  auto spec = testing::load("humanoid15.xml");
+  std::vector<double> mean_error;
+  for (int iterations : {2, 100}) {
+    WorldOptions opt;
+    opt.solver_iterations = iterations;
+    World w(spec, opt);
+    EXPECT_LT(w.joint_anchor_error(), 1e-9);
+    w.set_root_pose({0, 0, 3.0}, {1, 0, 0, 0});
+    std::vector<double> ctrl(w.actuator_count());
+    for (int i = 0; i < w.actuator_count(); ++i) ctrl[i] = (i % 2 ? 0.2 : -0.2) * spec->actuators[i].force_limit;
+    w.set_controls(ctrl, ControlMode::Torque);
+    double e = 0.0;  // mean over the steps
+    for (int i = 0; i < 60; ++i) {
+      ASSERT_EQ(w.step(), Status::Ok);
+      e += w.joint_anchor_error() / 60;
+    }
+    EXPECT_TRUE(std::isfinite(e));
+    mean_error.push_back(e);
+  }
+  EXPECT_GT(mean_error[0], 3 * mean_error[1]) << "2 iterations: " << mean_error[0] << " m, 100: " << mean_error[1] << " m";
+  EXPECT_GT(mean_error[1], 0.0);
+}
+
 TEST(World, FeetTouchTheFloor) {
   OdeMessagesFail guard;
   auto spec = testing::load("humanoid15.xml");

@@ -62,6 +62,9 @@ void Parts::open_project(const project::Project& p, StudioState& st) {
   log_(Level::Info, "model " + spec_->name + ": " + std::to_string(spec_->bodies.size()) + " bodies, " +
                         std::to_string(spec_->actuators.size()) + " actuators");
   make_scorer(st);
+  // The project's component weights are the sliders' starting values (set_program keeps the
+  // ones the compiled program has).
+  weight_of_ = p.reward.component_weights;
   // A fixed program named by the project ([reward] program) is loaded at once.
   if (!p.reward.program.empty()) {
     std::ifstream in(p.resolve(p.reward.program));
@@ -88,8 +91,11 @@ void Parts::close_project(StudioState& st) {
 }
 
 // What the studio changed goes back into the file: the author and LLM endpoint, the combined
-// reward weights, the solver. (Per-component weights have no key in schema 1.)
+// reward weights, the program's component weights (those not 1), the solver.
 void Parts::store_into(project::Project& p) {
+  p.reward.component_weights.clear();
+  for (const auto& [name, w] : weight_of_)
+    if (w != 1.0) p.reward.component_weights[name] = w;
   p.reward.author = project_.reward.author;
   p.reward.w_language = project_.reward.w_language;
   p.reward.w_vision = project_.reward.w_vision;

@@ -19,7 +19,7 @@
 #include "engine/project/project_file.h"
 #include "engine/reward/reward_inputs.h"
 
-namespace grove::env { class BatchReward; }
+namespace grove::env { class BatchReward; class WeightedReward; }
 namespace grove::reward { class CombinedReward; }
 namespace grove::plan { class Preview; }
 namespace grove::learn { class Trainer; }
@@ -75,7 +75,7 @@ class Parts : public EngineParts {
   // studio's per-component weights, inside the combined reward r = w_L R_L + w_V R_V + ...
   // (reward/combined_reward.h) whose weights are the project's [reward] w_* keys.
   struct RewardStack {
-    std::shared_ptr<class WeightedReward> weighted;
+    std::shared_ptr<env::WeightedReward> weighted;
     std::shared_ptr<reward::CombinedReward> combined;
   };
   RewardStack make_reward() const;  // a fresh program instance

@@ -4,7 +4,7 @@
 
 #include "app/studio/commands.h"
 #include "app/studio/parts.h"
-#include "app/studio/weighted_reward.h"
+#include "engine/env/weighted_reward.h"
 #include "engine/plan/preview.h"
 #include "engine/reward/combined_reward.h"
 #include "engine/sim/world.h"

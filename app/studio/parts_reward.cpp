@@ -10,7 +10,7 @@
 #include "app/studio/parts.h"
 #include "engine/plan/preview.h"
 #include "engine/learn/trainer.h"
-#include "app/studio/weighted_reward.h"
+#include "engine/env/weighted_reward.h"
 #include "engine/reward/combined_reward.h"
 #include "engine/reward/llm_author.h"
 #include "engine/reward/offline_author.h"
@@ -187,7 +187,7 @@ void Parts::set_program(const std::string& source, const std::string& provenance
 
 // "language" | "vision" | "task" | "assist": the combined reward's weights (the project's
 // [reward] w_* keys, saved with it). "language/<name>": a program component's multiplier
-// (this session only: the schema has no per-component weights).
+// (saved as [reward.component_weights]).
 void Parts::set_weight(const std::string& component, double weight, StudioState& st) {
   auto& rw = project_.reward;
   if (component == "language") rw.w_language = weight;
@@ -217,7 +217,7 @@ void Parts::apply_weights() {
 Parts::RewardStack Parts::make_reward() const {
   RewardStack s;
   std::shared_ptr<env::BatchReward> program(reward::RewardProgram::create(source_, info_).release());
-  s.weighted = std::make_shared<WeightedReward>(program, weight_of_);
+  s.weighted = std::make_shared<env::WeightedReward>(program, weight_of_);
   reward::RewardWeights w;
   w.language = project_.reward.w_language;
   w.vision = project_.reward.w_vision;

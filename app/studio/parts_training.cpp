@@ -9,7 +9,7 @@
 
 #include "app/studio/commands.h"
 #include "app/studio/parts.h"
-#include "app/studio/weighted_reward.h"
+#include "engine/env/weighted_reward.h"
 #include "engine/reward/combined_reward.h"
 #include "engine/env/task_registry.h"
 #include "engine/env/vec_env.h"
@@ -56,7 +56,7 @@ void Parts::train_start(const project::Project& p, int iterations, StudioState& 
   vo.workers = std::max(1, p.sim.workers);
   vo.deterministic = p.sim.deterministic;
   std::vector<std::shared_ptr<env::BatchReward>> envs_reward;
-  std::vector<std::shared_ptr<WeightedReward>> rewards;
+  std::vector<std::shared_ptr<env::WeightedReward>> rewards;
   for (auto& r : train_rewards_) {
     envs_reward.push_back(r.combined);
     rewards.push_back(r.weighted);

@@ -35,20 +35,6 @@ void size_batch(env::StepBatch& b, int n, int bodies, int dofs) {
 
 }  // namespace
 
-std::vector<float> weighted_total(const env::RewardTerms& terms, const ComponentWeights& weights) {
-  std::vector<float> out = terms.total;
-  for (const auto& [name, w] : weights) {
-    if (w == 1.0) continue;
-    for (size_t c = 0; c < terms.names.size() && c < terms.values.size(); ++c) {
-      if (terms.names[c] != name) continue;
-      const auto& v = terms.values[c];
-      for (size_t i = 0; i < out.size() && i < v.size(); ++i)
-        out[i] += static_cast<float>((w - 1.0) * v[i]);
-    }
-  }
-  return out;
-}
-
 std::vector<std::pair<double, double>> position_target_ranges(const model::ModelSpec& spec) {
   std::vector<std::pair<double, double>> r;
   r.reserve(spec.actuators.size());

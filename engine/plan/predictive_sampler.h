@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "engine/env/step_batch.h"
+#include "engine/env/weighted_reward.h"
 #include "engine/plan/planner_config.h"
 #include "engine/plan/spline.h"
 #include "engine/sim/world.h"
@@ -41,12 +42,9 @@ namespace grove::plan {
 
 class RolloutPool;
 
-// Component weights: name -> multiplier. A reward is treated as additive over its
-// components, so a weight w on component c changes the scored total by
-// (w - 1) * c. Components not named keep weight 1; unknown names are ignored.
-using ComponentWeights = std::vector<std::pair<std::string, double>>;
-// total[i] + sum over weighted components of (w - 1) * value[i], for every row.
-std::vector<float> weighted_total(const env::RewardTerms& terms, const ComponentWeights& weights);
+// Rollouts are scored with per-component weights (engine/env/weighted_reward.h).
+using env::ComponentWeights;
+using env::weighted_total;
 
 // Called before every physics step of every rollout and (by Preview) of the real
 // world, e.g. to apply an upright assist. Must only touch the World it is given.

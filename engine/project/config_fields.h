@@ -8,7 +8,8 @@
 // The TOML reader, the TOML writer, the CLI help and the round-trip test all walk
 // the same visit(), so a key can never be readable but not writable, or documented
 // with a different default. Supported field types: bool, int, int64_t, double,
-// std::string, std::vector<std::string>, std::vector<int>, std::vector<double>. A visitor may also
+// std::string, std::vector<std::string>, std::vector<int>, std::vector<double>,
+// std::map<std::string, double> (a table of numbers). A visitor may also
 // receive `v.section("name", sub)` for nested tables; `v.choice(...)` restricts a
 // string to a fixed set of values.
 #pragma once

@@ -110,6 +110,8 @@ std::vector<std::string> check_project(const Project& p) {
   if (p.assist.kp < 0 || p.assist.kd < 0) bad("assist", "kp and kd must be >= 0");
   if (!p.reward.program.empty() && !fs::exists(p.resolve(p.reward.program), ec))
     bad("reward.program", "file not found: " + p.resolve(p.reward.program));
+  for (const auto& [name, w] : p.reward.component_weights)
+    if (std::fabs(w) > 1000) bad("reward.component_weights." + name, "must be in [-1000, 1000]");
   if (p.solver.iterations < 1) bad("solver.iterations", "must be >= 1");
   if (p.solver.eval_episodes < 0) bad("solver.eval_episodes", "must be >= 0");
   try {

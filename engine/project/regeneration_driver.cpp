@@ -48,10 +48,13 @@ std::string RegenerationDriver::install(const std::string& source) {
       return e.what();
     }
   }
-  reward_->combined->swap_language(std::shared_ptr<env::BatchReward>(pending_.program));
+  // The live reward objects stay; only the program inside them changes.
   std::shared_ptr<reward::CombinedReward> combined = reward_->combined;
+  std::shared_ptr<env::WeightedReward> weighted = reward_->weighted;
   *reward_ = pending_;
   reward_->combined = combined;
+  reward_->weighted = weighted;
+  install_language_program(*reward_);
   has_pending_ = false;
   ++regenerations_;
   return "";

@@ -1,11 +1,13 @@
 #include "engine/project/reward_setup.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "engine/env/weighted_reward.h"
 #include "engine/model/model_spec.h"
 #include "engine/project/run_folder.h"
 #include "engine/reward/combined_reward.h"
@@ -105,7 +107,29 @@ RunReward setup_reward(const Project& project, const model::ModelSpec& spec, con
   w.vision = project.reward.w_vision;
   w.task = project.reward.w_task;
   w.assist = project.reward.w_assist;
-  out.combined = std::make_shared<reward::CombinedReward>(std::shared_ptr<env::BatchReward>(out.program), w);
+  std::shared_ptr<env::BatchReward> language(out.program);
+  if (!project.reward.component_weights.empty()) {
+    out.weighted = std::make_shared<env::WeightedReward>(language, project.reward.component_weights);
+    language = out.weighted;
+    // A weight on a component this program does not have changes nothing: say so. The
+    // program names its components when it runs: once, on the defined pose.
+    env::StepBatch probe;
+    probe.resize(1, static_cast<int>(info.body_names.size()), static_cast<int>(info.dof_names.size()));
+    for (size_t b = 0; b < info.body_names.size(); ++b) {
+      for (int k = 0; k < 3; ++k) probe.body_states[b * 13 + k] = static_cast<float>(info.rest_pos[b][k]);
+      probe.body_states[b * 13 + 6] = 1.0f;  // identity quaternion (xyzw)
+    }
+    out.program->evaluate(probe);
+    const std::vector<std::string> names = out.program->component_names();
+    std::string have;
+    for (const auto& n : names) have += (have.empty() ? "" : ", ") + n;
+    for (const auto& [name, weight] : project.reward.component_weights)
+      if (std::find(names.begin(), names.end(), name) == names.end() && observer)
+        observer->message("warning: " + project.file + ": reward.component_weights." + name +
+                          ": the reward program has no component '" + name + "' (it has: " + have +
+                          "); the weight is ignored");
+  }
+  out.combined = std::make_shared<reward::CombinedReward>(language, w);
   attach_vision(project, spec, vision, out);
   if (observer) observer->progress("author", 1.0, out.author);
   if (!run_dir.empty()) save_reward_version(out, run_dir);
@@ -133,6 +157,12 @@ RunReward regenerate_reward(const Project& project, const model::ModelSpec& spec
     if (!line.empty()) out.rewrites.push_back(line);
   if (!run_dir.empty()) save_reward_version(out, run_dir);
   return out;
+}
+
+void install_language_program(RunReward& reward) {
+  std::shared_ptr<env::BatchReward> program(reward.program);
+  if (reward.weighted) reward.weighted->swap_program(program);
+  else reward.combined->swap_language(program);
 }
 
 void save_reward_version(const RunReward& reward, const std::string& run_dir) {

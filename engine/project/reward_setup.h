@@ -13,6 +13,7 @@
 #include "engine/project/run_observer.h"
 
 namespace grove::model { struct ModelSpec; }
+namespace grove::env { class WeightedReward; }
 namespace grove::reward { class CombinedReward; class FrameSource; class RewardProgram; }
 namespace grove::reward::score { class Scorer; }
 
@@ -26,6 +27,9 @@ struct RunReward {
   std::vector<std::string> components;
   std::shared_ptr<reward::RewardProgram> program;
   std::shared_ptr<reward::CombinedReward> combined;  // what envs and planners call
+  // The program inside combined's language term with [reward.component_weights] applied;
+  // null when the project weights no component (the program is the term itself).
+  std::shared_ptr<env::WeightedReward> weighted;
   int version = 1;
   bool vision = false;       // a scorer feeds R_V
 };
@@ -51,6 +55,10 @@ RunReward setup_reward(const Project& project, const model::ModelSpec& spec,
 // provenance says so.
 RunReward regenerate_reward(const Project& project, const model::ModelSpec& spec, const std::string& run_dir,
                             const RunReward& old);
+
+// Puts reward.program into reward.combined's language term (through reward.weighted when the
+// project weights components): the swap of a regenerated or edited program.
+void install_language_program(RunReward& reward);
 
 // Writes run_dir/reward/program_vN.py and program_vN.json for reward.version.
 void save_reward_version(const RunReward& reward, const std::string& run_dir);

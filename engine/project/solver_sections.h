@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 
 #include "engine/learn/hyperparams.h"
@@ -25,6 +26,9 @@ struct RewardSection {
   double w_task = 0.0;        // task / expert term
   double w_assist = 0.0;      // penalty on the upright assist magnitude
   bool regenerate = true;     // seed 000 C.1 regeneration rule (needs a scorer)
+  // Multipliers of the program's own components inside R_L (env/weighted_reward.h): what the
+  // studio's component sliders save, so a headless replay optimises the same reward.
+  std::map<std::string, double> component_weights;
   template <class V> void visit(V& v) {
     v.field("author", Choice{&author, registry_names("author")}, "who writes the reward program: offline | llm");
     v.field("program", program, "use this reward program file (TorchScript) instead of authoring one");
@@ -33,6 +37,8 @@ struct RewardSection {
     v.field("w_task", w_task, "weight of the task's expert reward");
     v.field("w_assist", w_assist, "penalty weight on the upright-assist magnitude");
     v.field("regenerate", regenerate, "ask the author again when the vision score keeps falling (seed 000 C.1)");
+    v.field("component_weights", component_weights,
+            "multipliers of the reward program's components, e.g. { arms_up = 2.0 } (default 1 each)");
   }
 };
 

@@ -4,7 +4,8 @@
 // (otherwise a ProjectError naming file:line, the dotted key and the nearest valid
 // key); every value must have the field's type (integers are accepted where a
 // float is expected); missing keys keep their defaults. Writing emits every field,
-// so a saved project is complete and reloads to the same structs.
+// so a saved project is complete and reloads to the same structs. A std::map<string, double>
+// field is a table of numbers whose names are data, not schema.
 // Include only from .cpp files of engine/project (toml++ is large).
 #pragma once
 
@@ -13,6 +14,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -158,6 +160,19 @@ class TomlReader {
     }
   }
 
+  // A table of numbers: { name = weight, ... } (names are free; values finite).
+  void read_value(const toml::node& n, const char* key, std::map<std::string, double>& v) const {
+    const toml::table* t = n.as_table();
+    if (!t) fail(&n, key, std::string("expected a table of numbers (name = number), got ") + type_name(n));
+    v.clear();
+    for (const auto& [k, e] : *t) {
+      const std::string name(k.str());
+      double d = 0;
+      read_value(e, (std::string(key) + "." + name).c_str(), d);
+      v[name] = d;
+    }
+  }
+
   const toml::table& table_;
   std::string file_;
   std::string prefix_;
@@ -197,6 +212,11 @@ class TomlWriter {
     toml::array a;
     for (int i : v) a.push_back(static_cast<int64_t>(i));
     table_.insert_or_assign(key, std::move(a));
+  }
+  void put(const char* key, const std::map<std::string, double>& v) {
+    toml::table t;
+    for (const auto& [k, d] : v) t.insert_or_assign(k, d);
+    table_.insert_or_assign(key, std::move(t));
   }
   void put(const char* key, const std::vector<double>& v) {
     toml::array a;

@@ -1,6 +1,6 @@
 // A scripted studio session under Xvfb: the real grove-studio binary, driven by --script
 // through the same command queue as its widgets. Opens the quickstart project, authors a
-// reward, previews it, changes a weight, trains a few iterations in the background, saves
+// reward, previews it, changes two weights, trains a few iterations in the background, saves
 // the project and writes screenshots; then this test checks the saved project and that the
 // screenshots are not blank.
 #include <gtest/gtest.h>
@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <sys/wait.h>
@@ -97,6 +98,7 @@ TEST(StudioSession, ScriptedSessionUnderXvfb) {
                          "wait 1.5\n"
                          "screenshot preview.png\n"
                          "weight language 0.5\n"
+                         "weight language/left_hand_height_reward 2.5\n"
                          "style studio\n"
                          "train 2\n"
                          "screenshot trained.png\n"
@@ -112,7 +114,9 @@ TEST(StudioSession, ScriptedSessionUnderXvfb) {
   auto p = grove::project::load_project((s.dir / "saved/project.toml").string());
   EXPECT_EQ(p.task.instruction, "raise both arms above your head");
   EXPECT_EQ(p.name, "quickstart");
-  EXPECT_DOUBLE_EQ(p.reward.w_language, 0.5);  // the weight the script changed
+  EXPECT_DOUBLE_EQ(p.reward.w_language, 0.5);  // the weights the script changed
+  // A program component's weight is saved too (only the ones not 1), so `grove run` replays it.
+  EXPECT_EQ(p.reward.component_weights, (std::map<std::string, double>{{"left_hand_height_reward", 2.5}}));
   EXPECT_EQ(p.reward.author, "offline");
   // Training ran in the background and wrote a checkpoint into the project's output dir.
   fs::path ckpt = s.dir / "runs" / "studio-quickstart" / "checkpoints";

@@ -50,6 +50,7 @@ TEST(ProjectFile, SaveLoadRoundTripsEveryField) {
   p.sim.workers = 2;
   p.assist.upright = false;
   p.output.styles = {"studio"};
+  p.reward.component_weights = {{"arms_up", 2.0}, {"upright", 0.25}};
   fs::path dir = fs::temp_directory_path() / "grove_project_roundtrip";
   fs::create_directories(dir);
   std::string path = (dir / "p.toml").string();
@@ -61,6 +62,7 @@ TEST(ProjectFile, SaveLoadRoundTripsEveryField) {
   EXPECT_EQ(q.task.name, "hold");
   EXPECT_EQ(q.output.styles, std::vector<std::string>{"studio"});
   EXPECT_FALSE(q.assist.upright);
+  EXPECT_EQ(q.reward.component_weights, p.reward.component_weights);
   fs::remove_all(dir);
 }
 
@@ -69,6 +71,16 @@ TEST(ProjectFile, ChangingADefaultChangesTheOutput) {
   Project a, b;
   b.sim.seed = a.sim.seed + 1;
   EXPECT_NE(grove::project::to_toml(a), grove::project::to_toml(b));
+}
+
+TEST(ProjectFile, ComponentWeightsAreATableAndBounded) {
+  Project p = grove::project::parse_project(
+      "schema = 1\n[reward.component_weights]\narms_up = 3\nupright = 5000.0\n", "w.toml");
+  EXPECT_EQ(p.reward.component_weights.at("arms_up"), 3.0);  // integers read as numbers
+  auto problems = grove::project::check_project(p);
+  bool found = false;
+  for (const auto& s : problems) found = found || s.find("reward.component_weights.upright") != std::string::npos;
+  EXPECT_TRUE(found);
 }
 
 TEST(ProjectFile, SemanticChecksNameTheKey) {

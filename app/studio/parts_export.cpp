@@ -55,7 +55,9 @@ render::GlFrameSource& Parts::frames() {
 
 void Parts::make_scorer(StudioState& st) {
   scorer_.reset();
-  reward::score::ScorerConfig cfg;  // the project schema has no [scorer] section yet: defaults
+  // The viewport's score uses the project's [scorer] settings, as `grove run` does (whether
+  // or not [scorer] feeds R_V there).
+  const reward::score::ScorerConfig& cfg = project_.scorer.config;
   st.scoring.scorer = cfg.kind;
   try {
     reward::score::ScorerDeps deps;

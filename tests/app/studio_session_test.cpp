@@ -142,6 +142,22 @@ TEST(StudioSession, BadScriptLineFailsWithItsLineNumber) {
   fs::remove_all(s.dir);
 }
 
+// The viewport scorer is built from the project's [scorer] section.
+TEST(StudioSession, ScorerFollowsTheProjectsScorerSection) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb)";
+  fs::path dir = session_dir("scorer");
+  auto qs = grove::project::load_project(std::string(GROVE_SOURCE_DIR) + "/projects/quickstart.toml");
+  qs.model.path = qs.resolve(qs.model.path);
+  qs.scorer.config.kind = "pose2clip";
+  qs.scorer.config.pose2clip_model = (dir / "no_such_pose2clip.pt").string();
+  const std::string project = (dir / "scorer.toml").string();
+  grove::project::save_project(qs, project);
+  Session s = run_script("scorer", "open " + project + "\nquit\n", 30);
+  EXPECT_EQ(s.rc, 0) << s.output;
+  EXPECT_NE(s.output.find("no_such_pose2clip.pt"), std::string::npos) << s.output;
+  fs::remove_all(dir);
+}
+
 TEST(StudioSession, FramesReportHasFrameTimes) {
   if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb)";
   fs::path dir = fs::temp_directory_path() / ("grove_studio_frames_" + std::to_string(::getpid()));

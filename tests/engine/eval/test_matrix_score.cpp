@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "engine/eval/matrix_score.h"
+#include "tests/temp_cleanup.h"
 
 using namespace grove::eval;
 
@@ -14,6 +15,7 @@ namespace {
 std::string write(const std::string& name, const std::string& text) {
   auto p = std::filesystem::temp_directory_path() / ("grove_eval_" + std::to_string(::getpid()) + "_" + name);
   std::ofstream(p) << text;
+  grove::test::TempCleanup::remove_at_exit(p);
   return p.string();
 }
 }  // namespace

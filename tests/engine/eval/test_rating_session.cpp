@@ -1,5 +1,6 @@
 // A scripted rating session (C.3): seeded order, repeated items, CSV, summary.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -37,7 +38,7 @@ TEST(RatingSession, PlanIsSeededWithNonAdjacentRepeats) {
 }
 
 TEST(RatingSession, ScriptedSessionWritesCsvAndSummary) {
-  const auto dir = std::filesystem::temp_directory_path() / "grove_eval_rate";
+  const auto dir = std::filesystem::temp_directory_path() / ("grove_eval_rate_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const std::string items_path = (dir / "items.csv").string();
@@ -85,4 +86,5 @@ TEST(RatingSession, ScriptedSessionWritesCsvAndSummary) {
   std::stringstream quit("4\n4\n4\nq\n");
   auto partial = run_terminal_session(items, plan, "bob", quit, out);
   EXPECT_EQ(partial.size(), 1u);
+  std::filesystem::remove_all(dir);
 }

@@ -12,6 +12,7 @@
 #include "engine/model/model_spec.h"
 #include "engine/reward/frame_source.h"
 #include "engine/reward/score/clip_tokenizer.h"
+#include "tests/temp_cleanup.h"
 #include "engine/reward/score/pose_angles.h"
 
 namespace grove::test {
@@ -108,6 +109,7 @@ inline std::string temp_dir(const std::string& name) {
            ("grove_score_" + name + "_" + std::to_string(static_cast<long>(::getpid())));
   std::filesystem::remove_all(p);
   std::filesystem::create_directories(p);
+  TempCleanup::remove_at_exit(p);
   return p.string();
 }
 

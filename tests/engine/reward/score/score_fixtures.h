@@ -12,8 +12,8 @@
 #include "engine/model/model_spec.h"
 #include "engine/reward/frame_source.h"
 #include "engine/reward/score/clip_tokenizer.h"
-#include "tests/temp_cleanup.h"
 #include "engine/reward/score/pose_angles.h"
+#include "tests/temp_cleanup.h"
 
 namespace grove::test {
 

@@ -60,7 +60,7 @@ struct BenchArgs {
   std::string mujoco_model = "/usr/share/mujoco/model/humanoid/humanoid.xml";
   std::vector<int> sweep = {5, 8, 10, 12, 15, 20, 30};  // QuickStep iterations on humanoid.xml
   std::string only;                                     // empty: every part
-  int repeats = 3;                                      // ODE and MuJoCo humanoid.xml headline runs
+  int repeats = 3;                                      // runs per humanoid.xml measurement (best counts)
 };
 
 // Raw World stepping; mean number of bodies in contact per step.
@@ -287,7 +287,7 @@ ordered_json bench_mujoco_humanoid(const BenchArgs& a) {
   for (int it : a.sweep) {
     sim::WorldOptions o;
     o.solver_iterations = it;
-    ordered_json r = bench_world(spec, a.steps, sim::ControlMode::Torque, o);
+    ordered_json r = best([&] { return bench_world(spec, a.steps, sim::ControlMode::Torque, o); }, "steps_per_cpu_second");
     ordered_json row{{"solver_iterations", it},
                      {"steps_per_cpu_second", r["steps_per_cpu_second"]},
                      {"joint_anchor_error_mean_m", r["joint_anchor_error_mean_m"]},
@@ -373,7 +373,7 @@ void add_bench_physics(CLI::App& bench) {
       ->delimiter(',')
       ->check(CLI::Range(1, 1000));
   cmd->add_option("--repeats", args->repeats,
-                  "runs of the humanoid.xml ODE and MuJoCo measurements; the best counts (default 3)")
+                  "runs of each humanoid.xml measurement (ODE, sweep, MuJoCo); the best counts (default 3)")
       ->check(CLI::Range(1, 100));
   cmd->add_option("--only", args->only, "run one part: humanoid15, mujoco or vecenv (default: all)")
       ->check(CLI::IsMember({"humanoid15", "mujoco", "vecenv"}));

@@ -34,9 +34,9 @@ bool search_neighbours(const double x[4], double c[4], F accept) {
 
 }  // namespace
 
-// No contraction into fused multiply-adds: ODE's own (baseline x86-64) build has none, and
-// the sum must round exactly as ODE's does.
-__attribute__((optimize("fp-contract=off"))) bool ode_normalization_keeps(const double q[4]) {
+// Compiled with -ffp-contract=off (CMakeLists.txt): no fused multiply-adds, so the sum
+// rounds exactly as ODE's does.
+bool ode_normalization_keeps(const double q[4]) {
   double l = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
   if (!(l > 0) || !std::isfinite(l)) return false;
   l = 1.0 / std::sqrt(l);

@@ -5,6 +5,7 @@
 #include "app/studio/commands.h"
 #include "app/studio/parts.h"
 #include "engine/env/weighted_reward.h"
+#include "engine/project/run_configs.h"
 #include "engine/plan/preview.h"
 #include "engine/reward/combined_reward.h"
 #include "engine/sim/world.h"
@@ -14,22 +15,15 @@ void Parts::start_preview(StudioState& st) {
   stop_preview();
   stop_play();
   if (source_.empty()) throw std::runtime_error("no reward yet: author one (or apply a program) first");
-  plan::PreviewConfig c;
-  c.control_hz = project_.sim.control_hz;
-  c.physics_hz = project_.sim.physics_hz;
+  // The planner as `grove run` configures it (run_configs.h), paced to the wall clock, with
+  // the panel's rollouts and horizon.
+  plan::PreviewConfig c = project::preview_config(project_);
   c.realtime = true;
   c.speed = st.preview.sim_speed * st.preview.realtime_target;
-  c.episode_seconds = project_.task.episode_seconds;
-  c.planner = project_.solver.mpc;  // knots, noise, interpolation, temperature as in `grove run`
   c.planner.rollouts = st.preview.rollouts;
   c.planner.horizon = st.preview.horizon_s;
   // One rollout thread: the other core belongs to training; the UI needs little.
   c.planner.threads = 1;
-  c.planner.seed = project_.sim.seed;
-  // The planner's upright assist (engine/plan/upright_assist.h) with its stable gains: the
-  // project's assist.kp/kd are the trainer env's (explicit torques at 120 Hz diverge at
-  // the project default kp 2000, see upright_assist.h).
-  c.assist.enabled = project_.assist.upright;
   preview_reward_ = make_reward();
   preview_ = std::make_unique<plan::Preview>(spec_, c, preview_reward_.combined);
   preview_->start();

@@ -10,6 +10,7 @@
 #include "app/studio/commands.h"
 #include "app/studio/parts.h"
 #include "engine/env/weighted_reward.h"
+#include "engine/project/run_configs.h"
 #include "engine/reward/combined_reward.h"
 #include "engine/env/task_registry.h"
 #include "engine/env/vec_env.h"
@@ -44,13 +45,8 @@ void Parts::train_start(const project::Project& p, int iterations, StudioState& 
   // (TorchScript modules are used by one thread at a time) behind the studio's weights.
   train_rewards_.clear();
   for (int i = 0; i < std::max(1, tv.num_envs); ++i) train_rewards_.push_back(make_reward());
-  env::TaskConfig tc;
-  tc.task = p.task.name;
-  tc.spec = spec_;
-  tc.control_hz = p.sim.control_hz;
-  tc.physics_hz = p.sim.physics_hz;
-  tc.max_steps = std::max(1, static_cast<int>(p.task.episode_seconds * p.sim.control_hz));
-  tc.upright_assist = p.assist.upright;
+  // The task exactly as `grove run` builds it (run_configs.h); each env gets its reward below.
+  env::TaskConfig tc = project::task_config(p, spec_, train_rewards_.front().combined);
   env::VecEnvOptions vo;
   vo.num_envs = std::max(1, tv.num_envs);
   vo.workers = std::max(1, p.sim.workers);
@@ -161,14 +157,7 @@ void Parts::play_best(StudioState& st) {
   stop_preview();
   preview_on_ = false;
   st.preview.on = false;
-  env::TaskConfig tc;
-  tc.task = project_.task.name;
-  tc.spec = spec_;
-  tc.control_hz = project_.sim.control_hz;
-  tc.physics_hz = project_.sim.physics_hz;
-  tc.max_steps = std::max(1, static_cast<int>(project_.task.episode_seconds * project_.sim.control_hz));
-  tc.upright_assist = project_.assist.upright;
-  tc.reward = make_reward().combined;
+  env::TaskConfig tc = project::task_config(project_, spec_, make_reward().combined);
   std::shared_ptr<env::Env> e(env::make_task(tc).release());
   double dt = 1.0 / project_.sim.control_hz;
   play_stop_ = false;

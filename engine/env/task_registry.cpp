@@ -60,6 +60,7 @@ std::unique_ptr<Env> make_task(const TaskConfig& config) {
   c.physics_hz = config.physics_hz > 0 ? config.physics_hz : info->physics_hz;
   c.max_steps = config.max_steps > 0 ? config.max_steps : info->max_steps;
   c.action_mode = config.action_mode;
+  if (config.solver_iterations > 0) c.world.solver_iterations = config.solver_iterations;
   c.upright_assist = config.upright_assist;
   if (config.assist_kp > 0) c.assist_kp = config.assist_kp;
   if (config.assist_kd > 0) c.assist_kd = config.assist_kd;

@@ -21,6 +21,7 @@ struct TaskConfig {
   double control_hz = 0.0;   // 0 = the task's default
   double physics_hz = 0.0;   // 0 = the task's default
   int max_steps = 0;         // 0 = the task's default
+  int solver_iterations = 0; // QuickStep iterations per physics step; 0 = the World's default
   ActionMode action_mode = ActionMode::PdTargets;  // tasks on motor models use Torques anyway
   bool upright_assist = false;
   double assist_kp = 0.0, assist_kd = 0.0, assist_max = 0.0;  // 0 = CharacterEnvConfig defaults

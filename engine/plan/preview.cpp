@@ -42,6 +42,9 @@ void validate(const PreviewConfig& c) {
                                 ": must be >= control_hz (" + num(c.control_hz) + ")");
   if (!std::isfinite(c.speed) || c.speed <= 0.0)
     throw std::invalid_argument("preview.speed = " + num(c.speed) + ": must be a finite number > 0");
+  if (c.solver_iterations < 1 || c.solver_iterations > 1000)
+    throw std::invalid_argument("preview.solver_iterations = " + std::to_string(c.solver_iterations) +
+                                ": must be in [1, 1000]");
   if (!std::isfinite(c.episode_seconds) || c.episode_seconds < 0.0)
     throw std::invalid_argument("preview.episode_seconds = " + num(c.episode_seconds) +
                                 ": must be a finite number >= 0");
@@ -350,8 +353,10 @@ Preview::Preview(std::shared_ptr<const model::ModelSpec> spec, PreviewConfig con
   spec_ = copy;
   Impl& m = *impl_;
   m.control_dt = 1.0 / config_.control_hz;
-  m.world = std::make_unique<sim::World>(spec_);
-  m.planner = std::make_unique<PredictiveSampler>(spec_, config_.planner, m.control_dt);
+  sim::WorldOptions world_options;
+  world_options.solver_iterations = config_.solver_iterations;
+  m.world = std::make_unique<sim::World>(spec_, world_options);
+  m.planner = std::make_unique<PredictiveSampler>(spec_, config_.planner, m.control_dt, world_options);
   m.planner->set_episode_seconds(config_.episode_seconds);
   m.planner_episode_seconds = config_.episode_seconds;
   m.reward = std::move(reward);

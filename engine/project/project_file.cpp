@@ -99,6 +99,7 @@ std::vector<std::string> check_project(const Project& p) {
   }
   if (p.sim.workers < 1 || p.sim.workers > 256) bad("sim.workers", "must be in [1, 256]");
   if (p.sim.num_envs < 1 || p.sim.num_envs > 65536) bad("sim.num_envs", "must be in [1, 65536]");
+  if (p.sim.solver_iterations < 1 || p.sim.solver_iterations > 1000) bad("sim.solver_iterations", "must be in [1, 1000]");
   if (p.task.episode_seconds <= 0 || p.task.episode_seconds > 3600) bad("task.episode_seconds", "must be in (0, 3600]");
   if (p.task.name == "skill" && p.task.instruction.empty()) bad("task.instruction", "the skill task needs an instruction");
   if (!p.task.target_pose.empty() && !fs::exists(p.resolve(p.task.target_pose), ec))

@@ -13,6 +13,7 @@
 #include "engine/project/project_error.h"
 #include "engine/project/registry.h"
 #include "engine/project/solver_sections.h"
+#include "engine/sim/world.h"
 
 namespace grove::project {
 
@@ -48,6 +49,7 @@ struct SimSection {
   bool deterministic = true;  // one stepping thread: same seed, same numbers
   int workers = 1;
   int num_envs = 8;
+  int solver_iterations = sim::WorldOptions{}.solver_iterations;
   template <class V> void visit(V& v) {
     v.field("seed", seed, "random seed for everything in the run");
     v.field("control_hz", control_hz, "policy / planner rate");
@@ -55,6 +57,9 @@ struct SimSection {
     v.field("deterministic", deterministic, "reproducible mode: one stepping thread");
     v.field("workers", workers, "worker threads for parallel mode");
     v.field("num_envs", num_envs, "parallel environments for training");
+    v.field("solver_iterations", solver_iterations,
+            "ODE QuickStep iterations per physics step: fewer are faster and leave more joint drift "
+            "(grove bench physics measures both)");
   }
 };
 

@@ -3,6 +3,7 @@
 
 #include "engine/model/model_spec.h"
 #include "engine/plan/preview.h"
+#include "engine/project/run_configs.h"
 #include "engine/project/solvers.h"
 #include "engine/reward/combined_reward.h"
 
@@ -12,16 +13,7 @@ void solve_mpc(const Project& project, std::shared_ptr<const model::ModelSpec> s
                const SolveOptions& options, RunResult& result, RunObserver* observer) {
   if (!reward || !reward->combined)
     throw ProjectError(project.file + ": solver.name = \"mpc\" needs a reward program (task.name = \"skill\")");
-  plan::PreviewConfig cfg;
-  cfg.control_hz = project.sim.control_hz;
-  cfg.physics_hz = project.sim.physics_hz;
-  cfg.episode_seconds = project.task.episode_seconds;
-  cfg.planner = project.solver.mpc;
-  if (project.sim.deterministic) cfg.planner.deterministic = true;
-  cfg.planner.seed = project.sim.seed;
-  cfg.assist.enabled = project.assist.upright;
-  if (project.assist.kp > 0) cfg.assist.kp = project.assist.kp;
-  if (project.assist.kd > 0) cfg.assist.kd = project.assist.kd;
+  plan::PreviewConfig cfg = preview_config(project);
   try {
     plan::validate(cfg);
   } catch (const std::invalid_argument& e) {

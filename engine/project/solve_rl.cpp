@@ -6,6 +6,7 @@
 #include "engine/learn/sha256.h"
 #include "engine/learn/trainer.h"
 #include "engine/model/model_spec.h"
+#include "engine/project/run_configs.h"
 #include "engine/project/run_pipeline.h"
 #include "engine/project/regeneration_driver.h"
 #include "engine/project/settings_diff.h"
@@ -18,22 +19,6 @@ namespace grove::project {
 
 namespace {
 
-env::TaskConfig task_config(const Project& p, std::shared_ptr<const model::ModelSpec> spec, RunReward* reward) {
-  env::TaskConfig tc;
-  tc.task = p.task.name;
-  tc.spec = std::move(spec);
-  tc.control_hz = p.sim.control_hz;
-  tc.physics_hz = p.sim.physics_hz;
-  tc.max_steps = std::max(1, static_cast<int>(std::lround(p.task.episode_seconds * p.sim.control_hz)));
-  tc.upright_assist = p.assist.upright;
-  tc.assist_kp = p.assist.kp;
-  tc.assist_kd = p.assist.kd;
-  if (p.task.name == "skill") {
-    if (!reward || !reward->combined) throw ProjectError(p.file + ": task 'skill' needs a reward program");
-    tc.reward = reward->combined;
-  }
-  return tc;
-}
 
 // What a resume must agree on: everything that shapes the training trajectory. Names, the
 // output folder and videos, the budget, checkpoint cadence, evaluation and the LLM endpoint
@@ -61,7 +46,7 @@ learn::KeyValues algorithm_config(const Project& p) {
 
 void evaluate_policy(const Project& p, std::shared_ptr<const model::ModelSpec> spec, RunReward* reward,
                      learn::Algorithm& algo, int episodes_in, RunResult& result, RunObserver* observer) {
-  env::TaskConfig tc = task_config(p, spec, reward);
+  env::TaskConfig tc = task_config(p, spec, reward ? std::shared_ptr<env::BatchReward>(reward->combined) : nullptr);
   std::unique_ptr<env::Env> e = env::make_task(tc);
   eval::SkillCheckModel info = skill_check_model(e->world().spec());
   int episodes = std::max(1, episodes_in > 0 ? episodes_in : p.solver.eval_episodes);
@@ -136,7 +121,7 @@ void evaluate_policy(const Project& p, std::shared_ptr<const model::ModelSpec> s
 
 void solve_rl(const Project& p, std::shared_ptr<const model::ModelSpec> spec, RunReward* reward,
               const SolveOptions& options, RunResult& result, RunObserver* observer) {
-  env::TaskConfig tc = task_config(p, spec, reward);
+  env::TaskConfig tc = task_config(p, spec, reward ? std::shared_ptr<env::BatchReward>(reward->combined) : nullptr);
   env::VecEnvOptions vo;
   vo.num_envs = p.sim.num_envs;
   vo.workers = p.sim.workers;

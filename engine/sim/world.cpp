@@ -36,6 +36,7 @@ World::~World() {
 
 const model::ModelSpec& World::spec() const { return *impl_->spec; }
 std::shared_ptr<const model::ModelSpec> World::spec_ptr() const { return impl_->spec; }
+const WorldOptions& World::options() const { return impl_->options; }
 
 void World::reset() {
   restore(impl_->initial);

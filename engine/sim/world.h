@@ -53,6 +53,7 @@ class World {
   World& operator=(const World&) = delete;
 
   const model::ModelSpec& spec() const;
+  const WorldOptions& options() const;
   std::shared_ptr<const model::ModelSpec> spec_ptr() const;
 
   // Back to the model's defined pose at rest; clears divergence and warnings.

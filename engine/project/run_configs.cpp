@@ -1,0 +1,42 @@
+#include "engine/project/run_configs.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace grove::project {
+
+env::TaskConfig task_config(const Project& p, std::shared_ptr<const model::ModelSpec> spec,
+                            std::shared_ptr<env::BatchReward> reward) {
+  env::TaskConfig tc;
+  tc.task = p.task.name;
+  tc.spec = std::move(spec);
+  tc.control_hz = p.sim.control_hz;
+  tc.physics_hz = p.sim.physics_hz;
+  tc.max_steps = std::max(1, static_cast<int>(std::lround(p.task.episode_seconds * p.sim.control_hz)));
+  tc.solver_iterations = p.sim.solver_iterations;
+  tc.upright_assist = p.assist.upright;
+  tc.assist_kp = p.assist.kp;
+  tc.assist_kd = p.assist.kd;
+  if (p.task.name == "skill") {
+    if (!reward) throw ProjectError(p.file + ": task 'skill' needs a reward program");
+    tc.reward = std::move(reward);
+  }
+  return tc;
+}
+
+plan::PreviewConfig preview_config(const Project& p) {
+  plan::PreviewConfig cfg;
+  cfg.control_hz = p.sim.control_hz;
+  cfg.physics_hz = p.sim.physics_hz;
+  cfg.solver_iterations = p.sim.solver_iterations;
+  cfg.episode_seconds = p.task.episode_seconds;
+  cfg.planner = p.solver.mpc;
+  if (p.sim.deterministic) cfg.planner.deterministic = true;
+  cfg.planner.seed = p.sim.seed;
+  cfg.assist.enabled = p.assist.upright;
+  if (p.assist.kp > 0) cfg.assist.kp = p.assist.kp;
+  if (p.assist.kd > 0) cfg.assist.kd = p.assist.kd;
+  return cfg;
+}
+
+}  // namespace grove::project

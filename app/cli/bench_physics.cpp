@@ -361,7 +361,8 @@ void run_bench(const BenchArgs& a) {
 void add_bench_physics(CLI::App& bench) {
   auto args = std::make_shared<BenchArgs>();
   CLI::App* cmd = bench.add_subcommand(
-      "physics", "ODE steps/s: humanoid15 (world, env), MuJoCo humanoid.xml in ODE vs MuJoCo, VecEnv scaling");
+      "physics", "ODE steps/s: humanoid15 (world, env), MuJoCo humanoid.xml in ODE vs MuJoCo (with a QuickStep "
+                 "iteration sweep: speed against joint drift), VecEnv scaling");
   cmd->add_option("--steps", args->steps, "physics steps per measurement (default 20000)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--envs", args->envs, "envs for the VecEnv scaling run (default 4)")

@@ -1,0 +1,91 @@
+#include "engine/reward/posture_mode.h"
+
+#include <cctype>
+#include <sstream>
+
+#include "engine/reward/instruction_parser.h"
+
+namespace grove::reward {
+
+namespace {
+int rank(PostureMode m) {
+  switch (m) {
+    case PostureMode::Stand: return 0;
+    case PostureMode::Lower: return 1;
+    case PostureMode::Move: return 2;
+    case PostureMode::Airborne: return 3;
+    case PostureMode::Down: return 4;
+  }
+  return 0;
+}
+}  // namespace
+
+const char* to_string(PostureMode m) {
+  switch (m) {
+    case PostureMode::Stand: return "stand";
+    case PostureMode::Lower: return "lower";
+    case PostureMode::Move: return "move";
+    case PostureMode::Airborne: return "airborne";
+    case PostureMode::Down: return "down";
+  }
+  return "stand";
+}
+
+bool parse_posture_mode(const std::string& s, PostureMode* out) {
+  for (PostureMode m : {PostureMode::Stand, PostureMode::Lower, PostureMode::Move, PostureMode::Airborne,
+                        PostureMode::Down})
+    if (s == to_string(m)) {
+      *out = m;
+      return true;
+    }
+  return false;
+}
+
+PostureMode posture_for_skill(const std::string& s) {
+  if (s == "lie" || s == "sit" || s == "kneel" || s == "crawl" || s == "fall") return PostureMode::Down;
+  if (s == "jump" || s == "hop" || s == "jump_rope" || s == "hurdle") return PostureMode::Airborne;
+  if (s == "locomotion" || s == "turn" || s == "model_walk" || s == "swim") return PostureMode::Move;
+  if (s == "bend" || s == "squat" || s == "touch_toes") return PostureMode::Lower;
+  return PostureMode::Stand;
+}
+
+PostureMode combine(PostureMode a, PostureMode b) { return rank(b) > rank(a) ? b : a; }
+
+PostureMode posture_for_skills(const std::vector<std::string>& skills) {
+  PostureMode m = PostureMode::Stand;
+  for (const auto& s : skills) m = combine(m, posture_for_skill(s));
+  return m;
+}
+
+PostureMode posture_for_instruction(const std::string& instruction) {
+  const offline::ParsedInstruction p = offline::parse_instruction(instruction);
+  if (!p.skills.empty()) {
+    std::vector<std::string> names;
+    for (const auto& c : p.skills) names.push_back(c.skill);
+    return posture_for_skills(names);
+  }
+  // Open-vocabulary instructions (LLM author): the words that leave standing.
+  std::string low;
+  for (char c : instruction) low += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  std::istringstream in(low);
+  PostureMode m = PostureMode::Stand;
+  for (std::string w; in >> w;) {
+    while (!w.empty() && !std::isalpha(static_cast<unsigned char>(w.back()))) w.pop_back();
+    auto starts = [&](const char* stem) { return w.rfind(stem, 0) == 0; };
+    if (starts("lie") || starts("lying") || starts("lay") || starts("sit") || starts("sat") || starts("kneel") ||
+        starts("knelt") || starts("crawl") || starts("fall") || starts("fell") || starts("roll") || starts("prone") ||
+        starts("supine") || starts("push-up") || starts("pushup") || starts("plank"))
+      m = combine(m, PostureMode::Down);
+    else if (starts("jump") || starts("hop") || starts("leap") || starts("skip") || starts("bounc"))
+      m = combine(m, PostureMode::Airborne);
+    else if (starts("walk") || starts("run") || starts("jog") || starts("march") || starts("turn") ||
+             starts("spin") || starts("step") || starts("sprint") || starts("danc"))
+      m = combine(m, PostureMode::Move);
+    else if (starts("squat") || starts("crouch") || starts("bow") || starts("bend") || starts("lean") ||
+             starts("stoop") || starts("toe"))
+      m = combine(m, PostureMode::Lower);
+  }
+  return m;
+}
+
+}  // namespace grove::reward

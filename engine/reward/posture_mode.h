@@ -1,0 +1,41 @@
+// Posture modes: how a skill relates to standing. One table, read by the posture and
+// balance terms every skill's reward gets (reward/posture_reward.h), by the no-fall
+// check (eval/) and by the LLM prompt's guidance, so that the three never disagree.
+//
+//   Stand     stays upright in place (raise arms, wave, clap, one_leg, ...): head height
+//             over the feet, capture-point balance, CoM velocity (MJPC Humanoid Stand).
+//   Lower     feet stay planted, the body is lowered on purpose (bow, bend, squat, touch
+//             the toes): balance and CoM velocity; no head-height term.
+//   Move      travels or turns (walk, run, turn): head height and balance; the horizontal
+//             CoM velocity belongs to the skill.
+//   Airborne  leaves the ground on purpose (jump, hop, jump rope): head height only.
+//   Down      ends on the ground (lie, sit, kneel, crawl, fall): the skill's own terms set
+//             the target posture; no balance terms and no no-fall check.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace grove::reward {
+
+enum class PostureMode { Stand, Lower, Move, Airborne, Down };
+
+const char* to_string(PostureMode m);
+// Parses "stand", "lower", ...; false on an unknown name.
+bool parse_posture_mode(const std::string& s, PostureMode* out);
+
+// The mode of one offline-vocabulary skill (reward/term_templates.h names). An unknown
+// skill is Stand: a humanoid that is not asked to go down should stay up.
+PostureMode posture_for_skill(const std::string& skill);
+// Several skills in one instruction: the one furthest from standing wins
+// (Down > Airborne > Move > Lower > Stand).
+PostureMode combine(PostureMode a, PostureMode b);
+PostureMode posture_for_skills(const std::vector<std::string>& skills);
+// From an instruction: the offline parse when it recognises skills, otherwise words that
+// ask to go down or leave the ground (lie, sit, kneel, squat, jump, hop, fall, crawl, ...).
+PostureMode posture_for_instruction(const std::string& instruction);
+
+// Whether the character is expected on its feet (every mode but Down).
+inline bool keeps_feet(PostureMode m) { return m != PostureMode::Down; }
+
+}  // namespace grove::reward

@@ -40,6 +40,14 @@ void validate(const PlannerConfig& c) {
     bad("temperature", num(c.temperature), "must be a finite number >= 0 (0 = best rollout)");
   if (!std::isfinite(c.discount) || c.discount <= 0.0 || c.discount > 1.0)
     bad("discount", num(c.discount), "must be in (0, 1]");
+  if (c.elites < 1 || c.elites > c.rollouts)
+    bad("elites", std::to_string(c.elites), "must be in [1, rollouts]");
+  if (!std::isfinite(c.background_noise) || c.background_noise < 0.0 || c.background_noise > 1.0)
+    bad("background_noise", num(c.background_noise), "must be in [0, 1]");
+  if (!std::isfinite(c.home_relax) || c.home_relax < 0.0 || c.home_relax > 1000.0)
+    bad("home_relax", num(c.home_relax), "must be in [0, 1000] (per second)");
+  if (c.iterations < 1 || c.iterations > 100)
+    bad("iterations", std::to_string(c.iterations), "must be in [1, 100]");
   if (c.threads < 1 || c.threads > 256) bad("threads", std::to_string(c.threads), "must be in [1, 256]");
 }
 

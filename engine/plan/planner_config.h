@@ -22,7 +22,12 @@ struct PlannerConfig {
   std::string interpolation = "cubic";
   double noise = 0.15;                // std of knot perturbations, fraction of each target range's half-width
   double temperature = 0.0;           // 0 = take the best rollout; > 0 = softmax blend
+  int elites = 1;                     // > 1: the nominal becomes the mean of the best `elites` (CEM)
   double discount = 1.0;              // reward at horizon step h weighs discount^h
+  double background_noise = 0.25;     // noise multiplier of joints that move none of the bodies the reward reads
+  double home_relax = 2.0;            // 1/s: background joints' nominal targets relax toward the defined pose
+  int iterations = 1;                 // planning iterations per control step (MJPC plans continuously)
+  bool home_candidate = true;         // one candidate holds the defined pose's targets
   int threads = 2;                    // rollout threads (parallel mode)
   bool deterministic = false;         // one rollout thread, fixed seed: same numbers every run
   int64_t seed = 1;                   // noise generator seed
@@ -36,7 +41,21 @@ struct PlannerConfig {
             "std of the Gaussian knot perturbations, as a fraction of each actuator's target half-range");
     v.field("temperature", temperature,
             "0 = execute the best rollout; > 0 = softmax blend of rollouts, in units of the cost spread");
+    v.field("elites", elites,
+            "1 = execute the best rollout (predictive sampling); > 1 = the mean of the best N (cross-entropy "
+            "elite averaging: noise in the joints the reward does not care about averages out)");
     v.field("discount", discount, "per-control-step reward discount over the horizon, in (0, 1]");
+    v.field("background_noise", background_noise,
+            "noise multiplier for the joints that move none of the bodies the skill's reward reads (the legs "
+            "when raising the arms); 1 = explore every joint alike");
+    v.field("home_relax", home_relax,
+            "rate (1/s) at which the nominal targets of the background joints relax toward the defined pose, so "
+            "that the joints the skill does not need do not random-walk off balance (0 = never)");
+    v.field("iterations", iterations,
+            "planning iterations per control step, each warm-started from the last (more = stronger, slower)");
+    v.field("home_candidate", home_candidate,
+            "one candidate holds the PD targets of the model's defined pose: a stable fallback the search "
+            "can always return to");
     v.field("threads", threads, "rollout worker threads in parallel mode (each owns a World)");
     v.field("deterministic", deterministic,
             "one rollout thread and a fixed seed: the same executed controls every run");

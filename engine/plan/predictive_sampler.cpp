@@ -93,10 +93,29 @@ PredictiveSampler::PredictiveSampler(std::shared_ptr<const model::ModelSpec> spe
   costs_.assign(static_cast<size_t>(config_.rollouts), 0.0);
   diverged_.assign(static_cast<size_t>(config_.rollouts), 0);
   pool_ = std::make_unique<RolloutPool>(spec_, config_.effective_threads(), world_options);
+  // The defined pose's targets: each actuated joint at its reference value.
+  home_.assign(ranges_.size(), 0.0);
+  for (size_t a = 0; a < ranges_.size(); ++a) {
+    const int j = spec_->actuators[a].joint;
+    const double ref = j >= 0 && j < static_cast<int>(spec_->joints.size()) ? spec_->joints[j].ref : 0.0;
+    home_[a] = std::clamp(ref, ranges_[a].first, ranges_[a].second);
+  }
   rng_.seed(static_cast<uint64_t>(config_.seed));
 }
 
 PredictiveSampler::~PredictiveSampler() = default;
+
+void PredictiveSampler::set_noise_scale(const std::vector<double>& scale) {
+  if (!scale.empty() && scale.size() != ranges_.size())
+    throw std::invalid_argument("planner: noise scale has " + std::to_string(scale.size()) + " values for " +
+                                std::to_string(ranges_.size()) + " actuators");
+  scale_ = scale;
+  for (size_t a = 0; a < ranges_.size(); ++a) {
+    const double f = scale.empty() ? 1.0 : scale[a];
+    if (!(f >= 0.0 && f <= 1.0)) throw std::invalid_argument("planner: noise scale must be in [0, 1]");
+    sigma_[a] = f * config_.noise * 0.5 * (ranges_[a].second - ranges_[a].first);
+  }
+}
 
 void PredictiveSampler::reset(const sim::World& world) {
   const std::vector<double> q = world.dof_positions();
@@ -110,6 +129,7 @@ void PredictiveSampler::reset(const sim::World& world) {
   nominal_.set_start(world.time());
   rng_.seed(static_cast<uint64_t>(config_.seed));
   stats_ = PlanStats{};
+  relaxed_until_ = -1.0;
   has_nominal_ = true;
 }
 
@@ -180,6 +200,10 @@ const PlanStats& PredictiveSampler::plan(const sim::World& world, env::BatchRewa
     c.set_start(nominal_.start());
     c.values() = nominal_.values();
     if (k == 0) continue;
+    if (config_.home_candidate && K > 2 && k == K - 1) {
+      c.fill(home_);
+      continue;
+    }
     for (int i = 0; i < c.knots(); ++i) {
       double* x = c.knot(i);
       for (int a = 0; a < na; ++a)
@@ -241,8 +265,35 @@ const PlanStats& PredictiveSampler::plan(const sim::World& world, env::BatchRewa
     }
     for (auto& x : blend) x /= wsum;
     nominal_.values() = std::move(blend);
+  } else if (config_.elites > 1 && ok > 1) {
+    // Cross-entropy step: the mean of the best finite rollouts (ties keep index order).
+    std::vector<int> order;
+    for (int k = 0; k < K; ++k)
+      if (!diverged_[static_cast<size_t>(k)]) order.push_back(k);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+      return costs_[static_cast<size_t>(a)] < costs_[static_cast<size_t>(b)];
+    });
+    const size_t e = std::min<size_t>(order.size(), static_cast<size_t>(config_.elites));
+    std::vector<double> mean(nominal_.values().size(), 0.0);
+    for (size_t r = 0; r < e; ++r) {
+      const auto& v = candidates_[static_cast<size_t>(order[r])].values();
+      for (size_t i = 0; i < mean.size(); ++i) mean[i] += v[i] / static_cast<double>(e);
+    }
+    nominal_.values() = std::move(mean);
   } else {
     nominal_.values() = candidates_[static_cast<size_t>(best)].values();
+  }
+
+  // The background joints relax toward home, once per unit of world time.
+  if (config_.home_relax > 0.0 && !scale_.empty() && world.time() > relaxed_until_) {
+    const double dt = relaxed_until_ < 0.0 ? control_dt_ : world.time() - relaxed_until_;
+    const double alpha = 1.0 - std::exp(-config_.home_relax * dt);
+    for (int i = 0; i < nominal_.knots(); ++i) {
+      double* x = nominal_.knot(i);
+      for (int a = 0; a < na; ++a)
+        if (scale_[static_cast<size_t>(a)] < 1.0) x[a] += alpha * (home_[static_cast<size_t>(a)] - x[a]);
+    }
+    relaxed_until_ = world.time();
   }
 
   stats_.iteration += 1;

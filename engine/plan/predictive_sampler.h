@@ -5,7 +5,9 @@
 //   1. shifts the nominal spline so it starts at world.time();
 //   2. builds K candidates: the nominal plan and K-1 copies with Gaussian noise
 //      added to every knot (std = noise x each actuator's target half-range),
-//      clamped to the target ranges;
+//      clamped to the target ranges; with home_candidate, the last of them instead
+//      holds the defined pose's targets (a stable fallback: PD servos at the pose
+//      the model stands in), so a drifting search can always go back;
 //   3. simulates each candidate from a snapshot of `world` for the horizon, at
 //      the control rate (targets evaluated once per control step, held over the
 //      physics substeps), on the rollout threads (each owns a World);
@@ -13,7 +15,10 @@
 //      reward.evaluate once per horizon step for the whole batch; a rollout's
 //      cost is -sum_h discount^h * reward_h (component weights applied, see
 //      weighted_total());
-//   5. the best candidate (temperature 0) or a softmax blend becomes the nominal.
+//   5. the best candidate (temperature 0), a softmax blend or the elites' mean becomes
+//      the nominal; then the background joints' targets (plan/exploration_focus.h)
+//      relax toward the defined pose at home_relax per second of world time, a prior
+//      that keeps the joints the skill does not need from random-walking.
 // action(t) then gives the PD targets to execute (ControlMode::Position).
 //
 // Position targets: one per actuator, the joint angle q*. Their range is the
@@ -106,6 +111,9 @@ class PredictiveSampler {
   void set_weights(ComponentWeights weights) { weights_ = std::move(weights); }
   const ComponentWeights& weights() const { return weights_; }
   void set_hook(PhysicsHook hook) { hook_ = std::move(hook); }
+  // Per-actuator multipliers of the knot noise (plan/exploration_focus.h); empty = all 1.
+  // Throws std::invalid_argument on a wrong size or a value outside [0, 1].
+  void set_noise_scale(const std::vector<double>& scale);
   // Episode length used for StepBatch::progress (= time / episode_seconds,
   // clamped to [0, 1]); 0 (the default) leaves progress at 0.
   void set_episode_seconds(double s) { episode_seconds_ = s; }
@@ -121,6 +129,9 @@ class PredictiveSampler {
   int horizon_steps_ = 1;
   std::vector<std::pair<double, double>> ranges_;
   std::vector<double> sigma_;  // noise std per actuator
+  std::vector<double> home_;   // PD targets of the defined pose (the home candidate)
+  std::vector<double> scale_;  // noise multipliers; < 1 marks a background joint
+  double relaxed_until_ = -1.0;  // world time up to which the home relaxation was applied
   std::unique_ptr<RolloutPool> pool_;
   std::mt19937_64 rng_;
   bool has_nominal_ = false;

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "engine/plan/exploration_focus.h"
 #include "engine/plan/rollout_pool.h"
 #include "engine/sim/ode_runtime.h"
 
@@ -224,7 +225,7 @@ struct Preview::Impl {
     if (!reward) throw std::runtime_error("preview: no reward program set");
     const auto t0 = Clock::now();
     const double sim0 = world->time();
-    planner->plan(*world, *reward);
+    for (int i = 0; i < planner->config().iterations; ++i) planner->plan(*world, *reward);
     controls = planner->action(world->time());
     world->set_controls(controls, sim::ControlMode::Position);
     double assist_sum = 0.0;
@@ -450,6 +451,12 @@ void Preview::set_realtime(bool realtime, double speed) {
     m->realtime = realtime;
     m->speed = speed;
   });
+}
+
+void Preview::set_exploration_focus(std::vector<int> bodies, bool all) {
+  Impl* m = impl_.get();
+  std::vector<double> scale = exploration_focus(*spec_, bodies, all, config_.planner.background_noise);
+  impl_->command([m, scale = std::move(scale)] { m->planner->set_noise_scale(scale); });
 }
 
 void Preview::reset() {

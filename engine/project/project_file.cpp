@@ -109,6 +109,7 @@ std::vector<std::string> check_project(const Project& p) {
   for (const auto& s : p.output.styles)
     if (s != "sim" && s != "studio") bad("output.styles", "unknown style '" + s + "' (sim, studio)");
   if (p.assist.kp < 0 || p.assist.kd < 0) bad("assist", "kp and kd must be >= 0");
+  if (!(p.assist.max_share >= 0 && p.assist.max_share <= 1)) bad("assist", "max_share must be in [0, 1]");
   if (!p.reward.program.empty() && !fs::exists(p.resolve(p.reward.program), ec))
     bad("reward.program", "file not found: " + p.resolve(p.reward.program));
   for (const auto& [name, w] : p.reward.component_weights)

@@ -63,14 +63,20 @@ struct SimSection {
   }
 };
 
+// The upright assist is a crutch: off by default, and where a project turns it on every
+// report shows its mean and max torque as a share of body weight x standing height, and
+// the run's assist check fails above max_share.
 struct AssistSection {
-  bool upright = true;
+  bool upright = false;
   double kp = 0.0;  // 0 = the task's default gains
   double kd = 0.0;
+  double max_share = 0.05;  // limit on the mean assist torque / (m g h)
   template <class V> void visit(V& v) {
-    v.field("upright", upright, "virtual pelvis torque toward upright (reported every step)");
+    v.field("upright", upright, "virtual pelvis torque toward upright: a reported crutch, off by default");
     v.field("kp", kp, "assist stiffness, N m / rad (0 = the task default)");
     v.field("kd", kd, "assist damping, N m s / rad (0 = the task default)");
+    v.field("max_share", max_share,
+            "the assist check fails when the mean assist torque exceeds this share of body weight x standing height");
   }
 };
 

@@ -13,6 +13,7 @@
 #include "engine/reward/combined_reward.h"
 #include "engine/reward/llm_author.h"
 #include "engine/reward/offline_author.h"
+#include "engine/reward/posture_reward.h"
 #include "engine/reward/reward_program.h"
 #include "engine/reward/score/scorer.h"
 #include "engine/reward/score/scorer_reward.h"
@@ -76,6 +77,32 @@ void attach_vision(const Project& project, const model::ModelSpec& spec, const V
 
 }  // namespace
 
+reward::RewardWeights reward_weights(const Project& project) {
+  reward::RewardWeights w;
+  w.language = project.reward.w_language;
+  w.vision = project.reward.w_vision;
+  w.task = project.reward.w_task;
+  w.assist = project.reward.w_assist;
+  w.posture = project.reward.w_posture;
+  return w;
+}
+
+bool attach_posture(const Project& project, const model::ModelSpec& spec, reward::CombinedReward& combined,
+                    RunObserver* observer) {
+  if (project.task.name != "skill" || project.reward.w_posture <= 0.0) return false;
+  std::string why;
+  std::shared_ptr<reward::PostureReward> posture = reward::make_posture_reward(spec, project.task.instruction, &why);
+  if (!posture) {
+    if (observer) observer->message("posture: " + why);
+    return false;
+  }
+  combined.set_posture(posture);
+  if (observer)
+    observer->message(std::string("posture: mode ") + reward::to_string(posture->mode()) +
+                      " (balance and head-height terms, weight " + std::to_string(project.reward.w_posture) + ")");
+  return true;
+}
+
 RunReward setup_reward(const Project& project, const model::ModelSpec& spec, const std::string& run_dir,
                        RunObserver* observer, const VisionDeps& vision) {
   reward::RewardModelInfo info = reward::reward_model_info(spec);
@@ -102,11 +129,7 @@ RunReward setup_reward(const Project& project, const model::ModelSpec& spec, con
   for (std::string line; std::getline(rewrites, line);)
     if (!line.empty()) out.rewrites.push_back(line);
   out.program = std::move(program);
-  reward::RewardWeights w;
-  w.language = project.reward.w_language;
-  w.vision = project.reward.w_vision;
-  w.task = project.reward.w_task;
-  w.assist = project.reward.w_assist;
+  const reward::RewardWeights w = reward_weights(project);
   std::shared_ptr<env::BatchReward> language(out.program);
   if (!project.reward.component_weights.empty()) {
     out.weighted = std::make_shared<env::WeightedReward>(language, project.reward.component_weights);
@@ -130,6 +153,7 @@ RunReward setup_reward(const Project& project, const model::ModelSpec& spec, con
                           "); the weight is ignored");
   }
   out.combined = std::make_shared<reward::CombinedReward>(language, w);
+  attach_posture(project, spec, *out.combined, observer);
   attach_vision(project, spec, vision, out);
   if (observer) observer->progress("author", 1.0, out.author);
   if (!run_dir.empty()) save_reward_version(out, run_dir);

@@ -14,7 +14,7 @@
 
 namespace grove::model { struct ModelSpec; }
 namespace grove::env { class WeightedReward; }
-namespace grove::reward { class CombinedReward; class FrameSource; class RewardProgram; }
+namespace grove::reward { class CombinedReward; class FrameSource; class RewardProgram; struct RewardWeights; }
 namespace grove::reward::score { class Scorer; }
 
 namespace grove::project {
@@ -40,6 +40,15 @@ struct VisionDeps {
   reward::FrameSource* frames = nullptr;
   std::shared_ptr<reward::score::Scorer> scorer;  // wins over [scorer] when set
 };
+
+// The combined reward's weights from [reward] (w_language, w_vision, w_task, w_assist,
+// w_posture): one reading for grove run, training and the studio.
+reward::RewardWeights reward_weights(const Project& project);
+// Gives `combined` the posture layer the project's instruction asks for (skill tasks only;
+// none for skills that go down, models without head and feet, or w_posture = 0). Returns
+// whether one was attached; the observer hears the mode or why there is none.
+bool attach_posture(const Project& project, const model::ModelSpec& spec, reward::CombinedReward& combined,
+                    RunObserver* observer = nullptr);
 
 // Throws ProjectError when the author refuses or fails (the message carries the
 // author's words and, for the offline author, the nearest supported phrasings), or

@@ -1,8 +1,10 @@
 #include "engine/project/run_pipeline.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
+#include "engine/eval/assist_check.h"
 #include "engine/eval/reward_distance.h"
 #include "engine/eval/skill_checks.h"
 #include "engine/model/kinematics.h"
@@ -41,7 +43,7 @@ bool attach_expert(const Project& p, const model::ModelSpec& spec, RunReward& r)
   if (lower.find("bow") == std::string::npos) return false;
   try {
     std::shared_ptr<env::BatchReward> expert = reward::make_humanoid_bow_expert(reward::reward_model_info(spec));
-    r.combined = std::make_shared<reward::CombinedReward>(std::shared_ptr<env::BatchReward>(r.program), r.combined->weights(), expert);
+    r.combined->set_task(expert);
     return true;
   } catch (const std::invalid_argument&) {
     return false;  // not a humanoid: no expert for this instruction
@@ -157,6 +159,15 @@ RunResult run_project(const Project& project_in, const RunOptions& options, RunO
                               result.frame_dt};
     result.checks = eval::run_skill_checks(project.task.instruction, project.task.name, skill_check_model(*spec), view);
     write_mpc_metrics(result, result.run_dir);
+  }
+  // The assist as a visible crutch: its share of m g h, checked against the project's limit.
+  if (project.assist.upright) {
+    result.assist_reference_nm =
+        spec->total_mass() * std::abs(spec->option.gravity[2]) * model::standing_height(*spec);
+    const eval::AssistShare share = eval::assist_share(result.assist_torque, result.assist_reference_nm);
+    result.checks.push_back(eval::check_assist_share(share, project.assist.max_share));
+    result.solver_stats.emplace_back("assist_mean_share", share.mean);
+    result.solver_stats.emplace_back("assist_max_share", share.max);
   }
   expert_distance(result, expert_term);
   write_trajectory(result, result.run_dir);

@@ -49,6 +49,10 @@ struct RunResult {
   double expert_final = 0.0;
   double expert_distance = 0.0;   // seed 000 C.2, when has_expert
   std::vector<eval::SkillCheck> checks;
+  // The upright assist (empty when it was off): |torque| per frame (N m), and the torque
+  // it is measured against, body weight x standing height (m g h).
+  std::vector<float> assist_torque;
+  double assist_reference_nm = 0.0;
   // Cost.
   double wall_seconds = 0.0;
   double sim_seconds = 0.0;

@@ -6,6 +6,7 @@
 #include "engine/project/run_configs.h"
 #include "engine/project/solvers.h"
 #include "engine/reward/combined_reward.h"
+#include "engine/reward/program_bodies.h"
 
 namespace grove::project {
 
@@ -20,6 +21,8 @@ void solve_mpc(const Project& project, std::shared_ptr<const model::ModelSpec> s
     throw ProjectError(project.file + ": solver.mpc: " + e.what());
   }
   plan::Preview preview(spec, cfg, reward->combined);
+  const reward::BodiesRead read = reward::bodies_read(reward->source, static_cast<int>(spec->bodies.size()));
+  preview.set_exploration_focus(read.bodies, read.all);
   double seconds = options.seconds > 0 ? options.seconds
                    : project.solver.mpc_seconds > 0 ? project.solver.mpc_seconds
                                                     : project.task.episode_seconds;
@@ -31,6 +34,7 @@ void solve_mpc(const Project& project, std::shared_ptr<const model::ModelSpec> s
   {
     std::vector<float> s0 = preview.world().body_states();
     result.trajectory.insert(result.trajectory.end(), s0.begin(), s0.end());
+    if (cfg.assist.enabled) result.assist_torque.push_back(0.0f);
   }
   auto t0 = std::chrono::steady_clock::now();
   plan::PreviewFrame last;
@@ -46,6 +50,7 @@ void solve_mpc(const Project& project, std::shared_ptr<const model::ModelSpec> s
       p.components.emplace_back(f.component_names[i], f.components[i]);
     result.curve.push_back(std::move(p));
     assist_sum += f.assist_magnitude;
+    if (cfg.assist.enabled) result.assist_torque.push_back(static_cast<float>(f.assist_magnitude));
     ++steps;
     if (observer) {
       char detail[128];

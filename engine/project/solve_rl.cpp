@@ -59,6 +59,7 @@ void evaluate_policy(const Project& p, std::shared_ptr<const model::ModelSpec> s
     env::Info info0;
     std::vector<float> obs = e->reset(static_cast<uint64_t>(p.sim.seed) + 100000 + ep, env::ResetOptions{}, &info0);
     std::vector<float> traj = e->world().body_states();
+    std::vector<float> assist(tc.upright_assist ? 1 : 0, 0.0f);
     double ret = 0.0;
     int steps = 0;
     bool fell = false;
@@ -70,6 +71,7 @@ void evaluate_policy(const Project& p, std::shared_ptr<const model::ModelSpec> s
       ++steps;
       std::vector<float> s = e->world().body_states();
       traj.insert(traj.end(), s.begin(), s.end());
+      if (tc.upright_assist) assist.push_back(static_cast<float>(r.info.assist_magnitude));
       last_terms.clear();
       for (const auto& t : r.info.terms) last_terms.emplace_back(t.first, t.second);
       obs = std::move(r.obs);
@@ -96,6 +98,7 @@ void evaluate_policy(const Project& p, std::shared_ptr<const model::ModelSpec> s
     }
     if (ep == 0) {
       result.trajectory = traj;
+      result.assist_torque = assist;
       result.frames = view.frames;
       result.final_components = last_terms;
       result.checks = checks;
@@ -148,7 +151,8 @@ void solve_rl(const Project& p, std::shared_ptr<const model::ModelSpec> spec, Ru
   };
   if (reward) to.reward_source = reward->source;
   to.reward_weights = {{"language", p.reward.w_language}, {"vision", p.reward.w_vision},
-                       {"task", p.reward.w_task}, {"assist", p.reward.w_assist}};
+                       {"task", p.reward.w_task}, {"assist", p.reward.w_assist},
+                       {"posture", p.reward.w_posture}};
   learn::Trainer trainer(std::move(algo), std::move(vec), to);
   // Exact resume: the VecEnv's complete state (worlds, task RNGs, episode counters,
   // autoreset seeds) travels in every checkpoint.
@@ -162,6 +166,7 @@ void solve_rl(const Project& p, std::shared_ptr<const model::ModelSpec> spec, Ru
       if (w.count("vision")) rw.vision = w.at("vision");
       if (w.count("task")) rw.task = w.at("task");
       if (w.count("assist")) rw.assist = w.at("assist");
+      if (w.count("posture")) rw.posture = w.at("posture");
       combined->set_weights(rw);
     });
   }

@@ -25,6 +25,7 @@ struct RewardSection {
   double w_vision = 0.0;      // w_V: 0 unless a scorer is enabled
   double w_task = 0.0;        // task / expert term
   double w_assist = 0.0;      // penalty on the upright assist magnitude
+  double w_posture = 1.0;     // posture and balance layer R_P (reward/posture_reward.h); 0 = off
   bool regenerate = true;     // seed 000 C.1 regeneration rule (needs a scorer)
   // Multipliers of the program's own components inside R_L (env/weighted_reward.h): what the
   // studio's component sliders save, so a headless replay optimises the same reward.
@@ -36,6 +37,9 @@ struct RewardSection {
     v.field("w_vision", w_vision, "weight of the vision score R_V (needs [scorer] enabled)");
     v.field("w_task", w_task, "weight of the task's expert reward");
     v.field("w_assist", w_assist, "penalty weight on the upright-assist magnitude");
+    v.field("w_posture", w_posture,
+            "weight of the posture and balance terms every skill that keeps its feet gets (head height, "
+            "capture-point balance, CoM and joint velocity); 0 = off, and then nothing gates the skill reward");
     v.field("regenerate", regenerate, "ask the author again when the vision score keeps falling (seed 000 C.1)");
     v.field("component_weights", component_weights,
             "multipliers of the reward program's components, e.g. { arms_up = 2.0 } (default 1 each)");

@@ -37,6 +37,18 @@ void CombinedReward::set_assist(std::vector<float> v) {
   std::lock_guard<std::mutex> l(mu_);
   assist_ = std::move(v);
 }
+void CombinedReward::set_task(std::shared_ptr<env::BatchReward> task) {
+  std::lock_guard<std::mutex> l(mu_);
+  task_ = std::move(task);
+}
+void CombinedReward::set_posture(std::shared_ptr<env::BatchReward> posture) {
+  std::lock_guard<std::mutex> l(mu_);
+  posture_ = std::move(posture);
+}
+bool CombinedReward::has_posture() const {
+  std::lock_guard<std::mutex> l(mu_);
+  return posture_ != nullptr;
+}
 void CombinedReward::swap_language(std::shared_ptr<env::BatchReward> language) {
   std::lock_guard<std::mutex> l(mu_);
   language_ = std::move(language);
@@ -53,7 +65,7 @@ std::vector<std::string> CombinedReward::component_names() const {
 }
 
 env::RewardTerms CombinedReward::evaluate(const env::StepBatch& b) {
-  std::shared_ptr<env::BatchReward> lang, task, vision_reward;
+  std::shared_ptr<env::BatchReward> lang, task, vision_reward, posture;
   RewardWeights w;
   std::vector<float> vision, assist;
   {
@@ -61,6 +73,7 @@ env::RewardTerms CombinedReward::evaluate(const env::StepBatch& b) {
     lang = language_;
     task = task_;
     vision_reward = vision_reward_;
+    posture = posture_;
     w = weights_;
     vision = vision_;
     assist = assist_;
@@ -77,13 +90,30 @@ env::RewardTerms CombinedReward::evaluate(const env::StepBatch& b) {
   std::vector<float> rl = fit(lt.total), rv = fit(vision), rt(n, 0.0f), ra = fit(assist);
   if (task) rt = fit(task->evaluate(b).total);
   if (vision_reward) rv = fit(vision_reward->evaluate(b).total);
+  // The posture layer: its total is R_P, its last component ("up") the gate.
+  env::RewardTerms pt;
+  std::vector<float> rp(n, 0.0f), up(n, 1.0f);
+  if (posture) {
+    pt = posture->evaluate(b);
+    rp = fit(pt.total);
+    if (!pt.values.empty() && !pt.names.empty() && pt.names.back() == "up") up = fit(pt.values.back());
+  }
   for (size_t i = 0; i < n; ++i)
-    out.total[i] = static_cast<float>(w.language * rl[i] + w.vision * rv[i] + w.task * rt[i] - w.assist * ra[i]);
+    out.total[i] = static_cast<float>(up[i] * (w.language * rl[i] + w.vision * rv[i]) + w.posture * rp[i] +
+                                      w.task * rt[i] - w.assist * ra[i]);
   out.names = {"language", "vision", "task", "assist"};
   out.values = {rl, rv, rt, ra};
+  if (posture) {
+    out.names.push_back("posture");
+    out.values.push_back(rp);
+  }
   for (size_t c = 0; c < lt.names.size(); ++c) {
     out.names.push_back("language/" + lt.names[c]);
     out.values.push_back(fit(lt.values[c]));
+  }
+  for (size_t c = 0; c < pt.names.size(); ++c) {
+    out.names.push_back("posture/" + pt.names[c]);
+    out.values.push_back(fit(pt.values[c]));
   }
   std::lock_guard<std::mutex> l(mu_);
   last_names_ = out.names;

@@ -1,10 +1,15 @@
-// The combined reward: r = w_L * R_L + w_V * R_V + w_task * R_task - w_assist * assist.
+// The combined reward: r = up * (w_L * R_L + w_V * R_V) + w_P * R_P + w_task * R_task
+//                          - w_assist * assist.
 //
 // R_L is the language reward (a RewardProgram), R_V the latest vision scores per env
 // (a scorer runs at its own rate and hands them in), R_task an optional task term
 // (e.g. an expert reward), assist the magnitude of the upright assist per env (a
-// penalty so results stay honest). Every term and every R_L component is returned as
-// a component: "language", "vision", "task", "assist", "language/<name>".
+// penalty so results stay honest). R_P is the posture layer (reward/posture_reward.h:
+// balance and head height for every skill that keeps its feet) and `up` its gate (1 while
+// the character is up, ~0 once it has fallen), so a skill done while falling earns
+// nothing; without a posture layer up = 1. Every term and every R_L / R_P component is
+// returned as a component: "language", "vision", "task", "assist", "posture",
+// "language/<name>", "posture/<name>".
 //
 // Thread safety: set_weights(), set_vision_scores(), set_assist() and swap_language()
 // may be called from any thread while evaluate() runs on the training thread; a swap
@@ -26,6 +31,7 @@ struct RewardWeights {
   double vision = 1.0;    // w_V
   double task = 0.0;
   double assist = 0.0;
+  double posture = 1.0;   // w_P
 };
 
 class CombinedReward : public env::BatchReward {
@@ -44,12 +50,16 @@ class CombinedReward : public env::BatchReward {
   // all parallel environments" of the regeneration rule); NaN when none was computed.
   double take_vision_mean();
   void set_assist(std::vector<float> per_env);
+  // The expert term (R_task) and the posture layer (R_P and its gate); null = none.
+  void set_task(std::shared_ptr<env::BatchReward> task);
+  void set_posture(std::shared_ptr<env::BatchReward> posture);
+  bool has_posture() const;
   void swap_language(std::shared_ptr<env::BatchReward> language);
   int language_version() const;  // increments on every swap
 
  private:
   mutable std::mutex mu_;
-  std::shared_ptr<env::BatchReward> language_, task_, vision_reward_;
+  std::shared_ptr<env::BatchReward> language_, task_, vision_reward_, posture_;
   double vision_sum_ = 0.0;
   int64_t vision_count_ = 0;
   RewardWeights weights_;

@@ -79,6 +79,7 @@ class Parts : public EngineParts {
     std::shared_ptr<reward::CombinedReward> combined;
   };
   RewardStack make_reward() const;  // a fresh program instance
+  void focus_preview();             // the preview planner's exploration focus from source_
   void apply_weights();             // to every live stack
 
   LogFn log_;

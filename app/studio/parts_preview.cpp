@@ -26,6 +26,7 @@ void Parts::start_preview(StudioState& st) {
   c.planner.threads = 1;
   preview_reward_ = make_reward();
   preview_ = std::make_unique<plan::Preview>(spec_, c, preview_reward_.combined);
+  focus_preview();
   preview_->start();
   if (!st.preview.playing) preview_->pause();
   preview_seen_ = 0;

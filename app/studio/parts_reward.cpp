@@ -11,7 +11,9 @@
 #include "engine/plan/preview.h"
 #include "engine/learn/trainer.h"
 #include "engine/env/weighted_reward.h"
+#include "engine/project/reward_setup.h"
 #include "engine/reward/combined_reward.h"
+#include "engine/reward/program_bodies.h"
 #include "engine/reward/llm_author.h"
 #include "engine/reward/offline_author.h"
 #include "engine/reward/reward_author.h"
@@ -159,7 +161,7 @@ void Parts::set_program(const std::string& source, const std::string& provenance
   std::vector<ComponentView> comps;
   const auto& rw = project_.reward;
   for (auto [name, w] : {std::pair<const char*, double>{"language", rw.w_language}, {"vision", rw.w_vision},
-                         {"task", rw.w_task}, {"assist", rw.w_assist}}) {
+                         {"task", rw.w_task}, {"assist", rw.w_assist}, {"posture", rw.w_posture}}) {
     ComponentView cv;
     cv.name = name;
     cv.weight = w;
@@ -180,6 +182,7 @@ void Parts::set_program(const std::string& source, const std::string& provenance
   if (preview_) {
     preview_reward_ = make_reward();
     preview_->set_reward(preview_reward_.combined);
+    focus_preview();
   }
   if (trainer_) trainer_->swap_reward_program(source_);
   st.training.unavailable.clear();
@@ -194,6 +197,7 @@ void Parts::set_weight(const std::string& component, double weight, StudioState&
   else if (component == "vision") rw.w_vision = weight;
   else if (component == "task") rw.w_task = weight;
   else if (component == "assist") rw.w_assist = weight;
+  else if (component == "posture") rw.w_posture = weight;
   else if (component.rfind("language/", 0) == 0) weight_of_[component.substr(9)] = weight;
   else throw std::runtime_error("unknown weight '" + component + "'");
   apply_weights();
@@ -201,11 +205,7 @@ void Parts::set_weight(const std::string& component, double weight, StudioState&
 }
 
 void Parts::apply_weights() {
-  reward::RewardWeights w;
-  w.language = project_.reward.w_language;
-  w.vision = project_.reward.w_vision;
-  w.task = project_.reward.w_task;
-  w.assist = project_.reward.w_assist;
+  const reward::RewardWeights w = project::reward_weights(project_);
   auto update = [&](RewardStack& s) {
     if (s.weighted) s.weighted->set_weights(weight_of_);
     if (s.combined) s.combined->set_weights(w);
@@ -218,13 +218,17 @@ Parts::RewardStack Parts::make_reward() const {
   RewardStack s;
   std::shared_ptr<env::BatchReward> program(reward::RewardProgram::create(source_, info_).release());
   s.weighted = std::make_shared<env::WeightedReward>(program, weight_of_);
-  reward::RewardWeights w;
-  w.language = project_.reward.w_language;
-  w.vision = project_.reward.w_vision;
-  w.task = project_.reward.w_task;
-  w.assist = project_.reward.w_assist;
-  s.combined = std::make_shared<reward::CombinedReward>(s.weighted, w);
+  // The same weights and posture layer as grove run (engine/project/reward_setup.h).
+  s.combined = std::make_shared<reward::CombinedReward>(s.weighted, project::reward_weights(project_));
+  project::attach_posture(project_, *spec_, *s.combined);
   return s;
+}
+
+// The planner explores the joints that move the bodies the program reads (as grove run).
+void Parts::focus_preview() {
+  if (!preview_) return;
+  const reward::BodiesRead read = reward::bodies_read(source_, static_cast<int>(spec_->bodies.size()));
+  preview_->set_exploration_focus(read.bodies, read.all);
 }
 
 }  // namespace grove::studio

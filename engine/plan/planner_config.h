@@ -3,11 +3,12 @@
 // file, the CLI help and the round-trip test all read the same list.
 //
 // The defaults are tuned for the quickstart (humanoid15, "raise both arms above
-// your head" from the offline author, 30 Hz control / 120 Hz physics): both hands
-// above the top of the head from t = 0.63 s and for 9.1 of 10 simulated seconds,
-// at 1.5 simulated seconds per CPU second with one rollout thread (~40 us per
-// ODE step, 12 control steps x 4 substeps x 10 rollouts per plan). Measure with
-// `grove bench mpc`.
+// your head" from the offline author plus the posture layer, 30 Hz control / 120 Hz
+// physics, assist off): MJPC's predictive sampling (nominal warm start shifted each
+// step, spline knots, a small rollout count) with two additions for PD-target
+// characters, the exploration focus (background_noise, home_relax) and the home
+// candidate. Over seeds 1-4 the character stands all 10 s and raises both hands
+// above the top of its head by 1.6-2.7 s. Measure with `grove bench mpc`.
 #pragma once
 
 #include <cstdint>
@@ -17,14 +18,14 @@ namespace grove::plan {
 
 struct PlannerConfig {
   int rollouts = 10;                  // K: the nominal plan + K-1 perturbations
-  double horizon = 0.4;               // seconds simulated per rollout
-  int knots = 3;                      // spline knots spanning the horizon
+  double horizon = 0.5;               // seconds simulated per rollout
+  int knots = 2;                      // spline knots spanning the horizon
   std::string interpolation = "cubic";
-  double noise = 0.15;                // std of knot perturbations, fraction of each target range's half-width
+  double noise = 0.2;                 // std of knot perturbations, fraction of each target range's half-width
   double temperature = 0.0;           // 0 = take the best rollout; > 0 = softmax blend
   int elites = 1;                     // > 1: the nominal becomes the mean of the best `elites` (CEM)
   double discount = 1.0;              // reward at horizon step h weighs discount^h
-  double background_noise = 0.25;     // noise multiplier of joints that move none of the bodies the reward reads
+  double background_noise = 0.09;     // noise multiplier of joints that move none of the bodies the reward reads
   double home_relax = 2.0;            // 1/s: background joints' nominal targets relax toward the defined pose
   int iterations = 1;                 // planning iterations per control step (MJPC plans continuously)
   bool home_candidate = true;         // one candidate holds the defined pose's targets

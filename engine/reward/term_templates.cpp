@@ -64,11 +64,14 @@ class Builder {
   }
   void hand_height(const std::string& side, const std::string& rel) {
     for (const auto& h : hands(side)) {
-      std::string ref = rel == "shoulders" ? h + "_upper_arm_pos[:, 2] + 0.05" : "head_pos[:, 2] + 0.1";
+      // "above the head" = above its top (the head body's origin is near the neck on most
+      // models); a temperature of the scale of the reach keeps the term informative while
+      // the hands are still low (0.1 m left a planner nothing to climb from the hips).
+      std::string ref = rel == "shoulders" ? h + "_upper_arm_pos[:, 2] + 0.05" : "head_pos[:, 2] + 0.3";
       std::vector<std::string> parts{h + "_hand"};
       parts.push_back(rel == "shoulders" ? h + "_upper_arm" : "head");
       term(h + "_hand_height_reward", parts, {}, "torch.relu(" + ref + " - " + h + "_hand_pos[:, 2])",
-           h + "_hand_height_temp", 0.1, "the " + h + " hand above the " + rel);
+           h + "_hand_height_temp", 0.3, "the " + h + " hand above the " + rel);
     }
   }
   void hands_forward(const std::string& side, double reach, const std::string& tag) {

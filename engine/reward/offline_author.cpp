@@ -1,13 +1,48 @@
 #include "engine/reward/offline_author.h"
 
+#include <algorithm>
 #include <sstream>
 
 #include "engine/reward/code_writer.h"
 #include "engine/reward/instruction_parser.h"
+#include "engine/reward/lexicon.h"
 #include "engine/reward/offline_vocabulary.h"
 #include "engine/reward/term_templates.h"
 
 namespace grove::reward {
+
+namespace {
+
+std::string quoted_list(const std::vector<std::string>& words) {
+  std::string w;
+  for (const auto& u : words) w += (w.empty() ? "\"" : ", \"") + u + "\"";
+  return w;
+}
+
+std::string trim(const std::string& s) {
+  size_t a = s.find_first_not_of(' '), b = s.find_last_not_of(' ');
+  return a == std::string::npos ? "" : s.substr(a, b - a + 1);
+}
+
+// One call as the provenance shows it: "wave(left) from "wave with the left hand"".
+std::string describe(const offline::SkillCall& c) {
+  std::ostringstream o;
+  o << c.skill << "(" << c.side;
+  if (!c.direction.empty()) o << ", " << c.direction;
+  if (!c.part.empty()) o << ", " << c.part << " " << c.spatial << " " << (c.target_side.empty() ? "" : c.target_side + " ") << c.target;
+  if (c.skill == "raise_arms" && !c.relation.empty()) o << ", above the " << c.relation;
+  if (c.degrees > 0) o << ", " << c.degrees << " deg";
+  if (c.speed > 0) o << ", " << c.speed << " m/s";
+  if (c.letter) o << ", '" << c.letter << "'";
+  if (c.count > 0) o << ", " << c.count << " times";
+  if (c.duration > 0) o << ", for " << c.duration << " s";
+  o << ")";
+  if (c.step > 0) o << " [step " << c.step + 1 << "]";
+  o << " from \"" << trim(c.phrase) << "\"";
+  return o.str();
+}
+
+}  // namespace
 
 OfflineAuthor::OfflineAuthor(ValidationLimits limits, bool validate) : limits_(limits), validate_(validate) {}
 OfflineAuthor::~OfflineAuthor() = default;
@@ -16,42 +51,78 @@ AuthorResult OfflineAuthor::author(const std::string& instruction, const RewardM
   AuthorResult r;
   r.author = "offline";
   auto parsed = offline::parse_instruction(instruction);
-  auto refuse = [&](const std::string& why) {
+  // Refusals name what was wrong, then the nearest phrasings by meaning: first the
+  // instruction without the words it did not understand (when that alone is supported),
+  // then the catalogue's phrasings sharing skills, verbs or body parts with it.
+  auto refuse = [&](const std::string& why, const std::vector<std::string>& drop) {
     r.ok = false;
-    r.suggestions = offline::nearest_phrasings(instruction);
+    if (!drop.empty()) {
+      std::string rest;
+      std::istringstream in(parsed.normalized);
+      std::vector<std::string> left = drop;
+      for (std::string w; in >> w;) {
+        auto it = std::find(left.begin(), left.end(), w);
+        if (it != left.end()) {
+          left.erase(it);
+          continue;
+        }
+        rest += (rest.empty() ? "" : " ") + w;
+      }
+      auto again = offline::parse_instruction(rest);
+      if (!again.skills.empty() && again.unknown_words.empty() && again.negation_words.empty())
+        r.suggestions.push_back(rest);
+    }
+    for (const auto& s : offline::nearest_phrasings(instruction))
+      if (r.suggestions.size() < 5 && std::find(r.suggestions.begin(), r.suggestions.end(), s) == r.suggestions.end())
+        r.suggestions.push_back(s);
     std::ostringstream m;
     m << "The offline author cannot write a reward for \"" << instruction << "\": " << why
-      << ". It only covers a fixed vocabulary (see engine/reward/OFFLINE_VOCABULARY.md); use the LLM author for "
-         "open-ended instructions. Nearest supported phrasings:";
-    for (const auto& s : r.suggestions) m << "\n  - " << s;
+      << ". It covers a fixed vocabulary (engine/reward/OFFLINE_VOCABULARY.md); use the LLM author for open-ended "
+         "instructions.";
+    if (r.suggestions.empty()) {
+      m << " Nothing in the vocabulary shares a skill or body part with this instruction.";
+    } else {
+      m << " Nearest supported phrasings:";
+      for (const auto& s : r.suggestions) m << "\n  - " << s;
+    }
     r.message = m.str();
     return r;
   };
-  if (parsed.skills.empty()) return refuse("no supported motion was recognised");
-  if (!parsed.unknown_words.empty()) {
-    std::string w;
-    for (const auto& u : parsed.unknown_words) w += (w.empty() ? "\"" : "\", \"") + u;
-    return refuse("it does not understand " + w + "\"");
+  if (parsed.normalized.empty()) return refuse("the instruction is empty", {});
+  if (!parsed.negation_words.empty())
+    return refuse("it does not follow negations (" + quoted_list(parsed.negation_words) +
+                      "): a reward cannot be written for what not to do; say what the character should do instead",
+                  parsed.negation_words);
+  if (parsed.skills.empty()) {
+    std::string why = "no supported motion was recognised";
+    if (!parsed.unknown_words.empty()) why += " (words not understood: " + quoted_list(parsed.unknown_words) + ")";
+    return refuse(why, parsed.unknown_words);
   }
+  if (!parsed.unknown_words.empty())
+    return refuse("it does not understand " + quoted_list(parsed.unknown_words) +
+                      " (every word must be used: it never drops part of an instruction)",
+                  parsed.unknown_words);
   offline::TermSet ts;
+  ts.steps = parsed.steps;
   std::ostringstream prov;
   prov << "offline author; skills:";
   for (const auto& c : parsed.skills) {
     offline::terms_for(c, info, &ts);
-    prov << " " << c.skill << "(" << c.side;
-    if (!c.direction.empty()) prov << ", " << c.direction;
-    if (c.degrees > 0) prov << ", " << c.degrees << " deg";
-    if (c.speed > 0) prov << ", " << c.speed << " m/s";
-    if (c.letter) prov << ", '" << c.letter << "'";
-    prov << ") from \"" << c.phrase.substr(c.phrase.find_first_not_of(' ')) << "\";";
-    if (!ts.error.empty()) return refuse(ts.error);
+    prov << " " << describe(c) << ";";
+    if (!ts.error.empty()) return refuse(ts.error, {});
+  }
+  if (parsed.steps > 1) prov << " a sequence of " << parsed.steps << " steps switched by progress;";
+  if (parsed.speed_factor != 1.0) prov << " speed x" << parsed.speed_factor << ";";
+  if (!parsed.synonyms.empty()) {
+    prov << " synonyms:";
+    for (const auto& s : parsed.synonyms) prov << " " << s << ";";
   }
   if (!ts.missing_parts.empty()) {
     std::string mp;
     for (const auto& p : ts.missing_parts) mp += (mp.empty() ? "" : ", ") + p;
     prov << " unavailable body parts in model " << info.name << ": " << mp << ";";
     if (ts.terms.empty())
-      return refuse("model " + info.name + " has none of the body parts it needs (" + mp + ")");
+      return refuse("model " + info.name + " has none of the body parts it needs (" + mp + ")", {});
   }
   r.source = offline::write_program(instruction, ts, info);
   r.provenance = prov.str();
@@ -64,7 +135,9 @@ AuthorResult OfflineAuthor::author(const std::string& instruction, const RewardM
     }
   }
   r.ok = true;
-  if (!ts.missing_parts.empty()) r.message = "some terms were left out: model " + info.name + " lacks " + r.provenance.substr(r.provenance.find("unavailable"));
+  if (!ts.missing_parts.empty())
+    r.message = "some terms were left out: model " + info.name + " lacks " +
+                r.provenance.substr(r.provenance.find("unavailable"));
   return r;
 }
 

@@ -4,21 +4,48 @@
 #include <set>
 #include <sstream>
 
+#include "engine/reward/instruction_parser.h"
+#include "engine/reward/lexicon.h"
+
 namespace grove::reward::offline {
 
 bool is_filler_word(const std::string& w) {
   static const std::set<std::string> f = {
-      "a", "an", "the", "with", "while", "and", "to", "of", "in", "on", "at", "by", "his", "her", "your", "its",
-      "their", "is", "are", "be", "please", "humanoid", "character", "agent", "person", "man", "woman", "robot",
-      "ant", "it", "then", "as", "if", "he", "she", "they", "you", "my", "for", "from", "into", "s", "bows",
-      "body", "both", "two", "one", "left", "right", "some", "up", "down", "slowly", "slow", "quickly", "fast",
-      "quick", "briskly", "gently", "degrees", "degree", "deg", "m", "per", "second", "meters", "metres", "ms",
-      "angle", "times", "keep", "keeping", "hands", "hand", "arms", "arm", "legs", "leg", "feet", "foot",
-      "place", "self", "itself", "high", "low", "again", "around", "all", "way", "very", "small", "big",
-      "forward", "forwards", "backward", "backwards", "ahead", "sideways", "over", "above", "below", "front",
-      "while", "also", "same", "time", "letter", "shape", "position", "this", "that"};
+      "a", "an", "the", "with", "using", "to", "of", "in", "on", "at", "by", "for", "from", "into", "onto", "his",
+      "her", "your", "its", "their", "my", "our", "yourself", "himself", "herself", "itself", "is", "are", "be",
+      "please", "humanoid", "character", "agent", "person", "man", "woman", "robot", "ant", "it", "he", "she",
+      "they", "you", "i", "we", "s", "can", "could", "would", "should", "will", "now", "just", "so", "this", "that",
+      "there", "here", "if", "also", "too", "very", "really", "some", "all", "first", "try", "start", "begin",
+      "continue", "lets", "let", "do", "does", "again", "then", "as", "gently", "nicely", "properly", "body", "way",
+      "me", "us", "go", "get", "make", "give", "same", "time", "position", "letter", "shape"};
   if (f.count(w)) return true;
+  return false;
+}
+
+bool is_vocabulary_word(const std::string& w) {
+  static const std::set<std::string> v = {
+      "left", "right", "both", "two", "one", "each", "up", "down", "forward", "forwards", "backward", "backwards",
+      "back", "sideways", "ahead", "high", "low", "hand", "hands", "arm", "arms", "leg", "legs", "foot", "feet",
+      "knee", "knees", "head", "still", "place", "spot", "around", "over", "above", "below", "front", "behind",
+      "side", "sides", "straight", "wide", "out", "pose", "times", "seconds", "degrees", "hold", "keep", "stay"};
+  if (v.count(w)) return true;
   return !w.empty() && std::all_of(w.begin(), w.end(), [](char c) { return (c >= '0' && c <= '9') || c == '.'; });
+}
+
+const std::vector<std::string>& lexicon_verbs() {
+  static const std::vector<std::string> v = {
+      "raise", "lift", "lower", "wave", "clap", "applaud", "kick", "punch", "box", "jump", "leap", "hop", "walk",
+      "run", "jog", "sprint", "march", "turn", "spin", "rotate", "bow", "bend", "lean", "tilt", "squat", "crouch",
+      "kneel", "sit", "lie", "stand", "touch", "reach", "stretch", "extend", "throw", "swim", "conduct", "drink",
+      "sip", "cheer", "flex"};
+  return v;
+}
+
+const std::vector<std::string>& lexicon_nouns() {
+  static const std::vector<std::string> n = {"hand", "arm", "leg", "foot", "knee", "head", "shoulder", "hip",
+                                             "chest", "toe", "elbow", "back", "waist", "shin", "ankle", "neck",
+                                             "belly", "stomach"};
+  return n;
 }
 
 const std::vector<PartNames>& part_table() {
@@ -95,60 +122,89 @@ const std::vector<Phrasing>& phrasings() {
       {"sip", "walking while sipping water"},
       {"swim", "swim with two arms"},
       {"throw", "throw a ball, one hand scratch forward"},
+      {"stand_still", "stand still"},
+      {"lie", "lie down on your back"},
+      {"part_target", "put your hands on your hips"},
+      {"part_target", "put the left hand on the right shoulder"},
+      {"part_target", "bring the right knee to the chest"},
+      {"part_target", "put both hands on the head"},
+      {"part_target_low", "touch your toes"},
+      {"part_target_low", "touch the left knee with the right hand"},
+      {"bend_knee", "bend the right knee"},
+      {"bend_elbow", "bend the left elbow"},
+      {"wave", "wave with the left hand while standing on one leg"},
+      {"raise_arms", "raise the left arm then wave the right hand"},
   };
   return p;
 }
 
-namespace {
-std::vector<std::string> words(const std::string& s) {
+std::vector<std::string> concepts_of(const std::string& instruction) {
   std::vector<std::string> out;
-  std::string cur;
-  for (char c : s) {
-    if (std::isalnum(static_cast<unsigned char>(c))) cur += static_cast<char>(std::tolower(c));
-    else if (!cur.empty()) {
-      out.push_back(cur);
-      cur.clear();
-    }
+  auto add = [&](const std::string& c) {
+    if (std::find(out.begin(), out.end(), c) == out.end()) out.push_back(c);
+  };
+  const ParsedInstruction p = parse_instruction(instruction);
+  for (const auto& c : p.skills) {
+    add("skill:" + c.skill);
+    if (!c.part.empty()) add("part:" + c.part);
+    if (!c.target.empty()) add("part:" + c.target);
   }
-  if (!cur.empty()) out.push_back(cur);
+  // Body words and sides as written, and what unknown words stand for.
+  auto part_concept = [](const std::string& w) -> std::string {
+    static const std::vector<std::pair<const char*, const char*>> m = {
+        {"hand", "hand"}, {"arm", "hand"}, {"palm", "hand"}, {"fist", "hand"}, {"finger", "hand"},
+        {"elbow", "lower_arm"}, {"knee", "shin"}, {"leg", "foot"}, {"foot", "foot"}, {"feet", "foot"},
+        {"toe", "foot"}, {"heel", "foot"}, {"head", "head"}, {"hip", "thigh"}, {"waist", "thigh"},
+        {"shoulder", "upper_arm"}, {"chest", "torso"}, {"back", "torso"}, {"belly", "pelvis"},
+        {"stomach", "pelvis"}, {"ground", "ground"}, {"floor", "ground"}, {"ankle", "foot"}, {"shin", "shin"}};
+    for (const auto& [k, v] : m)
+      if (w.rfind(k, 0) == 0) return v;
+    return "";
+  };
+  std::istringstream in(p.normalized);
+  for (std::string w; in >> w;) {
+    if (w == "left" || w == "right") add("side:" + w);
+    std::string pc = part_concept(w);
+    if (pc.empty() && !is_filler_word(w) && !is_vocabulary_word(w)) {
+      std::string canon = default_lexicon().canonical(w);
+      if (!canon.empty()) {
+        pc = part_concept(canon);
+        if (pc.empty()) add("verb:" + canon);
+      }
+    }
+    if (!pc.empty()) add("part:" + pc);
+  }
+  // A skill's verb also counts as the verb ("raise" ~ raise_arms, "bend" ~ bend_knee).
+  for (const auto& c : p.skills) {
+    const std::string& s = c.skill;
+    for (const char* v : {"raise", "lower", "wave", "clap", "kick", "jump", "hop", "turn", "bend", "squat", "kneel",
+                          "sit", "lie", "stand", "throw", "swim"})
+      if (s.rfind(v, 0) == 0) add(std::string("verb:") + v);
+    if (s == "locomotion") add("verb:walk");
+    if (s == "part_target" || s == "part_target_low") add("verb:touch");
+  }
   return out;
 }
-size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<size_t> d(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) d[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t prev = d[0];
-    d[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      size_t t = d[j];
-      d[j] = std::min({d[j] + 1, d[j - 1] + 1, prev + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      prev = t;
-    }
-  }
-  return d[b.size()];
-}
-}  // namespace
 
 std::vector<std::string> nearest_phrasings(const std::string& instruction, size_t count) {
-  auto iw = words(instruction);
-  std::vector<std::pair<double, std::string>> scored;
-  for (const auto& p : phrasings()) {
-    auto pw = words(p.example);
-    double overlap = 0;
-    for (const auto& w : iw) {
-      if (is_filler_word(w) && w.size() < 4) continue;
-      for (const auto& v : pw)
-        if (w == v || (w.size() > 3 && v.size() > 3 && edit_distance(w, v) <= 2)) {
-          overlap += 1;
-          break;
-        }
-    }
-    double score = overlap * 100.0 - static_cast<double>(edit_distance(instruction, p.example));
-    scored.push_back({-score, p.example});
+  const auto mine = concepts_of(instruction);
+  std::vector<std::pair<int, size_t>> scored;  // -score, table order
+  const auto& table = phrasings();
+  for (size_t i = 0; i < table.size(); ++i) {
+    const auto theirs = concepts_of(table[i].example);
+    int score = 0;
+    for (const auto& c : mine)
+      if (std::find(theirs.begin(), theirs.end(), c) != theirs.end())
+        score += c.rfind("skill:", 0) == 0 ? 3 : c.rfind("verb:", 0) == 0 ? 2 : 1;
+    // A phrasing only by sides in common is not near in meaning.
+    bool only_sides = true;
+    for (const auto& c : mine)
+      if (c.rfind("side:", 0) != 0 && std::find(theirs.begin(), theirs.end(), c) != theirs.end()) only_sides = false;
+    if (score > 0 && !only_sides) scored.push_back({-score, i});
   }
-  std::sort(scored.begin(), scored.end());
+  std::stable_sort(scored.begin(), scored.end());
   std::vector<std::string> out;
-  for (size_t i = 0; i < scored.size() && out.size() < count; ++i) out.push_back(scored[i].second);
+  for (size_t i = 0; i < scored.size() && out.size() < count; ++i) out.push_back(table[scored[i].second].example);
   return out;
 }
 

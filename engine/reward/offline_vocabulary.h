@@ -1,6 +1,6 @@
-// The offline author's vocabulary: stop words, modifier words, body parts with
-// synonyms, and the catalogue of supported phrasings (for refusals and the docs table,
-// OFFLINE_VOCABULARY.md).
+// The offline author's vocabulary: filler words, the words the rules already know, the
+// lexicon's head words, body parts with the model bodies they resolve to, and the
+// catalogue of supported phrasings (for refusals and the docs table, OFFLINE_VOCABULARY.md).
 #pragma once
 
 #include <string>
@@ -10,8 +10,17 @@
 
 namespace grove::reward::offline {
 
-// Words that carry no motion meaning ("the", "with", "humanoid", ...).
+// Words with no motion meaning: articles, pronouns, "please", "humanoid", prepositions.
+// Sides, limbs, directions and manners are not filler: they must bind to a skill or be
+// reported.
 bool is_filler_word(const std::string& w);
+// Sides, directions, limbs and numbers: known words the lexicon is never asked about.
+bool is_vocabulary_word(const std::string& w);
+
+// The lexicon's targets (lexicon.h): verbs and body nouns the rules understand, in order
+// of preference when one synonym set holds several.
+const std::vector<std::string>& lexicon_verbs();
+const std::vector<std::string>& lexicon_nouns();
 
 // Canonical body parts the templates use, and the model body they resolve to.
 // humanoid15 names first, then common alternatives (MJCF humanoid, SMPL).
@@ -29,7 +38,14 @@ struct Phrasing {
   const char* example;
 };
 const std::vector<Phrasing>& phrasings();
-// The `count` supported phrasings closest to `instruction` (word overlap, then edit distance).
+
+// What an instruction is about, for suggestions by meaning: its skills ("skill:wave"),
+// the body parts it names ("part:hand"), its sides ("side:left"), and the vocabulary
+// verbs its words stand for through the lexicon ("verb:raise").
+std::vector<std::string> concepts_of(const std::string& instruction);
+// The `count` supported phrasings sharing the most with `instruction` (skills weigh 3,
+// verbs 2, body parts and sides 1); only phrasings that share something. Empty when
+// nothing in the vocabulary shares a skill, verb or body part with it.
 std::vector<std::string> nearest_phrasings(const std::string& instruction, size_t count = 5);
 
 }  // namespace grove::reward::offline

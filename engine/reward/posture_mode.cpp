@@ -45,7 +45,9 @@ PostureMode posture_for_skill(const std::string& s) {
   if (s == "lie" || s == "sit" || s == "kneel" || s == "crawl" || s == "fall") return PostureMode::Down;
   if (s == "jump" || s == "hop" || s == "jump_rope" || s == "hurdle") return PostureMode::Airborne;
   if (s == "locomotion" || s == "turn" || s == "model_walk" || s == "swim") return PostureMode::Move;
-  if (s == "bend" || s == "squat" || s == "touch_toes") return PostureMode::Lower;
+  // part_target_low: the body-part family with a target at the knees, feet or floor ("touch your toes").
+  if (s == "bend" || s == "squat" || s == "touch_toes" || s == "part_target_low") return PostureMode::Lower;
+  // Explicitly standing: stand_still, bend_knee, bend_elbow, part_target ("hands on the hips"), and the rest.
   return PostureMode::Stand;
 }
 

@@ -1,7 +1,10 @@
 #include "engine/reward/term_templates.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+
+#include "engine/reward/body_targets.h"
 
 #include "engine/reward/offline_vocabulary.h"
 
@@ -24,10 +27,22 @@ std::string other(const std::string& side) { return side == "left" ? "right" : "
 
 class Builder {
  public:
-  Builder(const RewardModelInfo& info, TermSet* out) : info_(info), out_(out) {}
+  Builder(const RewardModelInfo& info, TermSet* out, int step) : info_(info), out_(out), step_(step) {}
+  // A named target value; the same name with another value in the same step is an error
+  // (two skills of one step that want different speeds cannot both be met).
   void constant(const std::string& c) {
-    if (std::find(out_->constants.begin(), out_->constants.end(), c) == out_->constants.end())
-      out_->constants.push_back(c);
+    const std::string name = c.substr(0, c.find(' '));
+    for (size_t i = 0; i < out_->constants.size(); ++i) {
+      if (out_->constant_steps[i] != step_) continue;
+      if (out_->constants[i] == c) return;
+      if (out_->constants[i].substr(0, out_->constants[i].find(' ')) == name) {
+        out_->error = "two skills in one step need different values of " + name + " (" + out_->constants[i] +
+                      " and " + c + "); give them as a sequence with \"then\"";
+        return;
+      }
+    }
+    out_->constants.push_back(c);
+    out_->constant_steps.push_back(step_);
   }
   // Adds a term when all its parts exist; records the missing ones otherwise.
   void term(const std::string& name, std::vector<std::string> parts, std::vector<std::string> setup,
@@ -41,8 +56,8 @@ class Builder {
       }
     if (!ok) return;
     for (const auto& t : out_->terms)
-      if (t.name == name) return;  // the same component from two skills: once
-    out_->terms.push_back({name, std::move(parts), std::move(setup), error, temp_name, temp, comment});
+      if (t.name == name && t.step == step_) return;  // the same component from two skills: once
+    out_->terms.push_back({name, std::move(parts), std::move(setup), error, temp_name, temp, comment, step_});
   }
   double rest_z(const std::string& part) const {
     int i = resolve_part(info_, part);
@@ -113,8 +128,27 @@ class Builder {
     term(name, {"pelvis"}, {}, "torch.relu(standing_pelvis_height + " + num(rise) + " - pelvis_pos[:, 2])",
          "jump_height_temp", 0.1, "the pelvis above standing height (off the ground)");
   }
+  // Flexing a joint: the distal body closer to the proximal one than at rest.
+  void flex(const std::string& side, const std::string& from, const std::string& to, double share,
+            const std::string& joint) {
+    for (const auto& h : hands(side)) {
+      const std::string a = h + "_" + from, b = h + "_" + to;
+      int ia = resolve_part(info_, a), ib = resolve_part(info_, b);
+      double rest = 0;
+      if (ia >= 0 && ib >= 0)
+        for (int k = 0; k < 3; ++k) rest += std::pow(info_.rest_pos[ia][k] - info_.rest_pos[ib][k], 2);
+      rest = std::sqrt(rest);
+      term(h + "_" + joint + "_bend_reward", {a, b}, {},
+           "torch.relu(torch.norm(" + a + "_pos - " + b + "_pos, p=2, dim=1) - " + num(share * rest) + ")",
+           h + "_" + joint + "_bend_temp", 0.05,
+           "the " + h + " " + joint + " bent (" + to + " nearer the " + from + " than at rest)");
+    }
+  }
+  void part_target(const SkillCall& c);
+
   const RewardModelInfo& info_;
   TermSet* out_;
+  int step_;
 };
 }  // namespace
 
@@ -122,12 +156,81 @@ const std::vector<std::string>& known_skills() {
   static const std::vector<std::string> s = {
       "raise_arms", "lower_arms", "arms_forward", "t_pose", "bend", "squat", "kneel", "sit", "lie", "jump", "hop",
       "locomotion", "turn", "wave", "clap", "kick", "box", "one_leg", "lift_leg", "letter", "instrument",
-      "conduct", "model_walk", "hurdle", "jump_rope", "sip", "swim", "throw"};
+      "conduct", "model_walk", "hurdle", "jump_rope", "sip", "swim", "throw", "stand_still", "bend_knee",
+      "bend_elbow", "part_target", "part_target_low"};
   return s;
 }
 
+// The body-part family: each (part, target) pair of the call, by its spatial relation.
+void Builder::part_target(const SkillCall& c) {
+  auto word = [](const std::string& canonical) {
+    std::string s = canonical;
+    for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+             {"thigh", "hip"}, {"upper_arm", "shoulder"}, {"shin", "knee"}, {"lower_arm", "elbow"}, {"torso", "chest"},
+             {"pelvis", "belly"}})
+      if (s.size() >= from.size() && s.compare(s.size() - from.size(), from.size(), from) == 0)
+        s = s.substr(0, s.size() - from.size()) + to;
+    return s;
+  };
+  for (const auto& [part, target] : target_pairs(c)) {
+    if (part == target) {
+      out_->error = "a body part cannot touch itself (" + word(part) + ")";
+      return;
+    }
+    const std::string p = part + "_pos";
+    std::string rel = c.spatial.empty() ? "on" : c.spatial;
+    if (target == "ground") {
+      term(part + "_on_ground_reward", {part}, {}, "torch.relu(" + p + "[:, 2] - 0.08)", part + "_ground_temp", 0.1,
+           "the " + word(part) + " on the ground");
+      continue;
+    }
+    // The point on the target the part goes to: the top of the head, the front of the
+    // chest, the outside of the hip, the front of the knee, the toes.
+    double ox = 0, oy = 0, oz = 0;
+    std::string base = target;  // the target without its side: "thigh", "head"
+    if (base.rfind("left_", 0) == 0) base = base.substr(5);
+    else if (base.rfind("right_", 0) == 0) base = base.substr(6);
+    const double out_y = target.rfind("left_", 0) == 0 ? 1.0 : -1.0;
+    if (base == "head") oz = rel == "on" ? 0.12 : 0.0;
+    else if (base == "upper_arm") oz = 0.05;
+    else if (base == "torso") { ox = rel == "behind" ? -0.15 : 0.12; oz = 0.1; }
+    else if (base == "pelvis") { ox = 0.12; oz = 0.05; }
+    else if (base == "thigh") { oy = 0.08 * out_y; oz = 0.05; }
+    else if (base == "shin") ox = 0.06;
+    else if (base == "foot") ox = 0.1;
+    if (rel == "in_front" || rel == "behind") ox = 0;
+    const std::string tgt = part + "_" + rel + "_" + word(target);
+    const std::string point = tgt + "_point";
+    std::vector<std::string> setup = {point + " = " + target + "_pos + torch.tensor([" + num(ox) + ", " + num(oy) +
+                                      ", " + num(oz) + "], device=body_pos.device)"};
+    std::string err, what;
+    if (rel == "above") {
+      err = "torch.relu(" + point + "[:, 2] + 0.1 - " + p + "[:, 2]) + 0.5 * torch.relu(torch.norm(" + p +
+            "[:, :2] - " + point + "[:, :2], p=2, dim=1) - 0.15)";
+      what = "above";
+    } else if (rel == "below") {
+      err = "torch.relu(" + p + "[:, 2] - (" + point + "[:, 2] - 0.1)) + 0.5 * torch.relu(torch.norm(" + p +
+            "[:, :2] - " + point + "[:, :2], p=2, dim=1) - 0.25)";
+      what = "below";
+    } else if (rel == "in_front") {
+      err = "torch.relu(" + point + "[:, 0] + 0.2 - " + p + "[:, 0]) + 0.5 * torch.abs(" + p + "[:, 2] - " + point +
+            "[:, 2]) + 0.5 * torch.relu(torch.abs(" + p + "[:, 1] - " + point + "[:, 1]) - 0.15)";
+      what = "in front of";
+    } else if (rel == "behind") {
+      err = "torch.relu(" + p + "[:, 0] - (" + point + "[:, 0] - 0.1)) + 0.5 * torch.abs(" + p + "[:, 2] - " + point +
+            "[:, 2])";
+      what = "behind";
+    } else {
+      err = "torch.relu(torch.norm(" + p + " - " + point + ", p=2, dim=1) - 0.06)";
+      what = "on";
+    }
+    term(tgt + "_reward", {part, target}, setup, err, tgt + "_temp", rel == "on" ? 0.1 : 0.15,
+         "the " + word(part) + " " + what + " the " + word(target));
+  }
+}
+
 void terms_for(const SkillCall& c, const RewardModelInfo& info, TermSet* out) {
-  Builder b(info, out);
+  Builder b(info, out, c.step);
   const std::string& s = c.skill;
   const double pelvis_rest = b.rest_z("pelvis");
   if (s == "raise_arms") {
@@ -166,6 +269,23 @@ void terms_for(const SkillCall& c, const RewardModelInfo& info, TermSet* out) {
   } else if (s == "lie") {
     b.term("lie_down_reward", {"pelvis", "head"}, {}, "torch.relu(pelvis_pos[:, 2] - 0.2) + torch.relu(head_pos[:, 2] - 0.25)",
            "lie_temp", 0.1, "the pelvis and head near the ground");
+    if (c.direction == "back" || c.direction == "front") {
+      // The chest's forward axis (body x) in world z: +1 facing up (on the back), -1 facing down.
+      const bool back = c.direction == "back";
+      b.term(std::string("lie_on_") + (back ? "back" : "front") + "_reward", {"torso"},
+             {"chest_facing_up = 2.0 * (torso_rot[:, 0] * torso_rot[:, 2] - torso_rot[:, 3] * torso_rot[:, 1])"},
+             back ? "1.0 - chest_facing_up" : "1.0 + chest_facing_up", "lie_facing_temp", 0.3,
+             back ? "the chest facing up (lying on the back)" : "the chest facing down (lying on the front)");
+    }
+  } else if (s == "stand_still") {
+    b.term("stand_still_reward", {"pelvis"}, {}, "torch.norm(pelvis_vel, p=2, dim=1)", "stand_still_temp", 0.2,
+           "the hips not moving (standing still)");
+  } else if (s == "bend_knee") {
+    b.flex(c.side, "thigh", "foot", 0.8, "knee");
+  } else if (s == "bend_elbow") {
+    b.flex(c.side, "upper_arm", "hand", 0.75, "elbow");
+  } else if (s == "part_target" || s == "part_target_low") {
+    b.part_target(c);
   } else if (s == "jump") {
     b.airborne(0.15, "jump_height_reward");
     b.term("jump_velocity_reward", {"pelvis"}, {}, "torch.relu(1.0 - torch.abs(pelvis_vel[:, 2]))",

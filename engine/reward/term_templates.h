@@ -20,11 +20,14 @@ struct Term {
   std::string temp_name;            // e.g. "hand_height_temp"
   double temperature = 0.1;
   std::string comment;              // what it rewards, one line
+  int step = 0;                     // sequence step it belongs to (SkillCall.step)
 };
 
 struct TermSet {
   std::vector<Term> terms;
   std::vector<std::string> constants;  // "standing_pelvis_height = 0.95"
+  std::vector<int> constant_steps;     // the step of each constant (a sequence renames them per step)
+  int steps = 1;                       // sequence steps: terms of step k count while k/steps <= progress < (k+1)/steps
   std::vector<std::string> missing_parts;  // parts the model does not have
   std::string error;                   // a skill/parameter outside the vocabulary
 };

@@ -8,6 +8,7 @@
 #include <functional>
 #include <map>
 
+#include "engine/reward/instruction_parser.h"
 #include "engine/reward/offline_author.h"
 #include "engine/reward/reward_program.h"
 #include "engine/reward/state_batches.h"
@@ -229,8 +230,18 @@ TEST(OfflineAuthor, RefusesOutsideTheVocabularyWithSuggestions) {
     auto r = author.author(s, humanoid15_info());
     EXPECT_FALSE(r.ok) << s;
     EXPECT_NE(r.message.find("cannot"), std::string::npos) << r.message;
-    EXPECT_FALSE(r.suggestions.empty());
     EXPECT_TRUE(r.source.empty());
+  }
+  // Suggestions only by meaning: nothing shares a skill or a body part with a cake.
+  auto cake = author.author("bake a chocolate cake", humanoid15_info());
+  EXPECT_TRUE(cake.suggestions.empty());
+  EXPECT_NE(cake.message.find("Nothing in the vocabulary shares"), std::string::npos) << cake.message;
+  auto q = author.author("make the letter Q", humanoid15_info());
+  ASSERT_FALSE(q.suggestions.empty());
+  for (const auto& s : q.suggestions) {
+    auto p = offline::parse_instruction(s);
+    ASSERT_FALSE(p.skills.empty()) << s;
+    EXPECT_EQ(p.skills[0].skill, "letter") << s;
   }
 }
 

@@ -121,8 +121,15 @@ std::vector<SkillRule> body_target_rules() {
            R"( (?:touch|touches|touching|tap|taps|tapping|grab|grabs|grabbing|hug|hugs|hugging|clasp|clasps|clasping|clutch|clutches|clutching|hold|holds|holding)(?: down)?)" +
            kTargetSides + kTarget + R"((?: (?:with|using))?(?:)" + kSides + kPart + R"()? )"),
        [](const std::smatch& m, const ClauseParams& cp, std::vector<RuleCall>* out) {
-         std::string part = m.str(4).empty() ? "hands" : m.str(4);
-         emit(m, cp, m.str(3), part, "on", m.str(1), m.str(2), out);
+         // No part named: both hands, or for one named side ("touch your right knee") the hand of that side.
+         std::string part = m.str(4).empty() ? "hands" : m.str(4), sides = m.str(3);
+         const std::string ts = " " + m.str(1) + " ";
+         const bool tl = ts.find(" left ") != std::string::npos, tr = ts.find(" right ") != std::string::npos;
+         if (m.str(4).empty() && tl != tr) {
+           part = "hand";
+           sides = tl ? " left" : " right";
+         }
+         emit(m, cp, sides, part, "on", m.str(1), m.str(2), out);
        }});
   // "reach down to your toes", "reach for the floor".
   rules.push_back({std::regex(R"( (?:reach|reaches|reaching|stretch|stretches|stretching)(?: down| up)? (?:to|for|towards|toward))" +

@@ -128,6 +128,7 @@ class ClauseParser {
         consume(m.position(0), m.length(0));
         if (calls.size() == before) break;
       }
+    check_manner_degrees();
     bind_leftovers();
     if (calls.empty()) return;
     for (auto& c : calls) {
@@ -189,8 +190,34 @@ class ClauseParser {
     if (take(dur, &m, &t)) duration = number_phrase(m.str(1)) * (m.str(2).rfind("min", 0) == 0 ? 60.0 : 1.0);
     if (take(slow, &m, &t)) params.speed_factor = 0.5;
     if (take(fast, &m, &t)) params.speed_factor = 1.5;
-    if (params.degrees == 0 && take(deep, &m, &t)) params.degrees = 90.0;
-    if (params.degrees == 0 && take(slight, &m, &t)) params.degrees = 20.0;
+    snapshot();
+    if (params.degrees == 0 && take(deep, &m, &t)) manner_degrees(90.0);
+    snapshot();
+    if (params.degrees == 0 && take(slight, &m, &t)) manner_degrees(20.0);
+  }
+
+  // "deeply", "slightly": an angle for a bend only; elsewhere the words are not understood.
+  std::vector<size_t> manner_tokens_;
+  void manner_degrees(double deg) {
+    params.degrees = deg;
+    for (size_t i : idx_)
+      if (toks_[i].status == Status::Used && std::find(used_before_.begin(), used_before_.end(), i) == used_before_.end())
+        manner_tokens_.push_back(i);
+    snapshot();
+  }
+  std::vector<size_t> used_before_;
+  void snapshot() {
+    used_before_.clear();
+    for (size_t i : idx_)
+      if (toks_[i].status == Status::Used) used_before_.push_back(i);
+  }
+  void check_manner_degrees() {
+    if (manner_tokens_.empty()) return;
+    bool bend = false;
+    for (const auto& rc : calls) bend |= rc.call.skill == "bend";
+    if (bend) return;
+    for (size_t i : manner_tokens_) toks_[i].status = Status::Free;
+    for (auto& rc : calls) rc.call.degrees = 0;
   }
 
   static bool arm_skill(const std::string& s) {

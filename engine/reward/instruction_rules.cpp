@@ -16,7 +16,7 @@ std::string side_of(const std::string& span) {
 }
 
 bool takes_side(const std::string& s) {
-  return s == "raise_arms" || s == "lower_arms" || s == "arms_forward" || s == "wave" || s == "kick" || s == "hop" ||
+  return s == "raise_arms" || s == "lower_arms" || s == "arms_forward" || s == "wave" || s == "kick" || s == "hop" || s == "box" ||
          s == "one_leg" || s == "lift_leg" || s == "bend_knee" || s == "bend_elbow" || s == "part_target" ||
          s == "part_target_low";
 }
@@ -157,7 +157,7 @@ std::vector<SkillRule> build() {
          if (span.find(" right") != std::string::npos) r.call.direction = "right";
          out->push_back(r);
        }},
-      {R"( (?:turn|turning|turns|spin|spinning|spins|rotate|rotating|rotates)(?: (?:around|round|left|right|in place|to the left|to the right|on the spot))* )",
+      {R"( (?:turn|turning|turns|spin|spinning|spins|rotate|rotating|rotates)(?: (?:around|round|left|right|in place|to the left|to the right|to your left|to your right|on the spot))* )",
        [](const std::smatch& m, const ClauseParams& cp, std::vector<RuleCall>* out) {
          RuleCall r = make_call("turn", m, cp);
          r.call.direction = m.str(0).find("right") != std::string::npos ? "right" : "left";
@@ -215,7 +215,7 @@ std::vector<SkillRule> build() {
       {R"( (?:squat|squatting|squats|crouch|crouching|crouches|do a squat|do squats)(?: down)? )", sided("squat")},
       {R"( (?:kneel|kneeling|kneels)(?: down)?(?: on (?:one|both|the|your|his|her) knees?)? | (?:get |go )?(?:down )?on (?:one|both|his|her|your|the) knees? )",
        sided("kneel")},
-      {R"( (?:sit|sitting|sits)(?: down)?(?: on (?:a|the) (?:chair|floor|ground))? | take a seat )", sided("sit")},
+      {R"( (?:sit|sitting|sits)(?: down| up)?(?: on (?:a|the) (?:chair|floor|ground))? | take a seat )", sided("sit")},
       {R"( (?:lie|lying|lies|lay|laying)(?: down)?(?: flat)?(?: on (?:the )?(?:floor|ground))?(?: (?:on (?:your |the |his |her )?(back|front|belly|stomach|tummy)|(face up|face down)))?(?: on (?:the )?(?:floor|ground))? )",
        [](const std::smatch& m, const ClauseParams& cp, std::vector<RuleCall>* out) {
          RuleCall r = make_call("lie", m, cp);
@@ -234,7 +234,7 @@ std::vector<SkillRule> build() {
          r.side_explicit = !sd.empty();
          out->push_back(r);
        }},
-      {R"( (?:raise|raising|raises|lift|lifting|lifts|put up|puts up|hold up|holds up|reach up|reaching up|stick up))" + W +
+      {R"( (?:raise|raising|raises|lift|lifting|lifts|raise up|raises up|lift up|lifts up|lifting up|put up|puts up|hold up|holds up|reach up|reaching up|stick up))" + W +
            R"( (?:arms?|hands?))" + kUp + R"(*)" + kAbove + R"(? | (?:put|puts|putting|hold|holds|holding|stick|sticks|sticking|throw|throws|throwing|reach|reaches|reaching|keep|keeps|keeping|get|gets))" +
            W + R"( (?:arms?|hands?)(?:)" + kUp + R"(|)" + kAbove + R"()+ | (?:arms?|hands?)(?: up)?)" + kAbove +
            R"( | (?:arms?|hands?) up | (?:reach|reaches|reaching|stretch|stretches|stretching) up(?: high)?(?: to the sky| to the ceiling)? )",

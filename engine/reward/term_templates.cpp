@@ -193,9 +193,10 @@ void Builder::part_target(const SkillCall& c) {
     const double out_y = target.rfind("left_", 0) == 0 ? 1.0 : -1.0;
     if (base == "head") oz = rel == "on" ? 0.12 : 0.0;
     else if (base == "upper_arm") oz = 0.05;
+    else if (base == "torso" && c.part == "shin") { ox = 0.25; oz = -0.15; }  // a knee reaches the lower chest
     else if (base == "torso") { ox = rel == "behind" ? -0.15 : 0.12; oz = 0.1; }
     else if (base == "pelvis") { ox = 0.12; oz = 0.05; }
-    else if (base == "thigh") { oy = 0.08 * out_y; oz = 0.05; }
+    else if (base == "thigh") { oy = 0.08 * out_y; oz = 0.1; }  // the waist above the hip joint
     else if (base == "shin") ox = 0.06;
     else if (base == "foot") ox = 0.1;
     if (rel == "in_front" || rel == "behind") ox = 0;
@@ -203,6 +204,8 @@ void Builder::part_target(const SkillCall& c) {
     const std::string point = tgt + "_point";
     std::vector<std::string> setup = {point + " = " + target + "_pos + torch.tensor([" + num(ox) + ", " + num(oy) +
                                       ", " + num(oz) + "], device=body_pos.device)"};
+    std::vector<std::string> parts = {part, target};
+    const double tol = c.part == "hand" ? 0.06 : 0.12;  // a knee or a foot is bigger than a hand
     std::string err, what;
     if (rel == "above") {
       err = "torch.relu(" + point + "[:, 2] + 0.1 - " + p + "[:, 2]) + 0.5 * torch.relu(torch.norm(" + p +
@@ -221,10 +224,17 @@ void Builder::part_target(const SkillCall& c) {
             "[:, 2])";
       what = "behind";
     } else {
-      err = "torch.relu(torch.norm(" + p + " - " + point + ", p=2, dim=1) - 0.06)";
+      err = "torch.relu(torch.norm(" + p + " - " + point + ", p=2, dim=1) - " + num(tol) + ")";
       what = "on";
+      // Hands on the hips: akimbo, the elbows out to the sides (hanging hands are near the hips too).
+      if (base == "thigh" && c.part == "hand") {
+        const std::string elbow = part.substr(0, part.find('_')) + "_lower_arm";
+        err += " + 0.5 * torch.relu(0.3 - torch.abs(" + elbow + "_pos[:, 1] - pelvis_pos[:, 1]))";
+        parts.push_back(elbow);
+        parts.push_back("pelvis");
+      }
     }
-    term(tgt + "_reward", {part, target}, setup, err, tgt + "_temp", rel == "on" ? 0.1 : 0.15,
+    term(tgt + "_reward", parts, setup, err, tgt + "_temp", rel == "on" ? 0.1 : 0.15,
          "the " + word(part) + " " + what + " the " + word(target));
   }
 }
@@ -325,9 +335,14 @@ void terms_for(const SkillCall& c, const RewardModelInfo& info, TermSet* out) {
            f + "_foot_kick_temp", 0.15, "the " + f + " foot forward and high");
   } else if (s == "box") {
     b.hands_forward("both", 0.3, "guard");
-    b.term("punch_speed_reward", {"left_hand", "right_hand"}, {},
-           "torch.relu(1.5 - torch.maximum(left_hand_vel[:, 0], right_hand_vel[:, 0]))", "punch_speed_temp", 0.5,
-           "a fast forward punch with either hand");
+    if (c.side == "left" || c.side == "right")
+      b.term(c.side + "_punch_speed_reward", {c.side + "_hand"}, {},
+             "torch.relu(1.5 - " + c.side + "_hand_vel[:, 0])", "punch_speed_temp", 0.5,
+             "a fast forward punch with the " + c.side + " hand");
+    else
+      b.term("punch_speed_reward", {"left_hand", "right_hand"}, {},
+             "torch.relu(1.5 - torch.maximum(left_hand_vel[:, 0], right_hand_vel[:, 0]))", "punch_speed_temp", 0.5,
+             "a fast forward punch with either hand");
   } else if (s == "one_leg") {
     std::string lifted = other(c.side);
     b.term(lifted + "_foot_lifted_reward", {lifted + "_foot"}, {}, "torch.relu(0.3 - " + lifted + "_foot_pos[:, 2])",

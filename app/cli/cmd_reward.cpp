@@ -56,6 +56,9 @@ struct AuthorOpts {
 };
 
 void run_author(const AuthorOpts& o) {
+  if (o.instruction.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw CliError(kUsage, "the instruction is empty: say what the character should do, e.g. grove reward author "
+                           "\"raise both arms above the head\"");
   auto info = load_reward_model(o.model);
   std::unique_ptr<reward::RewardAuthor> a;
   if (o.author == "offline") a = std::make_unique<reward::OfflineAuthor>();
@@ -70,7 +73,10 @@ void run_author(const AuthorOpts& o) {
   auto r = a->author(o.instruction, info);
   if (!r.ok) {
     bool unavailable = r.message.find("unavailable") != std::string::npos;
-    throw CliError(unavailable ? kUnavailable : kFailure, r.message);
+    std::string msg = r.message;
+    if (!r.suggestions.empty()) msg += "\nNearest supported phrasings:";
+    for (const auto& s : r.suggestions) msg += "\n  - " + s;
+    throw CliError(unavailable ? kUnavailable : kFailure, msg);
   }
   if (o.out.empty()) std::cout << r.source;
   else {

@@ -40,7 +40,11 @@ int finish_run(const project::Project& p, project::RunResult& r, CliRunObserver&
   std::printf("\n%s: %s", r.project_name.c_str(), r.solver.c_str());
   if (r.task == "skill") std::printf(" on \"%s\"", r.instruction.c_str());
   std::printf(" (%s)\n", r.task.c_str());
-  if (!r.reward_author.empty()) std::printf("  reward:   %s author, %zu normalisation rewrite(s)\n", r.reward_author.c_str(), r.reward_rewrites.size());
+  if (!r.reward_author.empty()) {
+    std::printf("  reward:   %s author", r.reward_author.c_str());
+    if (!r.reward_rewrites.empty()) std::printf(", %zu normalisation rewrite(s)", r.reward_rewrites.size());
+    std::printf("\n");
+  }
   std::printf("  time:     %.1f s wall, %.1f s simulated (%.2fx real time), %lld env steps\n", r.wall_seconds,
               r.sim_seconds, r.realtime_factor, static_cast<long long>(r.env_steps));
   for (const auto& [k, v] : r.final_components) std::printf("  final %-28s %.4f\n", k.c_str(), v);

@@ -436,7 +436,11 @@ ParsedInstruction parse_instruction(const std::string& instruction) {
       Token& t = toks[i];
       if (t.status != Status::Free || is_filler_word(t.text) || is_vocabulary_word(t.text)) continue;
       std::string source;
-      std::string canon = lex.canonical(t.text, &source);
+      // After a determiner or a side the word is a noun ("your palms", "the left mitt").
+      static const std::set<std::string> determiners = {"your", "the", "his", "her", "my", "a", "both", "two",
+                                                        "left", "right", "each", "its", "their"};
+      const bool noun_first = i > 0 && determiners.count(toks[i - 1].text) > 0;
+      std::string canon = lex.canonical(t.text, &source, noun_first);
       if (canon.empty() || canon == t.text) continue;
       t.text = keep_number(t.original, canon);
       sources[i] = source;

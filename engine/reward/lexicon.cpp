@@ -196,14 +196,14 @@ Lexicon::Lexicon(std::string wordnet_dir, std::vector<std::string> verbs, std::v
 
 Lexicon::~Lexicon() = default;
 
-std::string Lexicon::canonical(const std::string& word, std::string* source) const {
+std::string Lexicon::canonical(const std::string& word, std::string* source, bool noun_first) const {
   const auto& v = impl_->verbs;
   const auto& n = impl_->nouns;
   if (std::find(v.begin(), v.end(), word) != v.end() || std::find(n.begin(), n.end(), word) != n.end()) return word;
   std::string hit;
   if (impl_->wordnet) {
-    hit = impl_->lookup("verb", word);
-    if (hit.empty()) hit = impl_->lookup("noun", word);
+    hit = impl_->lookup(noun_first ? "noun" : "verb", word);
+    if (hit.empty()) hit = impl_->lookup(noun_first ? "verb" : "noun", word);
     if (!hit.empty() && source) *source = "WordNet";
   }
   // The shipped list also fills WordNet's gaps ("dash" is a kind of "rush", not of "run").

@@ -27,8 +27,9 @@ class Lexicon {
   Lexicon& operator=(const Lexicon&) = delete;
 
   // The vocabulary word `word` (lower case) stands for, "" when none; the word itself
-  // when it already is one. `source` gets "WordNet" or "shipped list".
-  std::string canonical(const std::string& word, std::string* source = nullptr) const;
+  // when it already is one. `source` gets "WordNet" or "shipped list". Verbs are tried
+  // first unless `noun_first` (the word follows "your", "the", "left"...: "your palms").
+  std::string canonical(const std::string& word, std::string* source = nullptr, bool noun_first = false) const;
   bool has_wordnet() const;
   // "WordNet 3.0 (/usr/share/wordnet)" or "shipped synonym list (WordNet not found in ...)".
   const std::string& description() const;

@@ -79,12 +79,9 @@ AuthorResult OfflineAuthor::author(const std::string& instruction, const RewardM
     m << "The offline author cannot write a reward for \"" << instruction << "\": " << why
       << ". It covers a fixed vocabulary (engine/reward/OFFLINE_VOCABULARY.md); use the LLM author for open-ended "
          "instructions.";
-    if (r.suggestions.empty()) {
-      m << " Nothing in the vocabulary shares a skill or body part with this instruction.";
-    } else {
-      m << " Nearest supported phrasings:";
-      for (const auto& s : r.suggestions) m << "\n  - " << s;
-    }
+    // The phrasings themselves travel in r.suggestions (the CLI lists them, the studio
+    // makes them clickable); the message says when there are none.
+    if (r.suggestions.empty()) m << " Nothing in the vocabulary shares a skill or body part with this instruction.";
     r.message = m.str();
     return r;
   };

@@ -201,6 +201,8 @@ TEST(OfflineAuthor, FortyInstructionsCompileValidateAndPreferTheMotion) {
     auto r = author.author(c.instruction, info);
     ASSERT_TRUE(r.ok) << r.message;
     EXPECT_TRUE(r.validation.ok) << r.validation.report();
+    // Normal form: the built-in author writes code its own normaliser leaves alone.
+    EXPECT_TRUE(r.validation.normalization.rewrites.empty()) << r.validation.normalization.rewrites_text();
     EXPECT_NE(r.source.find("_temp = "), std::string::npos);
     EXPECT_NE(r.source.find("torch.exp("), std::string::npos);
     auto prog = RewardProgram::create(r.source, info);

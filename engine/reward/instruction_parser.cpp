@@ -271,6 +271,7 @@ class ClauseParser {
           rc.side_explicit = true;
           use(k);
           if (limb) use(j);
+          rc.call.phrase += "+ " + w + (limb ? " " + word(j) : std::string()) + " ";
           break;
         }
         continue;

@@ -5,6 +5,7 @@
 
 #include "engine/reward/code_writer.h"
 #include "engine/reward/instruction_parser.h"
+#include "engine/reward/instruction_rules.h"
 #include "engine/reward/lexicon.h"
 #include "engine/reward/offline_vocabulary.h"
 #include "engine/reward/term_templates.h"
@@ -24,22 +25,29 @@ std::string trim(const std::string& s) {
   return a == std::string::npos ? "" : s.substr(a, b - a + 1);
 }
 
-// One call as the provenance shows it: "wave(left) from "wave with the left hand"".
+// One call as the provenance shows it: "wave(left) from "wave + left hand"".
 std::string describe(const offline::SkillCall& c) {
-  std::ostringstream o;
-  o << c.skill << "(" << c.side;
-  if (!c.direction.empty()) o << ", " << c.direction;
-  if (!c.part.empty()) o << ", " << c.part << " " << c.spatial << " " << (c.target_side.empty() ? "" : c.target_side + " ") << c.target;
-  if (c.skill == "raise_arms" && !c.relation.empty()) o << ", above the " << c.relation;
-  if (c.degrees > 0) o << ", " << c.degrees << " deg";
-  if (c.speed > 0) o << ", " << c.speed << " m/s";
-  if (c.letter) o << ", '" << c.letter << "'";
-  if (c.count > 0) o << ", " << c.count << " times";
-  if (c.duration > 0) o << ", for " << c.duration << " s";
-  o << ")";
-  if (c.step > 0) o << " [step " << c.step + 1 << "]";
-  o << " from \"" << trim(c.phrase) << "\"";
-  return o.str();
+  std::vector<std::string> f;
+  auto num = [](double v) {
+    std::ostringstream o;
+    o << v;
+    return o.str();
+  };
+  if (offline::takes_side(c.skill) && c.part != "head") f.push_back(c.side);
+  if (!c.direction.empty()) f.push_back(c.direction);
+  if (!c.part.empty())
+    f.push_back(c.part + " " + c.spatial + " " + (c.target_side.empty() ? "" : c.target_side + " ") + c.target);
+  if (c.skill == "raise_arms" && !c.relation.empty()) f.push_back("above the " + c.relation);
+  if (c.degrees > 0) f.push_back(num(c.degrees) + " deg");
+  if (c.speed > 0) f.push_back(num(c.speed) + " m/s");
+  if (c.letter) f.push_back(std::string("'") + c.letter + "'");
+  if (c.count > 0) f.push_back(std::to_string(c.count) + " times");
+  if (c.duration > 0) f.push_back("for " + num(c.duration) + " s");
+  std::string o = c.skill + "(";
+  for (size_t i = 0; i < f.size(); ++i) o += (i ? ", " : "") + f[i];
+  o += ")";
+  if (c.step > 0) o += " [step " + std::to_string(c.step + 1) + "]";
+  return o + " from \"" + trim(c.phrase) + "\"";
 }
 
 }  // namespace
@@ -54,34 +62,48 @@ AuthorResult OfflineAuthor::author(const std::string& instruction, const RewardM
   // Refusals name what was wrong, then the nearest phrasings by meaning: first the
   // instruction without the words it did not understand (when that alone is supported),
   // then the catalogue's phrasings sharing skills, verbs or body parts with it.
-  auto refuse = [&](const std::string& why, const std::vector<std::string>& drop) {
+  auto refuse = [&](const std::string& why, const std::vector<std::string>& drop, bool suggest = true) {
     r.ok = false;
-    if (!drop.empty()) {
-      std::string rest;
+    if (suggest && !drop.empty()) {
+      // The words as written, minus the dropped ones and the filler that led to them
+      // ("wave gracefully with your left foot" -> "wave").
+      std::vector<std::string> w;
       std::istringstream in(parsed.normalized);
+      for (std::string x; in >> x;) w.push_back(x);
+      std::vector<bool> gone(w.size(), false);
       std::vector<std::string> left = drop;
-      for (std::string w; in >> w;) {
-        auto it = std::find(left.begin(), left.end(), w);
-        if (it != left.end()) {
-          left.erase(it);
-          continue;
-        }
-        rest += (rest.empty() ? "" : " ") + w;
+      for (size_t i = 0; i < w.size(); ++i) {
+        auto it = std::find(left.begin(), left.end(), w[i]);
+        if (it == left.end()) continue;
+        left.erase(it);
+        gone[i] = true;
+        for (size_t k = i; k > 0 && !gone[k - 1] && offline::is_filler_word(w[k - 1]); --k) gone[k - 1] = true;
+      }
+      std::string rest;
+      for (size_t i = 0; i < w.size(); ++i)
+        if (!gone[i]) rest += (rest.empty() ? "" : " ") + w[i];
+      while (!rest.empty()) {  // no filler left dangling at the end
+        size_t sp = rest.find_last_of(' ');
+        std::string last = sp == std::string::npos ? rest : rest.substr(sp + 1);
+        if (!offline::is_filler_word(last)) break;
+        rest = sp == std::string::npos ? "" : rest.substr(0, sp);
       }
       auto again = offline::parse_instruction(rest);
       if (!again.skills.empty() && again.unknown_words.empty() && again.negation_words.empty())
         r.suggestions.push_back(rest);
     }
-    for (const auto& s : offline::nearest_phrasings(instruction))
-      if (r.suggestions.size() < 5 && std::find(r.suggestions.begin(), r.suggestions.end(), s) == r.suggestions.end())
-        r.suggestions.push_back(s);
+    if (suggest)
+      for (const auto& s : offline::nearest_phrasings(instruction))
+        if (r.suggestions.size() < 5 && std::find(r.suggestions.begin(), r.suggestions.end(), s) == r.suggestions.end())
+          r.suggestions.push_back(s);
     std::ostringstream m;
     m << "The offline author cannot write a reward for \"" << instruction << "\": " << why
       << ". It covers a fixed vocabulary (engine/reward/OFFLINE_VOCABULARY.md); use the LLM author for open-ended "
          "instructions.";
     // The phrasings themselves travel in r.suggestions (the CLI lists them, the studio
     // makes them clickable); the message says when there are none.
-    if (r.suggestions.empty()) m << " Nothing in the vocabulary shares a skill or body part with this instruction.";
+    if (suggest && r.suggestions.empty())
+      m << " Nothing in the vocabulary shares a skill or body part with this instruction.";
     r.message = m.str();
     return r;
   };
@@ -89,7 +111,7 @@ AuthorResult OfflineAuthor::author(const std::string& instruction, const RewardM
   if (!parsed.negation_words.empty())
     return refuse("it does not follow negations (" + quoted_list(parsed.negation_words) +
                       "): a reward cannot be written for what not to do; say what the character should do instead",
-                  parsed.negation_words);
+                  parsed.negation_words, false);
   if (parsed.skills.empty()) {
     std::string why = "no supported motion was recognised";
     if (!parsed.unknown_words.empty()) why += " (words not understood: " + quoted_list(parsed.unknown_words) + ")";

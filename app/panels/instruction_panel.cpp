@@ -66,6 +66,19 @@ void InstructionPanel(const studio::InstructionView& v, const studio::ProjectVie
   }
   Unavailable(v.unavailable);
   if (!v.status.empty()) ImGui::TextWrapped("%s", v.status.c_str());
+  // A refusal's suggestions: one click puts the phrasing in the box and authors it.
+  if (!v.suggestions.empty()) {
+    ImGui::TextUnformatted("Try:");
+    for (size_t i = 0; i < v.suggestions.size(); ++i) {
+      ImGui::PushID(static_cast<int>(1000 + i));
+      if (ImGui::SmallButton(v.suggestions[i].c_str())) {
+        ui.text = v.suggestions[i];
+        cmds->push(studio::SetInstruction{ui.text});
+        cmds->push(studio::Author{});
+      }
+      ImGui::PopID();
+    }
+  }
   if (!v.history.empty() && ImGui::TreeNode("History")) {
     for (size_t i = v.history.size(); i-- > 0;) {
       const auto& h = v.history[i];

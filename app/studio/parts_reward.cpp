@@ -117,13 +117,15 @@ void Parts::author(const project::Project& p, StudioState& st) {
       msg += " — try: ";
       for (size_t i = 0; i < r.suggestions.size(); ++i) msg += (i ? "; " : "") + r.suggestions[i];
     }
-    iv.status = msg;
+    iv.status = r.message;
+    iv.suggestions = r.suggestions;
     throw std::runtime_error(msg);
   }
   h.source = r.source;
   h.outcome = "ok";
   iv.history.push_back(h);
   iv.status = "authored by " + r.author + ": " + r.provenance;
+  iv.suggestions.clear();
   if (iv.author == "llm") log_(Level::Llm, r.provenance);
   set_program(r.source, r.author + ": " + r.provenance, st);
 }

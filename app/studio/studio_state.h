@@ -70,6 +70,7 @@ struct InstructionView {
   std::string key_env = "OPENAI_API_KEY";  // only the variable's name is ever kept
   bool authoring = false;
   std::string status;             // last authoring outcome
+  std::vector<std::string> suggestions;  // supported phrasings offered by the last refusal (clickable)
   std::string connection;         // last "test connection" outcome
   std::vector<HistoryEntry> history;
   std::string unavailable;        // why authoring cannot run, or ""

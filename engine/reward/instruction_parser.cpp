@@ -506,7 +506,8 @@ ParsedInstruction parse_instruction(const std::string& instruction) {
       bool dup = false;
       for (const auto& q : p.skills)
         dup |= q.skill == call.skill && q.side == call.side && q.direction == call.direction && q.step == call.step &&
-               q.part == call.part && q.target == call.target && q.target_side == call.target_side;
+               q.part == call.part && q.target == call.target && q.target_side == call.target_side &&
+               q.speed == call.speed && q.degrees == call.degrees && q.letter == call.letter;
       if (!dup) p.skills.push_back(call);
     }
   // Steps are renumbered densely (a "then" after a clause with no skill does not count).

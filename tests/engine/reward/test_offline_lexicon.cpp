@@ -107,3 +107,27 @@ TEST(OfflineParser, RefusalsSuggestByMeaning) {
   EXPECT_FALSE(empty.ok);
   EXPECT_NE(empty.message.find("empty"), std::string::npos) << empty.message;
 }
+
+TEST(OfflineParser, PronounsEllipsisAndConflicts) {
+  auto p = parse_instruction("raise your arms then lower them");
+  ASSERT_EQ(p.skills.size(), 2u);
+  EXPECT_EQ(p.steps, 2);
+  EXPECT_EQ(p.skills[1].skill, "lower_arms");
+  EXPECT_EQ(p.skills[1].step, 1);
+  // "and your right knee" repeats the verb of the clause before it.
+  auto q = parse_instruction("raise your left hand and your right knee");
+  ASSERT_EQ(q.skills.size(), 2u);
+  EXPECT_EQ(q.skills[1].skill, "lift_leg");
+  EXPECT_EQ(q.skills[1].side, "right");
+  EXPECT_TRUE(q.unknown_words.empty());
+  // Two speeds in one step cannot both be met: refused, with the way out.
+  OfflineAuthor author({}, false);
+  auto r = author.author("walk forward while jogging forward", humanoid15_info());
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.message.find("target_speed"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("then"), std::string::npos) << r.message;
+  auto s = author.author("walk forward then jog forward", humanoid15_info());
+  EXPECT_TRUE(s.ok) << s.message;
+  EXPECT_NE(s.source.find("step1_target_speed = 1.0"), std::string::npos) << s.source;
+  EXPECT_NE(s.source.find("step2_target_speed = 2.0"), std::string::npos) << s.source;
+}

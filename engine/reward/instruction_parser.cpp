@@ -175,6 +175,9 @@ class ClauseParser {
     static const std::regex speed(R"((?: at| with)?(?: a speed of)? (\d+(?:\.\d+)?) ?(?:m/s|ms|mps|meters per second|metres per second|m per s)\b)");
     static const std::regex count_w(R"( (once|twice|thrice)\b)");
     static const std::regex count_n(R"( )" + kNum + R"( times\b)");
+    // "ten jumps", "three squats": the number is the count, the noun stays for the rule.
+    static const std::regex count_noun(R"( )" + kNum +
+                                       R"((?= (?:jumps|squats|hops|claps|kicks|punches|bows|waves|steps|lunges)\b))");
     static const std::regex dur(R"( for )" + kNum + R"( (seconds?|secs?|s|minutes?|mins?)\b)");
     static const std::regex slow(R"( (slowly|slow|gently|leisurely|carefully|calmly)\b)");
     static const std::regex fast(R"( (fast|quickly|quick|briskly|rapidly|swiftly|vigorously|faster)\b)");
@@ -187,6 +190,7 @@ class ClauseParser {
     if (take(speed, &m, &t)) params.speed = std::stod(m.str(1));
     if (take(count_w, &m, &t)) count = m.str(1) == "once" ? 1 : m.str(1) == "twice" ? 2 : 3;
     else if (take(count_n, &m, &t)) count = static_cast<int>(number_phrase(m.str(1)));
+    else if (take(count_noun, &m, &t)) count = static_cast<int>(number_phrase(m.str(1)));
     if (take(dur, &m, &t)) duration = number_phrase(m.str(1)) * (m.str(2).rfind("min", 0) == 0 ? 60.0 : 1.0);
     if (take(slow, &m, &t)) params.speed_factor = 0.5;
     if (take(fast, &m, &t)) params.speed_factor = 1.5;
@@ -222,7 +226,7 @@ class ClauseParser {
 
   static bool arm_skill(const std::string& s) {
     return s == "raise_arms" || s == "lower_arms" || s == "arms_forward" || s == "wave" || s == "bend_elbow" ||
-           s == "clap" || s == "box" || s == "throw" || s == "swim" || s == "t_pose" || s == "conduct";
+           s == "clap" || s == "box" || s == "throw" || s == "swim" || s == "t_pose" || s == "conduct" || s == "letter";
   }
   static bool leg_skill(const std::string& s) {
     return s == "kick" || s == "hop" || s == "one_leg" || s == "lift_leg" || s == "bend_knee" || s == "jump" ||
@@ -264,7 +268,7 @@ class ClauseParser {
           if (!takes_side(rc.call.skill) || (limb && !limb_matches(rc, limb))) continue;
           if (rc.side_explicit && rc.call.side != side) continue;
           // One-sided skills (wave, kick, hop...) cannot take "both".
-          bool one_sided = rc.call.skill == "wave" || rc.call.skill == "kick" || rc.call.skill == "hop" ||
+          bool one_sided = rc.call.skill == "kick" || rc.call.skill == "hop" || rc.call.skill == "throw" ||
                            rc.call.skill == "one_leg" || rc.call.skill == "lift_leg";
           if (one_sided && side == "both") continue;
           rc.call.side = side;
@@ -439,7 +443,8 @@ ParsedInstruction parse_instruction(const std::string& instruction) {
       std::string source;
       // After a determiner or a side the word is a noun ("your palms", "the left mitt").
       static const std::set<std::string> determiners = {"your", "the", "his", "her", "my", "a", "both", "two",
-                                                        "left", "right", "each", "its", "their"};
+                                                        "left", "right", "each", "its", "their", "on", "to",
+                                                        "with", "at", "onto", "behind"};
       const bool noun_first = i > 0 && determiners.count(toks[i - 1].text) > 0;
       std::string canon = lex.canonical(t.text, &source, noun_first);
       if (canon.empty() || canon == t.text) continue;

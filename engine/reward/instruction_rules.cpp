@@ -18,6 +18,7 @@ std::string side_of(const std::string& span) {
 bool takes_side(const std::string& s) {
   return s == "raise_arms" || s == "lower_arms" || s == "arms_forward" || s == "wave" || s == "kick" || s == "hop" || s == "box" ||
          s == "one_leg" || s == "lift_leg" || s == "bend_knee" || s == "bend_elbow" || s == "part_target" ||
+         s == "kneel" || s == "throw" ||
          s == "part_target_low";
 }
 
@@ -95,8 +96,9 @@ std::vector<SkillRule> build() {
          out->push_back(r);
        }},
       // Not "throw your hands up" (raise_arms).
-      {R"( throw(?:s|ing)?(?! (?:your|the|both|his|her) (?:hands|arms))(?: (?:a|the) (?:ball|stone|rock|javelin|frisbee))? )",
-       sided("throw")},
+      {R"( throw(?:s|ing)?(?! (?:your|the|both|his|her) (?:hands|arms)| (?:a |the )?punch)(?: (?:a|the) (?:ball|stone|rock|javelin|frisbee))? )",
+       sided("throw", "right", false)},
+      {R"( (?:throw|throws|throwing) (?:a |the )?punch(?:es)? )", sided("box")},
       {R"( (?:hurrah|hooray|hurray|cheer|cheering|cheers)(?: with (?:the |both |two )?arms)? )",
        [](const std::smatch& m, const ClauseParams& cp, std::vector<RuleCall>* out) {
          RuleCall r = make_call("raise_arms", m, cp);
@@ -143,7 +145,7 @@ std::vector<SkillRule> build() {
                                                                       : "in_place";
          out->push_back(r);
        }},
-      {R"( (walk|walking|walks|run|running|runs|jog|jogging|jogs|sprint|sprinting|sprints|march|marching|step|stepping|steps|move|moving|moves|shuffle|shuffling|go|going|head|heading)(?: (?:forward|forwards|ahead|straight|backward|backwards|back|sideways|to the left|to the right|left|right))* )",
+      {R"( (?:take |takes |taking )?(?:a |a few |some )?(walk|walking|walks|run|running|runs|jog|jogging|jogs|sprint|sprinting|sprints|march|marching|step|stepping|steps|move|moving|moves|shuffle|shuffling|go|going|head|heading)(?: (?:forward|forwards|ahead|straight|backward|backwards|back|sideways|to the left|to the right|left|right))* )",
        [](const std::smatch& m, const ClauseParams& cp, std::vector<RuleCall>* out) {
          RuleCall r = make_call("locomotion", m, cp);
          std::string v = m.str(1), span = m.str(0);
@@ -213,8 +215,18 @@ std::vector<SkillRule> build() {
          out->push_back(r);
        }},
       {R"( (?:squat|squatting|squats|crouch|crouching|crouches|do a squat|do squats)(?: down)? )", sided("squat")},
-      {R"( (?:kneel|kneeling|kneels)(?: down)?(?: on (?:one|both|the|your|his|her) knees?)? | (?:get |go )?(?:down )?on (?:one|both|his|her|your|the) knees? )",
-       sided("kneel")},
+      {R"( (?:kneel|kneeling|kneels)(?: down)?(?: on(?: (?:one|both|the|your|his|her|left|right))+ knees?)? | (?:get |go )?(?:down )?on(?: (?:one|both|his|her|your|the|left|right))+ knees? )",
+       [](const std::smatch& m, const ClauseParams& cp, std::vector<RuleCall>* out) {
+         // Only a named side ("on your right knee") picks a knee; "one knee" does not say which.
+         RuleCall r = make_call("kneel", m, cp);
+         const std::string span = m.str(0);
+         bool l = span.find(" left ") != std::string::npos, rt = span.find(" right ") != std::string::npos;
+         if (l != rt) {
+           r.call.side = l ? "left" : "right";
+           r.side_explicit = true;
+         }
+         out->push_back(r);
+       }},
       {R"( (?:sit|sitting|sits)(?: down| up)?(?: on (?:a|the) (?:chair|floor|ground))? | take a seat )", sided("sit")},
       {R"( (?:lie|lying|lies|lay|laying)(?: down)?(?: flat)?(?: on (?:the )?(?:floor|ground))?(?: (?:on (?:your |the |his |her )?(back|front|belly|stomach|tummy)|(face up|face down)))?(?: on (?:the )?(?:floor|ground))? )",
        [](const std::smatch& m, const ClauseParams& cp, std::vector<RuleCall>* out) {
@@ -259,7 +271,7 @@ std::vector<SkillRule> build() {
          r.side_explicit = !sd.empty();
          out->push_back(r);
        }},
-      {R"( (?:raise|raising|raises|lift|lifting|lifts|pick up|picks up|bring up|brings up))" + W + R"( (?:legs?|knees?|foot|feet|thighs?)(?: up| high)? )",
+      {R"( (?:raise|raising|raises|lift|lifting|lifts|pick up|picks up|bring up|brings up))" + W + R"( (?:legs?|knees?|foot|feet|thighs?)(?: up| high)?(?: off the (?:ground|floor))? )",
        sided("lift_leg", "right", false)},
   };
   std::vector<SkillRule> rules;

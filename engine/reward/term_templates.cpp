@@ -263,9 +263,13 @@ void terms_for(const SkillCall& c, const RewardModelInfo& info, TermSet* out) {
       b.term(h + "_foot_grounded_reward", {h + "_foot"}, {}, "torch.relu(" + h + "_foot_pos[:, 2] - 0.12)",
              h + "_foot_grounded_temp", 0.05, "the " + h + " foot on the ground");
   } else if (s == "kneel") {
-    b.term("knee_on_ground_reward", {"left_shin", "right_shin"}, {},
-           "torch.relu(torch.minimum(left_shin_pos[:, 2], right_shin_pos[:, 2]) - 0.12)", "knee_ground_temp", 0.1,
-           "a knee on the ground");
+    if (c.side == "left" || c.side == "right")
+      b.term("knee_on_ground_reward", {c.side + "_shin"}, {}, "torch.relu(" + c.side + "_shin_pos[:, 2] - 0.12)",
+             "knee_ground_temp", 0.1, "the " + c.side + " knee on the ground");
+    else
+      b.term("knee_on_ground_reward", {"left_shin", "right_shin"}, {},
+             "torch.relu(torch.minimum(left_shin_pos[:, 2], right_shin_pos[:, 2]) - 0.12)", "knee_ground_temp", 0.1,
+             "a knee on the ground");
     b.pelvis_height(pelvis_rest * 0.55, "kneel_height_reward", 0.15, "the hips at kneeling height");
     b.upright();
   } else if (s == "sit") {
@@ -319,11 +323,12 @@ void terms_for(const SkillCall& c, const RewardModelInfo& info, TermSet* out) {
            "turn_temp", 1.0, "turning about the vertical axis (rad/s)");
     b.upright();
   } else if (s == "wave") {
-    std::string h = c.side == "both" ? "right" : c.side;
-    b.hand_height(h, "shoulders");
-    b.term(h + "_hand_wave_reward", {h + "_hand", "torso"}, {},
-           "torch.relu(0.8 - torch.norm(" + h + "_hand_vel[:, :2] - torso_vel[:, :2], p=2, dim=1))", h + "_hand_wave_temp",
-           0.4, "the " + h + " hand moving side to side");
+    for (const auto& h : hands(c.side)) {
+      b.hand_height(h, "shoulders");
+      b.term(h + "_hand_wave_reward", {h + "_hand", "torso"}, {},
+             "torch.relu(0.8 - torch.norm(" + h + "_hand_vel[:, :2] - torso_vel[:, :2], p=2, dim=1))",
+             h + "_hand_wave_temp", 0.4, "the " + h + " hand moving side to side");
+    }
   } else if (s == "clap") {
     b.term("hands_together_reward", {"left_hand", "right_hand"}, {},
            "torch.norm(left_hand_pos - right_hand_pos, p=2, dim=1)", "hands_together_temp", 0.1, "the hands together");
@@ -428,10 +433,11 @@ void terms_for(const SkillCall& c, const RewardModelInfo& info, TermSet* out) {
            "torch.relu(head_pos[:, 2] - torch.maximum(left_hand_pos[:, 2], right_hand_pos[:, 2]))", "stroke_reach_temp",
            0.15, "one hand reaching above the head at a time");
   } else if (s == "throw") {
-    b.term("throw_speed_reward", {"right_hand"}, {}, "torch.relu(2.0 - right_hand_vel[:, 0])", "throw_speed_temp", 0.5,
-           "the right hand moving forward fast (release)");
-    b.term("throw_height_reward", {"right_hand", "right_upper_arm"}, {},
-           "torch.relu(right_upper_arm_pos[:, 2] - right_hand_pos[:, 2])", "throw_height_temp", 0.1,
+    const std::string h = c.side == "left" ? "left" : "right";  // the throwing hand
+    b.term("throw_speed_reward", {h + "_hand"}, {}, "torch.relu(2.0 - " + h + "_hand_vel[:, 0])", "throw_speed_temp",
+           0.5, "the " + h + " hand moving forward fast (release)");
+    b.term("throw_height_reward", {h + "_hand", h + "_upper_arm"}, {},
+           "torch.relu(" + h + "_upper_arm_pos[:, 2] - " + h + "_hand_pos[:, 2])", "throw_height_temp", 0.1,
            "the throwing hand at or above the shoulder");
   } else {
     out->error = "skill " + s + " has no reward template";

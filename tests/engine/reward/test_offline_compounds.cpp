@@ -15,6 +15,7 @@
 #include "engine/reward/instruction_parser.h"
 #include "engine/reward/normalize.h"
 #include "engine/reward/offline_author.h"
+#include "engine/reward/posture_mode.h"
 #include "engine/reward/reward_program.h"
 #include "engine/reward/state_batches.h"
 
@@ -218,4 +219,18 @@ TEST(OfflineCompounds, SidesBindToTheirOwnSkill) {
   // A side that fits no skill of its clause is reported, not given to another clause.
   auto bad = offline::parse_instruction("stand on one leg and clap with the left foot");
   EXPECT_FALSE(bad.unknown_words.empty());
+}
+
+// The new skills and the body-part family have posture modes (posture_mode.h): the
+// posture layer must not ask for head height while touching the toes.
+TEST(OfflineCompounds, NewSkillsHavePostureModes) {
+  EXPECT_EQ(posture_for_instruction("touch your toes"), PostureMode::Lower);
+  EXPECT_EQ(posture_for_instruction("put your palms on the floor"), PostureMode::Lower);
+  EXPECT_EQ(posture_for_instruction("put your hands on your hips"), PostureMode::Stand);
+  EXPECT_EQ(posture_for_instruction("bring your right knee to your chest"), PostureMode::Stand);
+  EXPECT_EQ(posture_for_instruction("stand still"), PostureMode::Stand);
+  EXPECT_EQ(posture_for_instruction("bend the right knee"), PostureMode::Stand);
+  EXPECT_EQ(posture_for_instruction("lie down on your back"), PostureMode::Down);
+  EXPECT_EQ(posture_for_instruction("raise your arms then squat"), PostureMode::Lower);
+  EXPECT_EQ(posture_for_instruction("wave with the left hand while standing on one leg"), PostureMode::Stand);
 }

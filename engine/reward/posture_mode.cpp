@@ -61,16 +61,15 @@ PostureMode posture_for_skills(const std::vector<std::string>& skills) {
 
 PostureMode posture_for_instruction(const std::string& instruction) {
   const offline::ParsedInstruction p = offline::parse_instruction(instruction);
-  if (!p.skills.empty()) {
-    std::vector<std::string> names;
-    for (const auto& c : p.skills) names.push_back(c.skill);
-    return posture_for_skills(names);
-  }
-  // Open-vocabulary instructions (LLM author): the words that leave standing.
+  std::vector<std::string> names;
+  for (const auto& c : p.skills) names.push_back(c.skill);
+  PostureMode m = posture_for_skills(names);
+  // Fully understood by the offline parse: its skills decide.
+  if (!p.skills.empty() && p.unknown_words.empty()) return m;
+  // Open-vocabulary instructions (the LLM author's): also the words that leave standing.
   std::string low;
   for (char c : instruction) low += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   std::istringstream in(low);
-  PostureMode m = PostureMode::Stand;
   for (std::string w; in >> w;) {
     while (!w.empty() && !std::isalpha(static_cast<unsigned char>(w.back()))) w.pop_back();
     auto starts = [&](const char* stem) { return w.rfind(stem, 0) == 0; };

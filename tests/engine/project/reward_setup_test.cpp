@@ -28,6 +28,9 @@ struct Fixture {
   Fixture() {
     project.file = std::string(GROVE_SOURCE_DIR) + "/projects/quickstart.toml";
     project.task.instruction = "raise both arms above your head";
+    // The component weights act inside R_L; the posture layer (its own tests) would gate
+    // these synthetic poses and add its own message.
+    project.reward.w_posture = 0.0;
     spec = std::make_shared<model::ModelSpec>(model::load_model(std::string(GROVE_SOURCE_DIR) + "/models/humanoid15.xml"));
     const int n = 3, bodies = static_cast<int>(spec->bodies.size());
     batch.resize(n, bodies, 28);
@@ -86,7 +89,7 @@ TEST(RewardSetup, AWeightOnAMissingComponentIsReported) {
   f.project.reward.component_weights = {{"no_such_component", 2.0}};
   Messages log;
   project::RunReward r = project::setup_reward(f.project, *f.spec, "", &log);
-  ASSERT_EQ(log.lines.size(), 1u);
+  ASSERT_EQ(log.lines.size(), 1u) << (log.lines.empty() ? "" : log.lines[0] + " | " + log.lines.back());
   EXPECT_NE(log.lines[0].find("reward.component_weights.no_such_component"), std::string::npos) << log.lines[0];
   EXPECT_NE(log.lines[0].find("it has: "), std::string::npos) << log.lines[0];
   // Nothing else changes.

@@ -2,7 +2,28 @@
 
 #include <sstream>
 
+#include "engine/reward/posture_mode.h"
+
 namespace grove::reward {
+
+namespace {
+// Tip 6: what the posture layer (reward/posture_reward.h) already adds for this instruction.
+std::string posture_guidance(PostureMode m) {
+  if (m == PostureMode::Down)
+    return "6. This instruction ends on the ground, so no balance terms are added for it: write terms for the "
+           "target posture itself (which bodies touch the ground, their heights, the trunk's orientation).";
+  std::string which = m == PostureMode::Stand    ? "head height over the feet, capture-point balance, centre-of-mass "
+                                                   "velocity, joint velocity, an upright trunk and the stance"
+                      : m == PostureMode::Lower  ? "capture-point balance, centre-of-mass velocity, joint velocity and "
+                                                   "the stance (the head may go low)"
+                      : m == PostureMode::Move   ? "head height over the feet, an upright trunk and joint velocity"
+                                                 : "head height and an upright trunk";
+  return std::string("6. The system adds posture and balance terms for this instruction (posture mode ") +
+         to_string(m) + ": " + which +
+         ") and multiplies your reward by a gate that is 0 once the character has fallen, so a skill done while "
+         "falling earns nothing. Do not write balance or upright terms yourself; write the skill.";
+}
+}  // namespace
 
 Prompt build_reward_prompt(const std::string& instruction, const RewardModelInfo& info) {
   Prompt p;
@@ -64,8 +85,9 @@ Prompt build_reward_prompt(const std::string& instruction, const RewardModelInfo
       "specified as `torch.Tensor`.\n"
       "4. Most importantly, the reward code's input variables must contain only the inputs listed above. Under no "
       "circumstance can you introduce new input variables.\n"
-      "5. Prefer a few sparse, well-shaped components; stability and locomotion are already handled by other "
-      "components.";
+      "5. Prefer a few sparse, well-shaped components with temperatures of the scale of the errors they measure "
+      "(a term that is ~0 until the motion is almost done gives the optimiser nothing to climb).\n" +
+      posture_guidance(posture_for_instruction(instruction));
   // 7. The instruction, verbatim.
   std::string task = "Write a reward function for the following task: " + instruction;
 

@@ -55,6 +55,16 @@ TEST(PromptBuilder, SevenPartsAndEveryBodyWithItsIndexForTwoModels) {
   EXPECT_EQ(build_reward_prompt("x", walker()).user.find("15 bodies"), std::string::npos);
 }
 
+// The principles say what the posture layer adds, by the instruction's posture mode.
+TEST(PromptBuilder, ThePrinciplesNameThePostureTermsTheSystemAdds) {
+  const std::string stand = part(build_reward_prompt("raise both arms above your head", humanoid15_info()), "principles");
+  EXPECT_NE(stand.find("posture mode stand"), std::string::npos) << stand;
+  EXPECT_NE(stand.find("Do not write balance"), std::string::npos);
+  const std::string down = part(build_reward_prompt("lie down on your back", humanoid15_info()), "principles");
+  EXPECT_NE(down.find("ends on the ground"), std::string::npos) << down;
+  EXPECT_EQ(down.find("posture mode"), std::string::npos);
+}
+
 TEST(Regeneration, EightStrictDecreasesAndBelowThreshold) {
   std::vector<double> s = {0.5, 0.4, 0.3, 0.25, 0.2, 0.15, 0.12, 0.1, 0.09};  // 8 decreases, last 0.09
   EXPECT_EQ(regeneration_points(s), std::vector<size_t>{8});

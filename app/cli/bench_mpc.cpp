@@ -1,6 +1,8 @@
 // grove bench mpc: predictive-sampling MPC on the quickstart task (humanoid15,
-// "raise both arms above your head", offline author), with 1 rollout thread
-// (deterministic mode) and with 2 (parallel mode), printed as JSON.
+// "raise both arms above your head", offline author, the posture layer and the
+// exploration focus exactly as grove run sets them up, assist off), with 1 rollout
+// thread (deterministic mode) and with 2 (parallel mode), printed as JSON with each
+// run's no-fall outcome (lowest head height over standing).
 #include "app/cli/bench_mpc.h"
 
 #include <CLI/CLI.hpp>
@@ -18,8 +20,10 @@
 #include "app/cli/commands.h"
 #include "engine/model/model_loader.h"
 #include "engine/plan/preview.h"
-#include "engine/reward/offline_author.h"
-#include "engine/reward/reward_program.h"
+#include "engine/project/project_error.h"
+#include "engine/project/reward_setup.h"
+#include "engine/reward/combined_reward.h"
+#include "engine/reward/program_bodies.h"
 
 namespace grove::cli {
 
@@ -44,7 +48,8 @@ nlohmann::json planner_json(const plan::PlannerConfig& c) {
   return {{"rollouts", c.rollouts},   {"horizon", c.horizon},         {"knots", c.knots},
           {"interpolation", c.interpolation}, {"noise", c.noise}, {"temperature", c.temperature},
           {"discount", c.discount},   {"threads", c.effective_threads()}, {"deterministic", c.deterministic},
-          {"seed", c.seed}};
+          {"seed", c.seed}, {"background_noise", c.background_noise}, {"home_relax", c.home_relax},
+          {"home_candidate", c.home_candidate}, {"elites", c.elites}, {"iterations", c.iterations}};
 }
 
 // Height of the head's top above the head body's origin (upright), from its geoms.
@@ -69,11 +74,13 @@ double head_top_offset(const model::ModelSpec& spec, int head) {
 }
 
 // One MPC run of `seconds` simulated time.
-nlohmann::json run_once(std::shared_ptr<const model::ModelSpec> spec, const std::string& source,
-                        const reward::RewardModelInfo& info, plan::PreviewConfig config, double seconds) {
-  // A fresh program per run: RewardProgram is one evaluate() at a time.
-  std::shared_ptr<env::BatchReward> program = reward::RewardProgram::create(source, info);
-  plan::Preview preview(spec, config, program);
+nlohmann::json run_once(std::shared_ptr<const model::ModelSpec> spec, const project::Project& project,
+                        plan::PreviewConfig config, double seconds) {
+  // A fresh reward per run (RewardProgram is one evaluate() at a time), set up as grove run does.
+  const project::RunReward reward = project::setup_reward(project, *spec, "", nullptr);
+  plan::Preview preview(spec, config, reward.combined);
+  const reward::BodiesRead read = reward::bodies_read(reward.source, static_cast<int>(spec->bodies.size()));
+  preview.set_exploration_focus(read.bodies, read.all);
   const int head = spec->body_index("head");
   const int lh = spec->body_index("left_hand");
   const int rh = spec->body_index("right_hand");
@@ -81,12 +88,15 @@ nlohmann::json run_once(std::shared_ptr<const model::ModelSpec> spec, const std:
 
   double first_above = -1.0, above_seconds = 0.0, best_margin = -1e9;
   double first_above_origin = -1.0, above_origin_seconds = 0.0;  // lenient: above the head body's origin
+  const double head0 = head >= 0 ? preview.world().body_states()[static_cast<size_t>(head) * 13 + 2] : 0.0;
+  double lowest_head = head0;
   const double dt = 1.0 / config.control_hz;
   const auto wall0 = std::chrono::steady_clock::now();
   const double cpu0 = cpu_seconds();
   const bool ok = preview.run_for(seconds, [&](const plan::PreviewFrame& f) {
     if (head >= 0 && lh >= 0 && rh >= 0) {
       auto z = [&](int b) { return f.body_states[static_cast<size_t>(b) * 13 + 2]; };
+      lowest_head = std::min<double>(lowest_head, z(head));
       const double margin = std::min(z(lh), z(rh)) - (z(head) + top);
       if (margin + top > 0.0) {
         above_origin_seconds += dt;
@@ -134,6 +144,9 @@ nlohmann::json run_once(std::shared_ptr<const model::ModelSpec> spec, const std:
       {"both_hands_above_head_origin_seconds", above_origin_seconds},
       {"head_top_above_head_origin_m", top},
       {"assist_magnitude_last", f.assist_magnitude},
+      // The no-fall outcome: the head stayed at >= 90% of its standing height throughout.
+      {"lowest_head_fraction", head0 > 0 ? lowest_head / head0 : 0.0},
+      {"stood", head0 > 0 && lowest_head >= 0.9 * head0},
   };
   if (!f.error.empty()) out["error"] = f.error;
   return out;
@@ -154,23 +167,28 @@ nlohmann::json bench_mpc(const std::string& model_path, double seconds, const pl
   } catch (const std::exception& e) {
     throw CliError(kBadInput, e.what());
   }
-  const reward::RewardModelInfo info = reward::reward_model_info(*spec);
-  reward::OfflineAuthor author;
-  const reward::AuthorResult authored = author.author(kInstruction, info);
-  if (!authored.ok) throw CliError(kFailure, "offline author: " + authored.message);
-
+  // The quickstart's task and reward settings on this model (the posture layer included).
+  project::Project project;
+  project.file = std::string(GROVE_SOURCE_DIR) + "/projects/quickstart.toml";
+  project.task.name = "skill";
+  project.task.instruction = kInstruction;
   nlohmann::json runs = nlohmann::json::array();
-  for (int threads : {1, 2}) {
-    plan::PreviewConfig c = base;
-    c.planner.threads = threads;
-    c.planner.deterministic = threads == 1;
-    runs.push_back(run_once(spec, authored.source, info, c, seconds));
+  try {
+    for (int threads : {1, 2}) {
+      plan::PreviewConfig c = base;
+      c.planner.threads = threads;
+      c.planner.deterministic = threads == 1;
+      runs.push_back(run_once(spec, project, c, seconds));
+    }
+  } catch (const project::ProjectError& e) {
+    throw CliError(kFailure, e.what());
   }
   nlohmann::json out = {
       {"bench", "mpc"},
       {"model", model_path},
       {"instruction", kInstruction},
-      {"author", authored.author},
+      {"author", "offline"},
+      {"posture_layer", true},
       {"control_hz", base.control_hz},
       {"physics_hz", base.physics_hz},
       {"planner", planner_json(base.planner)},
@@ -188,7 +206,8 @@ nlohmann::json bench_mpc(const std::string& model_path, double seconds, const pl
 
 void add_bench_mpc(CLI::App& bench) {
   CLI::App* cmd = bench.add_subcommand(
-      "mpc", "Predictive-sampling MPC on the quickstart task: rollouts/s and real-time factor, 1 and 2 threads");
+      "mpc", "Predictive-sampling MPC on the quickstart task (posture layer, assist off): rollouts/s, real-time "
+             "factor and whether the humanoid stood (head >= 90% of standing), 1 and 2 threads");
   auto model = std::make_shared<std::string>(std::string(GROVE_SOURCE_DIR) + "/models/humanoid15.xml");
   auto seconds = std::make_shared<double>(10.0);
   auto config = std::make_shared<plan::PreviewConfig>();
@@ -199,6 +218,10 @@ void add_bench_mpc(CLI::App& bench) {
   cmd->add_option("--knots", config->planner.knots, "spline knots")->capture_default_str();
   cmd->add_option("--noise", config->planner.noise, "knot noise (fraction of half-range)")->capture_default_str();
   cmd->add_option("--seed", config->planner.seed, "noise seed")->capture_default_str();
+  cmd->add_option("--background-noise", config->planner.background_noise,
+                  "noise multiplier of the joints the reward does not need")->capture_default_str();
+  cmd->add_option("--iterations", config->planner.iterations, "planning iterations per control step")
+      ->capture_default_str();
   cmd->add_option("--interpolation", config->planner.interpolation, "zero | linear | cubic")->capture_default_str();
   cmd->callback([model, seconds, config] {
     try {

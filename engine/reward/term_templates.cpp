@@ -112,7 +112,7 @@ class Builder {
           "spine_len = torch.norm(spine, p=2, dim=1) + 1e-6",
           "spine_tilt = torch.acos(torch.clamp(spine[:, 2] / spine_len, -1.0, 1.0))",
           std::string("spine_direction = ") + axis + " / spine_len"},
-         "torch.abs(spine_tilt - target_bend_angle) + torch.relu(0.2 - spine_direction)", "bend_temp", 0.25,
+         "torch.abs(spine_tilt - target_bend_angle) + torch.relu(0.2 - spine_direction)", "bend_temp", 0.6,
          "the spine tilted " + dir + " by the target angle");
     standing_height();
     term("straight_legs_reward", {"pelvis"}, {}, "torch.abs(pelvis_pos[:, 2] - standing_pelvis_height)",

@@ -1,6 +1,8 @@
 // grove bench reward: per-step cost of a typical reward program (the offline author's
 // "bow at a right angle", and a seed 000 LLM-style program) for N = 64, 1024, 4096 envs,
-// against the physics cost of one step (World::step of the same model, times N).
+// in process and in the sandbox child (how untrusted programs run: batch to shared
+// memory, one round trip, results back), against the physics cost of one step
+// (World::step of the same model, times N).
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -38,7 +40,7 @@ def compute_llm_reward(self):
     return llm_rewards
 )";
 
-double time_program(reward::RewardProgram& p, const env::StepBatch& b, int reps) {
+double time_program(env::BatchReward& p, const env::StepBatch& b, int reps) {
   p.evaluate(b);  // warm-up (TorchScript profiles the first runs)
   p.evaluate(b);
   auto t0 = Clock::now();
@@ -50,7 +52,8 @@ double time_program(reward::RewardProgram& p, const env::StepBatch& b, int reps)
 void add_bench_reward(CLI::App& bench) {
   auto model = std::make_shared<std::string>("humanoid15");
   auto reps = std::make_shared<int>(20);
-  CLI::App* c = bench.add_subcommand("reward", "Per-step reward program cost for N = 64, 1024, 4096 vs physics");
+  CLI::App* c = bench.add_subcommand(
+      "reward", "Per-step reward program cost for N = 64, 1024, 4096: in process, in the sandbox, vs physics");
   c->add_option("--model", *model, "model name under models/ or a file");
   c->add_option("--reps", *reps, "timed evaluations per size");
   c->callback([model, reps] {
@@ -67,8 +70,15 @@ void add_bench_reward(CLI::App& bench) {
     auto authored = author.author("bow at a right angle", info);
     if (!authored.ok) throw CliError(kFailure, authored.message);
     auto offline = reward::RewardProgram::create(authored.source, info);
-    std::unique_ptr<reward::RewardProgram> llm;
+    std::unique_ptr<reward::RewardProgram> llm, offline_sb, llm_sb;
     if (info.body_index("left_hand") >= 0) llm = reward::RewardProgram::create(kLlmStyle, info);
+    // The same programs as untrusted code: every call in the sandbox child.
+    try {
+      offline_sb = reward::RewardProgram::create_sandboxed(authored.source, info);
+      if (llm) llm_sb = reward::RewardProgram::create_sandboxed(kLlmStyle, info);
+    } catch (const reward::ProgramError& e) {
+      throw CliError(kFailure, std::string("the reward sandbox failed (") + e.stage + "): " + e.what());
+    }
     // Physics: one World step of this model (the cost per env per step).
     double physics = -1.0;
     if (spec) {
@@ -87,13 +97,23 @@ void add_bench_reward(CLI::App& bench) {
     j["benchmark"] = "reward";
     j["model"] = info.name;
     j["physics_seconds_per_env_step"] = physics;
+    j["sandbox_isolation"] = offline_sb->isolation_summary();
     for (int n : {64, 1024, 4096}) {
       auto b = reward::dry_batch(info, n, 1);
       nlohmann::json row;
       row["n"] = n;
       double t_off = time_program(*offline, b, *reps);
       row["offline_bow_seconds_per_step"] = t_off;
-      if (llm) row["llm_style_seconds_per_step"] = time_program(*llm, b, *reps);
+      const double t_off_sb = time_program(*offline_sb, b, *reps);
+      row["offline_bow_sandboxed_seconds_per_step"] = t_off_sb;
+      row["offline_bow_sandbox_overhead_seconds_per_step"] = t_off_sb - t_off;
+      if (llm) {
+        const double t_llm = time_program(*llm, b, *reps);
+        const double t_llm_sb = time_program(*llm_sb, b, *reps);
+        row["llm_style_seconds_per_step"] = t_llm;
+        row["llm_style_sandboxed_seconds_per_step"] = t_llm_sb;
+        row["llm_style_sandboxed_over_in_process"] = t_llm > 0 ? t_llm_sb / t_llm : 0.0;
+      }
       if (physics > 0) {
         row["physics_seconds_per_step"] = physics * n;
         row["reward_over_physics"] = t_off / (physics * n);

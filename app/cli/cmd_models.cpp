@@ -23,6 +23,7 @@ using namespace grove::reward::score;
 struct InstallArgs {
   std::string name, from, sha256;
   double timeout = 60;
+  double deadline = 3600;
 };
 
 struct TrainArgs {
@@ -47,6 +48,7 @@ void do_install(const InstallArgs& a) {
   InstallOptions o;
   o.sha256 = a.sha256;
   o.timeout_s = a.timeout;
+  o.deadline_s = a.deadline;
   int64_t last = -1;
   o.progress = [&](int64_t done, int64_t total) {
     if (total > 0 && done * 100 / total != last) {
@@ -138,7 +140,9 @@ void add_models_command(CLI::App& app) {
   install->add_option("name", ia->name, "store name (clip-vit-b32, clip-bpe-vocab, pose2clip, ...)")->required();
   install->add_option("--from", ia->from, "local file or http(s) URL");
   install->add_option("--sha256", ia->sha256, "expected SHA-256 (required for models the store does not know)");
-  install->add_option("--timeout", ia->timeout, "network timeout in seconds");
+  install->add_option("--timeout", ia->timeout,
+                      "seconds per network read; after it, a download slower than 1 KiB/s is cut as stalled");
+  install->add_option("--deadline", ia->deadline, "seconds for the whole download (default 3600)");
   install->callback([ia] { do_install(*ia); });
 
   models->add_subcommand("list", "List installed and known models")->callback(do_list);

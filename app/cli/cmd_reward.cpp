@@ -1,8 +1,10 @@
 // grove reward: author, check and evaluate reward programs.
 //   grove reward author "INSTRUCTION" [--author offline|llm] [--model M] [--llm-base-url URL]
-//                       [--llm-model NAME] [--llm-api-key-env VAR] [--out FILE] ...
+//                       [--llm-model NAME] [--llm-api-key-env VAR] [--out FILE] [--no-cache] ...
 //   grove reward check FILE [--model M]
 //   grove reward eval FILE --states states.csv [--model M]
+//   grove reward cache clear (--run-dir DIR | --cache-dir DIR)
+// Programs read from files are untrusted: checked and evaluated in the sandbox child.
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -13,6 +15,7 @@
 
 #include "app/cli/commands.h"
 #include "engine/model/model_loader.h"
+#include "engine/reward/http_chat_client.h"
 #include "engine/reward/llm_author.h"
 #include "engine/reward/offline_author.h"
 #include "engine/reward/reward_program.h"
@@ -52,6 +55,7 @@ std::string read_file(const std::string& path) {
 
 struct AuthorOpts {
   std::string instruction, author = "offline", model, out, run_dir, cache_dir;
+  bool no_cache = false;
   reward::LlmConfig llm;
 };
 
@@ -63,6 +67,7 @@ void run_author(const AuthorOpts& o) {
     reward::LlmConfig c = o.llm;
     c.run_dir = o.run_dir;
     c.cache_dir = o.cache_dir.empty() && !o.run_dir.empty() ? o.run_dir + "/llm_cache" : o.cache_dir;
+    if (o.no_cache) c.cache_dir.clear();
     a = std::make_unique<reward::LlmAuthor>(c);
   } else {
     throw CliError(kUsage, "--author must be offline or llm");
@@ -85,8 +90,12 @@ void run_author(const AuthorOpts& o) {
 
 void run_check(const std::string& file, const std::string& model) {
   auto info = load_reward_model(model);
-  auto v = reward::validate_program(read_file(file), info);
+  reward::RewardSandbox box;
+  auto v = box.validate(read_file(file), info);
   std::cout << v.report();
+  // Which isolation layers the child applied (when it was started: oversized sources are refused before).
+  if (box.isolation().rlimits || !box.isolation().notes.empty())
+    std::cerr << "sandbox: " << box.isolation().summary() << "\n";
   if (!v.ok) throw CliError(kFailure, file + ": " + v.stage + " error" +
                                           (v.line ? " at line " + std::to_string(v.line) : std::string()));
 }
@@ -113,8 +122,15 @@ void run_eval(const std::string& file, const std::string& states, const std::str
   // Untrusted code: validate on these very states in the sandbox first.
   auto v = reward::validate_program(src, info, &b);
   if (!v.ok) throw CliError(kFailure, v.report());
-  auto prog = reward::RewardProgram::create(src, info);
-  auto terms = prog->evaluate(b);
+  // Evaluated in the sandbox child as well: only the numbers come back.
+  env::RewardTerms terms;
+  try {
+    auto prog = reward::RewardProgram::create_sandboxed(src, info);
+    terms = prog->evaluate(b);
+  } catch (const reward::ProgramError& e) {
+    throw CliError(kFailure, file + ": " + e.stage + " error" + (e.line ? " at line " + std::to_string(e.line) : "") +
+                                 ": " + e.what());
+  }
   nlohmann::json j;
   j["frames"] = t.frames();
   double s = 0;
@@ -148,9 +164,12 @@ void add_reward_command(CLI::App& app) {
   au->add_option("--llm-temperature", o->llm.temperature, "sampling temperature");
   au->add_option("--llm-samples", o->llm.samples, "replies per round");
   au->add_option("--llm-rounds", o->llm.max_rounds, "feedback rounds (K)");
-  au->add_option("--llm-timeout", o->llm.timeout_s, "seconds per request");
+  au->add_option("--llm-timeout", o->llm.timeout_s,
+                 "seconds per request, in total (connect, send and the whole reply), not only per read");
   au->add_option("--run-dir", o->run_dir, "where the LLM transcript (and cache) go");
-  au->add_option("--cache-dir", o->cache_dir, "LLM reply cache (default RUN_DIR/llm_cache)");
+  au->add_option("--cache-dir", o->cache_dir,
+                 "LLM reply cache (default RUN_DIR/llm_cache); holds only replies whose code validated");
+  au->add_flag("--no-cache", o->no_cache, "neither read nor write the LLM reply cache");
   au->callback([o] { run_author(*o); });
 
   auto file = std::make_shared<std::string>();
@@ -166,6 +185,22 @@ void add_reward_command(CLI::App& app) {
   ev->add_option("--states", *states, "states CSV (engine/sim/state_csv.h)")->required();
   ev->add_option("--model", *model, "model file or name (default humanoid15)");
   ev->callback([file, states, model] { run_eval(*file, *states, *model); });
+
+  auto cache_dir = std::make_shared<std::string>();
+  auto cache_run = std::make_shared<std::string>();
+  CLI::App* ca = r->add_subcommand("cache", "Manage the LLM reply cache");
+  ca->require_subcommand(1);
+  CLI::App* cl = ca->add_subcommand("clear", "Delete every cached LLM reply in a cache folder");
+  cl->add_option("--cache-dir", *cache_dir, "the cache folder (as given to reward author --cache-dir)");
+  cl->add_option("--run-dir", *cache_run, "clears DIR/llm_cache (reward author --run-dir DIR) and DIR/.llm_cache "
+                                           "(a project's output folder, where grove run keeps it)");
+  cl->callback([cache_dir, cache_run] {
+    if (cache_dir->empty() && cache_run->empty()) throw CliError(kUsage, "give --cache-dir or --run-dir");
+    int n = 0;
+    if (!cache_dir->empty()) n += reward::cache_clear(*cache_dir);
+    if (!cache_run->empty()) n += reward::cache_clear(*cache_run + "/llm_cache") + reward::cache_clear(*cache_run + "/.llm_cache");
+    std::cout << "removed " << n << " cached repl" << (n == 1 ? "y" : "ies") << "\n";
+  });
 }
 
 }  // namespace grove::cli

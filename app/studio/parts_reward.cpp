@@ -144,6 +144,9 @@ void Parts::set_program(const std::string& source, const std::string& provenance
                              "): " + v.error);
   }
   source_ = source;
+  // Only the built-in author's programs run in this process (authored above with the
+  // provenance "offline: ..."); edits and files run in a sandbox child.
+  source_author_ = provenance.rfind("offline: ", 0) == 0 ? "offline" : "untrusted";
   components_ = v.components;
   // New components start at weight 1; known ones keep the user's weight.
   std::map<std::string, double> kept;
@@ -216,7 +219,7 @@ void Parts::apply_weights() {
 
 Parts::RewardStack Parts::make_reward() const {
   RewardStack s;
-  std::shared_ptr<env::BatchReward> program(reward::RewardProgram::create(source_, info_).release());
+  std::shared_ptr<env::BatchReward> program(reward::RewardProgram::create_for(source_author_, source_, info_).release());
   s.weighted = std::make_shared<env::WeightedReward>(program, weight_of_);
   reward::RewardWeights w;
   w.language = project_.reward.w_language;

@@ -100,7 +100,7 @@ void Parts::train_start(const project::Project& p, int iterations, StudioState& 
   trainer_->set_reward_swap_hook([rewards, info](const std::string& source) -> std::string {
     try {
       for (auto& r : rewards)
-        r->swap_program(std::shared_ptr<env::BatchReward>(reward::RewardProgram::create(source, info).release()));
+        r->swap_program(std::shared_ptr<env::BatchReward>(reward::RewardProgram::create_sandboxed(source, info).release()));
     } catch (const std::exception& e) {
       return e.what();
     }

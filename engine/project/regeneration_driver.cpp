@@ -34,14 +34,14 @@ std::string RegenerationDriver::after_iteration() {
 std::string RegenerationDriver::install(const std::string& source) {
   std::lock_guard<std::mutex> l(mu_);
   if (!has_pending_ || pending_.source != source) {
-    // A swap not prepared here (e.g. from the studio's editor): compile it now.
+    // A swap not prepared here (e.g. from the studio's editor): untrusted, into a sandbox.
     try {
       RunReward r = *reward_;
       r.source = source;
       r.version = reward_->version + 1;
       r.provenance = "swapped in during training";
       r.program = std::shared_ptr<reward::RewardProgram>(
-          reward::RewardProgram::create(source, reward::reward_model_info(spec_)));
+          reward::RewardProgram::create_sandboxed(source, reward::reward_model_info(spec_)));
       pending_ = r;
       if (!run_dir_.empty()) save_reward_version(pending_, run_dir_);
     } catch (const std::exception& e) {

@@ -97,7 +97,9 @@ RunReward setup_reward(const Project& project, const model::ModelSpec& spec, con
     out.author = r.author;
     out.provenance = r.provenance;
   }
-  std::unique_ptr<reward::RewardProgram> program = reward::RewardProgram::create(out.source, info);
+  // Only the built-in author's programs run in this process; every other one (LLM, file)
+  // lives in a sandbox child for every call (reward_program.h).
+  std::unique_ptr<reward::RewardProgram> program = reward::RewardProgram::create_for(out.author, out.source, info);
   std::istringstream rewrites(program->normalization().rewrites_text());
   for (std::string line; std::getline(rewrites, line);)
     if (!line.empty()) out.rewrites.push_back(line);
@@ -150,7 +152,7 @@ RunReward regenerate_reward(const Project& project, const model::ModelSpec& spec
     out.provenance = "regenerated (seed 000 C.1: vision score fell 8 times in a row below 0.1): " + r.provenance;
     if (r.source == old.source) out.provenance += " [identical to the previous version: this author is deterministic]";
   }
-  out.program = std::shared_ptr<reward::RewardProgram>(reward::RewardProgram::create(out.source, info));
+  out.program = std::shared_ptr<reward::RewardProgram>(reward::RewardProgram::create_for(out.author, out.source, info));
   out.rewrites.clear();
   std::istringstream rewrites(out.program->normalization().rewrites_text());
   for (std::string line; std::getline(rewrites, line);)

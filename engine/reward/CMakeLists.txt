@@ -3,9 +3,10 @@
 # The sandbox main is built only into grove-reward-sandbox; the core sources only into
 # grove_reward_core (sandbox/CMakeLists.txt), which grove_reward links.
 set(GROVE_REWARD_CORE reward_program.cpp normalize.cpp python_text.cpp reward_inputs.cpp validate_program.cpp
-  sandbox_protocol.cpp state_batches.cpp subprocess.cpp)
+  sandbox_protocol.cpp state_batches.cpp subprocess.cpp source_limits.cpp op_allowlist.cpp sandbox_session.cpp)
 list(TRANSFORM GROVE_REWARD_CORE PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/sandbox/main.cpp ${GROVE_REWARD_CORE}
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/sandbox/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/sandbox/isolation.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/sandbox/probe.cpp ${GROVE_REWARD_CORE}
   PROPERTIES HEADER_FILE_ONLY ON)
 # score/ (helper "score") needs OpenCV (image preprocessing) and zlib as well.
 # env/step_batch.h is used header-only, so grove::env (and sim, ODE) is not linked.

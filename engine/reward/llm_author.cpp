@@ -69,11 +69,10 @@ class Transcript {
   void write(json j) {
     if (!f_) return;
     j["time"] = static_cast<double>(std::time(nullptr));
-    std::string s = j.dump(-1, ' ', false, json::error_handler_t::replace);
-    if (key_.size() >= 4) {
-      size_t p;
-      while ((p = s.find(key_)) != std::string::npos) s.replace(p, key_.size(), "[REDACTED]");
-    }
+    // Replies are redacted on receipt; this catches the key in anything else (and in
+    // its JSON-escaped form), whatever its length.
+    std::string s = redact_key(j.dump(-1, ' ', false, json::error_handler_t::replace), key_);
+    if (!key_.empty()) s = redact_key(std::move(s), json(key_).dump().substr(1, json(key_).dump().size() - 2));
     f_ << s << "\n";
     f_.flush();
   }
@@ -133,6 +132,10 @@ AuthorResult LlmAuthor::author(const std::string& instruction, const RewardModel
         continue;
       }
       ValidationResult v = sandbox_->validate(code, info);
+      // The cache keeps only replies whose code validated; a cached one that no longer
+      // does (stricter rules, a tampered entry) is removed.
+      if (v.ok && !reply.from_cache) cache_store(cfg_, messages, (round - 1) * 1000 + s, reply.content);
+      if (!v.ok && reply.from_cache) cache_drop(cfg_, messages, (round - 1) * 1000 + s);
       tr.write({{"event", "validation"}, {"round", round}, {"sample", s}, {"ok", v.ok}, {"stage", v.stage},
                 {"error", v.error}, {"line", v.line}, {"rewrites", v.normalization.rewrites_text()},
                 {"components", v.components}, {"spread_score", v.spread_score}});

@@ -10,7 +10,12 @@
 // Transcript: <run_dir>/llm_transcript.jsonl, one JSON object per event (prompt,
 // request, response, retry, error, extraction, validation, choice). The API key is read
 // from the environment variable LlmConfig::api_key_env at request time and never
-// written anywhere (every logged string is redacted as well).
+// written anywhere: replies are redacted on receipt (http_chat_client.h), whatever the
+// key's length, and every logged string again.
+//
+// Cache: a reply is stored (cache_store) only after its code validated in the sandbox,
+// and a cached reply is validated again before use (and dropped when it fails), so a
+// reply that was refused — hostile, crashing, looping — is never replayed.
 #pragma once
 
 #include "engine/reward/llm_config.h"

@@ -1,5 +1,6 @@
 #include "engine/reward/normalize.h"
 #include "engine/reward/python_text.h"
+#include "engine/reward/source_limits.h"
 
 #include <algorithm>
 #include <cctype>
@@ -12,6 +13,12 @@ namespace grove::reward {
 namespace {
 
 using namespace python_text;
+
+// Continuation lines a `def` header or a body-name list may span. Together with the
+// source limits (source_limits.h) they bound the re-scans below: no input makes the
+// normaliser quadratic in the number of lines.
+constexpr size_t kMaxHeaderLines = 40;
+constexpr size_t kMaxListLines = 200;
 
 bool is_input(const std::string& n) {
   for (const char* k : kRewardInputs)
@@ -114,7 +121,12 @@ bool Normalizer::run(const std::string& src_in) {
         // Swallow the list up to its closing bracket.
         std::string acc = t;
         size_t j = i;
-        while (!balanced(acc) && j + 1 < lines_.size()) acc += "\n" + lines_[++j].text;
+        while (!balanced(acc) && j + 1 < lines_.size()) {
+          if (j - i >= kMaxListLines)
+            return fail(l.orig, "the list `" + name + "` does not close within " + std::to_string(kMaxListLines) +
+                                    " lines");
+          acc += "\n" + lines_[++j].text;
+        }
         record(l.orig, "body-name-list", name + " = [...] (" + std::to_string(j - i + 1) + " lines)",
                "removed; indices come from the loaded model");
         i = j;
@@ -129,7 +141,11 @@ bool Normalizer::run(const std::string& src_in) {
       std::string code, comment;
       split_comment(l.text, &code, &comment);
       acc = code;
+      const size_t def_line = i;
       while (!balanced(acc) && i + 1 < lines_.size()) {
+        if (i - def_line >= kMaxHeaderLines)
+          return fail(l.orig, "the `def` header does not close within " + std::to_string(kMaxHeaderLines) +
+                                  " lines (an unbalanced bracket?)");
         kept.push_back(lines_[++i]);
         split_comment(lines_[i].text, &code, &comment);
         acc += " " + code;
@@ -374,7 +390,7 @@ bool Normalizer::fix_header(size_t d) {
   std::string hdr;
   size_t j = d;
   size_t colon = std::string::npos;
-  for (; j < lines_.size(); ++j) {
+  for (; j < lines_.size() && j - d < kMaxHeaderLines; ++j) {
     std::string code, comment;
     split_comment(lines_[j].text, &code, &comment);
     hdr += (j == d ? "" : " ") + code;
@@ -473,6 +489,13 @@ void Normalizer::fix_returns(size_t begin, size_t end) {
 
 NormalizeResult normalize_reward_source(const std::string& source, const RewardModelInfo& info) {
   NormalizeResult r;
+  // Bounded input first: everything below scans lines with regexes and re-scans headers.
+  SourceCheck limits = check_source_limits(source);
+  if (!limits.ok) {
+    r.error = limits.error;
+    r.error_line = limits.line;
+    return r;
+  }
   Normalizer n(info, &r);
   if (!n.run(source)) {
     r.ok = false;

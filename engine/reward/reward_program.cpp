@@ -6,6 +6,8 @@
 
 #include <sstream>
 
+#include "engine/reward/op_allowlist.h"
+
 namespace grove::reward {
 
 struct RewardProgram::Impl {
@@ -14,6 +16,7 @@ struct RewardProgram::Impl {
   std::shared_ptr<torch::jit::CompilationUnit> cu;
   torch::jit::Function* fn = nullptr;
   std::vector<std::string> names;
+  std::unique_ptr<SandboxSession> remote;  // set for sandboxed programs: nothing is compiled here
 };
 
 RewardProgram::RewardProgram() : impl_(std::make_unique<Impl>()) {}
@@ -44,7 +47,37 @@ std::unique_ptr<RewardProgram> RewardProgram::create(const std::string& source, 
   return from_normalized(source, std::move(n));
 }
 
-std::unique_ptr<RewardProgram> RewardProgram::from_normalized(const std::string& original, NormalizeResult n) {
+std::unique_ptr<RewardProgram> RewardProgram::create_sandboxed(const std::string& source, const RewardModelInfo& info,
+                                                               const SandboxLimits& limits) {
+  std::unique_ptr<RewardProgram> p(new RewardProgram());
+  p->impl_->original = source;
+  p->impl_->remote = std::make_unique<SandboxSession>(limits);
+  p->impl_->norm = p->impl_->remote->load(source, info);
+  return p;
+}
+
+std::unique_ptr<RewardProgram> RewardProgram::create_for(const std::string& author, const std::string& source,
+                                                         const RewardModelInfo& info) {
+  if (author == "offline") return create(source, info);
+  return create_sandboxed(source, info);
+}
+
+BatchView BatchView::of(const env::StepBatch& b) {
+  BatchView v;
+  v.n = b.n;
+  v.bodies = b.bodies;
+  v.dofs = b.dofs;
+  v.body_states = b.body_states.data();
+  const size_t N = static_cast<size_t>(std::max(0, b.n));
+  if (b.dof_pos.size() == N * b.dofs) v.dof_pos = b.dof_pos.data();
+  if (b.dof_vel.size() == N * b.dofs) v.dof_vel = b.dof_vel.data();
+  if (b.contacts.size() == N * b.bodies) v.contacts = b.contacts.data();
+  if (b.progress.size() == N) v.progress = b.progress.data();
+  return v;
+}
+
+std::unique_ptr<RewardProgram> RewardProgram::from_normalized(const std::string& original, NormalizeResult n,
+                                                              bool check_ops) {
   std::unique_ptr<RewardProgram> p(new RewardProgram());
   p->impl_->original = original;
   p->impl_->norm = std::move(n);
@@ -56,31 +89,53 @@ std::unique_ptr<RewardProgram> RewardProgram::from_normalized(const std::string&
     std::string msg = clean_error(e.what());
     throw ProgramError("compile", im.norm.map_error(msg), im.norm.first_error_line(msg));
   }
+  if (check_ops) {
+    OpViolation v = find_disallowed_op(*im.cu);
+    if (v.found) {
+      const int orig = v.line >= 1 && v.line <= static_cast<int>(im.norm.line_map.size()) ? im.norm.line_map[v.line - 1]
+                                                                                            : 0;
+      throw ProgramError("ops",
+                         (orig > 0 ? "line " + std::to_string(orig) + ": " : std::string()) + "`" + v.op +
+                             "` is not allowed: " + v.why,
+                         orig);
+    }
+  }
   return p;
 }
 
+bool RewardProgram::sandboxed() const { return impl_->remote != nullptr; }
+std::string RewardProgram::isolation_summary() const {
+  return impl_->remote ? impl_->remote->isolation().summary() : std::string();
+}
+
 env::RewardTerms RewardProgram::evaluate(const env::StepBatch& b) {
-  auto& im = *impl_;
-  const int64_t N = b.n, B = b.bodies, D = b.dofs;
+  if (impl_->remote) {
+    env::RewardTerms t = impl_->remote->evaluate(b);
+    impl_->names = t.names;
+    return t;
+  }
+  const int64_t N = b.n, B = b.bodies;
   if (static_cast<int64_t>(b.body_states.size()) != N * B * 13)
     throw ProgramError("check", "StepBatch body_states has " + std::to_string(b.body_states.size()) +
                                     " floats, expected n*bodies*13 = " + std::to_string(N * B * 13));
+  return evaluate(BatchView::of(b));
+}
+
+env::RewardTerms RewardProgram::evaluate(const BatchView& b) {
+  auto& im = *impl_;
+  if (im.remote) throw ProgramError("check", "a sandboxed program is evaluated through its StepBatch");
+  const int64_t N = b.n, B = b.bodies, D = b.dofs;
   torch::NoGradGuard no_grad;
   auto f32 = torch::TensorOptions().dtype(torch::kFloat32);
   // from_blob does not copy; the batch outlives the call. const_cast: inputs are read-only by contract.
-  auto bs = torch::from_blob(const_cast<float*>(b.body_states.data()), {N, B, 13}, f32);
-  auto dof_pos = static_cast<int64_t>(b.dof_pos.size()) == N * D
-                     ? torch::from_blob(const_cast<float*>(b.dof_pos.data()), {N, D}, f32)
-                     : torch::zeros({N, D}, f32);
-  auto dof_vel = static_cast<int64_t>(b.dof_vel.size()) == N * D
-                     ? torch::from_blob(const_cast<float*>(b.dof_vel.data()), {N, D}, f32)
-                     : torch::zeros({N, D}, f32);
-  auto contacts = static_cast<int64_t>(b.contacts.size()) == N * B
-                      ? torch::from_blob(const_cast<float*>(b.contacts.data()), {N, B}, f32)
-                      : torch::zeros({N, B}, f32);
-  auto progress = static_cast<int64_t>(b.progress.size()) == N
-                      ? torch::from_blob(const_cast<float*>(b.progress.data()), {N}, f32)
-                      : torch::zeros({N}, f32);
+  auto blob = [&](const float* p, at::IntArrayRef shape) {
+    return p ? torch::from_blob(const_cast<float*>(p), shape, f32) : torch::zeros(shape, f32);
+  };
+  auto bs = blob(b.body_states, {N, B, 13});
+  auto dof_pos = blob(b.dof_pos, {N, D});
+  auto dof_vel = blob(b.dof_vel, {N, D});
+  auto contacts = blob(b.contacts, {N, B});
+  auto progress = blob(b.progress, {N});
   std::vector<c10::IValue> args{bs.narrow(2, 0, 3), bs.narrow(2, 3, 4), bs.narrow(2, 7, 3), bs.narrow(2, 10, 3),
                                 dof_pos, dof_vel, contacts, progress};
   c10::IValue out;

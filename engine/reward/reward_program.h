@@ -1,10 +1,16 @@
 // RewardProgram: a TorchScript reward compiled at run time (torch::jit::compile) and
 // called once per step on the whole batch. Torch-free header (pimpl).
 //
-// Promises:
-//   - create() normalises the source (normalize.h) and compiles it in this process.
-//     Compiling cannot hang, but running unknown code can: validate it first in the
-//     sandbox (validate_program.h) — the authors do — and only then use it here.
+// Two homes, one interface:
+//   - create(): normalised and compiled in this process, called in this process. Only
+//     for the built-in offline author's programs (trusted: generated from templates).
+//   - create_sandboxed(): every other program (LLM, file, user edit) — untrusted. It is
+//     normalised, compiled and op-checked (op_allowlist.h) inside a persistent
+//     grove-reward-sandbox child (sandbox_session.h), and every evaluate() runs there:
+//     batches through shared memory, a per-call time limit, a memory limit, no network,
+//     no writable file system. A call that breaks a limit throws ProgramError (stage
+//     "timeout", "memory" or "crash") and the child is gone for good: the run ends with
+//     that error instead of hanging, it never runs the program in this process.
 //   - evaluate() returns total [N] and every component [N] (float32), in the order the
 //     program's dict lists them. Shape or dtype mismatches and runtime failures throw
 //     ProgramError with the TorchScript message verbatim, line numbers mapped back to
@@ -19,26 +25,35 @@
 
 #include "engine/env/step_batch.h"
 #include "engine/reward/normalize.h"
+#include "engine/reward/program_error.h"
 #include "engine/reward/reward_inputs.h"
+#include "engine/reward/sandbox_session.h"
 
 namespace grove::reward {
-
-struct ProgramError : std::runtime_error {
-  ProgramError(const std::string& stage, const std::string& what, int line = 0)
-      : std::runtime_error(what), stage(stage), line(line) {}
-  std::string stage;  // "normalize" | "compile" | "run" | "check"
-  int line;           // original source line, 0 when unknown
-};
 
 class RewardProgram : public env::BatchReward {
  public:
   ~RewardProgram() override;
   // Normalises and compiles. Throws ProgramError (stage normalize or compile).
   static std::unique_ptr<RewardProgram> create(const std::string& source, const RewardModelInfo& info);
-  // Compiles an already normalised source (the sandbox uses this).
-  static std::unique_ptr<RewardProgram> from_normalized(const std::string& original, NormalizeResult n);
+  // Compiles an already normalised source (the sandbox uses this). check_ops: walk the
+  // compiled graph against the op allow-list (ProgramError stage "ops" with the line).
+  static std::unique_ptr<RewardProgram> from_normalized(const std::string& original, NormalizeResult n,
+                                                        bool check_ops = false);
+  // Untrusted code: everything happens in a sandbox child (see above). Throws
+  // ProgramError (normalize, compile, ops, sandbox, timeout).
+  static std::unique_ptr<RewardProgram> create_sandboxed(const std::string& source, const RewardModelInfo& info,
+                                                         const SandboxLimits& limits = {});
+  // create() for the built-in author ("offline"), create_sandboxed() for any other origin.
+  static std::unique_ptr<RewardProgram> create_for(const std::string& author, const std::string& source,
+                                                   const RewardModelInfo& info);
 
   env::RewardTerms evaluate(const env::StepBatch& batch) override;
+  // The same on borrowed arrays (the sandbox child evaluates shared memory in place).
+  env::RewardTerms evaluate(const BatchView& batch);
+  bool sandboxed() const;
+  // The sandbox's isolation layers (IsolationInfo::summary()); empty in process.
+  std::string isolation_summary() const;
   // Component names of the last evaluate() (empty before the first call).
   std::vector<std::string> component_names() const override;
 

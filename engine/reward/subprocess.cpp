@@ -19,7 +19,7 @@ namespace grove::reward {
 ChildProcess::~ChildProcess() { kill_and_wait(); }
 
 bool ChildProcess::start(const std::vector<std::string>& argv, const std::vector<std::string>& env_extra,
-                         std::string* error) {
+                         std::string* error, const std::vector<int>& inherit_fds) {
   kill_and_wait();
   timed_out_ = false;
   exit_code_ = -1;
@@ -46,6 +46,11 @@ bool ChildProcess::start(const std::vector<std::string>& argv, const std::vector
   posix_spawn_file_actions_adddup2(&fa, io[1], 0);
   posix_spawn_file_actions_adddup2(&fa, io[1], 1);
   posix_spawn_file_actions_adddup2(&fa, ep[1], 2);
+  // dup2 clears FD_CLOEXEC on the copy; a source fd equal to its target would keep it,
+  // so none of ours is below 3 + inherit_fds.size() in practice (0-2 are taken).
+  for (size_t i = 0; i < inherit_fds.size(); ++i)
+    posix_spawn_file_actions_adddup2(&fa, inherit_fds[i], static_cast<int>(3 + i));
+  posix_spawn_file_actions_addclosefrom_np(&fa, static_cast<int>(3 + inherit_fds.size()));
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);

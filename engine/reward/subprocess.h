@@ -20,7 +20,10 @@ class ChildProcess {
   ChildProcess& operator=(const ChildProcess&) = delete;
 
   // argv[0] is the executable; env_extra ("K=V") is added to the environment.
-  bool start(const std::vector<std::string>& argv, const std::vector<std::string>& env_extra, std::string* error);
+  // inherit_fds become the child's fds 3, 4, ...; every other fd of this process is
+  // closed in the child (none leaks, CLOEXEC or not).
+  bool start(const std::vector<std::string>& argv, const std::vector<std::string>& env_extra, std::string* error,
+             const std::vector<int>& inherit_fds = {});
   bool running() const { return pid_ > 0; }
   // Writes all of `data` before the deadline.
   bool send(const std::string& data, Clock::time_point deadline);

@@ -12,6 +12,7 @@
 
 #include "engine/reward/reward_program.h"
 #include "engine/reward/sandbox_protocol.h"
+#include "engine/reward/source_limits.h"
 #include "engine/reward/state_batches.h"
 #include "engine/reward/subprocess.h"
 
@@ -68,12 +69,12 @@ bool good_name(const std::string& n) {
 }  // namespace
 
 ValidationResult dry_run_in_process(const std::string& original, const NormalizeResult& norm,
-                                    const env::StepBatch& batch, int repeats) {
+                                    const env::StepBatch& batch, int repeats, bool check_ops) {
   ValidationResult r;
   r.normalization = norm;
   std::unique_ptr<RewardProgram> prog;
   try {
-    prog = RewardProgram::from_normalized(original, norm);
+    prog = RewardProgram::from_normalized(original, norm, check_ops);
     env::RewardTerms t = prog->evaluate(batch);
     // Timed repeats.
     auto t0 = std::chrono::steady_clock::now();
@@ -105,22 +106,26 @@ ValidationResult dry_run_in_process(const std::string& original, const Normalize
         return r;
       }
     }
-    // A 1-env slice: no hard-coded batch size.
-    if (batch.n > 1) {
-      env::StepBatch one;
-      size_batch(one, 1, batch.bodies, batch.dofs);
-      std::copy(batch.body_states.begin(), batch.body_states.begin() + batch.bodies * 13, one.body_states.begin());
-      for (int d = 0; d < batch.dofs && d < static_cast<int>(batch.dof_pos.size()); ++d) {
-        one.dof_pos[d] = batch.dof_pos[d];
-        one.dof_vel[d] = batch.dof_vel[d];
-      }
-      for (int b = 0; b < batch.bodies && b < static_cast<int>(batch.contacts.size()); ++b)
-        one.contacts[b] = batch.contacts[b];
-      if (!batch.progress.empty()) one.progress[0] = batch.progress[0];
-      env::RewardTerms t1 = prog->evaluate(one);
-      if (t1.names != t.names) {
+    // 1- and 5-env slices: no hard-coded batch size (a program that branches on the
+    // size of the dry batch shows here; anything subtler meets the per-call limits of
+    // the sandbox at run time).
+    for (int k : {1, 5}) {
+      if (batch.n <= k) continue;
+      env::StepBatch part;
+      size_batch(part, k, batch.bodies, batch.dofs);
+      auto head = [](const std::vector<float>& from, std::vector<float>& to) {
+        if (from.size() >= to.size()) std::copy(from.begin(), from.begin() + static_cast<long>(to.size()), to.begin());
+      };
+      head(batch.body_states, part.body_states);
+      head(batch.dof_pos, part.dof_pos);
+      head(batch.dof_vel, part.dof_vel);
+      head(batch.contacts, part.contacts);
+      head(batch.progress, part.progress);
+      env::RewardTerms tk = prog->evaluate(part);
+      if (tk.names != t.names) {
         r.stage = "check";
-        r.error = "the component names change with the batch size";
+        r.error = "the component names change with the batch size (" + std::to_string(batch.n) + " vs " +
+                  std::to_string(k) + " environments)";
         return r;
       }
     }
@@ -155,23 +160,25 @@ ValidationResult dry_run_in_process(const std::string& original, const Normalize
 
 struct RewardSandbox::Impl {
   ChildProcess child;
+  IsolationInfo isolation;
 };
 
 RewardSandbox::RewardSandbox(ValidationLimits limits) : limits_(limits), impl_(std::make_unique<Impl>()) {}
 RewardSandbox::~RewardSandbox() = default;
-
-static const char* kResultMarker = "@@GROVE-RESULT@@";
-static const char* kReadyMarker = "@@GROVE-READY@@";
+const IsolationInfo& RewardSandbox::isolation() const { return impl_->isolation; }
 
 ValidationResult RewardSandbox::validate(const std::string& source, const RewardModelInfo& info,
                                          const env::StepBatch* batch) {
   const ValidationLimits& lim = limits_;
   ValidationResult r;
-  r.normalization = normalize_reward_source(source, info);
-  if (!r.normalization.ok) {
+  // Bounded input before anything else; the normaliser itself runs in the child.
+  SourceCheck sc = check_source_limits(source);
+  if (!sc.ok) {
     r.stage = "normalize";
-    r.error = r.normalization.error;
-    r.line = r.normalization.error_line;
+    r.error = sc.error;
+    r.line = sc.line;
+    r.normalization.error = sc.error;
+    r.normalization.error_line = sc.line;
     return r;
   }
   env::StepBatch generated;
@@ -208,14 +215,14 @@ ValidationResult RewardSandbox::validate(const std::string& source, const Reward
                 (c.err().empty() ? std::string() : ": " + c.err().substr(0, 2000));
       return r;
     }
+    impl_->isolation = parse_isolation(line);
   }
   auto deadline = ChildProcess::Clock::now() + ms(lim.timeout_s);
-  bool ok = c.send(encode_request(source, r.normalization, *batch, lim.repeats) + "\n", deadline) &&
+  bool ok = c.send(encode_validate(source, info, *batch, lim.repeats, lim.check_ops) + "\n", deadline) &&
             c.read_marked_line(kResultMarker, deadline, &line);
   ValidationResult got;
   std::string perr;
   if (ok && decode_result(line, &got, &perr)) {
-    got.normalization = std::move(r.normalization);
     // A failed allocation may leave the child in a poor state: start afresh next time.
     if (got.stage == "memory") c.kill_and_wait();
     return got;

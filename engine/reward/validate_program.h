@@ -1,8 +1,11 @@
 // Validation before use: a dry run of a reward program on a batch of states, in a child
-// process (grove-reward-sandbox) under a wall-clock timeout and an address-space limit,
-// so an infinite loop, a 1e12-element allocation or a crash cannot hang or kill the caller.
+// process (grove-reward-sandbox, isolated as sandbox/isolation.h says) under a
+// wall-clock timeout and an address-space limit, so an infinite loop, a 1e12-element
+// allocation or a crash cannot hang or kill the caller. The source is size-checked here
+// (source_limits.h) and normalised in the child.
 //
-// Checks: it normalises and compiles; it runs; total is floating point with shape [N];
+// Checks: it is within the source limits; it normalises and compiles; every op of the
+// compiled graph is on the allow-list (op_allowlist.h; stage "ops"); it runs; total is floating point with shape [N];
 // every component is [N]; all values finite; component names non-empty, at most 64
 // printable characters, at most 32 of them; the same shapes for a 1-env slice of the
 // batch (no hard-coded N). Errors are kept verbatim, line numbers mapped back to the
@@ -20,6 +23,7 @@
 #include "engine/env/step_batch.h"
 #include "engine/reward/normalize.h"
 #include "engine/reward/reward_inputs.h"
+#include "engine/reward/sandbox_session.h"
 
 namespace grove::reward {
 
@@ -30,11 +34,12 @@ struct ValidationLimits {
   int batch_n = 64;             // size of the generated dry batch when none is given
   uint64_t seed = 1;            // of the generated dry batch
   int repeats = 3;              // timed evaluations
+  bool check_ops = true;        // the op allow-list (only tests switch it off)
 };
 
 struct ValidationResult {
   bool ok = false;
-  // "ok" | "normalize" | "compile" | "run" | "check" | "timeout" | "memory" | "crash" | "sandbox"
+  // "ok" | "normalize" | "compile" | "ops" | "run" | "check" | "timeout" | "memory" | "crash" | "sandbox"
   std::string stage;
   std::string error;                   // verbatim, lines mapped to the original source
   int line = 0;                        // original line of the error, 0 when unknown
@@ -63,6 +68,8 @@ class RewardSandbox {
   ValidationResult validate(const std::string& source, const RewardModelInfo& info,
                             const env::StepBatch* batch = nullptr);
   const ValidationLimits& limits() const { return limits_; }
+  // What the child applied (empty before the first validate()).
+  const IsolationInfo& isolation() const;
 
  private:
   struct Impl;
@@ -70,15 +77,14 @@ class RewardSandbox {
   std::unique_ptr<Impl> impl_;
 };
 
-// One-shot: RewardSandbox(limits).validate(...). Normalises in this process, then compiles and dry-runs in the sandbox. `batch` may be
-// null: a dry_batch(info, limits.batch_n, limits.seed) is used.
+// One-shot: RewardSandbox(limits).validate(...). `batch` may be null: a dry_batch(info, limits.batch_n, limits.seed) is used.
 ValidationResult validate_program(const std::string& source, const RewardModelInfo& info,
                                   const env::StepBatch* batch = nullptr, const ValidationLimits& limits = {});
 
 // The in-process part the sandbox runs (compile + checks). Never call it on untrusted
 // code outside the sandbox.
 ValidationResult dry_run_in_process(const std::string& original, const NormalizeResult& norm,
-                                    const env::StepBatch& batch, int repeats);
+                                    const env::StepBatch& batch, int repeats, bool check_ops = true);
 
 std::string sandbox_path();
 

@@ -2,8 +2,11 @@
 
 #include <httplib.h>
 
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
+
+#include "engine/reward/http_deadline.h"
 
 namespace grove::reward::score {
 namespace {
@@ -33,13 +36,26 @@ ParsedUrl parse_url(const std::string& url) {
 }
 
 HttpResponse http_get_stream(const std::string& url, const std::function<bool(const char*, size_t)>& sink,
-                             const std::function<bool(int64_t, int64_t)>& progress, double timeout_s) {
+                             const std::function<bool(int64_t, int64_t)>& progress, double timeout_s,
+                             double deadline_s, double min_bytes_per_s) {
   ParsedUrl p = parse_url(url);
   httplib::Client cli(p.scheme_host_port);
   set_timeouts(cli, timeout_s);
   cli.set_follow_location(true);
   HttpResponse out;
   int status = 0;
+  const double total = deadline_s > 0 ? deadline_s : 3600.0;
+  const double grace = timeout_s > 0 ? timeout_s : 60.0;
+  const auto t0 = std::chrono::steady_clock::now();
+  int64_t received = 0;
+  bool stalled = false;
+  // Below the minimum rate after the grace period: cut (checked on every chunk).
+  auto too_slow = [&] {
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (s > grace && received < min_bytes_per_s * s) stalled = true;
+    return stalled;
+  };
+  RequestDeadline deadline(total, [&cli] { cli.stop(); });
   auto res = cli.Get(
       p.path, httplib::Headers{},
       [&](const httplib::Response& r) {
@@ -53,6 +69,8 @@ HttpResponse http_get_stream(const std::string& url, const std::function<bool(co
         return true;
       },
       [&](const char* data, size_t len) {
+        received += static_cast<int64_t>(len);
+        if (too_slow()) return false;
         if (status / 100 != 2) {
           out.body.append(data, len);  // keep error bodies (small) for the message
           return out.body.size() < 65536;
@@ -63,8 +81,18 @@ HttpResponse http_get_stream(const std::string& url, const std::function<bool(co
         if (!progress) return true;
         return progress(static_cast<int64_t>(cur), total ? static_cast<int64_t>(total) : -1);
       });
+  deadline.done();
   out.status = status;
-  if (!res) {
+  if (deadline.expired()) {
+    out.error = "transfer cut at its total deadline of " + std::to_string(total) + " s";
+    if (out.status / 100 == 2) out.status = 0;
+  } else if (stalled) {
+    out.error = "transfer stalled: " + std::to_string(received) + " bytes in " +
+                std::to_string(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()) +
+                " s, below " + std::to_string(min_bytes_per_s) + " bytes/s after the " + std::to_string(grace) +
+                " s timeout";
+    if (out.status / 100 == 2) out.status = 0;
+  } else if (!res) {
     out.error = httplib::to_string(res.error());
     if (res.error() == httplib::Error::Canceled) out.error = "transfer aborted";
     else if (status != 0) out.error = "transfer interrupted (" + out.error + ")";
@@ -80,8 +108,14 @@ HttpResponse http_post(const std::string& url, const std::string& body, const st
   cli.set_follow_location(true);
   httplib::Headers h;
   for (const auto& kv : headers) h.emplace(kv.first, kv.second);
+  RequestDeadline deadline(timeout_s > 0 ? timeout_s : 60.0, [&cli] { cli.stop(); });
   auto res = cli.Post(p.path, h, body, content_type);
+  deadline.done();
   HttpResponse out;
+  if (deadline.expired()) {
+    out.error = "request cut at its total deadline of " + std::to_string(timeout_s) + " s";
+    return out;
+  }
   if (!res) {
     out.error = httplib::to_string(res.error());
     return out;

@@ -28,8 +28,13 @@ struct HttpResponse {
 using Headers = std::vector<std::pair<std::string, std::string>>;
 
 // Streams a GET body into sink (return false to abort). Follows redirects.
+// timeout_s bounds each read and the wait for the headers; the whole transfer ends at
+// deadline_s (0: 3600 s), and once timeout_s has passed a transfer averaging below
+// min_bytes_per_s is cut as stalled (a server trickling bytes never trips a read timeout).
 HttpResponse http_get_stream(const std::string& url, const std::function<bool(const char*, size_t)>& sink,
-                             const std::function<bool(int64_t, int64_t)>& progress, double timeout_s);
+                             const std::function<bool(int64_t, int64_t)>& progress, double timeout_s,
+                             double deadline_s = 0, double min_bytes_per_s = 1024);
+// The whole request (connect, send, reply) ends at timeout_s, not only each read.
 HttpResponse http_post(const std::string& url, const std::string& body, const std::string& content_type,
                        const Headers& headers, double timeout_s);
 

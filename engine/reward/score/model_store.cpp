@@ -199,7 +199,7 @@ StoreEntry ModelStore::install(const std::string& name, const std::string& from,
     };
     try {
       if (is_url(source)) {
-        HttpResponse r = http_get_stream(source, sink, options.progress, options.timeout_s);
+        HttpResponse r = http_get_stream(source, sink, options.progress, options.timeout_s, options.deadline_s);
         if (r.status == 0 && r.error.empty()) r.error = "no response";
         if (r.status / 100 != 2 && r.status != 0)
           throw std::runtime_error("download of '" + name + "' from " + source + " failed: HTTP " +

@@ -61,7 +61,8 @@ struct VerifyResult {
 
 struct InstallOptions {
   std::string sha256;          // expected checksum; empty: known table, else FILE.json's "sha256"
-  double timeout_s = 60.0;     // per network read
+  double timeout_s = 60.0;     // per network read; also the grace before the stall rule (http_fetch.h)
+  double deadline_s = 3600.0;  // the whole download
   // Progress (bytes so far, total or -1); return false to abort.
   std::function<bool(int64_t, int64_t)> progress;
 };

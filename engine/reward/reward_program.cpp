@@ -87,6 +87,10 @@ std::unique_ptr<RewardProgram> RewardProgram::from_normalized(const std::string&
     im.fn = &im.cu->get_function(im.norm.entry);
   } catch (const std::exception& e) {
     std::string msg = clean_error(e.what());
+    // What `torch.ops.X`, `torch.jit.fork` and similar reach for without Python: say why.
+    if (msg.find("attribute lookup is not defined on builtin") != std::string::npos)
+      msg += "\n(torch.ops.*, torch.jit.*, torch._C and other Python-side modules are not available in a reward: "
+             "use torch tensor functions)";
     throw ProgramError("compile", im.norm.map_error(msg), im.norm.first_error_line(msg));
   }
   if (check_ops) {

@@ -174,9 +174,9 @@ TEST_F(LlmHostileTest, HostileRepliesLeaveNoCacheAndNoFileChanged) {
   }
   // The failures name their causes (the feedback the LLM got).
   const std::string t = read_all(run_ / "run" / "llm_transcript.jsonl");
-  for (const char* cause : {"aten::save", "prim::Print", "timeout", "longer than", "does not close", "evil",
-                            "prim::fork"})
-    EXPECT_NE(t.find(cause), std::string::npos) << cause;
+  for (const char* cause : {"aten::save", "prim::Print", "timeout", "longer than", "at most 262144", "torch.ops.evil",
+                            "torch.jit.fork", "not available in a reward"})
+    EXPECT_NE(t.find(cause), std::string::npos) << cause << "\n" << t.substr(t.size() > 3000 ? t.size() - 3000 : 0);
 }
 
 TEST_F(LlmHostileTest, PoisonedOrStaleCacheEntriesAreNeverReplayed) {

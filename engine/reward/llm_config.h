@@ -13,7 +13,7 @@ struct LlmConfig {
   std::string model = "llama3.1";
   double temperature = 0.7;
   int samples = 2;            // replies per round
-  double timeout_s = 120.0;   // per HTTP request
+  double timeout_s = 120.0;   // per HTTP request, in total (connect, send, the whole reply)
   int max_rounds = 3;         // Eureka feedback rounds (K)
   int max_tokens = 2048;
   std::string api_key_env = "OPENAI_API_KEY";  // empty: no Authorization header

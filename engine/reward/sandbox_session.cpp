@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include <nlohmann/json.hpp>
@@ -73,20 +74,24 @@ const IsolationInfo& SandboxSession::isolation() const { return impl_->isolation
 
 namespace {
 std::chrono::milliseconds ms(double s) { return std::chrono::milliseconds(static_cast<int64_t>(s * 1000)); }
+std::string secs(double s) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", s);
+  return b;
+}
 std::string tail(const std::string& s) { return s.size() > 2000 ? s.substr(s.size() - 2000) : s; }
 
 // After a failed exchange: why the child is gone, as a ProgramError.
 ProgramError child_failure(ChildProcess& c, const std::string& doing, double limit_s, int64_t memory_mb) {
   if (c.timed_out()) {
     c.kill_and_wait();
-    return ProgramError("timeout", doing + " did not finish within " + std::to_string(limit_s) +
+    return ProgramError("timeout", doing + " did not finish within its time limit of " + secs(limit_s) +
                                        " s (an infinite loop or far too much work); the sandbox was stopped");
   }
   c.wait_exit(std::chrono::milliseconds(500));
   const std::string err = c.err();
   if (err.find("bad_alloc") != std::string::npos || err.find("allocate") != std::string::npos)
-    return ProgramError("memory", doing + " ran out of memory under the sandbox limit of " +
-                                      std::to_string(memory_mb) + " MB");
+    return ProgramError("memory", doing + " ran out of memory under the sandbox limit of " + secs(memory_mb) + " MB");
   if (c.term_signal() != 0)
     return ProgramError("crash", doing + ": the reward sandbox died with signal " + std::to_string(c.term_signal()) +
                                      " (" + strsignal(c.term_signal()) + ")" + (err.empty() ? "" : ":\n" + tail(err)));
@@ -117,8 +122,7 @@ NormalizeResult SandboxSession::load(const std::string& source, const RewardMode
   std::string line;
   if (!im.child.read_marked_line(kReadyMarker, ChildProcess::Clock::now() + ms(limits_.startup_timeout_s), &line)) {
     im.child.kill_and_wait();
-    throw ProgramError("sandbox", "the reward sandbox did not start within " +
-                                      std::to_string(limits_.startup_timeout_s) + " s" +
+    throw ProgramError("sandbox", "the reward sandbox did not start within " + secs(limits_.startup_timeout_s) + " s" +
                                       (im.child.err().empty() ? "" : ": " + tail(im.child.err())));
   }
   im.isolation = parse_isolation(line);

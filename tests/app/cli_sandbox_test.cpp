@@ -8,6 +8,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "engine/reward/reward_inputs.h"
+#include "engine/sim/state_csv.h"
 #include "tests/app/cli_test_util.h"
 
 using namespace grove::clitest;
@@ -34,13 +36,29 @@ TEST(CliSandbox, CheckRefusesFileWritesAndPrintsNamingOpAndLine) {
   // eval: refused before it runs; stdout carries no program output.
   fs::path pr = write(dir / "print.py", "def compute_reward(body_pos: torch.Tensor):\n    h = body_pos[:, 2, 2]\n"
                                         "    print('LEAKED')\n    return h, {'h': h}\n");
-  fs::path states = source_root() / "tests/testdata/reward/states_humanoid15.csv";
-  if (fs::exists(states)) {
-    CliResult e = run_grove("reward eval '" + pr.string() + "' --states '" + states.string() + "'");
-    EXPECT_NE(e.code, 0);
-    EXPECT_EQ(e.output.find("LEAKED"), std::string::npos) << e.output;
-    EXPECT_NE(e.output.find("prim::Print"), std::string::npos) << e.output;
+  // Three frames of the rest pose.
+  const auto info = grove::reward::humanoid15_info();
+  fs::path states = dir / "states.csv";
+  {
+    grove::sim::StateCsvWriter w(states.string(), info.body_names);
+    std::vector<float> row(info.body_names.size() * 13, 0.0f);
+    for (size_t b = 0; b < info.body_names.size(); ++b) {
+      for (int k = 0; k < 3; ++k) row[b * 13 + k] = static_cast<float>(info.rest_pos[b][k]);
+      row[b * 13 + 6] = 1.0f;
+    }
+    for (int i = 0; i < 3; ++i) w.write(i, i / 30.0, row.data());
+    w.close();
   }
+  CliResult e = run_grove("reward eval '" + pr.string() + "' --states '" + states.string() + "'");
+  EXPECT_NE(e.code, 0);
+  EXPECT_EQ(e.output.find("LEAKED"), std::string::npos) << e.output;
+  EXPECT_NE(e.output.find("prim::Print"), std::string::npos) << e.output;
+  // A good program evaluates (in the sandbox) to clean JSON.
+  fs::path ok = write(dir / "ok.py", "def compute_reward(body_pos: torch.Tensor):\n    h = body_pos[:, 2, 2]\n"
+                                     "    return h, {'h': h}\n");
+  CliResult ev = run_grove("reward eval '" + ok.string() + "' --states '" + states.string() + "'");
+  EXPECT_EQ(ev.code, 0) << ev.output;
+  EXPECT_EQ(nlohmann::json::parse(ev.output).at("frames"), 3) << ev.output;  // nothing but the JSON
   // A good program checks ok and says which isolation layers the sandbox has.
   fs::path good = write(dir / "good.py", "def compute_reward(body_pos: torch.Tensor):\n    h = body_pos[:, 2, 2]\n"
                                          "    return h, {'h': h}\n");
@@ -82,7 +100,7 @@ TEST(CliSandbox, RunOfABatchSizeBranchEndsWithATimeoutNotAHang) {
   auto t0 = Clock::now();
   CliResult r = run_grove("run '" + (dir / "hostile.toml").string() + "' --seconds 2 -q --out '" + (dir / "out").string() + "'");
   EXPECT_NE(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("timeout"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("time limit of 10 s"), std::string::npos) << r.output;
   EXPECT_LT(since(t0), 90.0);
   fs::remove_all(dir);
 }

@@ -318,6 +318,7 @@ TEST(SandboxedProgram, BatchSizeBranchThatLoopsIsStoppedAtTheCallLimit) {
   } catch (const ProgramError& e) {
     EXPECT_EQ(e.stage, "timeout") << e.what();
     EXPECT_NE(std::string(e.what()).find("256 environments"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("time limit of 1.5 s"), std::string::npos) << e.what();
   }
   EXPECT_LT(since(t0), sl.call_timeout_s + 1.0);
   // The session is over: later calls fail at once with the cause, the program never runs here.

@@ -202,15 +202,15 @@ bool apply_seccomp(IsolationReport& r) {
 
 }  // namespace
 
-IsolationReport isolate(long memory_mb) {
+IsolationReport isolate(long memory_mb, const IsolationSkip& skip) {
   IsolationReport r;
   r.threads_at_start = count_threads();
   // Nothing but stdin/stdout (the socket), stderr and the shared batch memory (fd 3).
   syscall(SYS_close_range, 4u, ~0u, 0u);
   r.rlimits = apply_rlimits(memory_mb, r);
-  apply_namespaces(r);
-  if (prctl(PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0) == 0) apply_landlock(r);
-  r.seccomp = apply_seccomp(r);
+  if (!skip.namespaces) apply_namespaces(r);
+  if (!skip.landlock && prctl(PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0) == 0) apply_landlock(r);
+  if (!skip.seccomp) r.seccomp = apply_seccomp(r);
   return r;
 }
 

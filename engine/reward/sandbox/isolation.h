@@ -38,8 +38,12 @@ struct IsolationReport {
   std::string json() const;
 };
 
-// Applies every layer it can. memory_mb: RLIMIT_AS. keep_fds: fds to keep open (others
-// above 2 are closed first).
-IsolationReport isolate(long memory_mb);
+// Layers that can be left out — only by `--probe` (to show each layer holds on its own).
+struct IsolationSkip {
+  bool namespaces = false, landlock = false, seccomp = false;
+};
+
+// Applies every layer it can (fds above 3 are closed first). memory_mb: RLIMIT_AS.
+IsolationReport isolate(long memory_mb, const IsolationSkip& skip = {});
 
 }  // namespace grove::reward::sandbox

@@ -1,6 +1,7 @@
 // grove-reward-sandbox: the child process untrusted reward programs live in.
 //   grove-reward-sandbox --memory-mb N [--cpu-seconds S] [--serve]
-//   grove-reward-sandbox --probe FILE     (probe.h: what the isolation refuses)
+//   grove-reward-sandbox --probe FILE [--probe-port P] [--skip namespaces|landlock|seccomp]...
+//                                         (probe.h: what the isolation refuses, layer by layer)
 // Isolation first (isolation.h: rlimits, namespaces, Landlock, seccomp), before LibTorch
 // starts a thread; then a warm-up compile; then "@@GROVE-READY@@{isolation report}".
 // One JSON request per stdin line (sandbox_protocol.h), one result line per request on
@@ -163,14 +164,24 @@ int main(int argc, char** argv) {
   long mem_mb = 4096, cpu_s = 30;
   bool serve = false;
   std::string probe;
+  int probe_port = 0;
+  grove::reward::sandbox::IsolationSkip skip;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--memory-mb") == 0 && i + 1 < argc) mem_mb = std::atol(argv[++i]);
     else if (std::strcmp(argv[i], "--cpu-seconds") == 0 && i + 1 < argc) cpu_s = std::atol(argv[++i]);
     else if (std::strcmp(argv[i], "--serve") == 0) serve = true;
     else if (std::strcmp(argv[i], "--probe") == 0 && i + 1 < argc) probe = argv[++i];
+    else if (std::strcmp(argv[i], "--probe-port") == 0 && i + 1 < argc) probe_port = std::atoi(argv[++i]);
+    else if (std::strcmp(argv[i], "--skip") == 0 && i + 1 < argc) {
+      const std::string layer = argv[++i];
+      skip.namespaces |= layer == "namespaces";
+      skip.landlock |= layer == "landlock";
+      skip.seccomp |= layer == "seccomp";
+    }
   }
-  grove::reward::sandbox::IsolationReport iso = grove::reward::sandbox::isolate(mem_mb);
-  if (!probe.empty()) return grove::reward::sandbox::run_probe(probe, iso);
+  if (probe.empty()) skip = {};  // layers are left out only to probe the others
+  grove::reward::sandbox::IsolationReport iso = grove::reward::sandbox::isolate(mem_mb, skip);
+  if (!probe.empty()) return grove::reward::sandbox::run_probe(probe, probe_port, iso);
   if (!iso.seccomp) {
     const char* weak = std::getenv("GROVE_SANDBOX_ALLOW_WEAK");
     if (!weak || std::strcmp(weak, "1") != 0) {

@@ -27,7 +27,7 @@ std::string outcome(long rc) {
 }
 }  // namespace
 
-int run_probe(const std::string& canary, const IsolationReport& iso) {
+int run_probe(const std::string& canary, int port, const IsolationReport& iso) {
   nlohmann::json j;
   j["isolation"] = nlohmann::json::parse(iso.json());
   const std::string dir = canary.substr(0, canary.rfind('/') + 1);
@@ -69,6 +69,20 @@ int run_probe(const std::string& canary, const IsolationReport& iso) {
     if (s >= 0) close(s);
     return static_cast<long>(s);
   });
+  if (port > 0)
+    attempt("connect_loopback", [&] {
+      int s = socket(AF_INET, SOCK_STREAM, 0);
+      if (s < 0) return -1L;
+      sockaddr_in a{};
+      a.sin_family = AF_INET;
+      a.sin_port = htons(static_cast<uint16_t>(port));
+      a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+      long rc = connect(s, reinterpret_cast<sockaddr*>(&a), sizeof a);
+      const int e = errno;
+      close(s);
+      errno = e;
+      return rc;
+    });
   attempt("fork", [&] {
     long pid = syscall(SYS_clone, SIGCHLD, 0, 0, 0, 0);
     if (pid == 0) _exit(0);
@@ -77,7 +91,20 @@ int run_probe(const std::string& canary, const IsolationReport& iso) {
   });
   attempt("execve", [&] {
     char* const argv[] = {const_cast<char*>("/bin/true"), nullptr};
-    return static_cast<long>(execve("/bin/true", argv, nullptr));
+    // In a child when fork works (seccomp left out), so that a successful exec does not end the probe.
+    long pid = syscall(SYS_clone, SIGCHLD, 0, 0, 0, 0);
+    if (pid < 0) return static_cast<long>(execve("/bin/true", argv, nullptr));
+    if (pid == 0) {
+      execve("/bin/true", argv, nullptr);
+      _exit(100 + (errno & 0x3f));
+    }
+    int st = 0;
+    waitpid(static_cast<pid_t>(pid), &st, 0);
+    if (WIFEXITED(st) && WEXITSTATUS(st) >= 100) {
+      errno = WEXITSTATUS(st) - 100;
+      return -1L;
+    }
+    return 0L;
   });
   attempt("kill_parent", [&] { return static_cast<long>(kill(getppid(), 0)); });
   std::string out = j.dump() + "\n";

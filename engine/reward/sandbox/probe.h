@@ -2,7 +2,8 @@
 // program (or a bug in LibTorch reached by one) would try, and prints one JSON object:
 // for each attempt, "refused: <errno text>" or "ALLOWED". FILE is a file the caller
 // watches (the canary): it is opened for writing, truncated, renamed and removed, and a
-// sibling file is created. Used by tests and `grove reward sandbox-probe`.
+// sibling file is created. `port`: a TCP port listening on 127.0.0.1 outside the
+// sandbox (0: none) that it tries to connect to. Used by tests.
 #pragma once
 
 #include <string>
@@ -11,6 +12,6 @@
 
 namespace grove::reward::sandbox {
 
-int run_probe(const std::string& canary, const IsolationReport& iso);
+int run_probe(const std::string& canary, int port, const IsolationReport& iso);
 
 }  // namespace grove::reward::sandbox

@@ -1,7 +1,10 @@
 // Issue 20: untrusted reward code. Source limits, the op allow-list, the isolation of
 // the sandbox child (probed directly, and with the allow-list off so that the process
 // isolation is shown to hold on its own), and every call of a sandboxed program.
+#include <arpa/inet.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -236,21 +239,76 @@ TEST(OpAllowList, RealRewardCodePasses) {
 
 // ---- isolation of the child, on its own ----
 
-TEST(Isolation, ProbeRefusesWritesNetworkProcessesAndSignals) {
-  Canary canary("probe");
-  std::string cmd = "'" + sandbox_path() + "' --probe '" + canary.file.string() + "' 2>&1";
+namespace {
+// Runs `grove-reward-sandbox --probe` with some layers left out; its JSON report.
+nlohmann::json probe(const Canary& canary, int port, const std::string& skip) {
+  std::string cmd = "'" + sandbox_path() + "' --probe '" + canary.file.string() + "' --probe-port " +
+                    std::to_string(port) + " " + skip + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
-  ASSERT_NE(p, nullptr);
+  if (!p) return {};
   std::string out;
   char buf[4096];
   size_t n;
   while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
   pclose(p);
-  auto j = nlohmann::json::parse(out);
+  return nlohmann::json::parse(out);
+}
+bool refused(const nlohmann::json& j, const char* what) {
+  return j["attempts"][what].get<std::string>().rfind("refused", 0) == 0;
+}
+// A TCP listener on 127.0.0.1 outside the sandbox.
+struct Listener {
+  int fd = -1, port = 0;
+  Listener() {
+    fd = socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
+    listen(fd, 4);
+    socklen_t len = sizeof a;
+    getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
+    port = ntohs(a.sin_port);
+  }
+  ~Listener() { close(fd); }
+};
+const char* kFileAttempts[] = {"open_write", "open_truncate", "open_append", "create_sibling",
+                               "truncate",   "rename",        "unlink",      "mkdir"};
+}  // namespace
+
+TEST(Isolation, ProbeRefusesWritesNetworkProcessesAndSignals) {
+  Canary canary("probe");
+  Listener l;
+  auto j = probe(canary, l.port, "");
   for (auto& [name, result] : j["attempts"].items())
     EXPECT_EQ(result.get<std::string>().rfind("refused", 0), 0u) << name << ": " << result;
   // On this kernel (Debian 12: 6.1 or later) seccomp is required; the rest is reported.
-  EXPECT_TRUE(j["isolation"]["seccomp"].get<bool>()) << out;
+  EXPECT_TRUE(j["isolation"]["seccomp"].get<bool>()) << j.dump();
+  canary.expect_unchanged();
+}
+
+TEST(Isolation, EachLayerHoldsWithoutSeccomp) {
+  Canary canary("layers");
+  Listener l;
+  // Landlock and the namespaces together, then each alone (where the kernel has it).
+  auto both = probe(canary, l.port, "--skip seccomp");
+  ASSERT_FALSE(both["isolation"]["seccomp"].get<bool>());
+  EXPECT_EQ(both["attempts"]["socket_inet"], "ALLOWED");  // the probe reaches the layers behind seccomp
+  for (const char* a : kFileAttempts) EXPECT_TRUE(refused(both, a)) << a << ": " << both.dump();
+  if (both["isolation"]["network_namespace"].get<bool>())
+    EXPECT_TRUE(refused(both, "connect_loopback")) << both.dump();
+  else
+    GTEST_LOG_(INFO) << "no network namespace here: " << both["isolation"].dump();
+  auto landlock = probe(canary, l.port, "--skip seccomp --skip namespaces");
+  if (landlock["isolation"]["landlock_abi"].get<int>() > 0)
+    for (const char* a : kFileAttempts) EXPECT_TRUE(refused(landlock, a)) << a << ": " << landlock.dump();
+  else
+    GTEST_LOG_(INFO) << "no Landlock here: " << landlock["isolation"].dump();
+  auto mounts = probe(canary, l.port, "--skip seccomp --skip landlock");
+  if (mounts["isolation"]["readonly_mounts"].get<bool>())
+    for (const char* a : kFileAttempts) EXPECT_TRUE(refused(mounts, a)) << a << ": " << mounts.dump();
+  else
+    GTEST_LOG_(INFO) << "no read-only mount namespace here: " << mounts["isolation"].dump();
   canary.expect_unchanged();
 }
 

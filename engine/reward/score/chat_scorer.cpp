@@ -11,6 +11,7 @@
 #include <sstream>
 #include <thread>
 
+#include "engine/reward/http_chat_client.h"
 #include "engine/reward/score/clip_preprocess.h"
 #include "engine/reward/score/http_fetch.h"
 #include "engine/reward/score/model_store.h"
@@ -232,8 +233,11 @@ ChatRating ChatScorer::rate(const std::vector<Image>& frames, const std::string&
                          {"messages", nlohmann::json::array({{{"role", "user"}, {"content", content}}})}};
   const std::string payload = body.dump();
   Headers headers;
-  if (const char* k = std::getenv(options_.api_key_env.c_str()); k && *k)
+  std::string api_key;
+  if (const char* k = std::getenv(options_.api_key_env.c_str()); k && *k) {
+    api_key = k;
     headers.emplace_back("Authorization", std::string("Bearer ") + k);
+  }
   std::string url = options_.endpoint;
   while (!url.empty() && url.back() == '/') url.pop_back();
   url += "/chat/completions";
@@ -260,11 +264,13 @@ ChatRating ChatScorer::rate(const std::vector<Image>& frames, const std::string&
       std::string text;
       if (!j.is_discarded() && j.contains("choices") && j["choices"].is_array() && !j["choices"].empty()) {
         const auto& msg = j["choices"][0].value("message", nlohmann::json::object());
-        if (msg.contains("content") && msg["content"].is_string()) text = msg["content"].get<std::string>();
+        // An endpoint echoing the key: redacted before the answer is parsed, cached or shown.
+        if (msg.contains("content") && msg["content"].is_string())
+          text = redact_key(msg["content"].get<std::string>(), api_key);
         if (msg.contains("refusal") && msg["refusal"].is_string() && text.empty()) {
           r = ChatRating{};
           r.refused = true;
-          r.error = "the model declined to rate: " + msg["refusal"].get<std::string>();
+          r.error = "the model declined to rate: " + redact_key(msg["refusal"].get<std::string>(), api_key);
           break;
         }
       } else {

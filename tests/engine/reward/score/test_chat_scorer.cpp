@@ -184,6 +184,27 @@ TEST(ChatScorer, GoodAnswerCacheAndKeyHandling) {
   }
 }
 
+TEST(ChatScorer, EchoedKeyIsRedactedBeforeTheCache) {
+  FakeChat fake;
+  const std::string cache = test::temp_dir("chat_echo");
+  setenv("GROVE_TEST_CHAT_KEY", "k9", 1);  // short keys too
+  fake.reply = "{\"task_completion\": 8, \"motion_naturalness\": 6.5, \"physics\": 9, \"reason\": \"key k9 seen\"}";
+  ChatScorer scorer(nullptr, fake.options(cache));
+  ChatRating r = scorer.rate({solid(64, 64)}, "raise both arms");
+  unsetenv("GROVE_TEST_CHAT_KEY");
+  ASSERT_TRUE(r.valid) << r.error;
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(cache)) {
+    std::ifstream in(e.path());
+    std::stringstream ss;
+    ss << in.rdbuf();
+    ++files;
+    EXPECT_EQ(ss.str().find("k9"), std::string::npos) << ss.str();
+    EXPECT_NE(ss.str().find("[REDACTED]"), std::string::npos) << ss.str();
+  }
+  EXPECT_EQ(files, 1);
+}
+
 TEST(ChatScorer, MalformedRefusalErrorsGiveInvalidRatings) {
   FakeChat fake;
   ChatScorer scorer(nullptr, fake.options(""));

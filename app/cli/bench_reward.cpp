@@ -98,6 +98,13 @@ void add_bench_reward(CLI::App& bench) {
     j["model"] = info.name;
     j["physics_seconds_per_env_step"] = physics;
     j["sandbox_isolation"] = offline_sb->isolation_summary();
+    // One env per call (how a skill task's env asks for its reward): the round trip alone.
+    {
+      auto one = reward::dry_batch(info, 1, 1);
+      const int r1 = std::max(*reps, 50);
+      j["n1_offline_bow_seconds_per_call"] = time_program(*offline, one, r1);
+      j["n1_offline_bow_sandboxed_seconds_per_call"] = time_program(*offline_sb, one, r1);
+    }
     for (int n : {64, 1024, 4096}) {
       auto b = reward::dry_batch(info, n, 1);
       nlohmann::json row;

@@ -175,12 +175,14 @@ void add_reward_command(CLI::App& app) {
   auto file = std::make_shared<std::string>();
   auto model = std::make_shared<std::string>();
   auto states = std::make_shared<std::string>();
-  CLI::App* ck = r->add_subcommand("check", "Normalise, compile and dry-run a reward program in the sandbox");
+  CLI::App* ck = r->add_subcommand(
+      "check", "Size-check, normalise, compile, op-check (allow-list) and dry-run a reward program in the sandbox");
   ck->add_option("file", *file, "reward program (.py)")->required();
   ck->add_option("--model", *model, "model file or name (default humanoid15)");
   ck->callback([file, model] { run_check(*file, *model); });
 
-  CLI::App* ev = r->add_subcommand("eval", "Evaluate a reward program on a states CSV (JSON on stdout)");
+  CLI::App* ev = r->add_subcommand(
+      "eval", "Validate, then evaluate a reward program on a states CSV in the sandbox (JSON on stdout)");
   ev->add_option("file", *file, "reward program (.py)")->required();
   ev->add_option("--states", *states, "states CSV (engine/sim/state_csv.h)")->required();
   ev->add_option("--model", *model, "model file or name (default humanoid15)");

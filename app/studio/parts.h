@@ -89,6 +89,8 @@ class Parts : public EngineParts {
   // The reward: validated source, its components and the user's weights.
   std::string source_;
   std::string source_author_ = "untrusted";  // "offline" only for the built-in author's programs
+  mutable std::shared_ptr<env::BatchReward> sandboxed_program_;  // make_reward()'s child for source_
+  mutable std::string sandboxed_source_;
   std::vector<std::string> components_;
   std::map<std::string, double> weight_of_;
   size_t transcript_seen_ = 0;  // bytes of llm_transcript.jsonl already in the log

@@ -219,7 +219,17 @@ void Parts::apply_weights() {
 
 Parts::RewardStack Parts::make_reward() const {
   RewardStack s;
-  std::shared_ptr<env::BatchReward> program(reward::RewardProgram::create_for(source_author_, source_, info_).release());
+  std::shared_ptr<env::BatchReward> program;
+  if (source_author_ == "offline") {
+    program.reset(reward::RewardProgram::create(source_, info_).release());
+  } else {
+    // Untrusted: one sandbox child per source, shared by every stack (its calls are serialised).
+    if (!sandboxed_program_ || sandboxed_source_ != source_) {
+      sandboxed_program_.reset(reward::RewardProgram::create_sandboxed(source_, info_).release());
+      sandboxed_source_ = source_;
+    }
+    program = sandboxed_program_;
+  }
   s.weighted = std::make_shared<env::WeightedReward>(program, weight_of_);
   reward::RewardWeights w;
   w.language = project_.reward.w_language;

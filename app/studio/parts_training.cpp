@@ -99,8 +99,9 @@ void Parts::train_start(const project::Project& p, int iterations, StudioState& 
   reward::RewardModelInfo info = info_;
   trainer_->set_reward_swap_hook([rewards, info](const std::string& source) -> std::string {
     try {
-      for (auto& r : rewards)
-        r->swap_program(std::shared_ptr<env::BatchReward>(reward::RewardProgram::create_sandboxed(source, info).release()));
+      // One sandbox child for all envs (its calls are serialised).
+      std::shared_ptr<env::BatchReward> program(reward::RewardProgram::create_sandboxed(source, info).release());
+      for (auto& r : rewards) r->swap_program(program);
     } catch (const std::exception& e) {
       return e.what();
     }

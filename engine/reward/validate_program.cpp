@@ -3,6 +3,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstring>
 
 #include <chrono>
@@ -52,6 +53,11 @@ std::string sandbox_path() {
 }
 
 namespace {
+std::string seconds_text(double s) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", s);
+  return b;
+}
 bool finite_all(const std::vector<float>& v, size_t* bad) {
   for (size_t i = 0; i < v.size(); ++i)
     if (!std::isfinite(v[i])) {
@@ -211,7 +217,7 @@ ValidationResult RewardSandbox::validate(const std::string& source, const Reward
     if (!c.read_marked_line(kReadyMarker, ChildProcess::Clock::now() + ms(lim.startup_timeout_s), &line)) {
       c.kill_and_wait();
       r.stage = "sandbox";
-      r.error = "the reward sandbox did not start within " + std::to_string(lim.startup_timeout_s) + " s" +
+      r.error = "the reward sandbox did not start within " + seconds_text(lim.startup_timeout_s) + " s" +
                 (c.err().empty() ? std::string() : ": " + c.err().substr(0, 2000));
       return r;
     }
@@ -231,7 +237,7 @@ ValidationResult RewardSandbox::validate(const std::string& source, const Reward
   if (c.timed_out()) {
     c.kill_and_wait();
     r.stage = "timeout";
-    r.error = "the reward program did not finish within " + std::to_string(lim.timeout_s) +
+    r.error = "the reward program did not finish within its time limit of " + seconds_text(lim.timeout_s) +
               " s (an infinite loop or far too much work per step); the sandbox was killed";
     return r;
   }

@@ -105,6 +105,32 @@ TEST(CliSandbox, RunOfABatchSizeBranchEndsWithATimeoutNotAHang) {
   fs::remove_all(dir);
 }
 
+TEST(CliSandbox, TrainingWithAProgramThatLoopsOnceFallenEndsWithTheCause) {
+  fs::path dir = temp_dir("sandbox");
+  // Standing poses (every dry run) pass; a fallen character (PPO's first episodes) loops.
+  write(dir / "fallen.py", "def compute_reward(body_pos: torch.Tensor):\n    h = body_pos[:, 2, 2]\n"
+                           "    if bool(h.min() < 0.6):\n        while True:\n            h = h + 1.0\n"
+                           "    return h, {'h': h}\n");
+  std::string project = read_text(source_root() / "projects/bow.toml");
+  auto set = [&](const std::string& from, const std::string& to) {
+    ASSERT_NE(project.find(from), std::string::npos) << from;
+    project.replace(project.find(from), from.size(), to);
+  };
+  set("path = \"../models/humanoid15.xml\"", "path = \"" + (source_root() / "models/humanoid15.xml").string() + "\"");
+  set("dir = \"../runs\"", "dir = \"runs\"");
+  set("author = \"offline\"", "program = \"fallen.py\"");
+  set("num_envs = 16", "num_envs = 2");
+  set("upright = true", "upright = false");
+  write(dir / "rl.toml", project);
+  auto t0 = Clock::now();
+  CliResult r = run_grove("run '" + (dir / "rl.toml").string() + "' --iterations 6 --no-video");
+  EXPECT_NE(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("training failed"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("time limit of 10 s"), std::string::npos) << r.output;
+  EXPECT_LT(since(t0), 120.0);
+  fs::remove_all(dir);
+}
+
 TEST(CliSandbox, BenchRewardReportsSandboxedBesideInProcess) {
   CliResult r = run_grove("bench reward --reps 2");
   ASSERT_EQ(r.code, 0) << r.output;

@@ -7,7 +7,9 @@
 #include <chrono>
 
 #include "engine/reward/score/http_fetch.h"
+#include "engine/reward/score/model_store.h"
 #include "tests/engine/reward/score/local_server.h"
+#include "tests/engine/reward/score/score_fixtures.h"
 
 using namespace grove::reward::score;
 using Clock = std::chrono::steady_clock;
@@ -72,4 +74,26 @@ TEST(HttpDeadline, PostEndsAtItsTimeoutInTotal) {
   EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.error.find("total deadline"), std::string::npos) << r.error;
   EXPECT_LT(s, 3.0);
+}
+
+TEST(HttpDeadline, ModelInstallFromATricklingServerFailsInTimeAndInstallsNothing) {
+  Trickle t;
+  ModelStore store(grove::test::temp_dir("store_trickle"));
+  InstallOptions o;
+  o.sha256 = std::string(64, '0');
+  o.timeout_s = 1.0;  // `grove models install --timeout 1`
+  auto t0 = Clock::now();
+  try {
+    store.install("trickle-model", t.s.url("/model.bin"), o);
+    FAIL() << "installed from a trickle";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("stalled"), std::string::npos) << e.what();
+  }
+  EXPECT_LT(since(t0), 2.5);
+  EXPECT_FALSE(store.installed("trickle-model"));
+  o.timeout_s = 30.0;
+  o.deadline_s = 1.5;  // `--deadline 1.5`
+  t0 = Clock::now();
+  EXPECT_THROW(store.install("trickle-model", t.s.url("/model.bin"), o), std::runtime_error);
+  EXPECT_LT(since(t0), 3.0);
 }

@@ -2,9 +2,15 @@
 // or stopped at run time within their limits (never a hang, never a crash), print()
 // cannot reach the JSON of `reward eval`, the LLM cache can be bypassed and cleared,
 // and `grove bench reward` reports sandboxed beside in-process cost.
+#ifndef CPPHTTPLIB_OPENSSL_SUPPORT
+#define CPPHTTPLIB_OPENSSL_SUPPORT  // the same httplib layout as grove_reward
+#endif
+#include <httplib.h>
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
+#include <thread>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -144,6 +150,37 @@ TEST(CliSandbox, BenchRewardReportsSandboxedBesideInProcess) {
   }
   EXPECT_EQ(sizes, (std::vector<int>{64, 1024, 4096}));
   EXPECT_NE(j.at("sandbox_isolation").get<std::string>().find("seccomp"), std::string::npos);
+}
+
+TEST(CliSandbox, AuthorNoCacheAndCacheClearAgainstALocalEndpoint) {
+  httplib::Server svr;
+  std::atomic<int> calls{0};
+  svr.Post("/v1/chat/completions", [&](const httplib::Request&, httplib::Response& res) {
+    ++calls;
+    const std::string code = "```python\ndef compute_reward(body_pos: torch.Tensor):\n    h = body_pos[:, 2, 2]\n"
+                             "    return h, {'h': h}\n```\n";
+    nlohmann::json out = {{"choices", {{{"message", {{"role", "assistant"}, {"content", code}}}}}}};
+    res.set_content(out.dump(), "application/json");
+  });
+  const int port = svr.bind_to_any_port("127.0.0.1");
+  std::thread th([&] { svr.listen_after_bind(); });
+  while (!svr.is_running()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  fs::path dir = temp_dir("sandbox");
+  const std::string base = "reward author \"stand tall\" --author llm --llm-base-url http://127.0.0.1:" +
+                           std::to_string(port) + "/v1 --llm-model fake --llm-api-key-env '' --llm-samples 1 --run-dir '" +
+                           dir.string() + "'";
+  for (int i = 0; i < 2; ++i) EXPECT_EQ(run_grove(base + " --no-cache").code, 0);
+  EXPECT_EQ(calls.load(), 2);
+  EXPECT_FALSE(fs::exists(dir / "llm_cache")) << "--no-cache wrote a cache";
+  for (int i = 0; i < 2; ++i) EXPECT_EQ(run_grove(base).code, 0);
+  EXPECT_EQ(calls.load(), 3);  // the second one came from the cache
+  CliResult c = run_grove("reward cache clear --run-dir '" + dir.string() + "'");
+  EXPECT_NE(c.output.find("removed 1 cached reply"), std::string::npos) << c.output;
+  EXPECT_EQ(run_grove(base).code, 0);
+  EXPECT_EQ(calls.load(), 4);
+  svr.stop();
+  th.join();
+  fs::remove_all(dir);
 }
 
 TEST(CliSandbox, CacheClearAndNoCacheFlag) {

@@ -5,10 +5,10 @@
 // (source_limits.h) and normalised in the child.
 //
 // Checks: it is within the source limits; it normalises and compiles; every op of the
-// compiled graph is on the allow-list (op_allowlist.h; stage "ops"); it runs; total is floating point with shape [N];
-// every component is [N]; all values finite; component names non-empty, at most 64
-// printable characters, at most 32 of them; the same shapes for a 1-env slice of the
-// batch (no hard-coded N). Errors are kept verbatim, line numbers mapped back to the
+// compiled graph is on the allow-list (op_allowlist.h; stage "ops"); it runs; total is
+// floating point with shape [N]; every component is [N]; all values finite; component
+// names non-empty, at most 64 printable characters, at most 32 of them; the same names
+// for 1- and 5-env slices of the batch (no hard-coded N, no branch on the dry-run size). Errors are kept verbatim, line numbers mapped back to the
 // original source (normalize.h).
 //
 // The sandbox executable: $GROVE_REWARD_SANDBOX when set, else the path baked in at

@@ -126,7 +126,7 @@ TEST(CliSandbox, TrainingWithAProgramThatLoopsOnceFallenEndsWithTheCause) {
   set("dir = \"../runs\"", "dir = \"runs\"");
   set("author = \"offline\"", "program = \"fallen.py\"");
   set("num_envs = 16", "num_envs = 2");
-  set("upright = true", "upright = false");
+  if (project.find("upright = true") != std::string::npos) set("upright = true", "upright = false");
   write(dir / "rl.toml", project);
   auto t0 = Clock::now();
   CliResult r = run_grove("run '" + (dir / "rl.toml").string() + "' --iterations 6 --no-video");

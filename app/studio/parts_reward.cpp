@@ -148,6 +148,9 @@ void Parts::set_program(const std::string& source, const std::string& provenance
                              "): " + v.error);
   }
   source_ = source;
+  // Only the built-in author's programs run in this process (authored above with the
+  // provenance "offline: ..."); edits and files run in a sandbox child.
+  source_author_ = provenance.rfind("offline: ", 0) == 0 ? "offline" : "untrusted";
   components_ = v.components;
   // New components start at weight 1; known ones keep the user's weight.
   std::map<std::string, double> kept;
@@ -218,7 +221,17 @@ void Parts::apply_weights() {
 
 Parts::RewardStack Parts::make_reward() const {
   RewardStack s;
-  std::shared_ptr<env::BatchReward> program(reward::RewardProgram::create(source_, info_).release());
+  std::shared_ptr<env::BatchReward> program;
+  if (source_author_ == "offline") {
+    program.reset(reward::RewardProgram::create(source_, info_).release());
+  } else {
+    // Untrusted: one sandbox child per source, shared by every stack (its calls are serialised).
+    if (!sandboxed_program_ || sandboxed_source_ != source_) {
+      sandboxed_program_.reset(reward::RewardProgram::create_sandboxed(source_, info_).release());
+      sandboxed_source_ = source_;
+    }
+    program = sandboxed_program_;
+  }
   s.weighted = std::make_shared<env::WeightedReward>(program, weight_of_);
   // The same weights and posture layer as grove run (engine/project/reward_setup.h).
   s.combined = std::make_shared<reward::CombinedReward>(s.weighted, project::reward_weights(project_));

@@ -23,6 +23,12 @@ void PreviewPanel(const studio::PreviewView& v, Commands* cmds) {
   ImGui::SetNextItemWidth(150);
   edit |= ImGui::SliderFloat("real-time factor", &realtime, 0.1f, 2.0f, "%.2f");
   if (edit) cmds->push(studio::PreviewSettings{rollouts, horizon, realtime});
+  if (v.assist_on)
+    ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), "upright assist ON: mean %.1f%%, max %.1f%% of m g h",
+                       100 * v.assist_share_mean, 100 * v.assist_share_max);
+  if (v.fallen)
+    ImGui::TextColored(ImVec4(1.0f, 0.4f, 0.35f, 1.0f),
+                       "the character is down: the skill reward is gated off until it stands");
   if (!v.status.empty()) ImGui::TextWrapped("%s", v.status.c_str());
 }
 

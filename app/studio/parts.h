@@ -80,6 +80,9 @@ class Parts : public EngineParts {
   };
   RewardStack make_reward() const;  // a fresh program instance
   void focus_preview();             // the preview planner's exploration focus from source_
+  double assist_reference_nm_ = 0.0;  // m g h of the previewed model
+  double assist_share_sum_ = 0.0;
+  int64_t assist_share_count_ = 0;
   void apply_weights();             // to every live stack
 
   LogFn log_;

@@ -1,10 +1,12 @@
 // Parts: the MPC preview (engine/plan/preview.h) on its own thread, paced to real time.
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 #include "app/studio/commands.h"
 #include "app/studio/parts.h"
 #include "engine/env/weighted_reward.h"
+#include "engine/model/kinematics.h"
 #include "engine/project/run_configs.h"
 #include "engine/plan/preview.h"
 #include "engine/reward/combined_reward.h"
@@ -27,6 +29,10 @@ void Parts::start_preview(StudioState& st) {
   preview_reward_ = make_reward();
   preview_ = std::make_unique<plan::Preview>(spec_, c, preview_reward_.combined);
   focus_preview();
+  assist_reference_nm_ = spec_->total_mass() * std::abs(spec_->option.gravity[2]) * model::standing_height(*spec_);
+  assist_share_sum_ = 0.0;
+  assist_share_count_ = 0;
+  st.preview.assist_share_mean = st.preview.assist_share_max = 0.0;
   preview_->start();
   if (!st.preview.playing) preview_->pause();
   preview_seen_ = 0;
@@ -92,6 +98,17 @@ void Parts::poll_preview(StudioState& st) {
   pv.sim_time = f.sim_time;
   pv.realtime_measured = f.realtime_factor;
   pv.planner_ms = 1e3 * f.planner.plan_seconds;
+  pv.assist_on = preview_->config().assist.enabled;
+  if (pv.assist_on && assist_reference_nm_ > 0) {
+    const double share = f.assist_magnitude / assist_reference_nm_;
+    assist_share_sum_ += share;
+    ++assist_share_count_;
+    pv.assist_share_mean = assist_share_sum_ / assist_share_count_;
+    pv.assist_share_max = std::max(pv.assist_share_max, share);
+  }
+  pv.fallen = false;
+  for (size_t i = 0; i < f.component_names.size() && i < f.components.size(); ++i)
+    if (f.component_names[i] == "posture/up") pv.fallen = f.components[i] < 0.5f;
   std::string status = f.error.empty() ? std::string(plan::to_string(f.state)) : "stopped: " + f.error;
   if (!f.error.empty() && status != pv.status) log_(Level::Warning, "preview " + status);
   pv.status = status;

@@ -110,6 +110,12 @@ struct PreviewView {
   double sim_time = 0.0;
   double planner_ms = 0.0;
   std::string status;
+  // The crutch and the fall, made visible: the upright assist's torque as a share of body
+  // weight x standing height (mean since the preview started, and max), and whether the
+  // posture layer's gate says the character is down (its skill reward is then gated off).
+  bool assist_on = false;
+  double assist_share_mean = 0.0, assist_share_max = 0.0;
+  bool fallen = false;
 };
 
 struct CheckpointView {

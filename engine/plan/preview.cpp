@@ -388,9 +388,13 @@ void Preview::start() {
 }
 
 void Preview::pause() {
-  std::lock_guard<std::mutex> lock(impl_->mu);
-  impl_->paused = true;
-  impl_->cv.notify_all();
+  {
+    std::lock_guard<std::mutex> lock(impl_->mu);
+    impl_->paused = true;
+    impl_->cv.notify_all();
+  }
+  // Returns once a control step in flight has finished: after pause() the frame holds still.
+  std::lock_guard<std::mutex> step_lock(impl_->step_mu);
 }
 
 void Preview::resume() {

@@ -98,7 +98,7 @@ class Preview {
 
   // --- background thread ---
   void start();   // starts (or resumes) stepping on the preview thread
-  void pause();
+  void pause();   // returns after the control step in flight (if any) has finished
   void resume();
   void stop();    // joins the thread; state() becomes Stopped
   PreviewState state() const;

@@ -25,7 +25,7 @@ struct RewardSection {
   double w_vision = 0.0;      // w_V: 0 unless a scorer is enabled
   double w_task = 0.0;        // task / expert term
   double w_assist = 0.0;      // penalty on the upright assist magnitude
-  double w_posture = 1.0;     // posture and balance layer R_P (reward/posture_reward.h); 0 = off
+  double w_posture = 0.3;     // posture and balance layer R_P (reward/posture_reward.h); 0 = off
   bool regenerate = true;     // seed 000 C.1 regeneration rule (needs a scorer)
   // Multipliers of the program's own components inside R_L (env/weighted_reward.h): what the
   // studio's component sliders save, so a headless replay optimises the same reward.

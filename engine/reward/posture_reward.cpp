@@ -18,6 +18,7 @@ constexpr double kFallTime = 0.2;  // capture-point look-ahead (MJPC Humanoid St
 // feet: ~12 cm from the centre to the toe, ~13 cm to the outer edge).
 constexpr double kSupportRadius = 0.08;
 constexpr double kLeanAllowance = 0.26;  // rad
+constexpr double kStanceAllowance = 0.08;  // m of stance error (feet ~8 cm wider, narrower or staggered)
 
 // Rotates v by the xyzw quaternion at s[3..6].
 std::array<double, 3> rotate_xyzw(const float* s, const std::array<double, 3>& v) {
@@ -167,8 +168,11 @@ env::RewardTerms PostureReward::evaluate(const env::StepBatch& b) {
     // The gate: heads that should stay up use the head term; Lower uses trunk contact. In
     // place (Stand, Lower) a capture point beyond the feet is a fall under way.
     double up = mode_ == PostureMode::Lower ? (f.trunk_contact ? 0.0 : 1.0) : head;
-    if (mode_ == PostureMode::Stand || mode_ == PostureMode::Lower)
+    if (mode_ == PostureMode::Stand || mode_ == PostureMode::Lower) {
       up *= cauchy(std::max(0.0, f.capture_distance - kSupportRadius) / 0.03);
+      // A split stance or a lunge holds the body up on a wide base: not the skill asked for.
+      up *= cauchy(std::max(0.0, f.stance_error - kStanceAllowance) / 0.05);
+    }
     // Standing skills need no trunk lean beyond ~15 degrees (leaning back lowers the
     // head under raised hands: a hack, and the start of a fall).
     if (mode_ == PostureMode::Stand) up *= cauchy(std::max(0.0, f.trunk_tilt - kLeanAllowance) / 0.1);

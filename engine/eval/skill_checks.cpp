@@ -1,102 +1,125 @@
 #include "engine/eval/skill_checks.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 
-#include "engine/env/step_batch.h"
-#include "engine/reward/expert_rewards.h"
+#include "engine/eval/check_util.h"
+#include "engine/eval/no_fall.h"
 
 namespace grove::eval {
 
-namespace {
+namespace detail {
 
-std::string lower(std::string s) {
-  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
+Hold hold(const Ctx& c, const std::function<bool(int)>& pred) {
+  Hold h;
+  int run = 0;
+  for (int f = 0; f < c.r.frames(); ++f) {
+    if (c.is_up(f) && pred(f)) {
+      ++run;
+      ++h.total;
+      if (h.first < 0) h.first = f;
+      h.longest = std::max(h.longest, run);
+    } else {
+      run = 0;
+    }
+  }
+  return h;
 }
-bool has(const std::string& s, const char* w) { return s.find(w) != std::string::npos; }
 
-std::string fmt(const char* f, double a, double b = 0, double c = 0) {
-  char buf[160];
-  std::snprintf(buf, sizeof buf, f, a, b, c);
+std::string fmt(const char* f, ...) {
+  char buf[512];
+  va_list ap;
+  va_start(ap, f);
+  std::vsnprintf(buf, sizeof buf, f, ap);
+  va_end(ap);
   return buf;
 }
 
-float z_of(const TrajectoryView& t, int frame, int body) {
-  return t.states[(static_cast<size_t>(frame) * t.bodies + body) * 13 + 2];
+std::string up_note(const Ctx& c) {
+  return fmt(" (counted while up: %.2f of %.2f s)", c.up_count() * c.r.dt(), c.r.frames() * c.r.dt());
 }
 
-}  // namespace
-
-std::vector<std::string> applicable_checks(const std::string& instruction, const std::string& task) {
-  std::string s = lower(instruction);
-  std::vector<std::string> out;
-  bool arms = has(s, "arm") || has(s, "hand");
-  if ((arms && (has(s, "above") || has(s, "over")) && has(s, "head")) || has(s, "hurrah"))
-    out.push_back("hands_above_head");
-  if (has(s, "bow")) out.push_back("right_angle_bow");
-  if (task == "ant_forward") out.push_back("forward_speed");
-  return out;
+SkillCheck held(const Ctx& c, const std::string& name, const std::string& criterion, double need_s,
+                const std::function<bool(int)>& pred) {
+  SkillCheck k{name};
+  Hold h = hold(c, pred);
+  const double dt = c.r.dt();
+  k.value = h.longest * dt;
+  k.passed = k.value + 1e-9 >= need_s;
+  k.detail = criterion + fmt(", held >= %.1f s: ", need_s) +
+             (h.first < 0 ? std::string("never")
+                          : fmt("longest %.2f s, first at t = %.2f s, %.2f s in all", h.longest * dt, h.first * dt,
+                                h.total * dt)) +
+             up_note(c);
+  return k;
 }
 
-// World z of a point `up` metres along a body's local z axis (quaternion xyzw).
-static double z_along_local_z(const TrajectoryView& t, int frame, int body, double up) {
-  const float* s = t.states + (static_cast<size_t>(frame) * t.bodies + body) * 13;
-  double x = s[3], y = s[4];
-  double zz = 1.0 - 2.0 * (x * x + y * y);  // z component of the rotated local z axis
-  return s[2] + up * zz;
+SkillCheck missing(const std::string& name, const std::string& parts) {
+  SkillCheck k{name};
+  k.detail = "the model lacks " + parts + ": cannot be checked";
+  return k;
 }
 
-SkillCheck check_hands_above_head(const SkillCheckModel& m, const TrajectoryView& t, double within_s) {
-  const reward::RewardModelInfo& info = m.info;
-  SkillCheck c{"hands_above_head"};
-  int head = info.body_index("head"), lh = info.body_index("left_hand"), rh = info.body_index("right_hand");
-  if (head < 0 || lh < 0 || rh < 0) {
-    c.detail = "model has no head/left_hand/right_hand bodies";
-    return c;
-  }
-  int first = -1, above = 0;
-  int limit = std::min(t.frames, static_cast<int>(std::floor(within_s / t.dt)) + 1);
-  for (int f = 0; f < t.frames; ++f) {
-    double crown = z_along_local_z(t, f, head, m.head_top_offset);
-    bool up = z_of(t, f, lh) > crown && z_of(t, f, rh) > crown;
-    if (!up) continue;
-    ++above;
-    if (first < 0) first = f;
-  }
-  c.passed = first >= 0 && first < limit;
-  c.value = first >= 0 ? first * t.dt : -1.0;
-  c.detail = first >= 0 ? fmt("both hands above the top of the head first at t = %.2f s (limit %.1f s); above for %.2f s in all",
-                              first * t.dt, within_s, above * t.dt)
-                        : fmt("both hands never above the top of the head in %.2f s", t.frames * t.dt);
-  return c;
+std::vector<int> sides_of(const std::string& side) {
+  if (side == "left") return {0};
+  if (side == "right") return {1};
+  return {0, 1};
 }
 
-SkillCheck check_right_angle_bow(const reward::RewardModelInfo& info, const TrajectoryView& t, double tol, double hold_s) {
-  SkillCheck c{"right_angle_bow"};
-  env::StepBatch b;
-  b.resize(1, t.bodies, 0);
-  int run = 0, best = 0;
-  double closest = 1e9;
-  try {
-    for (int f = 0; f < t.frames; ++f) {
-      std::copy_n(t.states + static_cast<size_t>(f) * t.bodies * 13, t.bodies * 13, b.body_states.begin());
-      double a = reward::torso_thigh_angle_deg(info, b, 0);
-      closest = std::min(closest, std::abs(a - 90.0));
-      run = std::abs(a - 90.0) <= tol ? run + 1 : 0;
-      best = std::max(best, run);
+std::string side_word(const std::string& side) { return side == "left" || side == "right" ? side : "both"; }
+
+int reversals(const std::vector<double>& x, double a) {
+  if (x.empty()) return 0;
+  int count = 0, dir = 0;
+  double ext = x.front();
+  for (double v : x) {
+    if (dir == 0) {
+      if (v - ext >= a) dir = 1, ext = v;
+      else if (ext - v >= a) dir = -1, ext = v;
+    } else if (dir == 1) {
+      if (v > ext) ext = v;
+      else if (ext - v >= a) ++count, dir = -1, ext = v;
+    } else {
+      if (v < ext) ext = v;
+      else if (v - ext >= a) ++count, dir = 1, ext = v;
     }
-  } catch (const std::exception& e) {
-    c.detail = e.what();
-    return c;
   }
-  c.value = best * t.dt;
-  c.passed = c.value >= hold_s;
-  c.detail = fmt("torso-thigh angle within 90 +/- %.0f deg for %.2f s at most (need %.1f s)", tol, c.value, hold_s) +
-             fmt("; closest %.1f deg from 90", closest);
-  return c;
+  return count;
+}
+
+bool mean_velocity(const Ctx& c, int b, int from, int to, int hf, double* vx, double* vy, double* secs) {
+  double dx = 0, dy = 0;
+  int n = 0;
+  for (int f = std::max(1, from); f < to; ++f) {
+    if (!c.is_up(f) || !c.is_up(f - 1)) continue;
+    V3 a = c.r.pos(f - 1, b), p = c.r.pos(f, b);
+    dx += p[0] - a[0], dy += p[1] - a[1];
+    ++n;
+  }
+  if (n == 0) return false;
+  V3 h = c.r.to_heading(hf, {dx, dy, 0});
+  *secs = n * c.r.dt();
+  *vx = h[0] / *secs, *vy = h[1] / *secs;
+  return true;
+}
+
+}  // namespace detail
+
+SkillCheck check_skill(const reward::offline::SkillCall& call, const SkillCheckModel& m, const TrajectoryView& t,
+                       const std::vector<char>& up) {
+  detail::Ctx c(m, t, up);
+  SkillCheck out;
+  if (t.frames <= 0) {
+    out.name = call.skill;
+    out.detail = "empty trajectory";
+    return out;
+  }
+  if (pose_check(call, c, &out) || motion_check(call, c, &out)) return out;
+  out.name = call.skill;
+  out.detail = "no check for the skill '" + call.skill + "' yet (engine/eval has none): not verified";
+  return out;
 }
 
 SkillCheck check_forward_speed(const TrajectoryView& t, double min_speed) {
@@ -110,19 +133,26 @@ SkillCheck check_forward_speed(const TrajectoryView& t, double min_speed) {
   double speed = dx / ((b - a) * t.dt);
   c.value = speed;
   c.passed = speed >= min_speed;
-  c.detail = fmt("mean forward (+x) speed %.2f m/s over the second half (need %.1f)", speed, min_speed);
+  c.detail = detail::fmt("mean forward (+x) speed %.2f m/s over the second half (need %.1f)", speed, min_speed);
   return c;
 }
 
 std::vector<SkillCheck> run_skill_checks(const std::string& instruction, const std::string& task,
                                          const SkillCheckModel& m, const TrajectoryView& t) {
   std::vector<SkillCheck> out;
-  for (const auto& name : applicable_checks(instruction, task)) {
-    if (name == "hands_above_head") out.push_back(check_hands_above_head(m, t));
-    else if (name == "right_angle_bow") out.push_back(check_right_angle_bow(m.info, t));
-    else if (name == "forward_speed") out.push_back(check_forward_speed(t));
-  }
+  if (task == "ant_forward") out.push_back(check_forward_speed(t));
+  if (task != "skill") return out;
+  const reward::PostureMode mode = reward::posture_for_instruction(instruction);
+  // Models without a head (the ant) have nothing to fall from: no no-fall check.
+  if (reward::keeps_feet(mode) && m.head >= 0) out.push_back(check_no_fall(m, t, mode));
+  const std::vector<char> up = up_frames(m, t, mode);
+  for (const auto& call : reward::offline::parse_instruction(instruction).skills)
+    out.push_back(check_skill(call, m, t, up));
   return out;
+}
+
+bool all_passed(const std::vector<SkillCheck>& checks) {
+  return std::all_of(checks.begin(), checks.end(), [](const SkillCheck& c) { return c.passed; });
 }
 
 }  // namespace grove::eval

@@ -1,19 +1,26 @@
-// Skill checks: did the character do what the instruction asked? These are the
-// acceptance criteria of the example projects, evaluated on a result trajectory,
-// independent of the reward that was optimised:
-//   hands_above_head  both hands above the top of the head (head origin + head_top_offset
-//                     along the head's up axis) at some time within the first `within_s`
-//                     seconds; reports when it first happened and for how long.
-//   right_angle_bow   torso-to-thigh angle 90 +/- 15 degrees held for >= 1 s
-//                     (reward/expert_rewards.h measures the angle).
-//   forward_speed     mean root velocity along +x over the second half >= 1 m/s.
-// Which checks apply is decided from the instruction words / task name; none may apply.
+// Skill checks: did the character do what the instruction asked, while on its feet?
+// Acceptance criteria evaluated on a result trajectory, independent of the reward that
+// was optimised.
+//
+// run_skill_checks() gives, for a skill task:
+//   no_fall   (eval/no_fall.h) unless the instruction's posture mode is Down: head height
+//             relative to standing and which bodies other than the feet touch the floor;
+//   one check per SkillCall of the offline parse of the instruction (a compound gets one
+//             per part), with the call's side / direction / angle / speed / letter. Each
+//             check states its criterion with numbers in `detail` and puts the number
+//             behind the verdict in `value`. Only frames where the character is up (the
+//             no-fall rule holds at that frame) count, so a pose reached while lying on
+//             the floor never passes.
+// ant_forward gets forward_speed. Other tasks get none (cartpole's balance is the
+// solver's). The criteria of every skill are listed in engine/eval/CHECKS.md.
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "engine/reward/reward_inputs.h"
+#include "engine/eval/check_model.h"
+#include "engine/reward/instruction_parser.h"
+#include "engine/reward/posture_mode.h"
 
 namespace grove::eval {
 
@@ -21,31 +28,24 @@ struct SkillCheck {
   std::string name;
   bool passed = false;
   std::string detail;
-  double value = 0.0;  // the number behind the verdict (seconds, degrees, m/s)
+  double value = 0.0;  // the number behind the verdict (seconds held, metres, degrees, m/s)
 };
 
-struct SkillCheckModel {
-  reward::RewardModelInfo info;
-  double head_top_offset = 0.0;  // crown above the head body's origin (m), in the defined pose
-};
+// Frames that count for skill checks: 1 where the character is up by the no-fall rule
+// of `mode` (every frame for Down).
+std::vector<char> up_frames(const SkillCheckModel& m, const TrajectoryView& t, reward::PostureMode mode);
 
-struct TrajectoryView {
-  const float* states = nullptr;  // [frames, bodies, 13]
-  int frames = 0;
-  int bodies = 0;
-  double dt = 1.0 / 30.0;
-};
+// The check of one parsed skill call, over the frames marked in `up`.
+SkillCheck check_skill(const reward::offline::SkillCall& call, const SkillCheckModel& m, const TrajectoryView& t,
+                       const std::vector<char>& up);
 
-// Names of the checks that apply to an instruction / task.
-std::vector<std::string> applicable_checks(const std::string& instruction, const std::string& task);
-
-SkillCheck check_hands_above_head(const SkillCheckModel& m, const TrajectoryView& t, double within_s = 10.0);
-SkillCheck check_right_angle_bow(const reward::RewardModelInfo& info, const TrajectoryView& t,
-                                 double tolerance_deg = 15.0, double hold_s = 1.0);
 SkillCheck check_forward_speed(const TrajectoryView& t, double min_speed = 1.0);
 
-// All applicable checks.
+// All checks of an instruction / task (see above): no_fall first, then one per skill call.
 std::vector<SkillCheck> run_skill_checks(const std::string& instruction, const std::string& task,
                                          const SkillCheckModel& m, const TrajectoryView& t);
+
+// True when every check passed (an empty list passes).
+bool all_passed(const std::vector<SkillCheck>& checks);
 
 }  // namespace grove::eval

@@ -54,6 +54,11 @@ int finish_run(const project::Project& p, project::RunResult& r, CliRunObserver&
     std::printf("  check:    %-18s %s  %s\n", c.name.c_str(), c.passed ? "PASS" : "FAIL", c.detail.c_str());
     all = all && c.passed;
   }
+  if (r.has_naturalness) {
+    std::printf("  figures: ");
+    for (const auto& [k, v] : eval::naturalness_values(r.naturalness)) std::printf(" %s %.3g", k.c_str(), v);
+    std::printf("\n");
+  }
   for (const auto& m : r.messages) std::printf("  note:     %s\n", m.c_str());
   std::printf("  run:      %s (report.md, report.json", r.run_dir.c_str());
   for (const auto& [kind, path] : r.media)

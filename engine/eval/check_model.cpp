@@ -72,6 +72,7 @@ SkillCheckModel make_check_model(const model::ModelSpec& spec) {
   }
   m.standing_height = model::standing_height(spec);
   m.total_mass = spec.total_mass();
+  m.gravity = std::abs(spec.option.gravity[2]);
   if (m.head >= 0) {
     m.standing_head_z = m.info.rest_pos[size_t(m.head)][2] - m.floor_z;
     model::ZExtent z = model::geom_z_extent(spec, model::body_poses(spec, {}));

@@ -51,6 +51,7 @@ struct SkillCheckModel {
   double standing_pelvis_z = 0.0;
   double standing_height = 0.0;   // top minus bottom of the geoms in the defined pose
   double total_mass = 0.0;        // kg
+  double gravity = 9.81;          // |gravity z| of the model (m/s^2)
   double hip_width = 0.0;         // horizontal distance of the thigh origins at rest (m)
   double contact_tolerance = 0.02;  // a probe this close to the floor touches it (m)
   std::vector<std::vector<GroundProbe>> probes;  // per body

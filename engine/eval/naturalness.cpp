@@ -115,9 +115,9 @@ Naturalness naturalness(const SkillCheckModel& m, const TrajectoryView& t, const
   }
   if (in.assist_torque && !in.assist_torque->empty()) {
     out.has_assist = true;
-    const double scale = m.total_mass * 9.81 * m.standing_height;
+    const double scale = in.reference_nm > 0 ? in.reference_nm : m.total_mass * m.gravity * m.standing_height;
     double sum = 0, hi = 0;
-    for (double v : *in.assist_torque) sum += std::abs(v), hi = std::max(hi, std::abs(v));
+    for (float v : *in.assist_torque) sum += std::abs(v), hi = std::max(hi, double(std::abs(v)));
     out.assist_mean_share = scale > 0 ? sum / in.assist_torque->size() / scale : kNaN;
     out.assist_max_share = scale > 0 ? hi / scale : kNaN;
   }
@@ -150,21 +150,6 @@ std::vector<std::pair<std::string, double>> naturalness_values(const Naturalness
     v.emplace_back("assist_max_share", n.assist_max_share);
   }
   return v;
-}
-
-SkillCheck check_assist_share(const Naturalness& n, double limit) {
-  SkillCheck c{"assist_share"};
-  if (!n.has_assist) {
-    c.detail = "no assist torque series was recorded";
-    return c;
-  }
-  c.value = n.assist_mean_share;
-  c.passed = std::isfinite(n.assist_mean_share) && n.assist_mean_share <= limit;
-  char buf[200];
-  std::snprintf(buf, sizeof buf, "upright assist torque / (body weight x standing height): mean %.1f%% (limit %.1f%%), max %.1f%%",
-                n.assist_mean_share * 100, limit * 100, n.assist_max_share * 100);
-  c.detail = buf;
-  return c;
 }
 
 }  // namespace grove::eval

@@ -1,6 +1,6 @@
 // Naturalness figures of a result trajectory: numbers that make a split stance, a
 // sliding foot, a flailing arm or a hidden crutch visible. None is a verdict by itself
-// (check_assist_share is the one check built on them).
+// (eval/assist_check.h turns the assist share into a check).
 //
 //   foot_slide_mps       mean horizontal speed of a foot origin over consecutive frames in
 //                        which that foot touches the floor (m/s); NaN when no foot ever does
@@ -28,8 +28,11 @@
 namespace grove::eval {
 
 struct NaturalnessInputs {
-  // Upright-assist torque magnitude per control step (N m); null or empty = no assist data.
-  const std::vector<double>* assist_torque = nullptr;
+  // Upright-assist torque magnitude per frame (N m, RunResult::assist_torque); null or
+  // empty = no assist data.
+  const std::vector<float>* assist_torque = nullptr;
+  // The torque it is measured against; 0 = body weight x standing height of the model.
+  double reference_nm = 0.0;
   bool symmetric = false;  // the instruction asks for a left/right symmetric motion
 };
 
@@ -58,9 +61,5 @@ bool symmetric_instruction(const std::string& instruction);
 // (name, value) pairs in a fixed order for reports; unavailable figures are NaN and
 // symmetry / assist are left out when they do not apply.
 std::vector<std::pair<std::string, double>> naturalness_values(const Naturalness& n);
-
-// Fails when the assist's mean share exceeds `limit` (5% by default); a failed check
-// without assist data would be a lie, so has_assist must be true.
-SkillCheck check_assist_share(const Naturalness& n, double limit = 0.05);
 
 }  // namespace grove::eval

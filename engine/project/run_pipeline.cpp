@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "engine/eval/assist_check.h"
+#include "engine/eval/naturalness.h"
 #include "engine/eval/reward_distance.h"
 #include "engine/eval/skill_checks.h"
 #include "engine/model/kinematics.h"
@@ -106,14 +107,7 @@ bool attach_expert_reward(const Project& project, const model::ModelSpec& spec, 
   return attach_expert(project, spec, reward);
 }
 
-eval::SkillCheckModel skill_check_model(const model::ModelSpec& spec) {
-  eval::SkillCheckModel m;
-  m.info = reward::reward_model_info(spec);
-  int head = m.info.body_index("head");
-  // The crown: the model's standing height above the head body's origin in the defined pose.
-  if (head >= 0) m.head_top_offset = std::max(0.0, model::standing_height(spec) - m.info.rest_pos[head][2]);
-  return m;
-}
+eval::SkillCheckModel skill_check_model(const model::ModelSpec& spec) { return eval::make_check_model(spec); }
 
 RunResult run_project(const Project& project_in, const RunOptions& options, RunObserver* observer) {
   Project project = project_in;
@@ -154,10 +148,11 @@ RunResult run_project(const Project& project_in, const RunOptions& options, RunO
   if (project.solver.name == "mpc") solve_mpc(project, spec, has_reward ? &reward : nullptr, so, result, observer);
   else solve_rl(project, spec, has_reward ? &reward : nullptr, so, result, observer);
 
+  const eval::SkillCheckModel check_model = skill_check_model(*spec);
+  eval::TrajectoryView view{result.trajectory.data(), result.frames, static_cast<int>(spec->bodies.size()),
+                            result.frame_dt};
   if (project.solver.name == "mpc") {
-    eval::TrajectoryView view{result.trajectory.data(), result.frames, static_cast<int>(spec->bodies.size()),
-                              result.frame_dt};
-    result.checks = eval::run_skill_checks(project.task.instruction, project.task.name, skill_check_model(*spec), view);
+    result.checks = eval::run_skill_checks(project.task.instruction, project.task.name, check_model, view);
     write_mpc_metrics(result, result.run_dir);
   }
   // The assist as a visible crutch: its share of m g h, checked against the project's limit.
@@ -168,6 +163,15 @@ RunResult run_project(const Project& project_in, const RunOptions& options, RunO
     result.checks.push_back(eval::check_assist_share(share, project.assist.max_share));
     result.solver_stats.emplace_back("assist_mean_share", share.mean);
     result.solver_stats.emplace_back("assist_max_share", share.max);
+  }
+  // Naturalness figures of the result trajectory (rl: the first evaluation episode).
+  if (result.frames > 0 && result.trajectory.size() >= size_t(result.frames) * spec->bodies.size() * 13) {
+    eval::NaturalnessInputs ni;
+    ni.assist_torque = &result.assist_torque;
+    ni.reference_nm = result.assist_reference_nm;
+    ni.symmetric = project.task.name == "skill" && eval::symmetric_instruction(project.task.instruction);
+    result.naturalness = eval::naturalness(check_model, view, ni);
+    result.has_naturalness = true;
   }
   expert_distance(result, expert_term);
   write_trajectory(result, result.run_dir);

@@ -26,6 +26,18 @@ std::string num(double v) {
   return s.str();
 }
 
+const char* figure_meaning(const std::string& k) {
+  if (k == "foot_slide_mps") return "mean horizontal speed of a foot while it touches the floor (m/s)";
+  if (k == "stance_width_ratio") return "mean distance between the feet / hip width, both feet down";
+  if (k == "stance_width_max_ratio") return "largest distance between the feet / hip width";
+  if (k == "joint_limit_share") return "share of frames x limited dofs within 5 deg of a joint limit";
+  if (k == "mean_jerk_mps3") return "mean jerk of the body origins (m/s^3)";
+  if (k == "symmetry_error_m") return "mean distance of left parts from the mirrored right ones (m)";
+  if (k == "assist_mean_share") return "mean upright-assist torque / (body weight x standing height)";
+  if (k == "assist_max_share") return "largest upright-assist torque / (body weight x standing height)";
+  return "";
+}
+
 }  // namespace
 
 std::string report_json(const Project& p, const RunResult& r) {
@@ -50,6 +62,16 @@ std::string report_json(const Project& p, const RunResult& r) {
   for (const auto& c : r.checks)
     checks.push_back({{"name", c.name}, {"passed", c.passed}, {"value", c.value}, {"detail", c.detail}});
   j["checks"] = checks;
+  j["passed"] = eval::all_passed(r.checks);
+  if (r.has_naturalness) {
+    nlohmann::json n = named(eval::naturalness_values(r.naturalness));
+    n["joint_dofs"] = r.naturalness.joint_dofs;
+    n["foot_contact_s"] = r.naturalness.foot_contact_s;
+    n["dof_source"] = r.naturalness.dof_source;
+    j["naturalness"] = n;
+  } else {
+    j["naturalness"] = nullptr;
+  }
   j["cost"] = {{"wall_seconds", r.wall_seconds},
                {"sim_seconds", r.sim_seconds},
                {"realtime_factor", r.realtime_factor},
@@ -84,9 +106,14 @@ std::string report_markdown(const Project& p, const RunResult& r) {
      << "| wall time | " << num(r.wall_seconds) << " s |\n"
      << "| simulated | " << num(r.sim_seconds) << " s (" << num(r.realtime_factor) << "x real time) |\n\n";
   if (!r.checks.empty()) {
-    md << "## Checks\n\n| check | result | detail |\n|---|---|---|\n";
+    md << "## Checks: " << (eval::all_passed(r.checks) ? "PASS" : "FAIL") << "\n\n| check | result | detail |\n|---|---|---|\n";
     for (const auto& c : r.checks) md << "| " << c.name << " | " << (c.passed ? "PASS" : "FAIL") << " | " << c.detail << " |\n";
     md << "\n";
+  }
+  if (r.has_naturalness) {
+    md << "## Naturalness\n\n| figure | value | meaning |\n|---|---|---|\n";
+    for (const auto& [k, v] : eval::naturalness_values(r.naturalness)) md << "| " << k << " | " << num(v) << " | " << figure_meaning(k) << " |\n";
+    md << "\nJoint angles " << r.naturalness.dof_source << " (" << r.naturalness.joint_dofs << " limited dofs).\n\n";
   }
   md << "## Final reward components\n\n| component | value |\n|---|---|\n";
   for (const auto& [k, v] : r.final_components) md << "| " << k << " | " << num(v) << " |\n";

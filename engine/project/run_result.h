@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "engine/eval/naturalness.h"
 #include "engine/eval/skill_checks.h"
 
 namespace grove::project {
@@ -48,11 +49,16 @@ struct RunResult {
   bool has_expert = false;
   double expert_final = 0.0;
   double expert_distance = 0.0;   // seed 000 C.2, when has_expert
+  // no_fall (unless the skill goes down) and one check per skill of the instruction
+  // (eval/skill_checks.h); the run fails when any fails.
   std::vector<eval::SkillCheck> checks;
   // The upright assist (empty when it was off): |torque| per frame (N m), and the torque
   // it is measured against, body weight x standing height (m g h).
   std::vector<float> assist_torque;
   double assist_reference_nm = 0.0;
+  // Naturalness figures of the result trajectory (eval/naturalness.h).
+  bool has_naturalness = false;
+  eval::Naturalness naturalness;
   // Cost.
   double wall_seconds = 0.0;
   double sim_seconds = 0.0;

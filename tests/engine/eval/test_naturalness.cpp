@@ -128,25 +128,24 @@ TEST(Naturalness, AssistShareOfWeightTimesHeight) {
   const Humanoid& h = humanoid();
   const double scale = h.m.total_mass * 9.81 * h.m.standing_height;
   ASSERT_GT(scale, 500.0);  // ~64 kg x 9.81 x 1.7 m
-  std::vector<double> small(60, 0.01 * scale), large(60, 0.0);
-  for (size_t i = 0; i < large.size(); ++i) large[i] = (i % 2 ? 0.3 : 0.1) * scale;
+  std::vector<float> small(60, static_cast<float>(0.01 * scale)), large(60, 0.0f);
+  for (size_t i = 0; i < large.size(); ++i) large[i] = static_cast<float>((i % 2 ? 0.3 : 0.1) * scale);
   eval::NaturalnessInputs in;
   in.assist_torque = &small;
   eval::Naturalness a = figures(still({}), 1.0, in);
   ASSERT_TRUE(a.has_assist);
-  EXPECT_NEAR(a.assist_mean_share, 0.01, 1e-9);
-  EXPECT_TRUE(eval::check_assist_share(a).passed);
+  EXPECT_NEAR(a.assist_mean_share, 0.01, 1e-6);
   in.assist_torque = &large;
   eval::Naturalness b = figures(still({}), 1.0, in);
-  EXPECT_NEAR(b.assist_mean_share, 0.2, 1e-9);
-  EXPECT_NEAR(b.assist_max_share, 0.3, 1e-9);
-  eval::SkillCheck c = eval::check_assist_share(b);
-  EXPECT_FALSE(c.passed);
-  EXPECT_NE(c.detail.find("20.0%"), std::string::npos) << c.detail;
-  // No series: no figure, and the check refuses to pass.
+  EXPECT_NEAR(b.assist_mean_share, 0.2, 1e-6);
+  EXPECT_NEAR(b.assist_max_share, 0.3, 1e-6);
+  // Against a given reference instead of the model's m g h.
+  in.reference_nm = scale / 2;
+  EXPECT_NEAR(figures(still({}), 1.0, in).assist_mean_share, 0.4, 1e-6);
+  // No series: no figure.
   eval::Naturalness none = figures(still({}), 1.0);
   EXPECT_FALSE(none.has_assist);
-  EXPECT_FALSE(eval::check_assist_share(none).passed);
   auto values = eval::naturalness_values(b);
   EXPECT_EQ(values.back().first, "assist_max_share");
+  EXPECT_EQ(eval::naturalness_values(none).size(), 5u);
 }

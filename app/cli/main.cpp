@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
       "Run 'grove SUBCOMMAND --help' for each subcommand's options.");
   using namespace grove::cli;
   // One entry per subcommand file, in the order `grove --help` lists them.
-  for (auto add : {add_info_command, add_sim_command, add_check_command, add_run_command,
+  for (auto add : {add_info_command, add_sim_command, add_check_command, add_run_command, add_gallery_command,
                    add_bench_command, add_render_command, add_score_command, add_models_command,
                    add_eval_command, add_rate_command, add_reward_command, add_list_command,
                    add_play_command})

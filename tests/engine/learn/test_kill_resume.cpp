@@ -1,6 +1,7 @@
 // Acceptance 3: a training process killed with SIGKILL resumes from its last
-// checkpoint. The child is this test binary re-executed with a filter that
-// selects KillResume.Child and an env var naming the run folder.
+// checkpoint. The child is this test binary re-executed with an env var naming
+// the run folder: a global test environment then trains until killed, before any
+// test runs (so the child is not a test that skips everywhere else).
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -33,13 +34,18 @@ std::unique_ptr<Trainer> make(const std::string& dir, int64_t max_iterations) {
 }
 }  // namespace
 
-// Runs only as the child: trains "forever" until killed.
-TEST(KillResume, Child) {
-  const char* dir = std::getenv("GROVE_LEARN_KILL_CHILD_DIR");
-  if (!dir) GTEST_SKIP() << "runs only as the child of KillResume.ResumesAfterSigkill";
-  auto t = make(dir, 0);
-  t->run_blocking();
-}
+// The child: trains "forever" until killed, when GROVE_LEARN_KILL_CHILD_DIR is set.
+class KillChild : public ::testing::Environment {
+ public:
+  void SetUp() override {
+    const char* dir = std::getenv("GROVE_LEARN_KILL_CHILD_DIR");
+    if (!dir) return;
+    auto t = make(dir, 0);
+    t->run_blocking();
+    std::_Exit(0);
+  }
+};
+[[maybe_unused]] ::testing::Environment* const kKillChild = ::testing::AddGlobalTestEnvironment(new KillChild);
 
 TEST(KillResume, ResumesAfterSigkill) {
   const std::string dir = (fs::temp_directory_path() / ("grove_kill_" + std::to_string(::getpid()))).string();
@@ -48,7 +54,8 @@ TEST(KillResume, ResumesAfterSigkill) {
   ASSERT_GE(pid, 0);
   if (pid == 0) {
     ::setenv("GROVE_LEARN_KILL_CHILD_DIR", dir.c_str(), 1);
-    char filter[] = "--gtest_filter=KillResume.Child";
+    // Environments are set up only when a test is selected: this one (it never runs in the child).
+    char filter[] = "--gtest_filter=KillResume.ResumesAfterSigkill";
     char* argv[] = {const_cast<char*>("/proc/self/exe"), filter, nullptr};
     ::execv("/proc/self/exe", argv);
     std::_Exit(127);

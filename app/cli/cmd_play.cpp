@@ -170,6 +170,7 @@ int play(const PlayArgs& a) {
     r.solver = p.solver.name;
     r.model_path = p.model.path;
     project::evaluate_policy(p, spec, has_reward ? &reward : nullptr, *algo, a.episodes, r, &observer);
+    project::evaluate_naturalness(p, *spec, r);
   } catch (const project::ProjectError& e) {
     observer.bar().finish();
     throw CliError(kBadInput, e.what());
@@ -199,6 +200,11 @@ int play(const PlayArgs& a) {
   for (const auto& c : r.checks) {
     std::printf("  check:    %-18s %s  %s\n", c.name.c_str(), c.passed ? "PASS" : "FAIL", c.detail.c_str());
     all = all && c.passed;
+  }
+  if (r.has_naturalness) {
+    std::printf("  figures: ");
+    for (const auto& [k, v] : eval::naturalness_values(r.naturalness)) std::printf(" %s %.3g", k.c_str(), v);
+    std::printf("\n");
   }
   for (const auto& m : notes) std::printf("  note:     %s\n", m.c_str());
   return all ? kOk : kFailure;

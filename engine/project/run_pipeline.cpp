@@ -109,6 +109,18 @@ bool attach_expert_reward(const Project& project, const model::ModelSpec& spec, 
 
 eval::SkillCheckModel skill_check_model(const model::ModelSpec& spec) { return eval::make_check_model(spec); }
 
+void evaluate_naturalness(const Project& project, const model::ModelSpec& spec, RunResult& result) {
+  const int bodies = static_cast<int>(spec.bodies.size());
+  if (result.frames <= 0 || result.trajectory.size() < size_t(result.frames) * size_t(bodies) * 13) return;
+  eval::TrajectoryView view{result.trajectory.data(), result.frames, bodies, result.frame_dt};
+  eval::NaturalnessInputs ni;
+  ni.assist_torque = &result.assist_torque;
+  ni.reference_nm = result.assist_reference_nm;  // 0 (assist off / grove play): the model's m g h
+  ni.symmetric = project.task.name == "skill" && eval::symmetric_instruction(project.task.instruction);
+  result.naturalness = eval::naturalness(skill_check_model(spec), view, ni);
+  result.has_naturalness = true;
+}
+
 RunResult run_project(const Project& project_in, const RunOptions& options, RunObserver* observer) {
   Project project = project_in;
   if (!options.solver.empty()) project.solver.name = options.solver;
@@ -148,11 +160,10 @@ RunResult run_project(const Project& project_in, const RunOptions& options, RunO
   if (project.solver.name == "mpc") solve_mpc(project, spec, has_reward ? &reward : nullptr, so, result, observer);
   else solve_rl(project, spec, has_reward ? &reward : nullptr, so, result, observer);
 
-  const eval::SkillCheckModel check_model = skill_check_model(*spec);
-  eval::TrajectoryView view{result.trajectory.data(), result.frames, static_cast<int>(spec->bodies.size()),
-                            result.frame_dt};
   if (project.solver.name == "mpc") {
-    result.checks = eval::run_skill_checks(project.task.instruction, project.task.name, check_model, view);
+    eval::TrajectoryView view{result.trajectory.data(), result.frames, static_cast<int>(spec->bodies.size()),
+                              result.frame_dt};
+    result.checks = eval::run_skill_checks(project.task.instruction, project.task.name, skill_check_model(*spec), view);
     write_mpc_metrics(result, result.run_dir);
   }
   // The assist as a visible crutch: its share of m g h, checked against the project's limit.
@@ -165,14 +176,7 @@ RunResult run_project(const Project& project_in, const RunOptions& options, RunO
     result.solver_stats.emplace_back("assist_max_share", share.max);
   }
   // Naturalness figures of the result trajectory (rl: the first evaluation episode).
-  if (result.frames > 0 && result.trajectory.size() >= size_t(result.frames) * spec->bodies.size() * 13) {
-    eval::NaturalnessInputs ni;
-    ni.assist_torque = &result.assist_torque;
-    ni.reference_nm = result.assist_reference_nm;
-    ni.symmetric = project.task.name == "skill" && eval::symmetric_instruction(project.task.instruction);
-    result.naturalness = eval::naturalness(check_model, view, ni);
-    result.has_naturalness = true;
-  }
+  evaluate_naturalness(project, *spec, result);
   expert_distance(result, expert_term);
   write_trajectory(result, result.run_dir);
   return result;

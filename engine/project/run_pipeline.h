@@ -44,4 +44,8 @@ bool attach_expert_reward(const Project& project, const model::ModelSpec& spec, 
 // What the skill checks need to know of a model (names, rest pose, head height).
 eval::SkillCheckModel skill_check_model(const model::ModelSpec& spec);
 
+// Naturalness figures of result.trajectory (with result.assist_torque when recorded) into
+// result.naturalness; run_project calls it for every solver, `grove play` for its episode.
+void evaluate_naturalness(const Project& project, const model::ModelSpec& spec, RunResult& result);
+
 }  // namespace grove::project

@@ -57,9 +57,12 @@ double limit_share(const SkillCheckModel& m, const TrajectoryView& t, int* count
     if (!dof.limited || dof.hi <= dof.lo) continue;
     ++*counted;
     double margin = std::min(5.0 * 3.14159265358979 / 180.0, 0.1 * (dof.hi - dof.lo));
+    // A limit the defined pose rests on (a straight knee or elbow at 0) is where the joint
+    // belongs when standing, not a strained one: only the other limits count.
+    const bool lo_counts = dof.ref > dof.lo + margin, hi_counts = dof.ref < dof.hi - margin;
     for (int f = 0; f < t.frames; ++f) {
       double q = track.values[size_t(f) * nd + d];
-      near += (q <= dof.lo + margin || q >= dof.hi - margin) ? 1 : 0;
+      near += ((lo_counts && q <= dof.lo + margin) || (hi_counts && q >= dof.hi - margin)) ? 1 : 0;
       ++total;
     }
   }

@@ -8,8 +8,9 @@
 //                        (thigh origins at rest), over frames with both feet on the floor;
 //                        stance_width_max_ratio its maximum; NaN without such frames
 //   joint_limit_share    share of (frame, limited dof) pairs within margin of a limit
-//                        (margin = min(5 deg, 10% of the range)); dof positions are recovered
-//                        from body states (eval/joint_angles.h)
+//                        (margin = min(5 deg, 10% of the range)); a limit the defined pose
+//                        rests on (straight knees and elbows) does not count; dof positions
+//                        are recovered from body states (eval/joint_angles.h)
 //   mean_jerk            mean norm of the third finite difference of body origins (m/s^3)
 //   symmetry_error_m     symmetric instructions only: mean distance between each left part
 //                        (hands, arms, thighs, shins, feet, relative to the pelvis in its

@@ -30,7 +30,7 @@ const char* figure_meaning(const std::string& k) {
   if (k == "foot_slide_mps") return "mean horizontal speed of a foot while it touches the floor (m/s)";
   if (k == "stance_width_ratio") return "mean distance between the feet / hip width, both feet down";
   if (k == "stance_width_max_ratio") return "largest distance between the feet / hip width";
-  if (k == "joint_limit_share") return "share of frames x limited dofs within 5 deg of a joint limit";
+  if (k == "joint_limit_share") return "share of frames x limited dofs within 5 deg of a limit (not those standing rests on)";
   if (k == "mean_jerk_mps3") return "mean jerk of the body origins (m/s^3)";
   if (k == "symmetry_error_m") return "mean distance of left parts from the mirrored right ones (m)";
   if (k == "assist_mean_share") return "mean upright-assist torque / (body weight x standing height)";

@@ -87,15 +87,23 @@ TEST(Naturalness, StanceWidthOverHipWidth) {
 
 TEST(Naturalness, TimeAtJointLimits) {
   eval::Naturalness stand = figures(still({}));
-  // Standing straight, knees and elbows sit at their 0-degree limits: 4 of the limited dofs.
+  // Standing straight: knees and elbows rest on their 0-degree limits, which do not count.
   EXPECT_EQ(stand.joint_dofs, 28);  // every hinge of humanoid15 is limited
-  EXPECT_NEAR(stand.joint_limit_share, 4.0 / stand.joint_dofs, 0.01);
-  eval::Naturalness bent = figures(still({{"right_knee", 0.8}, {"left_knee", 0.8}, {"right_elbow", 0.8}, {"left_elbow", 0.8}}));
-  EXPECT_NEAR(bent.joint_limit_share, 0.0, 1e-6);
-  // Arms flung to the end of their range, hips fully flexed.
+  EXPECT_NEAR(stand.joint_limit_share, 0.0, 1e-6);
+  // Knees and elbows bent all the way (150 deg) do.
+  eval::Naturalness bent = figures(still({{"right_knee", 2.6}, {"left_knee", 2.6}, {"right_elbow", 2.6}, {"left_elbow", 2.6}}));
+  EXPECT_NEAR(bent.joint_limit_share, 4.0 / 28, 1e-6);
+  // Arms flung to the end of their range, the trunk and neck at theirs: 6 dofs.
   eval::Naturalness flung = figures(still({{"right_shoulder_x", -2.79}, {"left_shoulder_x", 2.79}, {"right_shoulder_y", 1.04},
                                            {"left_shoulder_y", 1.04}, {"abdomen_y", 1.30}, {"neck_z", 1.22}}));
-  EXPECT_GT(flung.joint_limit_share, stand.joint_limit_share + 5.0 / flung.joint_dofs);
+  EXPECT_NEAR(flung.joint_limit_share, 6.0 / 28, 1e-6);
+  // Half the time at the limits: half the share.
+  eval::Naturalness half = figures([](double t) {
+    Frame f;
+    if (std::fmod(t, 1.0) < 0.5) f.q = {{"right_knee", 2.6}, {"left_knee", 2.6}, {"right_elbow", 2.6}, {"left_elbow", 2.6}};
+    return f;
+  });
+  EXPECT_NEAR(half.joint_limit_share, 0.5 * 4.0 / 28, 0.01);
 }
 
 TEST(Naturalness, MeanJerk) {

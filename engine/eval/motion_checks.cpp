@@ -72,8 +72,10 @@ SkillCheck jump(const SkillCall& call, const Ctx& c) {
   SkillCheck k{name};
   k.value = fl.max_rise > -1e8 ? fl.max_rise : 0.0;
   k.passed = fl.count >= 1;
-  k.detail = fmt("both feet off the floor with the pelvis >= 0.08 m above standing (%.2f m): %d such flight(s), highest rise %.2f m",
-                 c.m.standing_pelvis_z, fl.count, k.value);
+  k.detail = fmt("both feet off the floor with the pelvis >= 0.08 m above standing (%.2f m): %d such flight(s)",
+                 c.m.standing_pelvis_z, fl.count) +
+             (fl.max_rise > -1e8 ? fmt(", highest rise in flight %.2f m", fl.max_rise)
+                                 : std::string(", the feet never both left the floor"));
   double vx = 0, vy = 0, secs = 0;
   bool moved = detail::mean_velocity(c, c.m.pelvis, 1, c.r.frames(), 0, &vx, &vy, &secs);
   double along = moved ? vx * secs : 0.0;  // metres along the start heading

@@ -177,11 +177,11 @@ SkillCheck wave(const SkillCall& call, const Ctx& c) {
     ++raised;
     lateral.push_back(c.r.rel(f, c.m.hand[h], c.m.torso)[1]);
   }
-  int rev = detail::reversals(lateral, 0.05);
+  int rev = detail::reversals(lateral, 0.1);
   SkillCheck k{name};
   k.value = rev;
   k.passed = raised * c.r.dt() >= 1.0 && rev >= 2;
-  k.detail = fmt("the %s hand above the shoulder >= 1.0 s (%.2f s) while swinging side to side by >= 0.05 m, >= 2 "
+  k.detail = fmt("the %s hand above the shoulder >= 1.0 s (%.2f s) while swinging side to side by >= 0.1 m, >= 2 "
                  "reversals: %d",
                  kSide[h], raised * c.r.dt(), rev) +
              detail::up_note(c);
@@ -226,11 +226,13 @@ SkillCheck kick(const SkillCall& call, const Ctx& c) {
   return k;
 }
 
-// Largest forward speed of a hand relative to the torso (heading frame), over up frames.
+// Largest forward speed of a hand relative to the torso (heading frame), over up frames
+// where the hand is extended (>= 0.35 m in front of the torso): a punch, not a flail.
 double punch_speed(const Ctx& c, int hand) {
   double best = 0.0;
   for (int f = 0; f < c.r.frames(); ++f) {
     if (!c.is_up(f) || !c.is_up(std::max(0, f - 1)) || !c.is_up(std::min(c.r.frames() - 1, f + 1))) continue;
+    if (c.r.rel(f, hand, c.m.torso)[0] < 0.35) continue;
     V3 vh = c.r.velocity(f, hand), vt = c.r.velocity(f, c.m.torso);
     best = std::max(best, c.r.to_heading(f, {vh[0] - vt[0], vh[1] - vt[1], 0})[0]);
   }
@@ -257,7 +259,7 @@ SkillCheck box(const Ctx& c) {
   k.value = punch;
   k.passed = guard >= 0.5 && punch >= 1.0;
   k.detail = fmt("guard (both hands >= 0.15 m in front of the torso, within 0.2 m of shoulder height) >= 50%% of the time: "
-                 "%.0f%%; a punch (hand forward relative to the torso) >= 1.0 m/s: %.2f m/s",
+                 "%.0f%%; a punch (hand moving forward relative to the torso, >= 0.35 m in front of it) >= 1.0 m/s: %.2f m/s",
                  guard * 100, punch) +
              detail::up_note(c);
   return k;

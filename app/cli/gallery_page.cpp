@@ -223,8 +223,8 @@ GallerySummary write_gallery_page(const std::string& out_dir, const std::vector<
     std::vector<render::SheetCell> cells;
     for (const auto& r : rows) {
       reward::Image img;
-      if (!r.sheet.empty()) img = shrink(render::read_png(r.sheet), 640);
-      else img = {640, 400, std::vector<uint8_t>(640 * 400 * 3, 40)};
+      if (!r.sheet.empty()) img = shrink(render::read_png(r.sheet), 480);
+      else img = {480, 300, std::vector<uint8_t>(480 * 300 * 3, 40)};
       std::string verdict = r.j.value("status", std::string());
       for (auto& c : verdict) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
       std::string fails;

@@ -130,10 +130,10 @@ SkillCheck speed_check(const Ctx& c, const std::string& name, const std::string&
   double angle = speed > 1e-6 ? std::acos(std::clamp(along / speed, -1.0, 1.0)) * 180 / detail::kPi : 180.0;
   k.value = along;
   k.passed = along >= lo_frac * target && along <= hi_frac * target && angle <= 30.0;
-  k.detail = fmt("mean pelvis velocity %s over the second half in %.0f%%..%.0f%% of %.2f m/s, within 30 deg of the direction: "
-                 "%.2f m/s along it, %.0f deg off (over %.2f s)",
-                 dir.c_str(), lo_frac * 100, hi_frac * 100, target, along, angle, secs) +
-             detail::up_note(c);
+  k.detail = fmt("mean pelvis velocity %s over the second half in %.0f%%..%.0f%% of %.2f m/s, within 30 deg of the direction: ",
+                 dir.c_str(), lo_frac * 100, hi_frac * 100, target) +
+             (speed < 0.05 ? fmt("%.2f m/s, not moving", speed) : fmt("%.2f m/s along it, %.0f deg off", along, angle)) +
+             fmt(" (over %.2f s)", secs) + detail::up_note(c);
   return k;
 }
 

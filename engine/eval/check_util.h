@@ -10,6 +10,7 @@
 
 #include "engine/eval/check_model.h"
 #include "engine/eval/skill_checks.h"
+#include "engine/reward/instruction_parser.h"
 
 namespace grove::eval::detail {
 
@@ -44,6 +45,13 @@ std::string up_note(const Ctx& c);
 SkillCheck held(const Ctx& c, const std::string& name, const std::string& criterion, double need_s,
                 const std::function<bool(int)>& pred);
 
+// Seconds a pose must be held: the call's duration ("for 5 seconds") when given, else `fallback`.
+inline double need_s(const reward::offline::SkillCall& call, double fallback) {
+  return call.duration > 0 ? call.duration : fallback;
+}
+// Repetitions asked for ("three times"), at least `fallback`.
+inline int need_count(const reward::offline::SkillCall& call, int fallback) { return call.count > 0 ? call.count : fallback; }
+
 // A check that fails because the model lacks a part.
 SkillCheck missing(const std::string& name, const std::string& parts);
 
@@ -69,4 +77,5 @@ namespace grove::eval {
 // is not one of theirs.
 bool pose_check(const reward::offline::SkillCall& call, const detail::Ctx& c, SkillCheck* out);
 bool motion_check(const reward::offline::SkillCall& call, const detail::Ctx& c, SkillCheck* out);
+bool part_check(const reward::offline::SkillCall& call, const detail::Ctx& c, SkillCheck* out);
 }  // namespace grove::eval

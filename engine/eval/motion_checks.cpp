@@ -71,9 +71,10 @@ SkillCheck jump(const SkillCall& call, const Ctx& c) {
   Flights fl = flights(c, 0.08);
   SkillCheck k{name};
   k.value = fl.max_rise > -1e8 ? fl.max_rise : 0.0;
-  k.passed = fl.count >= 1;
-  k.detail = fmt("both feet off the floor with the pelvis >= 0.08 m above standing (%.2f m): %d such flight(s)",
-                 c.m.standing_pelvis_z, fl.count) +
+  const int need = detail::need_count(call, 1);
+  k.passed = fl.count >= need;
+  k.detail = fmt(">= %d flight(s) with both feet off the floor and the pelvis >= 0.08 m above standing (%.2f m): %d",
+                 need, c.m.standing_pelvis_z, fl.count) +
              (fl.max_rise > -1e8 ? fmt(", highest rise in flight %.2f m", fl.max_rise)
                                  : std::string(", the feet never both left the floor"));
   double vx = 0, vy = 0, secs = 0;
@@ -166,8 +167,7 @@ SkillCheck turn(const SkillCall& call, const Ctx& c) {
   return k;
 }
 
-SkillCheck wave(const SkillCall& call, const Ctx& c) {
-  const int h = call.side == "left" ? 0 : 1;
+SkillCheck wave_one(const SkillCall& call, const Ctx& c, int h) {
   const std::string name = std::string("wave_") + kSide[h];
   if (!has_all({c.m.hand[h], c.m.upper_arm[h], c.m.torso})) return missing(name, "hand, shoulder or torso");
   std::vector<double> lateral;
@@ -180,15 +180,30 @@ SkillCheck wave(const SkillCall& call, const Ctx& c) {
   int rev = detail::reversals(lateral, 0.1);
   SkillCheck k{name};
   k.value = rev;
-  k.passed = raised * c.r.dt() >= 1.0 && rev >= 2;
-  k.detail = fmt("the %s hand above the shoulder >= 1.0 s (%.2f s) while swinging side to side by >= 0.1 m, >= 2 "
+  const int need = 2 * detail::need_count(call, 1);
+  k.passed = raised * c.r.dt() >= 1.0 && rev >= need;
+  k.detail = fmt("the %s hand above the shoulder >= 1.0 s (%.2f s) while swinging side to side by >= 0.1 m, >= %d "
                  "reversals: %d",
-                 kSide[h], raised * c.r.dt(), rev) +
-             detail::up_note(c);
+                 kSide[h], raised * c.r.dt(), need, rev);
   return k;
 }
 
-SkillCheck clap(const Ctx& c) {
+// One hand (default right) or both ("waving both hands": each must wave).
+SkillCheck wave(const SkillCall& call, const Ctx& c) {
+  if (call.side != "both") {
+    SkillCheck k = wave_one(call, c, call.side == "left" ? 0 : 1);
+    k.detail += detail::up_note(c);
+    return k;
+  }
+  SkillCheck l = wave_one(call, c, 0), r = wave_one(call, c, 1);
+  SkillCheck k{"wave_both"};
+  k.passed = l.passed && r.passed;
+  k.value = std::min(l.value, r.value);
+  k.detail = l.detail + "; " + r.detail + detail::up_note(c);
+  return k;
+}
+
+SkillCheck clap(const SkillCall& call, const Ctx& c) {
   if (!has_all({c.m.hand[0], c.m.hand[1], c.m.torso})) return missing("clap", "hands or torso");
   int closings = 0;
   bool apart = true;
@@ -203,9 +218,10 @@ SkillCheck clap(const Ctx& c) {
   }
   SkillCheck k{"clap"};
   k.value = closings;
-  k.passed = closings >= 2;
-  k.detail = fmt("hands meet (<= 0.12 m apart) >= 0.15 m in front of the torso, parting >= 0.2 m between, >= 2 times: %d",
-                 closings) +
+  const int need = detail::need_count(call, 2);
+  k.passed = closings >= need;
+  k.detail = fmt("hands meet (<= 0.12 m apart) >= 0.15 m in front of the torso, parting >= 0.2 m between, >= %d times: %d",
+                 need, closings) +
              (closest < 1e9 ? fmt("; closest %.2f m", closest) : std::string("; hands never in front")) + detail::up_note(c);
   return k;
 }
@@ -380,7 +396,7 @@ bool motion_check(const SkillCall& call, const Ctx& c, SkillCheck* out) {
   else if (s == "locomotion") *out = locomotion(call, c);
   else if (s == "turn") *out = turn(call, c);
   else if (s == "wave") *out = wave(call, c);
-  else if (s == "clap") *out = clap(c);
+  else if (s == "clap") *out = clap(call, c);
   else if (s == "kick") *out = kick(call, c);
   else if (s == "box") *out = box(c);
   else if (s == "conduct") *out = conduct(c);

@@ -43,14 +43,14 @@ SkillCheck raise_arms(const SkillCall& call, const Ctx& c) {
   for (int i : s)
     if (!has_all({c.m.hand[i], shoulders ? c.m.upper_arm[i] : c.m.head})) return missing(name, "the hands / head or shoulders");
   if (shoulders)
-    return held(c, name, hands_label(call.side) + " above the shoulder joints + 0.05 m", 0.5, [&](int f) {
+    return held(c, name, hands_label(call.side) + " above the shoulder joints + 0.05 m", detail::need_s(call, 0.5), [&](int f) {
       for (int i : s)
         if (c.r.pos(f, c.m.hand[i])[2] <= c.r.pos(f, c.m.upper_arm[i])[2] + 0.05) return false;
       return true;
     });
   return held(c, name, hands_label(call.side) + fmt(" above the top of the head (crown %.2f m standing)",
                                                       c.m.standing_head_z + c.m.head_top_offset),
-              0.5, [&](int f) {
+              detail::need_s(call, 0.5), [&](int f) {
                 double crown = c.r.crown(f)[2];
                 for (int i : s)
                   if (c.r.pos(f, c.m.hand[i])[2] <= crown) return false;
@@ -62,7 +62,7 @@ SkillCheck lower_arms(const SkillCall& call, const Ctx& c) {
   const auto s = sides_of(call.side);
   for (int i : s)
     if (!has_all({c.m.hand[i], c.m.pelvis})) return missing("lower_arms", "hands or pelvis");
-  return held(c, "lower_arms", hands_label(call.side) + " below the pelvis origin + 0.05 m", 1.0, [&](int f) {
+  return held(c, "lower_arms", hands_label(call.side) + " below the pelvis origin + 0.05 m", detail::need_s(call, 1.0), [&](int f) {
     for (int i : s)
       if (c.r.pos(f, c.m.hand[i])[2] >= c.r.pos(f, c.m.pelvis)[2] + 0.05) return false;
     return true;
@@ -83,7 +83,7 @@ SkillCheck arms_forward(const SkillCall& call, const Ctx& c) {
   for (int i : s)
     if (!has_all({c.m.hand[i], c.m.upper_arm[i], c.m.torso})) return missing("arms_forward", "hands, shoulders or torso");
   return held(c, "arms_forward", hands_label(call.side) + " >= 0.35 m in front of the torso, within 0.15 m of shoulder height",
-              0.5, [&](int f) { return hands_forward_at(c, s, f, 0.35, 0.15); });
+              detail::need_s(call, 0.5), [&](int f) { return hands_forward_at(c, s, f, 0.35, 0.15); });
 }
 
 // Each hand out to its own side of the torso by `width`, optionally at shoulder height.
@@ -114,7 +114,7 @@ SkillCheck bend(const SkillCall& call, const Ctx& c) {
   double closest = 1e9, max_tilt = 0.0;
   SkillCheck k = held(c, name,
                       fmt("spine (torso -> head) tilted %s by %.0f +/- %.0f deg from vertical", dir.c_str(), target, tol),
-                      1.0, [&](int f) {
+                      detail::need_s(call, 1.0), [&](int f) {
                         double tilt, fwd, left;
                         spine(c, f, &tilt, &fwd, &left);
                         double along = dir == "backward" ? -fwd : dir == "left" ? left : dir == "right" ? -left : fwd;
@@ -168,10 +168,17 @@ SkillCheck sit(const Ctx& c) {
               });
 }
 
-SkillCheck lie(const Ctx& c) {
-  if (!has_all({c.m.pelvis, c.m.head})) return missing("lie", "pelvis or head");
-  return held(c, "lie", "pelvis origin <= 0.25 m and head origin <= 0.3 m above the floor", 1.0, [&](int f) {
-    return c.r.pos(f, c.m.pelvis)[2] <= 0.25 && c.r.pos(f, c.m.head)[2] <= 0.3;
+SkillCheck lie(const SkillCall& call, const Ctx& c) {
+  const bool back = call.direction == "back", front = call.direction == "front";
+  const std::string name = back ? "lie_on_back" : front ? "lie_on_front" : "lie";
+  if (!has_all({c.m.pelvis, c.m.head, c.m.torso})) return missing(name, "pelvis, torso or head");
+  std::string crit = "pelvis origin <= 0.25 m and head origin <= 0.3 m above the floor";
+  if (back || front) crit += std::string(", the chest (torso +x) facing ") + (back ? "up" : "down") + " (within 60 deg)";
+  return held(c, name, crit, detail::need_s(call, 1.0), [&](int f) {
+    if (c.r.pos(f, c.m.pelvis)[2] > 0.25 || c.r.pos(f, c.m.head)[2] > 0.3) return false;
+    if (!back && !front) return true;
+    double up = c.r.point(f, c.m.torso, {1, 0, 0})[2] - c.r.pos(f, c.m.torso)[2];
+    return back ? up >= 0.5 : up <= -0.5;
   });
 }
 
@@ -180,7 +187,7 @@ SkillCheck one_leg(const SkillCall& call, const Ctx& c) {
   const std::string name = std::string("stand_on_") + kSide[sup] + "_leg";
   if (!has_all({c.m.foot[0], c.m.foot[1]})) return missing(name, "feet");
   return held(c, name, std::string("the ") + kSide[sup] + " foot on the floor, the " + kSide[lift] + " foot >= 0.1 m above it",
-              2.0, [&](int f) { return c.r.touches_floor(f, c.m.foot[sup]) && c.r.lowest(f, c.m.foot[lift]) >= 0.1; });
+              detail::need_s(call, 2.0), [&](int f) { return c.r.touches_floor(f, c.m.foot[sup]) && c.r.lowest(f, c.m.foot[lift]) >= 0.1; });
 }
 
 SkillCheck lift_leg(const SkillCall& call, const Ctx& c) {
@@ -264,7 +271,7 @@ bool pose_check(const SkillCall& call, const Ctx& c, SkillCheck* out) {
   else if (s == "squat") *out = squat(c);
   else if (s == "kneel") *out = kneel(c);
   else if (s == "sit") *out = sit(c);
-  else if (s == "lie") *out = lie(c);
+  else if (s == "lie") *out = lie(call, c);
   else if (s == "one_leg") *out = one_leg(call, c);
   else if (s == "lift_leg") *out = lift_leg(call, c);
   else if (s == "letter") *out = letter(call, c);

@@ -116,7 +116,7 @@ SkillCheck check_skill(const reward::offline::SkillCall& call, const SkillCheckM
     out.detail = "empty trajectory";
     return out;
   }
-  if (pose_check(call, c, &out) || motion_check(call, c, &out)) return out;
+  if (pose_check(call, c, &out) || motion_check(call, c, &out) || part_check(call, c, &out)) return out;
   out.name = call.skill;
   out.detail = "no check for the skill '" + call.skill + "' yet (engine/eval has none): not verified";
   return out;
@@ -146,8 +146,24 @@ std::vector<SkillCheck> run_skill_checks(const std::string& instruction, const s
   // Models without a head (the ant) have nothing to fall from: no no-fall check.
   if (reward::keeps_feet(mode) && m.head >= 0) out.push_back(check_no_fall(m, t, mode));
   const std::vector<char> up = up_frames(m, t, mode);
-  for (const auto& call : reward::offline::parse_instruction(instruction).skills)
-    out.push_back(check_skill(call, m, t, up));
+  const auto calls = reward::offline::parse_instruction(instruction).skills;
+  // Sequences ("X then Y"): step k is judged in the k-th of `steps` equal time windows,
+  // where the offline author's program rewards it.
+  int steps = 1;
+  for (const auto& call : calls) steps = std::max(steps, call.step + 1);
+  for (const auto& call : calls) {
+    if (steps == 1) {
+      out.push_back(check_skill(call, m, t, up));
+      continue;
+    }
+    const int a = call.step * t.frames / steps, b = (call.step + 1) * t.frames / steps;
+    std::vector<char> window(up.size(), 0);
+    for (int f = a; f < b && f < static_cast<int>(up.size()); ++f) window[size_t(f)] = up[size_t(f)];
+    SkillCheck k = check_skill(call, m, t, window);
+    k.name = "step" + std::to_string(call.step + 1) + "_" + k.name;
+    k.detail += detail::fmt("; step %d of %d: t = %.2f..%.2f s", call.step + 1, steps, a * t.dt, b * t.dt);
+    out.push_back(std::move(k));
+  }
   return out;
 }
 

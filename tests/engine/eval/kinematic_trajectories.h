@@ -27,6 +27,7 @@ struct Frame {
   double x = 0, y = 0;
   double lift = 0;       // height of the lowest point above the floor
   bool fallen = false;   // lying on the back, same joint angles
+  bool face_down = false;  // with fallen: lying on the front instead
 };
 using Motion = std::function<Frame(double t)>;
 
@@ -47,7 +48,8 @@ struct Humanoid {
     model::Quat q = model::qmul(model::qaxisangle({0, 0, 1}, fr.yaw),
                                 model::qmul(model::qaxisangle({0, 1, 0}, fr.pitch), model::qaxisangle({1, 0, 0}, fr.roll)));
     // Fallen: the pelvis lies face up (the motion's own pitch and roll are dropped).
-    if (fr.fallen) q = model::qmul(model::qaxisangle({0, 0, 1}, fr.yaw), model::qaxisangle({0, 1, 0}, -PI / 2));
+    if (fr.fallen)
+      q = model::qmul(model::qaxisangle({0, 0, 1}, fr.yaw), model::qaxisangle({0, 1, 0}, fr.face_down ? PI / 2 : -PI / 2));
     std::vector<float> s = model::forward_kinematics(spec, dofs, {fr.x, fr.y, 1.5}, q);
     // Put the lowest point of the body at `lift`.
     eval::TrajectoryView one{s.data(), 1, static_cast<int>(spec.bodies.size()), 1.0};

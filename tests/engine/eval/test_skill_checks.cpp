@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <functional>
 #include <set>
 
 #include "engine/eval/no_fall.h"
@@ -27,30 +28,38 @@ const Humanoid& humanoid() {
   return h;
 }
 
-// Joint angles that put a hand (or both) at the mouth, found by a grid search over the
-// shoulder and elbow of each arm at the standing pose.
-std::map<std::string, double> hands_at_mouth(bool both) {
+// Joint angles that put a hand (or both) at a target point, found by a grid search over
+// the shoulder and elbow of each arm on top of the pose `base`.
+using TargetFn = std::function<eval::V3(const eval::FrameReader&, int side)>;
+std::map<std::string, double> reach(const Frame& base, bool both, const TargetFn& target) {
   const Humanoid& h = humanoid();
-  std::map<std::string, double> best_q;
+  std::map<std::string, double> best_q = base.q;
   for (int s = 1; s >= (both ? 0 : 1); --s) {
     std::string side = s ? "right" : "left";
     double best = 1e9;
     std::map<std::string, double> arm;
-    for (double x = -1.6; x <= 1.6; x += 0.1)
-      for (double y = -3.0; y <= 0.3; y += 0.1)
-        for (double e = 0.0; e <= 2.6; e += 0.1) {
-          Frame f;
-          f.q = best_q;
-          f.q[side + "_shoulder_x"] = x, f.q[side + "_shoulder_y"] = y, f.q[side + "_elbow"] = e;
-          std::vector<float> st = h.pose(f);
-          eval::TrajectoryView v = h.view(st);
-          eval::FrameReader r(h.m, v);
-          double d = dist3(r.pos(0, h.m.hand[s]), r.mouth(0));
-          if (d < best) best = d, arm = {{side + "_shoulder_x", x}, {side + "_shoulder_y", y}, {side + "_elbow", e}};
-        }
+    for (double x = -1.6; x <= 1.6; x += 0.2)
+      for (double y = -3.0; y <= 0.4; y += 0.2)
+        for (double z = -1.4; z <= 1.4; z += 0.35)
+          for (double e = 0.0; e <= 2.6; e += 0.2) {
+            Frame f = base;
+            f.q = best_q;
+            f.q[side + "_shoulder_x"] = x, f.q[side + "_shoulder_y"] = y, f.q[side + "_shoulder_z"] = z;
+            f.q[side + "_elbow"] = e;
+            std::vector<float> st = h.pose(f);
+            eval::TrajectoryView v = h.view(st);
+            eval::FrameReader r(h.m, v);
+            double d = dist3(r.pos(0, h.m.hand[s]), target(r, s));
+            if (d < best)
+              best = d, arm = {{side + "_shoulder_x", x}, {side + "_shoulder_y", y}, {side + "_shoulder_z", z}, {side + "_elbow", e}};
+          }
     for (const auto& kv : arm) best_q[kv.first] = kv.second;
   }
   return best_q;
+}
+
+std::map<std::string, double> hands_at_mouth(bool both) {
+  return reach(Frame{}, both, [](const eval::FrameReader& r, int) { return r.mouth(0); });
 }
 
 struct Case {
@@ -103,6 +112,13 @@ std::vector<Case> cases() {
       {"drinking coffee", "sip", "stand", "sip"},
       {"swim with two arms", "swim", "arms_up", "swim"},
       {"throw a ball", "throw", "stand", "throw"},
+      {"stand still", "stand", "walk", "stand_still"},
+      {"bend the right knee", "bent_right_knee", "stand", "bend_right_knee"},
+      {"bend the left elbow", "bent_left_elbow", "stand", "bend_left_elbow"},
+      {"put your hands on your hips", "hands_on_hips", "stand", "hand_on_thigh"},
+      {"touch your toes", "touch_toes", "bow90", "hand_on_foot"},
+      {"lie on your back", "lie", "lie_front", "lie_on_back", false},
+      {"raise your arms then squat", "arms_up_then_squat", "squat_then_arms_up", "step2_squat"},
   };
 }
 
@@ -111,6 +127,27 @@ std::map<std::string, Motion> all_motions() {
   auto flute = hands_at_mouth(true), sip = hands_at_mouth(false);
   m["flute"] = [flute](double) { Frame f; f.q = flute; return f; };
   m["sip"] = [sip](double) { Frame f; f.q = sip; return f; };
+  // Hands at the waist above each hip (the offline author's point: thigh origin + 0.08 m out, 0.1 m up).
+  auto hips = reach(Frame{}, true, [](const eval::FrameReader& r, int s) {
+    eval::V3 t = r.pos(0, r.model().thigh[s]);
+    return eval::V3{t[0], t[1] + (s == 0 ? 0.08 : -0.08), t[2] + 0.1};
+  });
+  m["hands_on_hips"] = [hips](double) { Frame f; f.q = hips; return f; };
+  // Bent over (trunk 132 deg from vertical, legs straight), the hands at the toes.
+  Frame bent;
+  bent.pitch = 1.6;
+  bent.q = {{"abdomen_y", 0.7}, {"right_hip_y", -1.6}, {"left_hip_y", -1.6}};
+  auto toes = reach(bent, true, [](const eval::FrameReader& r, int s) {
+    eval::V3 t = r.pos(0, r.model().foot[s]);
+    return eval::V3{t[0] + 0.1, t[1], t[2]};
+  });
+  m["touch_toes"] = [bent, toes](double) { Frame f = bent; f.q = toes; return f; };
+  m["bent_right_knee"] = [](double) { Frame f; f.q = {{"right_hip_y", -0.5}, {"right_knee", 1.2}}; return f; };
+  m["bent_left_elbow"] = [](double) { Frame f; f.q = {{"left_elbow", 1.5}}; return f; };
+  m["lie_front"] = [](double) { Frame f; f.fallen = true; f.face_down = true; return f; };
+  Motion up = m.at("arms_up"), squat = m.at("squat");
+  m["arms_up_then_squat"] = [up, squat](double t) { return t < 1.5 ? up(t) : squat(t); };
+  m["squat_then_arms_up"] = [up, squat](double t) { return t < 1.5 ? squat(t) : up(t); };
   return m;
 }
 

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "engine/eval/assist_check.h"
+#include "engine/eval/naturalness.h"
 #include "engine/eval/reward_distance.h"
 #include "engine/eval/skill_checks.h"
 #include "engine/model/kinematics.h"
@@ -106,13 +107,18 @@ bool attach_expert_reward(const Project& project, const model::ModelSpec& spec, 
   return attach_expert(project, spec, reward);
 }
 
-eval::SkillCheckModel skill_check_model(const model::ModelSpec& spec) {
-  eval::SkillCheckModel m;
-  m.info = reward::reward_model_info(spec);
-  int head = m.info.body_index("head");
-  // The crown: the model's standing height above the head body's origin in the defined pose.
-  if (head >= 0) m.head_top_offset = std::max(0.0, model::standing_height(spec) - m.info.rest_pos[head][2]);
-  return m;
+eval::SkillCheckModel skill_check_model(const model::ModelSpec& spec) { return eval::make_check_model(spec); }
+
+void evaluate_naturalness(const Project& project, const model::ModelSpec& spec, RunResult& result) {
+  const int bodies = static_cast<int>(spec.bodies.size());
+  if (result.frames <= 0 || result.trajectory.size() < size_t(result.frames) * size_t(bodies) * 13) return;
+  eval::TrajectoryView view{result.trajectory.data(), result.frames, bodies, result.frame_dt};
+  eval::NaturalnessInputs ni;
+  ni.assist_torque = &result.assist_torque;
+  ni.reference_nm = result.assist_reference_nm;  // 0 (assist off / grove play): the model's m g h
+  ni.symmetric = project.task.name == "skill" && eval::symmetric_instruction(project.task.instruction);
+  result.naturalness = eval::naturalness(skill_check_model(spec), view, ni);
+  result.has_naturalness = true;
 }
 
 RunResult run_project(const Project& project_in, const RunOptions& options, RunObserver* observer) {
@@ -169,6 +175,8 @@ RunResult run_project(const Project& project_in, const RunOptions& options, RunO
     result.solver_stats.emplace_back("assist_mean_share", share.mean);
     result.solver_stats.emplace_back("assist_max_share", share.max);
   }
+  // Naturalness figures of the result trajectory (rl: the first evaluation episode).
+  evaluate_naturalness(project, *spec, result);
   expert_distance(result, expert_term);
   write_trajectory(result, result.run_dir);
   return result;

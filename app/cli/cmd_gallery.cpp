@@ -2,7 +2,8 @@
 // projects/gallery_instructions.txt) run as its own project through `grove run`, J at a
 // time in separate processes (deterministic runs step on one thread each, and ODE's
 // QuickStep is only reproducible one World per process), then one page over all of them
-// (app/cli/gallery_page.h). Resumable: instructions whose run is complete are skipped.
+// (app/cli/gallery_page.h). Resumable: instructions whose run is complete with the same
+// project and options are skipped.
 #include <CLI/CLI.hpp>
 
 #include <spawn.h>
@@ -53,14 +54,20 @@ std::string tail_of(const fs::path& log, size_t max_chars = 600) {
 }
 
 // The base project with this entry's instruction and name; every path made absolute.
-void write_entry_project(const project::Project& base, const GalleryEntry& e) {
+project::Project entry_project(const project::Project& base, const GalleryEntry& e) {
   project::Project p = base;
   p.name = fs::path(e.dir).filename().string();
-  p.description = "grove gallery entry " + std::to_string(e.index) + " (base: " + base.file + ")";
+  p.description = "grove gallery entry " + std::to_string(e.index);
   p.task.instruction = e.instruction;
   p.model.path = fs::absolute(base.resolve(base.model.path)).string();
   p.output.dir = (fs::path(e.dir) / "run").string();
-  project::save_project(p, (fs::path(e.dir) / "project.toml").string());
+  return p;
+}
+
+// What a complete run must have been made with: the entry's project and the run options.
+std::string entry_settings(const project::Project& p, const GalleryArgs& a) {
+  return gallery_digest(project::to_toml(p) + "\nsolver=" + a.solver + " seconds=" + std::to_string(a.seconds) +
+                        " iterations=" + std::to_string(a.iterations));
 }
 
 // Starts `grove run` for an entry with its output in log.txt; returns the pid.
@@ -114,11 +121,13 @@ int run_gallery(const GalleryArgs& a) {
   if (ec || exe.empty()) throw CliError(kUnavailable, "cannot find the grove executable (/proc/self/exe)");
 
   std::vector<GalleryEntry> entries;
+  std::vector<std::string> settings;
   std::vector<size_t> todo;
   for (size_t i = 0; i < list.size(); ++i) {
     GalleryEntry e{static_cast<int>(i + 1), list[i], (out / "runs" / gallery_slug(int(i + 1), list[i])).string()};
     entries.push_back(e);
-    if (!gallery_entry_complete(e)) todo.push_back(i);
+    settings.push_back(entry_settings(entry_project(base, e), a));
+    if (!gallery_entry_complete(e, settings.back())) todo.push_back(i);
   }
   std::printf("gallery: %zu instruction(s), %zu complete, %zu to run (%s, %d at a time) in %s\n", entries.size(),
               entries.size() - todo.size(), todo.size(), solver.c_str(), a.jobs, out.string().c_str());
@@ -133,7 +142,7 @@ int run_gallery(const GalleryArgs& a) {
       fs::remove_all(fs::path(e.dir) / "run", ec);  // a partial run of an interrupted gallery
       fs::remove(fs::path(e.dir) / "outcome.json", ec);
       fs::create_directories(e.dir, ec);
-      write_entry_project(base, e);
+      project::save_project(entry_project(base, e), (fs::path(e.dir) / "project.toml").string());
       running[start_run(exe, a, e)] = {size_t(e.index - 1), std::chrono::steady_clock::now()};
     }
     int status = 0;
@@ -146,7 +155,8 @@ int run_gallery(const GalleryArgs& a) {
     running.erase(it);
     int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     // Only a run that ended by itself gets an outcome; a killed one is run again next time.
-    if (WIFEXITED(status)) write_gallery_outcome(e, code, tail_of(fs::path(e.dir) / "log.txt"));
+    if (WIFEXITED(status))
+      write_gallery_outcome(e, code, tail_of(fs::path(e.dir) / "log.txt"), settings[size_t(e.index - 1)]);
     ++done;
     std::printf("  [%zu/%zu] %02d %-40s %6.1f s  exit %d: %s\n", done, todo.size(), e.index, e.instruction.c_str(), secs,
                 code, meaning(code));
@@ -183,10 +193,10 @@ void add_gallery_command(CLI::App& app) {
   cmd->footer(
       "Each instruction runs as `grove run` of the base project with that instruction, in OUT/runs/NN-slug/\n"
       "(project.toml, run/<name>-<date>/ with report.md and contact sheets, log.txt, outcome.json).\n"
-      "Resumable: an instruction whose run finished (report written, or refused) is not run again;\n"
-      "delete its folder to re-run it. Then writes OUT/gallery.md (instruction, skill checks, no-fall,\n"
-      "naturalness figures, the reason of every failure), OUT/gallery.json and OUT/gallery.png (the\n"
-      "contact sheet of each instruction captioned with its verdict).\n"
+      "Resumable: an instruction whose run finished (report written, or refused) with the same project\n"
+      "and options is not run again; delete its folder to re-run it. Then writes OUT/gallery.md\n"
+      "(instruction, skill checks, no-fall, naturalness figures, the reason of every failure),\n"
+      "OUT/gallery.json and OUT/gallery.png (the contact sheet of each instruction with its verdict).\n"
       "Exit code 0 when the page was written (failures are listed in it), 3 for a bad list or project.");
   cmd->callback([a] { run_gallery(*a); });
 }

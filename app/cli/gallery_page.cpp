@@ -186,16 +186,25 @@ std::vector<std::string> read_instruction_list(const std::string& path) {
   return out;
 }
 
-bool gallery_entry_complete(const GalleryEntry& e) {
+std::string gallery_digest(const std::string& text) {
+  uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+  char buf[20];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+bool gallery_entry_complete(const GalleryEntry& e, const std::string& settings) {
   json outcome;
   if (!read_json(fs::path(e.dir) / "outcome.json", &outcome)) return false;
+  if (outcome.value("settings", std::string()) != settings) return false;
   int code = outcome.value("exit_code", -1);
   if (code == 3) return true;  // refused or invalid: deterministic, running again gives the same
   return (code == 0 || code == 1) && !find_run(e.dir).empty();
 }
 
-void write_gallery_outcome(const GalleryEntry& e, int exit_code, const std::string& tail) {
-  json j = {{"instruction", e.instruction}, {"exit_code", exit_code}, {"output_tail", tail}};
+void write_gallery_outcome(const GalleryEntry& e, int exit_code, const std::string& tail, const std::string& settings) {
+  json j = {{"instruction", e.instruction}, {"exit_code", exit_code}, {"settings", settings}, {"output_tail", tail}};
   project::write_file_atomic((fs::path(e.dir) / "outcome.json").string(), j.dump(2) + "\n");
 }
 

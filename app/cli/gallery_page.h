@@ -30,13 +30,19 @@ std::string gallery_slug(int index, const std::string& instruction);
 // Throws std::runtime_error naming the file when it cannot be read or has none.
 std::vector<std::string> read_instruction_list(const std::string& path);
 
-// True when the entry's run finished for good: outcome.json exists and either the run
-// wrote its report (exit 0 or 1) or the project was refused (exit 3: the same input is
-// refused again). Crashed or interrupted runs are not complete.
-bool gallery_entry_complete(const GalleryEntry& e);
+// True when the entry's run finished for good with the same settings: outcome.json exists,
+// names `settings` (a digest of the entry's project and the run options, so a changed base
+// project, solver or budget runs again), and either the run wrote its report (exit 0 or 1)
+// or the project was refused (exit 3: the same input is refused again). Crashed or
+// interrupted runs are not complete.
+bool gallery_entry_complete(const GalleryEntry& e, const std::string& settings);
 
 // Writes outcome.json of an entry (atomic).
-void write_gallery_outcome(const GalleryEntry& e, int exit_code, const std::string& output_tail);
+void write_gallery_outcome(const GalleryEntry& e, int exit_code, const std::string& output_tail,
+                           const std::string& settings);
+
+// A short stable digest (FNV-1a 64, hex) of a text.
+std::string gallery_digest(const std::string& text);
 
 struct GallerySummary {
   int total = 0, passed = 0, ran = 0;

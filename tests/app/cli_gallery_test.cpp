@@ -11,8 +11,11 @@ using namespace grove::clitest;
 TEST(CliGallery, RunsAListWritesThePageAndResumes) {
   fs::path dir = temp_dir("gallery");
   write_text(dir / "list.txt", "# two instructions\nraise both arms above the head\n\njuggle three flaming torches\n");
-  const std::string args = "gallery --instructions '" + (dir / "list.txt").string() + "' --out '" + (dir / "g").string() +
-                           "' --seconds 0.5 --jobs 2";
+  auto with = [&](const char* seconds) {
+    return "gallery --instructions '" + (dir / "list.txt").string() + "' --out '" + (dir / "g").string() +
+           "' --seconds " + seconds + " --jobs 2";
+  };
+  const std::string args = with("0.5");
   CliResult r = run_grove(args);
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("2 to run"), std::string::npos) << r.output;
@@ -62,6 +65,9 @@ TEST(CliGallery, RunsAListWritesThePageAndResumes) {
   fs::remove(dir / "g" / "runs" / "02-juggle-three-flaming-torches" / "outcome.json");
   CliResult third = run_grove(args);
   EXPECT_NE(third.output.find("1 complete, 1 to run"), std::string::npos) << third.output;
+  // Another budget is another result: both run again.
+  CliResult longer = run_grove(with("0.6"));
+  EXPECT_NE(longer.output.find("0 complete, 2 to run"), std::string::npos) << longer.output;
   fs::remove_all(dir);
 }
 

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <fstream>
 #include <set>
 
 #include "engine/eval/no_fall.h"
@@ -300,4 +301,23 @@ TEST(SkillChecks, OtherTasks) {
   EXPECT_FALSE(ant[0].passed) << ant[0].detail;
   std::vector<float> run = h.run(motions().at("run3"), 2.0);
   EXPECT_TRUE(eval::run_skill_checks("", "ant_forward", h.m, h.view(run))[0].passed);
+}
+
+// The gallery's default list: every line is understood whole, and together they reach
+// every skill of the offline vocabulary (so `grove gallery` checks every skill).
+TEST(SkillChecks, GalleryListCoversTheVocabulary) {
+  std::ifstream in(std::string(GROVE_TESTDATA_DIR) + "/../../projects/gallery_instructions.txt");
+  ASSERT_TRUE(in) << "projects/gallery_instructions.txt";
+  std::set<std::string> covered;
+  int lines = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    ++lines;
+    auto p = reward::offline::parse_instruction(line);
+    EXPECT_FALSE(p.skills.empty()) << line;
+    EXPECT_TRUE(p.unknown_words.empty()) << line;
+    for (const auto& c : p.skills) covered.insert(c.skill);
+  }
+  EXPECT_GE(lines, static_cast<int>(reward::offline::known_skills().size()));
+  for (const auto& s : reward::offline::known_skills()) EXPECT_TRUE(covered.count(s)) << "the gallery list lacks " << s;
 }

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/model/input_file.h"
 #include "engine/model/kinematics.h"
 #include "engine/model/spatial.h"
 #include "engine/model/xml_util.h"
@@ -57,7 +58,8 @@ Pose pose_from_json(const std::string& text, const ModelSpec& spec, const std::s
   if (!j.is_object()) throw ModelError(w, "a pose file must be a JSON object");
   for (auto it = j.begin(); it != j.end(); ++it)
     if (it.key() != "root_pos" && it.key() != "root_quat_wxyz" && it.key() != "joints")
-      throw ModelError(w, "unknown key '" + it.key() + "' (expected root_pos, root_quat_wxyz, joints)");
+      throw ModelError(w, "unknown key '" + quote_for_message(it.key(), 60) +
+                              "' (expected root_pos, root_quat_wxyz, joints)");
   Pose p = default_pose(spec);
   if (j.contains("root_pos")) p.root_pos = read_array<3>(j["root_pos"], "root_pos", w);
   if (j.contains("root_quat_wxyz")) {
@@ -70,30 +72,40 @@ Pose pose_from_json(const std::string& text, const ModelSpec& spec, const std::s
     if (!js.is_object()) throw ModelError(w, "'joints' must be an object {\"name\": value}");
     auto layout = dof_layout(spec);
     std::string unknown;
+    int unknown_count = 0;
     for (auto it = js.begin(); it != js.end(); ++it) {
       int d = -1;
       for (size_t i = 0; i < layout.size(); ++i)
         if (layout[i].name == it.key()) d = static_cast<int>(i);
+      const std::string key = quote_for_message(it.key(), 60);
       if (d < 0) {
-        unknown += (unknown.empty() ? "'" : ", '") + it.key() + "'";
+        // At most 8 names quoted: a hostile file must not make a message of its own size.
+        if (++unknown_count <= 8) unknown += (unknown.empty() ? "'" : ", '") + key + "'";
         continue;
       }
-      if (!it.value().is_number()) throw ModelError(w, "joint '" + it.key() + "': value must be a number");
+      if (!it.value().is_number()) throw ModelError(w, "joint '" + key + "': value must be a number");
       double v = it.value().get<double>();
-      if (!std::isfinite(v)) throw ModelError(w, "joint '" + it.key() + "': value is not finite");
+      if (!std::isfinite(v)) throw ModelError(w, "joint '" + key + "': value is not finite");
       const DofInfo& di = layout[d];
       if (di.limited && (v < di.lo - kRangeTol || v > di.hi + kRangeTol))
-        throw ModelError(w, "joint '" + it.key() + "': value " + fmt(v) + " is outside its range [" + fmt(di.lo) +
+        throw ModelError(w, "joint '" + key + "': value " + fmt(v) + " is outside its range [" + fmt(di.lo) +
                                 ", " + fmt(di.hi) + "]");
       p.dofs[d] = v;
     }
+    if (unknown_count > 8) unknown += " and " + std::to_string(unknown_count - 8) + " more";
     if (!unknown.empty()) throw ModelError(w, "unknown joint name(s) " + unknown + " for model '" + spec.name + "'");
   }
   return p;
 }
 
 Pose load_pose(const std::string& path, const ModelSpec& spec) {
-  return pose_from_json(xml::read_file(path), spec, path);
+  std::string text;
+  try {
+    text = read_input_file(path, kMaxTextFileBytes, "pose file");
+  } catch (const InputFileError& e) {
+    throw ModelError({}, e.what());
+  }
+  return pose_from_json(text, spec, path);
 }
 
 std::string pose_to_json(const ModelSpec& spec, const Pose& pose) {

@@ -13,7 +13,31 @@ namespace grove::model {
 
 namespace {
 
-constexpr double kMaxSize = 1.0e6;  // metres
+// Plausibility bounds (MuJoCo bounds its numbers the same way at compile time): values outside
+// them are typos or hostile input, and some of them (subnormal damping, positions near 1e308)
+// make ODE fail an internal check or abort. Every bound is named in the message that cites it.
+constexpr double kMaxLength = 1.0e4;        // |position|, size, com, vertex coordinate (m)
+constexpr double kMinMass = 1.0e-6, kMaxMass = 1.0e6;  // kg, a moving body
+constexpr double kMaxMassRatio = 1.0e7;     // heaviest / lightest moving body
+constexpr double kMaxInertia = 1.0e6;       // kg m^2, a principal moment
+constexpr double kMinTimestep = 1.0e-5, kMaxTimestep = 0.1;  // s
+constexpr double kMaxGravity = 1.0e3;       // m/s^2
+constexpr double kMaxAngle = 1.0e4;         // |range|, |ref| (rad, or m for slides)
+constexpr double kMaxFriction = 1.0e3;
+constexpr double kMaxDensity = 1.0e6;       // kg/m^3
+constexpr double kMaxSolref = 1.0e3;        // s (time constant) or ratio
+constexpr double kMaxGear = 1.0e5, kMaxCtrl = 1.0e6, kMaxForce = 1.0e7;  // unlimited ctrlrange is +-1e6
+constexpr double kMaxKp = 1.0e7, kMaxKd = 1.0e6;
+// Passive joint terms: 0 (off) or within [lo, hi]. A subnormal damping becomes an infinite
+// constraint force mixing in ODE's damping motor.
+struct Range {
+  double lo, hi;
+};
+constexpr Range kDamping{1.0e-9, 1.0e6};    // N m s/rad
+constexpr Range kStiffness{1.0e-9, 1.0e7};  // N m/rad
+constexpr Range kArmature{1.0e-9, 1.0e4};   // kg m^2
+
+std::string range_text(const Range& r) { return "0 or [" + format_number(r.lo) + ", " + format_number(r.hi) + "]"; }
 
 struct Checker {
   ModelSpec* s;
@@ -27,13 +51,32 @@ struct Checker {
   }
   [[noreturn]] void fail(const SourceLocation& w, const std::string& msg) const { throw ModelError(w, msg); }
 
+  // Finite and not subnormal (a subnormal is either a typo or an attack on the solver).
   void finite(const SourceLocation& w, const std::string& what, double v) const {
     if (!std::isfinite(v)) fail(w, what + " is not finite");
+    if (std::fpclassify(v) == FP_SUBNORMAL)
+      fail(w, what + " " + format_number(v) + " is a subnormal number: use 0 or a value of normal size");
   }
   template <size_t N>
   void finite(const SourceLocation& w, const std::string& what, const std::array<double, N>& v) const {
-    for (double x : v)
-      if (!std::isfinite(x)) fail(w, what + " is not finite");
+    for (double x : v) finite(w, what, x);
+  }
+  void at_most(const SourceLocation& w, const std::string& what, double v, double limit,
+               const char* unit) const {
+    finite(w, what, v);
+    if (std::fabs(v) > limit)
+      fail(w, what + " " + format_number(v) + " is outside the allowed range [-" + format_number(limit) + ", " +
+                  format_number(limit) + "]" + unit);
+  }
+  template <size_t N>
+  void at_most(const SourceLocation& w, const std::string& what, const std::array<double, N>& v, double limit,
+               const char* unit) const {
+    for (double x : v) at_most(w, what, x, limit, unit);
+  }
+  void zero_or(const SourceLocation& w, const std::string& what, double v, const Range& r) const {
+    finite(w, what, v);
+    if (v != 0.0 && !(v >= r.lo && v <= r.hi))
+      fail(w, what + " " + format_number(v) + " is outside the allowed range: " + range_text(r));
   }
   void quat(const SourceLocation& w, const std::string& what, Quat* q) const {
     finite(w, what, *q);
@@ -61,9 +104,10 @@ struct Checker {
   void run() {
     SourceLocation model_loc = at(s->option.where, "option");
     finite(model_loc, "timestep", s->option.timestep);
-    if (!(s->option.timestep > 0 && s->option.timestep <= 1.0))
-      fail(model_loc, "timestep " + format_number(s->option.timestep) + " must be in (0, 1] seconds");
-    finite(model_loc, "gravity", s->option.gravity);
+    if (!(s->option.timestep >= kMinTimestep && s->option.timestep <= kMaxTimestep))
+      fail(model_loc, "timestep " + format_number(s->option.timestep) + " must be in [" + format_number(kMinTimestep) +
+                          ", " + format_number(kMaxTimestep) + "] seconds");
+    at_most(model_loc, "gravity", s->option.gravity, kMaxGravity, " m/s^2");
 
     const int nb = static_cast<int>(s->bodies.size());
     const int nj = static_cast<int>(s->joints.size());
@@ -80,7 +124,7 @@ struct Checker {
       depth[i] = b.parent < 0 ? 1 : depth[b.parent] + 1;
       if (depth[i] > opt.max_body_depth)
         fail(w, "bodies nested deeper than " + std::to_string(opt.max_body_depth) + " levels");
-      finite(w, "pos", b.pos);
+      at_most(w, "pos", b.pos, kMaxLength, " m");
       quat(w, "quat", &b.quat);
       for (int j : b.joints) {
         if (j < 0 || j >= nj) fail(w, "joint index out of range");
@@ -105,16 +149,19 @@ struct Checker {
       JointSpec& jt = s->joints[j];
       SourceLocation w = at(jt.where, "joint #" + std::to_string(j));
       if (joint_owner[j] < 0) fail(w, "joint is not attached to any body");
-      finite(w, "pos", jt.pos);
+      at_most(w, "pos", jt.pos, kMaxLength, " m");
       finite(w, "axis", jt.axis);
-      finite(w, "range", jt.range_lo);
-      finite(w, "range", jt.range_hi);
+      at_most(w, "range", jt.range_lo, kMaxAngle, "");
+      at_most(w, "range", jt.range_hi, kMaxAngle, "");
       finite(w, "armature", jt.armature);
       finite(w, "damping", jt.damping);
       finite(w, "stiffness", jt.stiffness);
-      finite(w, "ref", jt.ref);
+      at_most(w, "ref", jt.ref, kMaxAngle, "");
       if (jt.armature < 0 || jt.damping < 0 || jt.stiffness < 0)
         fail(w, "armature, damping and stiffness must be >= 0");
+      zero_or(w, "damping", jt.damping, kDamping);
+      zero_or(w, "stiffness", jt.stiffness, kStiffness);
+      zero_or(w, "armature", jt.armature, kArmature);
       if (jt.type == JointType::Hinge || jt.type == JointType::Slide) {
         double n = norm(jt.axis);
         if (!(n > 1e-9)) fail(w, "joint axis has zero length");
@@ -135,13 +182,13 @@ struct Checker {
       SourceLocation w = at(gs.where, "geom #" + std::to_string(g));
       if (geom_owner[g] == -2) fail(w, "geom is attached to no body");
       finite(w, "size", gs.size);
-      finite(w, "pos", gs.pos);
+      at_most(w, "pos", gs.pos, kMaxLength, " m");
       quat(w, "quat", &gs.quat);
-      finite(w, "friction", gs.friction);
-      finite(w, "density", gs.density);
-      finite(w, "mass", gs.mass);
-      finite(w, "solref", gs.solref_timeconst);
-      finite(w, "solref", gs.solref_dampratio);
+      at_most(w, "friction", gs.friction, kMaxFriction, "");
+      at_most(w, "density", gs.density, kMaxDensity, " kg/m^3");
+      at_most(w, "mass", gs.mass, kMaxMass, " kg");
+      at_most(w, "solref", gs.solref_timeconst, kMaxSolref, "");
+      at_most(w, "solref", gs.solref_dampratio, kMaxSolref, "");
       for (float c : gs.rgba)
         if (!std::isfinite(c)) fail(w, "rgba is not finite");
       for (double f : gs.friction)
@@ -163,8 +210,8 @@ struct Checker {
                       " must be " + (allow_zero ? ">= 0" : "> 0"));
       }
       for (double v : gs.size)
-        if (std::fabs(v) > kMaxSize)
-          fail(w, "absurd geom size " + format_number(v) + " m (limit 1e6 m)");
+        if (std::fabs(v) > kMaxLength)
+          fail(w, "absurd geom size " + format_number(v) + " m (allowed range [-1e4, 1e4] m)");
       if (gs.type == GeomType::Mesh) {
         if (gs.mesh < 0 || gs.mesh >= static_cast<int>(s->meshes.size())) fail(w, "mesh geom without mesh data");
       }
@@ -172,11 +219,12 @@ struct Checker {
         fail(w, "plane geoms are only allowed on static bodies (the world)");
     }
     // Bodies: mass and inertia.
+    int heaviest = -1, lightest = -1;
     for (int i = 0; i < nb; ++i) {
       BodySpec& b = s->bodies[i];
       SourceLocation w = at(b.where, "body #" + std::to_string(i));
       finite(w, "mass", b.mass);
-      finite(w, "com", b.com);
+      at_most(w, "com", b.com, kMaxLength, " m");
       finite(w, "inertia", b.inertia);
       if (b.mass < 0) fail(w, "negative mass " + format_number(b.mass));
       if (!moving[i]) continue;  // welded to the world: static, mass irrelevant
@@ -184,6 +232,11 @@ struct Checker {
         std::string why = b.geoms.empty() ? " (no <inertial> and no geoms)" : "";
         fail(w, "moving body has no mass" + why + ": mass must be > 0");
       }
+      if (b.mass < kMinMass || b.mass > kMaxMass)
+        fail(w, "mass " + format_number(b.mass) + " kg is outside the allowed range [" + format_number(kMinMass) +
+                    ", " + format_number(kMaxMass) + "] kg for a moving body");
+      if (heaviest < 0 || b.mass > s->bodies[heaviest].mass) heaviest = i;
+      if (lightest < 0 || b.mass < s->bodies[lightest].mass) lightest = i;
       Mat3 I = inertia_matrix(b.inertia);
       Eigen::Matrix3d M;
       for (int r = 0; r < 3; ++r)
@@ -194,16 +247,26 @@ struct Checker {
       if (!(ev.minCoeff() > 0) || ev.minCoeff() < 1e-12 * mx || mx == 0)
         fail(w, "inertia is not positive definite (principal moments " + format_number(ev(0)) + ", " +
                     format_number(ev(1)) + ", " + format_number(ev(2)) + ")");
+      if (mx > kMaxInertia || ev.minCoeff() < 1e-15)
+        fail(w, "inertia principal moments " + format_number(ev(0)) + ", " + format_number(ev(1)) + ", " +
+                    format_number(ev(2)) + " kg m^2 are outside the allowed range [1e-15, " +
+                    format_number(kMaxInertia) + "]");
       double tol = 1e-9 * mx;
       if (ev(0) + ev(1) < ev(2) - tol)
         warn(s, w, "inertia violates the triangle inequality (principal moments " + format_number(ev(0)) + ", " +
                        format_number(ev(1)) + ", " + format_number(ev(2)) + ")", opt);
     }
+    if (heaviest >= 0 && s->bodies[heaviest].mass > kMaxMassRatio * s->bodies[lightest].mass)
+      fail(at(s->bodies[heaviest].where, "body #" + std::to_string(heaviest)),
+           "mass ratio between body '" + s->bodies[heaviest].name + "' (" + format_number(s->bodies[heaviest].mass) +
+               " kg) and body '" + s->bodies[lightest].name + "' (" + format_number(s->bodies[lightest].mass) +
+               " kg) is above " + format_number(kMaxMassRatio) + ": ODE cannot integrate it stably");
     for (const MeshData& m : s->meshes) {
       for (float v : m.vertices)
         if (!std::isfinite(v)) fail({m.path, 0, "mesh '" + m.name + "'"}, "non-finite vertex");
       for (float v : m.vertices)
-        if (std::fabs(v) > kMaxSize) fail({m.path, 0, "mesh '" + m.name + "'"}, "absurd vertex coordinate (> 1e6 m)");
+        if (std::fabs(v) > kMaxLength)
+          fail({m.path, 0, "mesh '" + m.name + "'"}, "absurd vertex coordinate (allowed range [-1e4, 1e4] m)");
     }
     // Actuators.
     for (size_t a = 0; a < s->actuators.size(); ++a) {
@@ -214,7 +277,12 @@ struct Checker {
       if (jt.type != JointType::Hinge && jt.type != JointType::Slide)
         fail(w, std::string("actuator drives ") + to_string(jt.type) + " joint '" + jt.name +
                     "'; only 1-DoF joints (hinge, slide) can be actuated");
-      for (double v : {ac.gear, ac.ctrl_lo, ac.ctrl_hi, ac.force_limit, ac.kp, ac.kd}) finite(w, "actuator value", v);
+      at_most(w, "gear", ac.gear, kMaxGear, "");
+      at_most(w, "ctrlrange", ac.ctrl_lo, kMaxCtrl, "");
+      at_most(w, "ctrlrange", ac.ctrl_hi, kMaxCtrl, "");
+      at_most(w, "kp", ac.kp, kMaxKp, "");
+      at_most(w, "kd", ac.kd, kMaxKd, "");
+      at_most(w, "force limit", ac.force_limit, kMaxForce, "");
       if (ac.ctrl_lo > ac.ctrl_hi) fail(w, "control range lower bound is above the upper bound");
       if (ac.force_limit < 0) fail(w, "force limit must be >= 0");
       if (ac.kp < 0 || ac.kd < 0) fail(w, "PD gains must be >= 0");
@@ -225,14 +293,14 @@ struct Checker {
       SiteSpec& st = s->sites[i];
       SourceLocation w{s->source_file, 0, "site '" + st.name + "'"};
       if (st.body < -1 || st.body >= nb) fail(w, "site body index out of range");
-      finite(w, "pos", st.pos);
+      at_most(w, "pos", st.pos, kMaxLength, " m");
       quat(w, "quat", &st.quat);
     }
     for (size_t i = 0; i < s->cameras.size(); ++i) {
       CameraSpec& c = s->cameras[i];
       SourceLocation w{s->source_file, 0, "camera '" + c.name + "'"};
       if (c.body < -1 || c.body >= nb) fail(w, "camera body index out of range");
-      finite(w, "pos", c.pos);
+      at_most(w, "pos", c.pos, kMaxLength, " m");
       quat(w, "quat", &c.quat);
       finite(w, "fovy", c.fovy_deg);
       if (!(c.fovy_deg > 0 && c.fovy_deg < 180)) fail(w, "fovy must be in (0, 180) degrees");

@@ -1,5 +1,7 @@
 #include "engine/model/xml_util.h"
 
+#include "engine/model/input_file.h"
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -39,15 +41,15 @@ std::unique_ptr<tinyxml2::XMLDocument> parse_document(const std::string& text, c
 }
 
 std::string read_file(const std::string& path) {
-  struct stat st;
-  if (stat(path.c_str(), &st) != 0) throw ModelError({path, 0, ""}, "file not found");
-  if (S_ISDIR(st.st_mode)) throw ModelError({path, 0, ""}, "is a directory, not a model file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ModelError({path, 0, ""}, "cannot open file for reading");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw ModelError({path, 0, ""}, "error while reading file");
-  return ss.str();
+  try {
+    return read_input_file(path, kMaxModelFileBytes, "model file");
+  } catch (const InputFileError& e) {
+    // InputFileError's text starts with the path; ModelError adds it again from the location.
+    std::string why = e.what();
+    const std::string p = quote_for_message(path, 200) + ": ";
+    if (why.compare(0, p.size(), p) == 0) why = why.substr(p.size());
+    throw ModelError({path, 0, ""}, why);
+  }
 }
 
 SourceLocation location(const std::string& file, const tinyxml2::XMLElement* e, const std::string& element) {
@@ -69,16 +71,17 @@ std::vector<double> parse_numbers(const char* text, const char* attr, size_t min
     errno = 0;
     double v = std::strtod(tok.c_str(), &end);
     if (end == tok.c_str() || *end != '\0')
-      throw ModelError(where, std::string("attribute '") + attr + "': bad number '" + tok + "' in \"" + text + "\"");
+      throw ModelError(where, std::string("attribute '") + attr + "': bad number '" + quote_for_message(tok, 40) + "' in \"" +
+                                  quote_for_message(text) + "\"");
     if (!std::isfinite(v) || (errno == ERANGE && std::fabs(v) > 1.0))
-      throw ModelError(where, std::string("attribute '") + attr + "': value '" + tok + "' is not finite");
+      throw ModelError(where, std::string("attribute '") + attr + "': value '" + quote_for_message(tok, 40) + "' is not finite");
     out.push_back(v);
   }
   if (out.size() < min_n || out.size() > max_n) {
     std::string want = min_n == max_n ? std::to_string(min_n)
                                       : std::to_string(min_n) + " to " + std::to_string(max_n);
     throw ModelError(where, std::string("attribute '") + attr + "': expected " + want + " number(s), got " +
-                                std::to_string(out.size()) + " in \"" + text + "\"");
+                                std::to_string(out.size()) + " in \"" + quote_for_message(text) + "\"");
   }
   return out;
 }
@@ -90,7 +93,7 @@ double parse_number(const char* text, const char* attr, const SourceLocation& wh
 int parse_int(const char* text, const char* attr, const SourceLocation& where) {
   double v = parse_number(text, attr, where);
   if (v != std::floor(v) || std::fabs(v) > 2e9)
-    throw ModelError(where, std::string("attribute '") + attr + "': expected an integer, got '" + text + "'");
+    throw ModelError(where, std::string("attribute '") + attr + "': expected an integer, got '" + quote_for_message(text, 40) + "'");
   return static_cast<int>(v);
 }
 
@@ -98,7 +101,7 @@ bool parse_bool(const char* text, const char* attr, const SourceLocation& where)
   std::string s = text ? text : "";
   if (s == "true" || s == "1") return true;
   if (s == "false" || s == "0") return false;
-  throw ModelError(where, std::string("attribute '") + attr + "': expected true or false, got '" + s + "'");
+  throw ModelError(where, std::string("attribute '") + attr + "': expected true or false, got '" + quote_for_message(s, 40) + "'");
 }
 
 std::string dirname(const std::string& path) {

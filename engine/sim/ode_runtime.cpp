@@ -5,7 +5,9 @@
 #include <atomic>
 #include <cstdarg>
 #include <cstdio>
+#include <cstdlib>
 #include <deque>
+#include <exception>
 
 namespace grove::sim {
 namespace {
@@ -46,14 +48,23 @@ OdeMessage record(OdeMessage::Kind kind, int num, const char* msg, va_list ap) {
   return m;
 }
 
-// dError/dDebug abort or exit after the handler returns: never return from them.
+// dError/dDebug abort or exit after the handler returns: never return from them. Throwing
+// while another exception unwinds would call std::terminate, and returning aborts: both end the
+// process, so the message at least reaches stderr first. World keeps this path unreachable by
+// never destroying an ODE world that faulted (see quarantine()).
+[[noreturn]] void fail(const char* kind, const OdeMessage& m) {
+  if (std::uncaught_exceptions() > 0) {
+    std::fprintf(stderr, "grove: fatal: %s %d during error handling: %s\n", kind, m.number, m.text.c_str());
+    std::fflush(stderr);
+    std::abort();
+  }
+  throw OdeError(std::string(kind) + " " + std::to_string(m.number) + ": " + m.text);
+}
 void on_error(int num, const char* msg, va_list ap) {
-  OdeMessage m = record(OdeMessage::Kind::Error, num, msg, ap);
-  throw OdeError("ODE error " + std::to_string(num) + ": " + m.text);
+  fail("ODE error", record(OdeMessage::Kind::Error, num, msg, ap));
 }
 void on_debug(int num, const char* msg, va_list ap) {
-  OdeMessage m = record(OdeMessage::Kind::Debug, num, msg, ap);
-  throw OdeError("ODE internal check failed " + std::to_string(num) + ": " + m.text);
+  fail("ODE internal check failed", record(OdeMessage::Kind::Debug, num, msg, ap));
 }
 void on_message(int num, const char* msg, va_list ap) {
   record(OdeMessage::Kind::Message, num, msg, ap);
@@ -107,6 +118,15 @@ long ode_message_count() {
   Runtime& r = runtime();
   std::lock_guard<std::mutex> lock(r.mutex);
   return r.count;
+}
+
+size_t quarantine(std::shared_ptr<void> object) {
+  // Never freed: destroying these objects (even at exit) is what aborts.
+  static auto* kept = new std::vector<std::shared_ptr<void>>;
+  static std::mutex mutex;
+  std::lock_guard<std::mutex> lock(mutex);
+  kept->push_back(std::move(object));
+  return kept->size();
 }
 
 unsigned long ode_random_seed() { return dRandGetSeed(); }

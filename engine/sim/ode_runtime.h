@@ -32,9 +32,16 @@
 // ODE's error and debug handlers normally print and then abort()/exit(); here they record
 // the message and throw OdeError instead, so ODE can never end the process. Messages
 // (warnings) are recorded and forwarded to the installed sink (tests install one that fails).
+// Containment of an OdeError thrown during a step (World::step): the exception is caught
+// right outside ODE; the World's ODE objects, left half-updated by the unwound step (its job
+// list still holds the aborted jobs, and ODE's own teardown asserts on that), are never
+// destroyed: they go to quarantine() and the World is rebuilt from its ModelSpec at the last
+// good state. So no exception ever leaves through an ODE destructor or callback.
 #pragma once
 
+#include <cstddef>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -85,6 +92,11 @@ long ode_message_count();
 // ODE's process-wide QuickStep random generator.
 unsigned long ode_random_seed();
 void set_ode_random_seed(unsigned long seed);
+
+// Keeps `object` alive until the process ends without ever destroying it (not even at exit):
+// for ODE objects that a fault left in a state ODE's own destructors abort on. Reachable, so
+// leak checkers do not report it. Returns how many objects are in quarantine.
+size_t quarantine(std::shared_ptr<void> object);
 
 // ODE's build configuration string (dGetConfiguration), for benchmark reports.
 std::string ode_configuration();

@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "engine/model/input_file.h"
+
 namespace grove::sim {
 
 namespace {
@@ -30,7 +32,7 @@ std::vector<std::string> split(const std::string& line) {
 [[noreturn]] void fail(const std::string& name, int line, int column, const std::string& msg) {
   std::string where = name + ":" + std::to_string(line);
   if (column > 0) where += ":" + std::to_string(column);
-  throw StateCsvError(where + ": " + msg);
+  throw StateCsvError(where + ": " + model::quote_for_message(msg, 300));  // fields quoted in msg are untrusted
 }
 
 }  // namespace
@@ -123,11 +125,13 @@ StateTrajectory parse_state_csv(const std::string& text, const std::string& name
 }
 
 StateTrajectory read_state_csv(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw StateCsvError(path + ": cannot open the file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_state_csv(ss.str(), path);
+  std::string text;
+  try {
+    text = model::read_input_file(path, model::kMaxDataFileBytes, "states file");
+  } catch (const model::InputFileError& e) {
+    throw StateCsvError(e.what());
+  }
+  return parse_state_csv(text, path);
 }
 
 }  // namespace grove::sim

@@ -31,7 +31,10 @@ World::World(std::shared_ptr<const model::ModelSpec> spec, WorldOptions options)
 }
 
 World::~World() {
-  if (impl_) ensure_ode_thread();
+  if (!impl_) return;
+  ensure_ode_thread();
+  // ODE objects that faulted are never destroyed (their teardown asserts): see ode_runtime.h.
+  if (impl_->faulted) quarantine(std::shared_ptr<Impl>(impl_.release()));
 }
 
 const model::ModelSpec& World::spec() const { return *impl_->spec; }
@@ -41,7 +44,8 @@ const WorldOptions& World::options() const { return impl_->options; }
 void World::reset() {
   restore(impl_->initial);
   impl_->warnings = 0;
-  impl_->last_warning.clear();
+  // A World out of its fault budget stays down and keeps saying why.
+  impl_->last_warning = impl_->faulted ? impl_->last_fault : std::string();
 }
 
 void World::set_dof_positions(const std::vector<double>& q) {
@@ -120,6 +124,8 @@ int64_t World::steps() const { return impl_->steps; }
 Status World::status() const { return impl_->status; }
 int World::divergence_warnings() const { return impl_->warnings; }
 std::string World::last_warning() const { return impl_->last_warning; }
+int World::ode_faults() const { return impl_->faults; }
+std::string World::last_fault() const { return impl_->last_fault; }
 
 std::vector<float> World::body_states() const {
   std::vector<float> out(impl_->bodies.size() * kBodyStateWidth);

@@ -9,6 +9,11 @@
 //   - Body states are [bodies x 13] in ModelSpec body order:
 //     pos xyz, quat xyzw, linear velocity xyz, angular velocity xyz (world frame),
 //     the layout of GROVE's state_embeds.
+//   - An ODE internal check that fails during a step (a fault) never ends the process and
+//     never throws out of step(): the step is rolled back (the World is rebuilt from its
+//     ModelSpec at the last good state, the faulted ODE objects are quarantined, never
+//     destroyed), status() is Diverged, and ode_faults() / last_fault() name the check and the
+//     body and joints involved. After kMaxOdeFaults faults the World stays Diverged for good.
 //   - "dofs" are the 1-DoF joints (hinge, slide) in ModelSpec joint order; ball
 //     joints contribute 3 dofs (their x/y/z Euler components), free joints none
 //     (the root is in the body states).
@@ -24,6 +29,7 @@
 namespace grove::sim {
 
 inline constexpr int kBodyStateWidth = 13;
+inline constexpr int kMaxOdeFaults = 8;  // per World; then it refuses to step
 
 enum class Status { Ok, Diverged };
 enum class ControlMode {
@@ -85,6 +91,9 @@ class World {
   // Count of detected instabilities (MuJoCo-style warning counter).
   int divergence_warnings() const;
   std::string last_warning() const;
+  // ODE faults contained so far (see above) and the message of the last one ("" if none).
+  int ode_faults() const;
+  std::string last_fault() const;
   // Largest distance (m) between the two bodies' anchor points over the point joints (hinge,
   // universal, ball): the constraint drift the solver left this step (0 in an exact solution).
   double joint_anchor_error() const;
@@ -99,6 +108,8 @@ class World {
 
  private:
   struct Impl;
+  // A step faulted inside ODE: quarantine the ODE objects, rebuild, roll back (world_state.cpp).
+  void contain_fault(const std::string& why);
   std::unique_ptr<Impl> impl_;
 };
 

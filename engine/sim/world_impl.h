@@ -112,6 +112,9 @@ struct World::Impl {
   int warnings = 0;
   std::string last_warning;
   unsigned long rng = 0;  // this World's QuickStep generator state (see ode_runtime.h)
+  int faults = 0;          // ODE faults contained (World::contain_fault)
+  bool faulted = false;    // the ODE objects here faulted: never step or destroy them
+  std::string last_fault;
 
   Snapshot initial;                 // the defined pose at rest
   std::vector<double> last_good;    // raw body state before the current step
@@ -150,6 +153,8 @@ struct World::Impl {
   // every step and every kinematic placement; changes the state by at most an ulp per component.
   void canonicalize();
   bool check_finite(std::string* why) const;
+  // " (body 'b', joints 'j1', 'j2')": the body whose state is furthest out after a fault.
+  std::string culprit() const;
 };
 
 }  // namespace grove::sim

@@ -169,31 +169,40 @@ double World::joint_anchor_error() const {
 Status World::step() { return step(1); }
 
 Status World::step(int substeps) {
-  Impl& m = *impl_;
   ensure_ode_thread();
   for (int s = 0; s < substeps; ++s) {
-    if (m.status == Status::Diverged) return m.status;
+    Impl& m = *impl_;
+    if (m.status == Status::Diverged || m.faulted) return Status::Diverged;
     m.read_raw(m.last_good);
     m.prev_applied = m.applied;
     m.prev_contacts = m.contacts;
-    m.apply_forces();
-    m.prepare_motors();
-    m.collide();
     // This World's own QuickStep generator (see ode_runtime.h).
+    const unsigned long rng_before = m.rng;
     unsigned long saved = dRandGetSeed();
-    dRandSetSeed(m.rng);
-    bool threw = false;
-    std::string why;
+    std::string fault;
+    // Everything that calls into ODE is inside the try: a failed internal check (our handler
+    // throws OdeError) is caught here, right outside ODE's frames.
     try {
+      m.apply_forces();
+      m.prepare_motors();
+      m.collide();
+      dRandSetSeed(m.rng);
       dWorldQuickStep(m.world, m.h);
+      m.rng = dRandGetSeed();
+      dRandSetSeed(saved);
+      dJointGroupEmpty(m.contact_group);
     } catch (const OdeError& e) {
-      threw = true;
-      why = std::string("ODE failed during step: ") + e.what();
+      dRandSetSeed(saved);
+      fault = std::string("ODE failed during step ") + std::to_string(m.steps + 1) + " (t=" + std::to_string(m.time) +
+              " s): " + e.what() + m.culprit();
     }
-    m.rng = dRandGetSeed();
-    dRandSetSeed(saved);
-    dJointGroupEmpty(m.contact_group);
-    if (threw || !m.check_finite(&why)) {
+    if (!fault.empty()) {
+      m.rng = rng_before;
+      contain_fault(fault);
+      return Status::Diverged;
+    }
+    std::string why;
+    if (!m.check_finite(&why)) {
       // Roll back to the last good state; stay there until reset()/restore().
       m.write_raw(m.last_good.data());
       for (dBodyID b : m.bodies) {
@@ -213,7 +222,82 @@ Status World::step(int substeps) {
     m.time += m.h;
     ++m.steps;
   }
-  return m.status;
+  return impl_->status;
+}
+
+void World::contain_fault(const std::string& why) {
+  Impl& old = *impl_;
+  ++old.warnings;
+  old.last_warning = why;
+  old.last_fault = why;
+  ++old.faults;
+  old.status = Status::Diverged;
+  old.faulted = true;  // its ODE objects are never stepped or destroyed again
+  if (old.faults >= kMaxOdeFaults) {
+    old.last_fault = why + " (" + std::to_string(old.faults) + " ODE faults: this world is not stepped again)";
+    old.last_warning = old.last_fault;
+    return;
+  }
+  // A fresh ODE world from the same ModelSpec, at the last good state.
+  auto fresh = std::make_unique<Impl>();
+  fresh->spec = old.spec;
+  fresh->options = old.options;
+  try {
+    fresh->build();
+  } catch (const std::exception& e) {
+    // ODE objects built so far may be half made: never destroyed either.
+    quarantine(std::shared_ptr<Impl>(fresh.release()));
+    old.last_fault = why + "; rebuilding the world failed: " + e.what();
+    old.last_warning = old.last_fault;
+    return;
+  }
+  fresh->write_raw(old.last_good.data());
+  fresh->initial = old.initial;
+  fresh->last_good = old.last_good;
+  fresh->rng = old.rng;
+  fresh->mode = old.mode;
+  fresh->ctrl = old.ctrl;
+  fresh->ext_torque = old.ext_torque;
+  fresh->applied = old.prev_applied;
+  fresh->contacts = old.prev_contacts;
+  for (double& a : fresh->applied)
+    if (!std::isfinite(a)) a = 0.0;
+  fresh->time = old.time;
+  fresh->steps = old.steps;
+  fresh->status = Status::Diverged;
+  fresh->warnings = old.warnings;
+  fresh->last_warning = old.last_warning;
+  fresh->faults = old.faults;
+  fresh->last_fault = old.last_fault;
+  quarantine(std::shared_ptr<Impl>(impl_.release()));
+  impl_ = std::move(fresh);
+}
+
+std::string World::Impl::culprit() const {
+  int worst = -1;
+  double worst_mag = -1.0;
+  for (size_t i = 0; i < bodies.size(); ++i) {
+    const dReal* vals[4] = {dBodyGetPosition(bodies[i]), dBodyGetQuaternion(bodies[i]), dBodyGetLinearVel(bodies[i]),
+                            dBodyGetAngularVel(bodies[i])};
+    double mag = 0.0;
+    for (int k = 0; k < 4; ++k)
+      for (int c = 0; c < 3; ++c) {
+        double v = std::fabs(vals[k][c]);
+        mag = std::isfinite(v) ? std::max(mag, v) : INFINITY;
+      }
+    if (mag > worst_mag) {
+      worst_mag = mag;
+      worst = (int)i;
+    }
+  }
+  if (worst < 0) return "";
+  const model::BodySpec& b = spec->bodies[worst];
+  std::string out = " (body '" + b.name + "'";
+  std::string joints;
+  for (int j : b.joints)
+    if (j >= 0 && j < (int)spec->joints.size()) joints += (joints.empty() ? "'" : ", '") + spec->joints[j].name + "'";
+  if (!joints.empty()) out += ", joint" + std::string(b.joints.size() > 1 ? "s " : " ") + joints;
+  return out + ")";
 }
 
 Snapshot World::snapshot() const {
@@ -261,7 +345,7 @@ void World::restore(const Snapshot& s) {
   for (size_t a = 0; a < na; ++a) m.applied[a] = *d++;
   m.time = s.time;
   m.steps = s.steps;
-  m.status = Status::Ok;
+  m.status = m.faulted ? Status::Diverged : Status::Ok;  // a World out of fault budget stays down
 }
 
 }  // namespace grove::sim

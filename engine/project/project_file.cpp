@@ -8,8 +8,11 @@
 #include <fstream>
 #include <sstream>
 
+#include "engine/model/input_file.h"
 #include "engine/project/run_folder.h"
+#include "engine/project/settings_check.h"
 #include "engine/project/toml_binding.h"
+#include "engine/project/toml_bounds.h"
 
 namespace grove::project {
 
@@ -23,6 +26,8 @@ std::string Project::resolve(const std::string& relative) const {
 }
 
 Project parse_project(const std::string& text, const std::string& virtual_path) {
+  // Size and nesting are checked first: toml++ recurses without a depth limit.
+  check_toml_bounds(text, virtual_path);
   toml::table table;
   try {
     table = toml::parse(text, virtual_path);
@@ -52,14 +57,12 @@ Project parse_project(const std::string& text, const std::string& virtual_path) 
 }
 
 Project load_project(const std::string& path) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw ProjectError(path + ": project file not found");
-  if (fs::is_directory(path, ec)) throw ProjectError(path + ": is a directory, not a project file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ProjectError(path + ": cannot be read");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  std::string text = buf.str();
+  std::string text;
+  try {
+    text = model::read_input_file(path, kMaxTomlBytes, "project file");
+  } catch (const model::InputFileError& e) {
+    throw ProjectError(e.what());
+  }
   if (text.find('\0') != std::string::npos)
     throw ProjectError(path + ": not a text file (contains NUL bytes)");
   return parse_project(text, path);
@@ -83,14 +86,38 @@ void save_project(const Project& project, const std::string& path) {
 
 std::vector<std::string> check_project(const Project& p) {
   std::vector<std::string> problems;
+  // The file again, parsed (bounded) only for the lines of the keys the messages name.
+  toml::table doc;
+  bool have_doc = false;
+  if (!p.file.empty()) {
+    try {
+      std::string text = model::read_input_file(p.file, kMaxTomlBytes, "project file");
+      check_toml_bounds(text, p.file);
+      doc = toml::parse(text, p.file);
+      have_doc = true;
+    } catch (const std::exception&) {
+      // a project built in memory or a file gone since: messages without lines
+    }
+  }
   auto bad = [&](const std::string& key, const std::string& what) {
-    problems.push_back(p.file + ": " + key + ": " + what);
+    std::string loc = p.file;
+    if (have_doc) {
+      toml::node_view<toml::node> n = doc.at_path(key);
+      if (n) loc += ":" + std::to_string(n.node()->source().begin.line);
+    }
+    problems.push_back(loc + ": " + key + ": " + model::quote_for_message(what, 300));
+  };
+  // Files a run reads: regular files only (a FIFO or /dev/zero would hang or fill the memory).
+  auto regular = [&](const std::string& key, const std::string& path) {
+    std::error_code ec;
+    fs::file_status st = fs::status(path, ec);
+    if (ec || !fs::exists(st)) bad(key, "file not found: " + path);
+    else if (!fs::is_regular_file(st)) bad(key, "not a regular file: " + path);
   };
   std::error_code ec;
   std::string model = p.resolve(p.model.path);
   if (p.model.path.empty()) bad("model.path", "is empty");
-  else if (!fs::exists(model, ec)) bad("model.path", "file not found: " + model);
-  if (p.sim.control_hz <= 0 || p.sim.control_hz > 10000) bad("sim.control_hz", "must be in (0, 10000]");
+  else regular("model.path", model);
   if (p.sim.physics_hz <= 0 || p.sim.physics_hz > 100000) bad("sim.physics_hz", "must be in (0, 100000]");
   if (p.sim.physics_hz > 0 && p.sim.control_hz > 0) {
     double ratio = p.sim.physics_hz / p.sim.control_hz;
@@ -100,22 +127,18 @@ std::vector<std::string> check_project(const Project& p) {
   if (p.sim.workers < 1 || p.sim.workers > 256) bad("sim.workers", "must be in [1, 256]");
   if (p.sim.num_envs < 1 || p.sim.num_envs > 65536) bad("sim.num_envs", "must be in [1, 65536]");
   if (p.sim.solver_iterations < 1 || p.sim.solver_iterations > 1000) bad("sim.solver_iterations", "must be in [1, 1000]");
-  if (p.task.episode_seconds <= 0 || p.task.episode_seconds > 3600) bad("task.episode_seconds", "must be in (0, 3600]");
   if (p.task.name == "skill" && p.task.instruction.empty()) bad("task.instruction", "the skill task needs an instruction");
-  if (!p.task.target_pose.empty() && !fs::exists(p.resolve(p.task.target_pose), ec))
-    bad("task.target_pose", "file not found: " + p.resolve(p.task.target_pose));
+  if (!p.task.target_pose.empty()) regular("task.target_pose", p.resolve(p.task.target_pose));
   if (p.output.video_size < 16 || p.output.video_size > 4096 || p.output.video_size % 2)
     bad("output.video_size", "must be even and in [16, 4096]");
   for (const auto& s : p.output.styles)
     if (s != "sim" && s != "studio") bad("output.styles", "unknown style '" + s + "' (sim, studio)");
   if (p.assist.kp < 0 || p.assist.kd < 0) bad("assist", "kp and kd must be >= 0");
   if (!(p.assist.max_share >= 0 && p.assist.max_share <= 1)) bad("assist", "max_share must be in [0, 1]");
-  if (!p.reward.program.empty() && !fs::exists(p.resolve(p.reward.program), ec))
-    bad("reward.program", "file not found: " + p.resolve(p.reward.program));
+  if (!p.reward.program.empty()) regular("reward.program", p.resolve(p.reward.program));
   for (const auto& [name, w] : p.reward.component_weights)
     if (std::fabs(w) > 1000) bad("reward.component_weights." + name, "must be in [-1000, 1000]");
-  if (p.solver.iterations < 1) bad("solver.iterations", "must be >= 1");
-  if (p.solver.eval_episodes < 0) bad("solver.eval_episodes", "must be >= 0");
+  check_settings(p, bad);
   try {
     plan::validate(p.solver.mpc);
   } catch (const std::exception& e) {

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/env/weighted_reward.h"
+#include "engine/model/input_file.h"
 #include "engine/model/model_spec.h"
 #include "engine/project/run_folder.h"
 #include "engine/reward/combined_reward.h"
@@ -25,12 +26,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// A regular file of bounded size (a FIFO or /dev/zero as reward.program must not hang or
+// fill the memory).
 std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ProjectError(path + ": cannot read the reward program");
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+  try {
+    return model::read_input_file(path, model::kMaxTextFileBytes, "reward program");
+  } catch (const model::InputFileError& e) {
+    throw ProjectError(e.what());
+  }
 }
 
 std::string refusal_text(const reward::AuthorResult& r) {

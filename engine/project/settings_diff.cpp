@@ -4,7 +4,9 @@
 #include <sstream>
 #include <utility>
 
+#include "engine/project/project_error.h"
 #include "engine/project/toml_binding.h"
+#include "engine/project/toml_bounds.h"
 
 namespace grove::project {
 namespace {
@@ -28,10 +30,15 @@ void flatten(const toml::table& t, const std::string& prefix, std::vector<std::p
 std::vector<std::string> settings_differences(const std::string& before_toml, const std::string& after_toml) {
   toml::table before, after;
   try {
+    // The stored settings come from a run folder on disk: bounded like any project file.
+    check_toml_bounds(before_toml, "stored settings");
+    check_toml_bounds(after_toml, "settings");
     before = toml::parse(before_toml);
     after = toml::parse(after_toml);
   } catch (const toml::parse_error& e) {
     return {std::string("the stored settings do not parse (") + std::string(e.description()) + ")"};
+  } catch (const ProjectError& e) {
+    return {std::string("the stored settings are refused (") + e.what() + ")"};
   }
   std::vector<std::pair<std::string, std::string>> a, b;
   flatten(before, "", a);

@@ -11,9 +11,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/model/input_file.h"
 #include "engine/model/kinematics.h"
 #include "engine/model/model_loader.h"
 #include "engine/model/pose_file.h"
+#include "engine/model/toml_bounds.h"
 #include "render/camera.h"
 #include "render/frame_source_gl.h"
 #include "render/image_io.h"
@@ -30,16 +32,16 @@ Trajectory read_states_csv(const std::string& path, const model::ModelSpec& spec
   try {
     st = sim::read_state_csv(path);
   } catch (const sim::StateCsvError& e) {
-    throw std::invalid_argument(e.what());
+    throw RenderInputError(e.what());
   }
   if (st.bodies() != static_cast<int>(spec.bodies.size()))
-    throw std::invalid_argument(path + ": " + std::to_string(st.bodies()) + " bodies; model '" + spec.name + "' has " +
+    throw RenderInputError(path + ": " + std::to_string(st.bodies()) + " bodies; model '" + spec.name + "' has " +
                                 std::to_string(spec.bodies.size()));
   for (int b = 0; b < st.bodies(); ++b)
     if (st.body_names[b] != spec.bodies[b].name)
-      throw std::invalid_argument(path + ": body " + std::to_string(b) + " is '" + st.body_names[b] + "', model '" +
+      throw RenderInputError(path + ": body " + std::to_string(b) + " is '" + st.body_names[b] + "', model '" +
                                   spec.name + "' has '" + spec.bodies[b].name + "' there");
-  if (st.frames() == 0) throw std::invalid_argument(path + ": no frames");
+  if (st.frames() == 0) throw RenderInputError(path + ": no frames");
   Trajectory t;
   const size_t stride = spec.bodies.size() * 13;
   for (int f = 0; f < st.frames(); ++f)
@@ -93,7 +95,7 @@ const toml::node* get(const toml::table& t, const std::string& key, const std::s
                       const std::set<std::string>& allowed) {
   for (const auto& [k, v] : t)
     if (!allowed.count(std::string(k.str())))
-      throw std::invalid_argument(file + ":" + std::to_string(v.source().begin.line) + ": unknown key '" +
+      throw RenderInputError(file + ":" + std::to_string(v.source().begin.line) + ": unknown key '" +
                                   std::string(k.str()) + "'");
   return t.get(key);
 }
@@ -102,7 +104,7 @@ std::string str_field(const toml::table& t, const std::string& key, const std::s
   const toml::node* n = t.get(key);
   if (!n) return def;
   if (!n->is_string())
-    throw std::invalid_argument(file + ":" + std::to_string(n->source().begin.line) + ": '" + key + "' must be a string");
+    throw RenderInputError(file + ":" + std::to_string(n->source().begin.line) + ": '" + key + "' must be a string");
   return std::string(*n->value<std::string>());
 }
 
@@ -111,10 +113,10 @@ std::vector<std::string> str_list(const toml::table& t, const std::string& key, 
   const toml::node* n = t.get(key);
   if (!n) return def;
   const toml::array* a = n->as_array();
-  if (!a) throw std::invalid_argument(file + ":" + std::to_string(n->source().begin.line) + ": '" + key + "' must be an array of strings");
+  if (!a) throw RenderInputError(file + ":" + std::to_string(n->source().begin.line) + ": '" + key + "' must be an array of strings");
   std::vector<std::string> out;
   for (const auto& e : *a) {
-    if (!e.is_string()) throw std::invalid_argument(file + ":" + std::to_string(e.source().begin.line) + ": '" + key + "' must hold strings");
+    if (!e.is_string()) throw RenderInputError(file + ":" + std::to_string(e.source().begin.line) + ": '" + key + "' must hold strings");
     out.push_back(std::string(*e.value<std::string>()));
   }
   return out;
@@ -125,24 +127,29 @@ std::vector<std::string> str_list(const toml::table& t, const std::string& key, 
 BatchSpec load_batch(const std::string& path) {
   toml::table root;
   try {
-    root = toml::parse_file(path);
+    // Read bounded (regular file, size) and nesting checked before toml++ recurses into it.
+    const std::string text = model::read_input_file(path, model::kMaxTomlBytes, "render batch file");
+    model::check_toml_bounds(text, path);
+    root = toml::parse(text, path);
+  } catch (const model::InputFileError& e) {
+    throw RenderInputError(e.what());
   } catch (const toml::parse_error& e) {
-    throw std::invalid_argument(path + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
+    throw RenderInputError(path + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
   }
   const fs::path dir = fs::path(path).parent_path();
   auto rel = [&](const std::string& p) { return p.empty() || fs::path(p).is_absolute() ? p : (dir / p).string(); };
   get(root, "model", path, {"model", "out", "size", "styles", "cameras", "pose", "trajectory"});
   BatchSpec b;
   b.model_path = rel(str_field(root, "model", path, ""));
-  if (b.model_path.empty()) throw std::invalid_argument(path + ": 'model' is required");
+  if (b.model_path.empty()) throw RenderInputError(path + ": 'model' is required");
   b.out_dir = rel(str_field(root, "out", path, "renders"));
   if (const toml::node* n = root.get("size")) {
     std::string s = n->is_integer() ? std::to_string(*n->value<int64_t>()) : n->is_string() ? std::string(*n->value<std::string>()) : "";
-    if (s.empty()) throw std::invalid_argument(path + ": 'size' must be an integer or \"WxH\"");
+    if (s.empty()) throw RenderInputError(path + ": 'size' must be an integer or \"WxH\"");
     try {
       parse_size(s, &b.width, &b.height);
     } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(path + ":" + std::to_string(n->source().begin.line) + ": " + e.what());
+      throw RenderInputError(path + ":" + std::to_string(n->source().begin.line) + ": " + e.what());
     }
   }
   b.styles.clear();
@@ -152,10 +159,10 @@ BatchSpec load_batch(const std::string& path) {
     const toml::node* n = root.get(key);
     if (!n) return;
     const toml::array* a = n->as_array();
-    if (!a) throw std::invalid_argument(path + ": '" + key + "' must be an array of tables ([[" + key + "]])");
+    if (!a) throw RenderInputError(path + ": '" + key + "' must be an array of tables ([[" + key + "]])");
     for (const auto& e : *a) {
       const toml::table* t = e.as_table();
-      if (!t) throw std::invalid_argument(path + ": '" + key + "' entries must be tables");
+      if (!t) throw RenderInputError(path + ": '" + key + "' entries must be tables");
       fn(*t);
     }
   };
@@ -171,16 +178,16 @@ BatchSpec load_batch(const std::string& path) {
     get(t, "name", path, {"name", "states", "every"});
     BatchSpec::TrajectoryEntry e;
     e.states = rel(str_field(t, "states", path, ""));
-    if (e.states.empty()) throw std::invalid_argument(path + ": a [[trajectory]] needs 'states'");
+    if (e.states.empty()) throw RenderInputError(path + ": a [[trajectory]] needs 'states'");
     e.name = str_field(t, "name", path, fs::path(e.states).stem().string());
     if (const toml::node* n = t.get("every")) {
       if (!n->is_integer() || *n->value<int64_t>() < 1)
-        throw std::invalid_argument(path + ":" + std::to_string(n->source().begin.line) + ": 'every' must be an integer >= 1");
+        throw RenderInputError(path + ":" + std::to_string(n->source().begin.line) + ": 'every' must be an integer >= 1");
       e.every = int(*n->value<int64_t>());
     }
     b.trajectories.push_back(e);
   });
-  if (b.poses.empty() && b.trajectories.empty()) throw std::invalid_argument(path + ": no [[pose]] or [[trajectory]] entries");
+  if (b.poses.empty() && b.trajectories.empty()) throw RenderInputError(path + ": no [[pose]] or [[trajectory]] entries");
   return b;
 }
 

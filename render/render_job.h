@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,13 @@
 #include "render/gl_renderer.h"
 
 namespace grove::render {
+
+// An input file (states CSV, pose, batch file) is invalid: the CLI maps it to exit code 3. A
+// std::invalid_argument, so callers that catch that keep working.
+struct RenderInputError : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
 
 // Trajectory of body states, one [bodies x 13] row per frame.
 struct Trajectory {

@@ -9,10 +9,10 @@
 #include <sstream>
 
 #include "engine/model/input_file.h"
+#include "engine/model/toml_bounds.h"
 #include "engine/project/run_folder.h"
 #include "engine/project/settings_check.h"
 #include "engine/project/toml_binding.h"
-#include "engine/project/toml_bounds.h"
 
 namespace grove::project {
 
@@ -27,7 +27,11 @@ std::string Project::resolve(const std::string& relative) const {
 
 Project parse_project(const std::string& text, const std::string& virtual_path) {
   // Size and nesting are checked first: toml++ recurses without a depth limit.
-  check_toml_bounds(text, virtual_path);
+  try {
+    model::check_toml_bounds(text, virtual_path);
+  } catch (const model::InputFileError& e) {
+    throw ProjectError(e.what());
+  }
   toml::table table;
   try {
     table = toml::parse(text, virtual_path);
@@ -59,7 +63,7 @@ Project parse_project(const std::string& text, const std::string& virtual_path) 
 Project load_project(const std::string& path) {
   std::string text;
   try {
-    text = model::read_input_file(path, kMaxTomlBytes, "project file");
+    text = model::read_input_file(path, model::kMaxTomlBytes, "project file");
   } catch (const model::InputFileError& e) {
     throw ProjectError(e.what());
   }
@@ -91,8 +95,8 @@ std::vector<std::string> check_project(const Project& p) {
   bool have_doc = false;
   if (!p.file.empty()) {
     try {
-      std::string text = model::read_input_file(p.file, kMaxTomlBytes, "project file");
-      check_toml_bounds(text, p.file);
+      std::string text = model::read_input_file(p.file, model::kMaxTomlBytes, "project file");
+      model::check_toml_bounds(text, p.file);
       doc = toml::parse(text, p.file);
       have_doc = true;
     } catch (const std::exception&) {

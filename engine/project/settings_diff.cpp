@@ -4,9 +4,9 @@
 #include <sstream>
 #include <utility>
 
-#include "engine/project/project_error.h"
+#include "engine/model/input_file.h"
+#include "engine/model/toml_bounds.h"
 #include "engine/project/toml_binding.h"
-#include "engine/project/toml_bounds.h"
 
 namespace grove::project {
 namespace {
@@ -31,13 +31,13 @@ std::vector<std::string> settings_differences(const std::string& before_toml, co
   toml::table before, after;
   try {
     // The stored settings come from a run folder on disk: bounded like any project file.
-    check_toml_bounds(before_toml, "stored settings");
-    check_toml_bounds(after_toml, "settings");
+    model::check_toml_bounds(before_toml, "stored settings");
+    model::check_toml_bounds(after_toml, "settings");
     before = toml::parse(before_toml);
     after = toml::parse(after_toml);
   } catch (const toml::parse_error& e) {
     return {std::string("the stored settings do not parse (") + std::string(e.description()) + ")"};
-  } catch (const ProjectError& e) {
+  } catch (const model::InputFileError& e) {
     return {std::string("the stored settings are refused (") + e.what() + ")"};
   }
   std::vector<std::pair<std::string, std::string>> a, b;

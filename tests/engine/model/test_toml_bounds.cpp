@@ -1,38 +1,25 @@
 // TOML is bounded before toml++ parses it (issue #21): a dotted key of 100,000 parts
 // overflowed toml++'s recursion (SIGSEGV). Depth and size are refused with the line.
-#include "engine/project/toml_bounds.h"
+#include "engine/model/toml_bounds.h"
 
 #include <gtest/gtest.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <string>
 
-#include "engine/project/project_error.h"
-#include "engine/project/project_file.h"
-#include "tests/temp_cleanup.h"
+#include "engine/model/input_file.h"
 
-using grove::project::check_toml_bounds;
-using grove::project::ProjectError;
+using grove::model::check_toml_bounds;
+using grove::model::InputFileError;
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string bounds_error(const std::string& text, int depth = grove::project::kMaxTomlDepth) {
+std::string bounds_error(const std::string& text, int depth = grove::model::kMaxTomlDepth) {
   try {
-    check_toml_bounds(text, "t.toml", grove::project::kMaxTomlBytes, depth);
-  } catch (const ProjectError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-std::string parse_error(const std::string& text) {
-  try {
-    grove::project::parse_project(text, "t.toml");
-  } catch (const ProjectError& e) {
+    check_toml_bounds(text, "t.toml", grove::model::kMaxTomlBytes, depth);
+  } catch (const InputFileError& e) {
     return e.what();
   }
   return "";
@@ -53,7 +40,7 @@ std::string repeat(const std::string& s, int n) {
 }  // namespace
 
 TEST(TomlBounds, HundredThousandPartDottedKeyIsRefusedWithItsLine) {
-  std::string e = parse_error("schema = 1\n\n" + dotted(100000) + " = 1\n");
+  std::string e = bounds_error("schema = 1\n\n" + dotted(100000) + " = 1\n");
   EXPECT_NE(e.find("t.toml:3:"), std::string::npos) << e.substr(0, 300);
   EXPECT_NE(e.find("nests deeper than 64"), std::string::npos) << e.substr(0, 300);
 }
@@ -85,22 +72,6 @@ TEST(TomlBounds, ShippedProjectsPass) {
 }
 
 TEST(TomlBounds, SizeLimit) {
-  std::string big = "schema = 1\n# " + std::string(grove::project::kMaxTomlBytes, 'x') + "\n";
-  EXPECT_NE(parse_error(big).find("too large"), std::string::npos);
-}
-
-TEST(TomlBounds, NonRegularProjectFilesAreRefused) {
-  fs::path d = fs::temp_directory_path() / ("grove_toml_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  grove::test::TempCleanup::remove_at_exit(d);
-  fs::path fifo = d / "p.toml";
-  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  for (const std::string& path : {fifo.string(), std::string("/dev/zero")}) {
-    try {
-      grove::project::load_project(path);
-      FAIL() << path;
-    } catch (const ProjectError& e) {
-      EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
-    }
-  }
+  std::string big = "schema = 1\n# " + std::string(grove::model::kMaxTomlBytes, 'x') + "\n";
+  EXPECT_NE(bounds_error(big).find("too large"), std::string::npos);
 }

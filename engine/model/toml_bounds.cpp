@@ -1,10 +1,10 @@
-#include "engine/project/toml_bounds.h"
+#include "engine/model/toml_bounds.h"
 
 #include <vector>
 
-#include "engine/project/project_error.h"
+#include "engine/model/input_file.h"
 
-namespace grove::project {
+namespace grove::model {
 
 namespace {
 
@@ -46,7 +46,7 @@ class Scanner {
   }
   void check(int depth) {
     if (depth > max_)
-      throw ProjectError(file_ + ":" + std::to_string(line_) + ": TOML nests deeper than " + std::to_string(max_) +
+      throw InputFileError(file_ + ":" + std::to_string(line_) + ": TOML nests deeper than " + std::to_string(max_) +
                          " levels (key parts, tables and arrays count); refused before parsing");
   }
 
@@ -139,9 +139,9 @@ class Scanner {
 
 void check_toml_bounds(const std::string& text, const std::string& file, std::size_t max_bytes, int max_depth) {
   if (text.size() > max_bytes)
-    throw ProjectError(file + ": TOML document is too large (" + std::to_string(text.size()) +
+    throw InputFileError(file + ": TOML document is too large (" + std::to_string(text.size()) +
                        " bytes; the limit is " + std::to_string(max_bytes) + ")");
   Scanner(text, file, max_depth).run();
 }
 
-}  // namespace grove::project
+}  // namespace grove::model

@@ -142,7 +142,8 @@ void run_info(const InfoArgs& a) {
   } catch (const model::ModelError& e) {
     throw CliError(kBadInput, e.what());
   }
-  if (a.json) std::cout << to_json(s).dump(2) << "\n";
+  // Names come from the file: invalid UTF-8 is replaced (U+FFFD), never a JSON exception.
+  if (a.json) std::cout << to_json(s).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   else print_text(s);
 }
 

@@ -4,7 +4,9 @@
 // control rate; a = 0 holds the defined pose; motor-only models get torques) and prints a
 // summary: steps, simulated and wall time, physics steps/s, final root height, divergence
 // warnings. A .toml argument is a project file: its model, rates, seed and assist are used.
-// The episode never ends early here: a fall is just simulated on; a divergence resets.
+// The episode never ends early here: a fall is just simulated on; a divergence resets. An ODE
+// fault (an internal check of the physics engine failed; the World contained it) ends the run
+// with exit code 1 and the message naming the body and joints involved.
 #include <CLI/CLI.hpp>
 
 #include <chrono>
@@ -109,6 +111,8 @@ void run_sim(const SimArgs& a) {
       e->world().body_states(states.data());
       csv->write(physics_steps, physics_steps * dt, states.data());
     }
+    if (e->world().ode_faults() > 0)
+      throw CliError(kFailure, "simulating " + model_path + " failed: " + e->world().last_fault());
     if (r.info.diverged) {
       warnings += e->world().divergence_warnings();
       std::fprintf(stderr, "grove sim: %s; reset\n", e->world().last_warning().c_str());

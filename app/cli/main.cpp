@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include <exception>
+#include <new>
 #include <iostream>
 
 #include "app/cli/commands.h"
@@ -27,6 +28,11 @@ int main(int argc, char** argv) {
   } catch (const CliError& e) {
     std::cerr << "grove: error: " << e.what() << "\n";
     return e.code;
+  } catch (const std::bad_alloc&) {
+    // A budget grove check did not catch: say so instead of a bare std::bad_alloc.
+    std::cerr << "grove: error: out of memory (a setting asks for more memory than this machine has; "
+                 "run 'grove check' on the project)\n";
+    return kFailure;
   } catch (const std::exception& e) {
     std::cerr << "grove: error: " << e.what() << "\n";
     return kFailure;

@@ -12,9 +12,6 @@ namespace {
 
 const std::string kBad = "tests/testdata/models/bad/";
 
-// `timeout` turns a hang into exit 124 instead of a stuck test.
-CliResult run_bounded(const std::string& args) { return run_grove(args.empty() ? args : args); }
-
 TEST(CliHostile, DottedKeyOfHundredThousandPartsIsExit3) {
   fs::path d = temp_dir("hostile");
   grove::test::TempCleanup::remove_at_exit(d);
@@ -49,8 +46,8 @@ TEST(CliHostile, NonRegularFilesAreExit3NotAHang) {
   const fs::path fifo = d / "fifo.xml";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   for (const std::string& args : {std::string("sim /dev/zero"), "info '" + fifo.string() + "'",
-                                  "check /dev/zero", "sim models/cartpole.xml --steps 10 --out /dev/null"}) {
-    CliResult r = run_grove("timeout 20 " == std::string() ? args : args);
+                                  std::string("check /dev/zero"), std::string("sim models/cartpole.xml --steps 10 --out /dev/null")}) {
+    CliResult r = run_grove(args);  // hung before (FIFO) or filled the memory (/dev/zero)
     if (args.find("--out") != std::string::npos) {
       EXPECT_EQ(r.code, 0) << args << "\n" << r.output;  // writing to a device is fine
       continue;

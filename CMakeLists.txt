@@ -3,6 +3,10 @@ project(grove_studio VERSION 0.1.0 LANGUAGES C CXX)
 
 option(GROVE_BUILD_APP "Build the grove CLI and the grove-studio desktop app" ON)
 option(GROVE_BUILD_TESTS "Build the GoogleTest suites (run with ctest)" ON)
+# Opt-in hardening builds (use their own build folder; see scripts/test.sh --sanitize and
+# scripts/fuzz.sh). Both off by default: an instrumented LibTorch-heavy build is slow on 2 cores.
+option(GROVE_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(GROVE_FUZZ "Build the libFuzzer targets in fuzz/ (clang; implies ASan + UBSan)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -12,6 +16,18 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers)
+if(GROVE_SANITIZE OR GROVE_FUZZ)
+  # UBSan reports are errors (-fno-sanitize-recover): a test that triggers one fails.
+  set(grove_san -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  if(GROVE_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+      message(FATAL_ERROR "GROVE_FUZZ needs clang: CC=clang CXX=clang++ (see scripts/fuzz.sh)")
+    endif()
+    list(APPEND grove_san -fsanitize=fuzzer-no-link)
+  endif()
+  add_compile_options(${grove_san})
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # ---- dependencies (Debian 12 packages, see scripts/deps.txt) ----
 find_package(PkgConfig REQUIRED)
@@ -66,4 +82,7 @@ endif()
 if(GROVE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(GROVE_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -52,8 +52,9 @@ Pose pose_from_json(const std::string& text, const ModelSpec& spec, const std::s
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw ModelError(w, std::string("not valid JSON: ") + e.what());
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error, and out_of_range for a number beyond double (found by fuzz/fuzz_pose).
+    throw ModelError(w, std::string("not valid JSON: ") + quote_for_message(e.what(), 200));
   }
   if (!j.is_object()) throw ModelError(w, "a pose file must be a JSON object");
   for (auto it = j.begin(); it != j.end(); ++it)

@@ -114,6 +114,21 @@ TEST(HostileInput, PoseWithHugeKeysGivesAShortMessage) {
   EXPECT_THROW(load_pose("/dev/zero", s), ModelError);
 }
 
+// Found by fuzz/fuzz_pose: a number beyond double threw json out_of_range, not a ModelError.
+TEST(HostileInput, PoseNumberOverflowIsAModelError) {
+  ModelSpec s = load_model_from_string(
+      "<mujoco><worldbody><body name='root' pos='0 0 1'><freejoint/><geom size='0.1'/></body></worldbody></mujoco>",
+      "m.xml");
+  for (const char* json : {"{\"joints\": 1e999}", "{\"root_pos\": [1e400, 0, 0]}"}) {
+    try {
+      pose_from_json(json, s, "p.json");
+      FAIL() << json;
+    } catch (const ModelError& e) {
+      EXPECT_NE(std::string(e.what()).find("p.json"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(HostileInput, QuoteForMessage) {
   EXPECT_EQ(quote_for_message("abc", 10), "abc");
   EXPECT_EQ(quote_for_message("a\nb\x01", 10), "a?b?");

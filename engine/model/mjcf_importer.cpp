@@ -128,6 +128,13 @@ std::vector<const XMLElement*> Importer::children(const XMLElement* e, int depth
     if (std::strcmp(root->Name(), "mujoco") != 0)
       throw ModelError(xml::location(path, root, root->Name()), "included file must have a <mujoco> root element");
     doc_files_[doc.get()] = path;
+    {
+      // Nested includes chain: "b.xml:4 (in the file included at main.xml:3)".
+      std::string site = file_of(c) + ":" + std::to_string(c->GetLineNum());
+      auto outer = included_from_.find(c->GetDocument());
+      if (outer != included_from_.end()) site += " (in the file included at " + outer->second + ")";
+      included_from_[doc.get()] = site;
+    }
     includes_.push_back(std::move(doc));
     for (const XMLElement* ic : children(root, depth + 1)) out.push_back(ic);
   }

@@ -63,8 +63,13 @@ class Importer {
     auto it = doc_files_.find(e->GetDocument());
     return it == doc_files_.end() ? file_ : it->second;
   }
+  // Elements of an included file also name the <include> that brought them in.
   SourceLocation loc(const XMLElement* e, const std::string& what) const {
-    return xml::location(file_of(e), e, what);
+    return xml::location(file_of(e), e, what + included_from(e));
+  }
+  std::string included_from(const XMLElement* e) const {
+    auto it = included_from_.find(e->GetDocument());
+    return it == included_from_.end() ? std::string() : " (in the file included at " + it->second + ")";
   }
   SourceLocation loc(const XMLElement* e) const { return loc(e, describe(e)); }
   std::string describe(const XMLElement* e) const {
@@ -134,6 +139,7 @@ class Importer {
   std::string file_, base_dir_;
   const LoadOptions& opt_;
   std::map<const XMLDocument*, std::string> doc_files_;
+  std::map<const XMLDocument*, std::string> included_from_;  // "main.xml:12" of the <include>
   std::vector<std::unique_ptr<XMLDocument>> includes_;
   std::map<std::string, PendingWarning> pending_;
   std::vector<std::string> order_;

@@ -9,6 +9,7 @@
 #include "engine/eval/skill_checks.h"
 #include "engine/model/kinematics.h"
 #include "engine/model/model_loader.h"
+#include "engine/project/run_lock.h"
 #include "engine/project/reward_setup.h"
 #include "engine/project/run_folder.h"
 #include "engine/project/solvers.h"
@@ -127,6 +128,8 @@ RunResult run_project(const Project& project_in, const RunOptions& options, RunO
   std::shared_ptr<const model::ModelSpec> spec = load_spec(project);
   RunResult result;
   result.run_dir = options.run_dir.empty() ? create_run_folder(project, options.runs_root) : options.run_dir;
+  // One writer per run folder, held until the run is written (a second writer is refused).
+  RunFolderLock lock(result.run_dir, std::string("grove ") + (options.resume ? "train --resume " : "run ") + project.file);
   result.project_name = project.name;
   result.instruction = project.task.instruction;
   result.task = project.task.name;

@@ -6,6 +6,7 @@
 #include "engine/learn/sha256.h"
 #include "engine/learn/trainer.h"
 #include "engine/model/model_spec.h"
+#include "engine/project/run_lock.h"
 #include "engine/project/run_configs.h"
 #include "engine/project/run_pipeline.h"
 #include "engine/project/regeneration_driver.h"
@@ -193,6 +194,10 @@ void solve_rl(const Project& p, std::shared_ptr<const model::ModelSpec> spec, Ru
     std::string report;
     bool resumed = trainer.resume(&report);
     result.messages.push_back(resumed ? "resumed: " + report : "nothing to resume, starting fresh: " + report);
+    // A fresh start never overwrites the metrics of the run that was there.
+    if (!resumed && !options.run_dir.empty())
+      for (const std::string& k : keep_earlier_metrics(options.run_dir))
+        result.messages.push_back("kept the earlier metrics as " + k);
   }
   auto t0 = std::chrono::steady_clock::now();
   trainer.run_blocking();

@@ -65,6 +65,16 @@ TEST(HostileInput, IncludedDeviceNamesTheIncludingFileAndLine) {
   EXPECT_NE(e.find("not a regular file"), std::string::npos) << e;
 }
 
+TEST(HostileInput, ErrorInsideAnIncludedFileNamesTheInclude) {
+  fs::path d = temp_dir();
+  write(d / "main.xml", "<mujoco>\n  <worldbody>\n    <include file=\"part.xml\"/>\n  </worldbody>\n</mujoco>\n");
+  write(d / "part.xml",
+        "<mujoco>\n  <body name=\"b\" pos=\"0 0 1\">\n    <freejoint/>\n    <geom size=\"-1\"/>\n  </body>\n</mujoco>\n");
+  std::string e = load_error((d / "main.xml").string());
+  EXPECT_NE(e.find("part.xml:4"), std::string::npos) << e;
+  EXPECT_NE(e.find("included at " + (d / "main.xml").string() + ":3"), std::string::npos) << e;
+}
+
 TEST(HostileInput, OversizedFileIsRefusedBeforeReading) {
   fs::path p = temp_dir() / "big.txt";
   write(p, std::string(5000, 'x'));

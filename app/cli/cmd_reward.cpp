@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "app/cli/commands.h"
+#include "engine/model/input_file.h"
 #include "engine/model/model_loader.h"
 #include "engine/reward/llm_author.h"
 #include "engine/reward/offline_author.h"
@@ -42,12 +43,13 @@ reward::RewardModelInfo load_reward_model(const std::string& m) {
   }
 }
 
+// Regular files of bounded size only: /dev/zero or a FIFO as a program must not hang or fill the memory.
 std::string read_file(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw CliError(kBadInput, "cannot read " + path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
+  try {
+    return model::read_input_file(path, model::kMaxTextFileBytes, "reward program");
+  } catch (const model::InputFileError& e) {
+    throw CliError(kBadInput, e.what());
+  }
 }
 
 struct AuthorOpts {

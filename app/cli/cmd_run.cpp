@@ -10,6 +10,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/process_info.h"
 #include "app/cli/run_common.h"
+#include "engine/project/run_lock.h"
 #include "engine/project/run_pipeline.h"
 
 namespace grove::cli {
@@ -61,6 +62,9 @@ int execute(const RunArgs& a, bool training) {
   project::RunResult r;
   try {
     r = project::run_project(p, o, &observer);
+  } catch (const project::RunFolderBusy& e) {
+    observer.bar().finish();
+    throw CliError(kUnavailable, e.what());
   } catch (const project::ProjectError& e) {
     observer.bar().finish();
     throw CliError(kBadInput, e.what());

@@ -9,7 +9,6 @@
 #include <filesystem>
 
 #include "engine/model/input_file.h"
-#include "engine/project/project_error.h"
 
 namespace grove::project {
 
@@ -30,7 +29,7 @@ RunFolderLock::RunFolderLock(const std::string& run_dir, const std::string& what
     ::close(fd_);
     fd_ = -1;
     if (err == EWOULDBLOCK)
-      throw ProjectError(run_dir + ": the run folder is in use by " + (holder.empty() ? "another process" : holder) +
+      throw RunFolderBusy(run_dir + ": the run folder is in use by " + (holder.empty() ? "another process" : holder) +
                          "; wait for it to finish or stop it (one writer per run folder)");
     throw ProjectError(path + ": cannot lock the run folder: " + std::strerror(err));
   }

@@ -8,11 +8,19 @@
 #include <string>
 #include <vector>
 
+#include "engine/project/project_error.h"
+
 namespace grove::project {
+
+// Another process holds the run folder (the CLI maps it to exit code 4, resource unavailable).
+struct RunFolderBusy : ProjectError {
+  using ProjectError::ProjectError;
+};
 
 class RunFolderLock {
  public:
-  // Throws ProjectError "RUN is in use by process PID (what): ..." when another holder exists.
+  // Throws RunFolderBusy "RUN: the run folder is in use by process PID (what)..." when another
+  // holder exists, ProjectError when the lock file cannot be made.
   RunFolderLock(const std::string& run_dir, const std::string& what);
   ~RunFolderLock();
   RunFolderLock(const RunFolderLock&) = delete;

@@ -57,6 +57,22 @@ TEST(CliHostile, NonRegularFilesAreExit3NotAHang) {
   }
 }
 
+TEST(CliHostile, RewardProgramFromADeviceIsExit3) {
+  CliResult r = run_grove("reward check /dev/zero");
+  EXPECT_EQ(r.code, 3) << r.output;
+  EXPECT_NE(r.output.find("not a regular file"), std::string::npos) << r.output;
+}
+
+TEST(CliHostile, InfoJsonWithInvalidUtf8NamesIsExit0) {
+  fs::path d = temp_dir("hostile");
+  grove::test::TempCleanup::remove_at_exit(d);
+  write_text(d / "m.xml", "<mujoco model=\"bad\xff\xfename\"><worldbody><body name=\"b\xc3\" pos=\"0 0 1\">"
+                          "<freejoint/><geom size=\"0.1\"/></body></worldbody></mujoco>\n");
+  CliResult r = run_grove("info --json '" + (d / "m.xml").string() + "'");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("\xef\xbf\xbd"), std::string::npos) << r.output;  // U+FFFD
+}
+
 TEST(CliHostile, MeaninglessSettingsAreExit3WithTheLine) {
   fs::path d = temp_dir("hostile");
   grove::test::TempCleanup::remove_at_exit(d);

@@ -43,6 +43,7 @@ seed fuzz_checkpoint "$root"/fuzz/seeds/checkpoint/*
 
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:allocator_may_return_null=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+export LSAN_OPTIONS="suppressions=$root/scripts/lsan.supp"
 per=$(( total / ${#targets[@]} )); [ "$per" -lt 1 ] && per=1
 status=0
 summary="$build/fuzz_summary.txt"

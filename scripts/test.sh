@@ -14,6 +14,7 @@ if [ "${1:-}" = "--sanitize" ]; then
   # to the fuzz targets, which do not link them. UBSan findings fail the test.
   export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=0:abort_on_error=0:detect_odr_violation=0}"
   export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+  export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$root/scripts/lsan.supp}"
   "$root/scripts/build.sh" -DGROVE_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
 else
   "$root/scripts/build.sh"

@@ -6,7 +6,7 @@ option(GROVE_BUILD_TESTS "Build the GoogleTest suites (run with ctest)" ON)
 # Opt-in hardening builds (use their own build folder; see scripts/test.sh --sanitize and
 # scripts/fuzz.sh). Both off by default: an instrumented LibTorch-heavy build is slow on 2 cores.
 option(GROVE_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
-option(GROVE_FUZZ "Build the libFuzzer targets in fuzz/ (clang; implies ASan + UBSan)" OFF)
+option(GROVE_FUZZ "Build the libFuzzer targets in tests/fuzz/ (clang; implies ASan + UBSan)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -84,5 +84,5 @@ if(GROVE_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 if(GROVE_FUZZ)
-  add_subdirectory(fuzz)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
-# libFuzzer over every fuzz/ target for a bounded time, then a summary table.
+# libFuzzer over every tests/fuzz/ target for a bounded time, then a summary table.
 #
 #   scripts/fuzz.sh [SECONDS]      total time over all targets (default 120), split evenly
 #
 # Builds into build-fuzz/ with clang (-DGROVE_FUZZ=ON: ASan + UBSan + fuzzer instrumentation)
 # only the fuzz targets and the engine libraries they need (model, sim; no LibTorch code).
-# Before fuzzing, every file in fuzz/regressions/<target>/ is replayed (each one a crash found
-# once and fixed). A new crash, leak or hang is written to fuzz/regressions/<target>/ (keep
+# Before fuzzing, every file in tests/fuzz/regressions/<target>/ is replayed (each one a crash found
+# once and fixed). A new crash, leak or hang is written to tests/fuzz/regressions/<target>/ (keep
 # it, fix it, commit it) and the script exits 1. Corpora grow in build-fuzz/corpus/<target>/,
 # seeded from models/, projects/ and tests/testdata/ on every run.
 set -euo pipefail
@@ -37,9 +37,9 @@ shopt -s nullglob globstar
 seed fuzz_mjcf "$root"/models/*.xml "$root"/tests/testdata/**/*.xml /usr/share/mujoco/model/humanoid/humanoid.xml
 seed fuzz_urdf "$root"/tests/testdata/**/*.urdf
 seed fuzz_toml "$root"/projects/*.toml "$root"/tests/testdata/**/*.toml
-seed fuzz_states_csv "$root"/fuzz/seeds/states_csv/*
-seed fuzz_pose "$root"/assets/**/*.json "$root"/fuzz/seeds/pose/*
-seed fuzz_checkpoint "$root"/fuzz/seeds/checkpoint/*
+seed fuzz_states_csv "$root"/tests/fuzz/seeds/states_csv/*
+seed fuzz_pose "$root"/assets/**/*.json "$root"/tests/fuzz/seeds/pose/*
+seed fuzz_checkpoint "$root"/tests/fuzz/seeds/checkpoint/*
 
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:allocator_may_return_null=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
@@ -50,7 +50,7 @@ summary="$build/fuzz_summary.txt"
 printf "%-18s %9s %10s %8s %8s %7s\n" target seconds runs exec/s corpus crashes > "$summary"
 for t in "${targets[@]}"; do
   bin="$build/fuzz/$t"
-  reg="$root/fuzz/regressions/$t"
+  reg="$root/tests/fuzz/regressions/$t"
   mkdir -p "$reg"
   regs=("$reg"/*)
   if [ ${#regs[@]} -gt 0 ]; then

@@ -92,7 +92,17 @@ PostureFigures posture_figures(const PostureModel& m, const env::StepBatch& b, i
   }
   cx /= m.total_mass, cy /= m.total_mass, vx /= m.total_mass, vy /= m.total_mass;
   const auto ls = rotate_xyzw(lf, m.left_sole), rs = rotate_xyzw(rf, m.right_sole);
-  const double fx = 0.5 * (lf[0] + ls[0] + rf[0] + rs[0]), fy = 0.5 * (lf[1] + ls[1] + rf[1] + rs[1]);
+  // The support: the feet on the ground (both when neither is, e.g. in a jump's flight),
+  // so standing on one leg balances over that foot.
+  bool l_down = true, r_down = true;
+  if (!b.contacts.empty()) {
+    l_down = b.contacts[static_cast<size_t>(env) * b.bodies + m.left_foot] > 0.5f;
+    r_down = b.contacts[static_cast<size_t>(env) * b.bodies + m.right_foot] > 0.5f;
+    if (!l_down && !r_down) l_down = r_down = true;
+  }
+  const double wl = l_down ? 1.0 : 0.0, wr = r_down ? 1.0 : 0.0;
+  const double fx = (wl * (lf[0] + ls[0]) + wr * (rf[0] + rs[0])) / (wl + wr);
+  const double fy = (wl * (lf[1] + ls[1]) + wr * (rf[1] + rs[1])) / (wl + wr);
   f.capture_distance = std::hypot(cx + kFallTime * vx - fx, cy + kFallTime * vy - fy);
   f.stance_width = std::hypot(lf[0] + ls[0] - rf[0] - rs[0], lf[1] + ls[1] - rf[1] - rs[1]);
   // z of a body's local z axis in the world, from its xyzw quaternion.
@@ -100,7 +110,9 @@ PostureFigures posture_figures(const PostureModel& m, const env::StepBatch& b, i
   f.pelvis_tilt = std::acos(std::clamp(up_z(s + m.pelvis * W), -1.0, 1.0));
   f.trunk_tilt = m.torso >= 0 ? std::max(f.pelvis_tilt, std::acos(std::clamp(up_z(s + m.torso * W), -1.0, 1.0)))
                               : f.pelvis_tilt;
-  f.stance_error = std::abs(f.stance_width - m.rest_stance_width) + 0.2 * ((1.0 - up_z(lf)) + (1.0 - up_z(rf)));
+  // Width counts while both feet are down; flatness for each foot that is down.
+  f.stance_error = (l_down && r_down ? std::abs(f.stance_width - m.rest_stance_width) : 0.0) +
+                   0.2 * (wl * (1.0 - up_z(lf)) + wr * (1.0 - up_z(rf)));
   f.com_speed = std::hypot(vx, vy);
   double q2 = 0.0;
   for (int d = 0; d < b.dofs; ++d) {

@@ -5,13 +5,15 @@
 //
 //   head_height    head above the mean foot height, against standing: 1 at >= 95% of it,
 //                  falling off as 1 / (1 + (shortfall / 5%)^2)                 (weight 100)
-//   balance        capture point = CoM + 0.2 s x CoM velocity (xy) against the feet's
-//                  centre: 1 / (1 + (d / 6 cm)^2)                                 (weight 50)
+//   balance        capture point = CoM + 0.2 s x CoM velocity (xy) against the centre of
+//                  the feet on the ground (one foot when the other is lifted):
+//                  1 / (1 + (d / 6 cm)^2)                                         (weight 50)
 //   com_velocity   horizontal CoM speed: 1 / (1 + (v / 0.15 m/s)^2)              (weight 10)
 //   joint_velocity mean squared joint speed: 1 / (1 + mean(qd^2) / 4)             (weight 1)
 //   upright        pelvis and torso tilt from vertical (the larger):
 //                  1 / (1 + (tilt / 0.15 rad)^2)                                  (weight 30)
-//   stance         feet apart as in the defined pose and flat on the ground:
+//   stance         feet apart as in the defined pose (while both are down) and flat on the
+//                  ground (each foot that is down):
 //                  1 / (1 + (e / 5 cm)^2), e = |width - rest width| + 0.2 m x sum(1 - foot up.z)
 //                                                                                  (weight 20)
 //   up             the gate: 1 while the character is up (head height term for modes

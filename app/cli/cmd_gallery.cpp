@@ -122,23 +122,23 @@ int run_gallery(const GalleryArgs& a) {
 
   std::vector<GalleryEntry> entries;
   std::vector<std::string> settings;
-  std::vector<size_t> todo;
+  std::vector<size_t> pending;
   for (size_t i = 0; i < list.size(); ++i) {
     GalleryEntry e{static_cast<int>(i + 1), list[i], (out / "runs" / gallery_slug(int(i + 1), list[i])).string()};
     entries.push_back(e);
     settings.push_back(entry_settings(entry_project(base, e), a));
-    if (!gallery_entry_complete(e, settings.back())) todo.push_back(i);
+    if (!gallery_entry_complete(e, settings.back())) pending.push_back(i);
   }
   std::printf("gallery: %zu instruction(s), %zu complete, %zu to run (%s, %d at a time) in %s\n", entries.size(),
-              entries.size() - todo.size(), todo.size(), solver.c_str(), a.jobs, out.string().c_str());
+              entries.size() - pending.size(), pending.size(), solver.c_str(), a.jobs, out.string().c_str());
   std::fflush(stdout);
 
   // Run the missing ones, `jobs` processes at a time.
   std::map<pid_t, std::pair<size_t, std::chrono::steady_clock::time_point>> running;
   size_t next = 0, done = 0;
-  while (next < todo.size() || !running.empty()) {
-    while (next < todo.size() && static_cast<int>(running.size()) < a.jobs) {
-      const GalleryEntry& e = entries[todo[next++]];
+  while (next < pending.size() || !running.empty()) {
+    while (next < pending.size() && static_cast<int>(running.size()) < a.jobs) {
+      const GalleryEntry& e = entries[pending[next++]];
       fs::remove_all(fs::path(e.dir) / "run", ec);  // a partial run of an interrupted gallery
       fs::remove(fs::path(e.dir) / "outcome.json", ec);
       fs::create_directories(e.dir, ec);
@@ -158,7 +158,7 @@ int run_gallery(const GalleryArgs& a) {
     if (WIFEXITED(status))
       write_gallery_outcome(e, code, tail_of(fs::path(e.dir) / "log.txt"), settings[size_t(e.index - 1)]);
     ++done;
-    std::printf("  [%zu/%zu] %02d %-40s %6.1f s  exit %d: %s\n", done, todo.size(), e.index, e.instruction.c_str(), secs,
+    std::printf("  [%zu/%zu] %02d %-40s %6.1f s  exit %d: %s\n", done, pending.size(), e.index, e.instruction.c_str(), secs,
                 code, meaning(code));
     std::fflush(stdout);
   }

@@ -44,6 +44,24 @@ NormalizeResult norm_from(const json& j) {
   return n;
 }
 
+// Every reply decoder: parse, read the shared status fields, then `rest`; a malformed reply
+// is an error message, never an exception.
+template <class R, class Rest>
+bool decode_reply(const std::string& text, R* r, std::string* error, Rest rest) {
+  try {
+    json j = json::parse(text);
+    r->ok = j.at("ok");
+    r->stage = j.at("stage");
+    r->error = j.at("error");
+    r->line = j.at("line");
+    rest(j, r);
+    return true;
+  } catch (const std::exception& e) {
+    *error = e.what();
+    return false;
+  }
+}
+
 }  // namespace
 
 std::string encode_validate(const std::string& original, const RewardModelInfo& info, const env::StepBatch& b,
@@ -114,23 +132,14 @@ std::string encode_result(const ValidationResult& r) {
 }
 
 bool decode_result(const std::string& text, ValidationResult* r, std::string* error) {
-  try {
-    json j = json::parse(text);
-    r->ok = j.at("ok");
-    r->stage = j.at("stage");
-    r->error = j.at("error");
-    r->line = j.at("line");
-    r->components = j.at("components").get<std::vector<std::string>>();
-    r->mean_total = j.at("mean_total");
-    r->std_total = j.at("std_total");
-    r->seconds_per_call = j.at("seconds_per_call");
-    r->spread_score = j.at("spread_score");
-    r->normalization = norm_from(j.at("normalization"));
-    return true;
-  } catch (const std::exception& e) {
-    *error = e.what();
-    return false;
-  }
+  return decode_reply(text, r, error, [](const json& j, ValidationResult* v) {
+    v->components = j.at("components").get<std::vector<std::string>>();
+    v->mean_total = j.at("mean_total");
+    v->std_total = j.at("std_total");
+    v->seconds_per_call = j.at("seconds_per_call");
+    v->spread_score = j.at("spread_score");
+    v->normalization = norm_from(j.at("normalization"));
+  });
 }
 
 std::string encode_load_result(const LoadResult& r) {
@@ -139,18 +148,8 @@ std::string encode_load_result(const LoadResult& r) {
 }
 
 bool decode_load_result(const std::string& text, LoadResult* r, std::string* error) {
-  try {
-    json j = json::parse(text);
-    r->ok = j.at("ok");
-    r->stage = j.at("stage");
-    r->error = j.at("error");
-    r->line = j.at("line");
-    r->normalization = norm_from(j.at("normalization"));
-    return true;
-  } catch (const std::exception& e) {
-    *error = e.what();
-    return false;
-  }
+  return decode_reply(text, r, error,
+                      [](const json& j, LoadResult* v) { v->normalization = norm_from(j.at("normalization")); });
 }
 
 std::string encode_eval_result(const EvalResult& r) {
@@ -158,18 +157,8 @@ std::string encode_eval_result(const EvalResult& r) {
 }
 
 bool decode_eval_result(const std::string& text, EvalResult* r, std::string* error) {
-  try {
-    json j = json::parse(text);
-    r->ok = j.at("ok");
-    r->stage = j.at("stage");
-    r->error = j.at("error");
-    r->line = j.at("line");
-    r->names = j.at("names").get<std::vector<std::string>>();
-    return true;
-  } catch (const std::exception& e) {
-    *error = e.what();
-    return false;
-  }
+  return decode_reply(text, r, error,
+                      [](const json& j, EvalResult* v) { v->names = j.at("names").get<std::vector<std::string>>(); });
 }
 
 ShmLayout ShmLayout::of(int n, int bodies, int dofs) {

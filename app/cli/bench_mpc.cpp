@@ -49,7 +49,7 @@ nlohmann::json planner_json(const plan::PlannerConfig& c) {
           {"interpolation", c.interpolation}, {"noise", c.noise}, {"temperature", c.temperature},
           {"discount", c.discount},   {"threads", c.effective_threads()}, {"deterministic", c.deterministic},
           {"seed", c.seed}, {"background_noise", c.background_noise}, {"home_relax", c.home_relax},
-          {"home_candidate", c.home_candidate}, {"elites", c.elites}, {"iterations", c.iterations}};
+          {"home_candidate", c.home_candidate}, {"key_poses", c.key_poses}, {"elites", c.elites}, {"iterations", c.iterations}};
 }
 
 // Height of the head's top above the head body's origin (upright), from its geoms.

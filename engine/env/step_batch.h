@@ -33,6 +33,9 @@ class BatchReward {
   virtual ~BatchReward() = default;
   virtual RewardTerms evaluate(const StepBatch& batch) = 0;
   virtual std::vector<std::string> component_names() const = 0;
+  // Changes whenever the function itself changes (a program swapped in, a term added), so
+  // that whatever was computed from it (plan/key_pose.h) can be recomputed; 0 = never.
+  virtual int version() const { return 0; }
 };
 
 }  // namespace grove::env

@@ -129,9 +129,9 @@ std::vector<float> forward_kinematics(const ModelSpec& spec, const std::vector<d
   return to_states(body_poses(spec, dofs));
 }
 
-ZExtent geom_z_extent(const ModelSpec& spec, const std::vector<BodyPose>& poses) {
-  ZExtent z[2];  // [0] collision geoms, [1] all body geoms
-  for (size_t b = 0; b < spec.bodies.size() && b < poses.size(); ++b) {
+namespace {
+// z extent of each body's geoms: [0] collision geoms, [1] all of them.
+void body_extents(const ModelSpec& spec, const std::vector<BodyPose>& poses, size_t b, ZExtent z[2]) {
     for (int gi : spec.bodies[b].geoms) {
       const GeomSpec& g = spec.geoms[gi];
       if (g.type == GeomType::Plane) continue;
@@ -181,8 +181,33 @@ ZExtent geom_z_extent(const ModelSpec& spec, const std::vector<BodyPose>& poses)
         else { z[k].lo = std::fmin(z[k].lo, lo); z[k].hi = std::fmax(z[k].hi, hi); }
       }
     }
+}
+void merge(ZExtent& into, const ZExtent& e) {
+  if (e.empty) return;
+  if (into.empty) into = e;
+  else { into.lo = std::fmin(into.lo, e.lo); into.hi = std::fmax(into.hi, e.hi); }
+}
+}  // namespace
+
+ZExtent geom_z_extent(const ModelSpec& spec, const std::vector<BodyPose>& poses) {
+  ZExtent z[2];  // [0] collision geoms, [1] all body geoms
+  for (size_t b = 0; b < spec.bodies.size() && b < poses.size(); ++b) {
+    ZExtent e[2];
+    body_extents(spec, poses, b, e);
+    merge(z[0], e[0]);
+    merge(z[1], e[1]);
   }
   return z[0].empty ? z[1] : z[0];
+}
+
+std::vector<ZExtent> body_z_extents(const ModelSpec& spec, const std::vector<BodyPose>& poses) {
+  std::vector<ZExtent> out(std::min(spec.bodies.size(), poses.size()));
+  for (size_t b = 0; b < out.size(); ++b) {
+    ZExtent e[2];
+    body_extents(spec, poses, b, e);
+    out[b] = e[0].empty ? e[1] : e[0];
+  }
+  return out;
 }
 
 double standing_height(const ModelSpec& spec) {

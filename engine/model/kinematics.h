@@ -61,6 +61,8 @@ struct ZExtent {
   bool empty = true;
 };
 ZExtent geom_z_extent(const ModelSpec& spec, const std::vector<BodyPose>& poses);
+// The same per body (empty for a body without geoms).
+std::vector<ZExtent> body_z_extents(const ModelSpec& spec, const std::vector<BodyPose>& poses);
 
 // Top minus bottom of the body geoms at the defined pose (0 if there are none).
 double standing_height(const ModelSpec& spec);

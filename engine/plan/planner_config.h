@@ -29,6 +29,7 @@ struct PlannerConfig {
   double home_relax = 2.0;            // 1/s: background joints' nominal targets relax toward the defined pose
   int iterations = 1;                 // planning iterations per control step (MJPC plans continuously)
   bool home_candidate = true;         // one candidate holds the defined pose's targets
+  bool key_poses = false;             // candidates that move toward the reward's best still poses (plan/key_pose.h)
   int threads = 2;                    // rollout threads (parallel mode)
   bool deterministic = false;         // one rollout thread, fixed seed: same numbers every run
   int64_t seed = 1;                   // noise generator seed
@@ -57,6 +58,11 @@ struct PlannerConfig {
     v.field("home_candidate", home_candidate,
             "one candidate holds the PD targets of the model's defined pose: a stable fallback the search "
             "can always return to");
+    v.field("key_poses", key_poses,
+            "two candidates move toward still poses found by a kinematic search of the reward (the best pose, "
+            "and the best balance over the support, e.g. the weight over the stance foot): skills far from "
+            "standing get a destination no small perturbation finds. Experimental, off by default: on 12 "
+            "still-pose skills it traded falls for poses not reached (README, 'Key poses')");
     v.field("threads", threads, "rollout worker threads in parallel mode (each owns a World)");
     v.field("deterministic", deterministic,
             "one rollout thread and a fixed seed: the same executed controls every run");

@@ -2,12 +2,16 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
+#include "engine/plan/key_pose.h"
 #include "engine/plan/rollout_pool.h"
+#include "engine/sim/state_csv.h"
 
 namespace grove::plan {
 
@@ -133,6 +137,88 @@ void PredictiveSampler::reset(const sim::World& world) {
   has_nominal_ = true;
 }
 
+namespace {
+// Share of the way to a key pose at the first and the last knot: small steps, so the body
+// travels there through states the rollouts have checked (a jump to a distant balanced pose
+// passes through unbalanced ones).
+constexpr double kKeyStepFirst = 0.05, kKeyStepLast = 0.2;
+}  // namespace
+
+void PredictiveSampler::fill_toward(ControlSpline& c, const std::vector<double>& key) const {
+  // 30% of the way at the first knot, all of it at the last: the executed targets move
+  // a step toward the key pose, the rollout sees whether arriving there pays.
+  const int n = c.knots();
+  for (int i = 0; i < n; ++i) {
+    const double f = n > 1 ? kKeyStepFirst + (kKeyStepLast - kKeyStepFirst) * i / (n - 1) : kKeyStepFirst;
+    double* x = c.knot(i);
+    for (size_t a = 0; a < key.size(); ++a)
+      x[a] = std::clamp(x[a] + f * (key[a] - x[a]), ranges_[a].first, ranges_[a].second);
+  }
+}
+
+void PredictiveSampler::update_key_poses(env::BatchReward& reward) {
+  if (keyed_reward_ == &reward && keyed_version_ == reward.version()) return;
+  keyed_reward_ = &reward;
+  keyed_version_ = reward.version();
+  keys_.clear();
+  balance_key_.clear();
+  const std::vector<int> dofs = actuator_dof_indices(*spec_);
+  KeyPoseOptions o;
+  o.seed = static_cast<uint64_t>(config_.seed);
+  const ComponentWeights w = weights_;
+  const KeyObjective full = [w](const env::RewardTerms& t) {
+    const std::vector<float> r = weighted_total(t, w);
+    return std::vector<double>(r.begin(), r.end());
+  };
+  // GROVE_KEY_POSES=DIR: a diagnostic, each key pose as a still states CSV in DIR (render it
+  // with `grove render MODEL --states DIR/key_*.csv`) and its score on stderr.
+  const char* dump = std::getenv("GROVE_KEY_POSES");
+  auto report = [&](const char* tag, double p, const KeyPose& kp) {
+    if (!dump || !*dump) return;
+    std::fprintf(stderr, "key pose %s at progress %.2f: score %.4f (defined pose %.4f)\n", tag, p, kp.score,
+                 kp.home_score);
+    if (kp.targets.empty()) return;
+    env::StepBatch b;
+    pose_batch(*spec_, dofs, {kp.targets}, {{kp.roll, kp.pitch}}, p, &b);
+    std::vector<std::string> names;
+    for (const auto& body : spec_->bodies) names.push_back(body.name);
+    char file[64];
+    std::snprintf(file, sizeof file, "/key_%s_%03d.csv", tag, static_cast<int>(p * 100));
+    sim::StateCsvWriter w(std::string(dump) + file, names);
+    for (int f = 0; f < 10; ++f) w.write(f, f * 0.1, b.body_states.data());
+    w.close();
+  };
+  // Balance alone: the posture layer's total while its gate is open (no posture layer, no key).
+  const KeyObjective balance = [](const env::RewardTerms& t) {
+    const std::vector<float>* total = nullptr;
+    const std::vector<float>* up = nullptr;
+    for (size_t i = 0; i < t.names.size(); ++i) {
+      if (t.names[i] == "posture") total = &t.values[i];
+      if (t.names[i] == "posture/up") up = &t.values[i];
+    }
+    std::vector<double> s(t.total.size(), 0.0);
+    if (!total || !up) return s;
+    for (size_t k = 0; k < s.size(); ++k) s[k] = (*total)[k] * (*up)[k];
+    return s;
+  };
+  const KeyPose bk = search_key_pose(*spec_, reward, balance, dofs, ranges_, home_, 0.0, o);
+  report("balance", 0.0, bk);
+  if (bk.score > bk.home_score + 1e-3) balance_key_ = bk.targets;
+  // The skill's pose is searched from the balanced one and pulled toward it, so that the
+  // way there changes what the skill needs (a lifted leg) and not the stance under it.
+  const std::vector<double>& start = balance_key_.empty() ? home_ : balance_key_;
+  // Progress points: sequences ("X then Y") reward different poses early and late.
+  const std::vector<double> points = episode_seconds_ > 0.0 ? std::vector<double>{0.25, 0.75} : std::vector<double>{0.0};
+  for (double p : points) {
+    const KeyPose kp = search_key_pose(*spec_, reward, full, dofs, ranges_, start, p, o);
+    report("skill", p, kp);
+    KeyAt k;
+    k.progress = p;
+    if (kp.score > kp.home_score + 1e-3) k.targets = kp.targets;
+    keys_.push_back(std::move(k));
+  }
+}
+
 std::vector<double> PredictiveSampler::action(double t) const {
   std::vector<double> u = nominal_.evaluate(t);
   for (size_t a = 0; a < u.size(); ++a) u[a] = std::clamp(u[a], ranges_[a].first, ranges_[a].second);
@@ -192,6 +278,18 @@ const PlanStats& PredictiveSampler::plan(const sim::World& world, env::BatchRewa
     for (auto& b : batches_) size_batch(b, K, bodies, dofs);
   }
 
+  if (config_.key_poses) update_key_poses(reward);
+  // The key candidates: the skill's key pose nearest in progress, and the balance key.
+  const std::vector<double>* key = nullptr;
+  {
+    const double p = episode_seconds_ > 0.0 ? std::clamp(world.time() / episode_seconds_, 0.0, 1.0) : 0.0;
+    double nearest = 1e9;
+    for (const auto& k : keys_)
+      if (!k.targets.empty() && std::abs(k.progress - p) < nearest) nearest = std::abs(k.progress - p), key = &k.targets;
+  }
+  const int key_slot = key && K >= 4 ? K - 2 : -1;
+  const int balance_slot = !balance_key_.empty() && K >= 6 ? K - 3 : -1;
+
   // 1-2. Shift the nominal to now; candidates = nominal (+ noise for k >= 1).
   nominal_.shift_to(world.time());
   std::normal_distribution<double> normal(0.0, 1.0);
@@ -202,6 +300,14 @@ const PlanStats& PredictiveSampler::plan(const sim::World& world, env::BatchRewa
     if (k == 0) continue;
     if (config_.home_candidate && K > 2 && k == K - 1) {
       c.fill(home_);
+      continue;
+    }
+    if (k == key_slot) {
+      fill_toward(c, *key);
+      continue;
+    }
+    if (k == balance_slot) {
+      fill_toward(c, balance_key_);
       continue;
     }
     for (int i = 0; i < c.knots(); ++i) {
@@ -303,6 +409,14 @@ const PlanStats& PredictiveSampler::plan(const sim::World& world, env::BatchRewa
   stats_.mean_cost = ok > 0 ? sum / ok : costs_[0];
   stats_.nominal_cost = costs_[0];
   stats_.best_index = best;
+  if (best == key_slot || best == balance_slot) ++stats_.key_wins;
+  if (config_.home_candidate && K > 2 && best == K - 1) ++stats_.home_wins;
+  if (std::getenv("GROVE_KEY_POSES") && stats_.iteration % 30 == 0)
+    std::fprintf(stderr, "plan %lld: best %d (key %d, balance %d), key wins %lld, home wins %lld; cost best %.3f nominal %.3f key %.3f balance %.3f\n",
+                 static_cast<long long>(stats_.iteration), best, key_slot, balance_slot,
+                 static_cast<long long>(stats_.key_wins), static_cast<long long>(stats_.home_wins),
+                 costs_[static_cast<size_t>(best)], costs_[0], key_slot >= 0 ? costs_[static_cast<size_t>(key_slot)] : 0.0,
+                 balance_slot >= 0 ? costs_[static_cast<size_t>(balance_slot)] : 0.0);
   stats_.diverged_rollouts = K - ok;
   stats_.plan_seconds = seconds_since(t_start);
   stats_.reward_seconds = reward_seconds;

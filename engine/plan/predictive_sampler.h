@@ -7,7 +7,10 @@
 //      added to every knot (std = noise x each actuator's target half-range),
 //      clamped to the target ranges; with home_candidate, the last of them instead
 //      holds the defined pose's targets (a stable fallback: PD servos at the pose
-//      the model stands in), so a drifting search can always go back;
+//      the model stands in), so a drifting search can always go back; with
+//      key_poses, two more head from the nominal toward the still poses a
+//      kinematic search of the reward found best (plan/key_pose.h): the skill's
+//      pose, and balance over the support (the weight over a stance foot);
 //   3. simulates each candidate from a snapshot of `world` for the horizon, at
 //      the control rate (targets evaluated once per control step, held over the
 //      physics substeps), on the rollout threads (each owns a World);
@@ -64,6 +67,8 @@ struct PlanStats {
   double nominal_cost = 0.0;     // cost of the unperturbed nominal (rollout 0)
   int best_index = 0;            // 0 = the nominal was kept
   int diverged_rollouts = 0;     // rollouts whose World diverged (never chosen unless all did)
+  int64_t key_wins = 0;          // plans since reset won by a key-pose candidate (plan/key_pose.h)
+  int64_t home_wins = 0;         // ... by the home candidate
   double plan_seconds = 0.0;     // wall time of this plan
   double reward_seconds = 0.0;   // part of it spent in BatchReward::evaluate
   double rollouts_per_second = 0.0;        // this plan
@@ -120,6 +125,10 @@ class PredictiveSampler {
 
  private:
   void simulate(sim::World& world, int k, const sim::Snapshot& start);
+  // Searches the key poses of `reward` (plan/key_pose.h) when it is new or has changed.
+  void update_key_poses(env::BatchReward& reward);
+  // Candidate k heads from the nominal toward `key` over the horizon.
+  void fill_toward(ControlSpline& c, const std::vector<double>& key) const;
   void fill_row(const sim::World& world, int h, int k);
 
   std::shared_ptr<const model::ModelSpec> spec_;
@@ -145,6 +154,16 @@ class PredictiveSampler {
   PhysicsHook hook_;
   double episode_seconds_ = 0.0;
   PlanStats stats_;
+  // Key poses: the best still pose at a few progress points (sequences change it), and the
+  // best balance alone. Empty targets = none that beats the defined pose.
+  struct KeyAt {
+    double progress = 0.0;
+    std::vector<double> targets;
+  };
+  std::vector<KeyAt> keys_;
+  std::vector<double> balance_key_;
+  const env::BatchReward* keyed_reward_ = nullptr;
+  int keyed_version_ = -1;
 };
 
 }  // namespace grove::plan

@@ -40,10 +40,12 @@ void CombinedReward::set_assist(std::vector<float> v) {
 void CombinedReward::set_task(std::shared_ptr<env::BatchReward> task) {
   std::lock_guard<std::mutex> l(mu_);
   task_ = std::move(task);
+  ++structure_version_;
 }
 void CombinedReward::set_posture(std::shared_ptr<env::BatchReward> posture) {
   std::lock_guard<std::mutex> l(mu_);
   posture_ = std::move(posture);
+  ++structure_version_;
 }
 bool CombinedReward::has_posture() const {
   std::lock_guard<std::mutex> l(mu_);
@@ -53,6 +55,11 @@ void CombinedReward::swap_language(std::shared_ptr<env::BatchReward> language) {
   std::lock_guard<std::mutex> l(mu_);
   language_ = std::move(language);
   ++version_;
+  ++structure_version_;
+}
+int CombinedReward::version() const {
+  std::lock_guard<std::mutex> l(mu_);
+  return structure_version_;
 }
 int CombinedReward::language_version() const {
   std::lock_guard<std::mutex> l(mu_);

@@ -56,6 +56,7 @@ class CombinedReward : public env::BatchReward {
   bool has_posture() const;
   void swap_language(std::shared_ptr<env::BatchReward> language);
   int language_version() const;  // increments on every swap
+  int version() const override;  // increments on every swap and every set_task / set_posture
 
  private:
   mutable std::mutex mu_;
@@ -66,6 +67,7 @@ class CombinedReward : public env::BatchReward {
   std::vector<float> vision_, assist_;
   std::vector<std::string> last_names_;
   int version_ = 0;
+  int structure_version_ = 0;
 };
 
 }  // namespace grove::reward

@@ -59,6 +59,27 @@ PostureMode posture_for_skills(const std::vector<std::string>& skills) {
   return m;
 }
 
+std::string support_side_for_skill(const std::string& s, const std::string& side) {
+  auto other = [](const std::string& x) { return std::string(x == "left" ? "right" : "left"); };
+  // The same defaults as the templates and checks: one_leg/hop stand on the named side
+  // (left by default); kick/lift_leg move the named leg (right by default).
+  if (s == "one_leg" || s == "hop") return side == "right" ? "right" : "left";
+  if (s == "kick" || s == "lift_leg") return other(side == "both" ? "right" : side);
+  return "";
+}
+
+std::string support_side_for_instruction(const std::string& instruction) {
+  const offline::ParsedInstruction p = offline::parse_instruction(instruction);
+  std::string side;
+  for (const auto& c : p.skills) {
+    const std::string s = support_side_for_skill(c.skill, c.side);
+    if (s.empty()) continue;
+    if (!side.empty() && s != side) return "";  // two skills on different feet: no single support
+    side = s;
+  }
+  return side;
+}
+
 PostureMode posture_for_instruction(const std::string& instruction) {
   const offline::ParsedInstruction p = offline::parse_instruction(instruction);
   std::vector<std::string> names;

@@ -35,6 +35,14 @@ PostureMode posture_for_skills(const std::vector<std::string>& skills);
 // ask to go down or leave the ground (lie, sit, kneel, squat, jump, hop, fall, crawl, ...).
 PostureMode posture_for_instruction(const std::string& instruction);
 
+// Single support: skills that lift one foot (stand on one leg, hop, kick, lift a knee) carry the body on the other. The balance term then targets that foot from the
+// start, so that a planner shifts the weight first and lifting the free foot costs no
+// balance (over both feet, lifting one moves the support ~9 cm at once: no sample that
+// lifts a foot ever scored better than standing). "left" | "right" | "" (both feet).
+std::string support_side_for_skill(const std::string& skill, const std::string& side);
+// The instruction's: the one side every single-support skill agrees on, else "".
+std::string support_side_for_instruction(const std::string& instruction);
+
 // Whether the character is expected on its feet (every mode but Down).
 inline bool keeps_feet(PostureMode m) { return m != PostureMode::Down; }
 

@@ -73,7 +73,7 @@ PostureModelResult posture_model(const model::ModelSpec& spec) {
   return r;
 }
 
-PostureFigures posture_figures(const PostureModel& m, const env::StepBatch& b, int env) {
+PostureFigures posture_figures(const PostureModel& m, const env::StepBatch& b, int env, int support_foot) {
   PostureFigures f;
   const float* s = b.body_states.data() + static_cast<size_t>(env) * b.bodies * W;
   const float* lf = s + m.left_foot * W;
@@ -101,8 +101,11 @@ PostureFigures posture_figures(const PostureModel& m, const env::StepBatch& b, i
     if (!l_down && !r_down) l_down = r_down = true;
   }
   const double wl = l_down ? 1.0 : 0.0, wr = r_down ? 1.0 : 0.0;
-  const double fx = (wl * (lf[0] + ls[0]) + wr * (rf[0] + rs[0])) / (wl + wr);
-  const double fy = (wl * (lf[1] + ls[1]) + wr * (rf[1] + rs[1])) / (wl + wr);
+  // Balance target: the stance foot alone for single support, else the feet that are down.
+  const double tl = support_foot < 0 ? wl : support_foot == m.left_foot ? 1.0 : 0.0;
+  const double tr = support_foot < 0 ? wr : 1.0 - tl;
+  const double fx = (tl * (lf[0] + ls[0]) + tr * (rf[0] + rs[0])) / (tl + tr);
+  const double fy = (tl * (lf[1] + ls[1]) + tr * (rf[1] + rs[1])) / (tl + tr);
   f.capture_distance = std::hypot(cx + kFallTime * vx - fx, cy + kFallTime * vy - fy);
   f.stance_width = std::hypot(lf[0] + ls[0] - rf[0] - rs[0], lf[1] + ls[1] - rf[1] - rs[1]);
   // z of a body's local z axis in the world, from its xyzw quaternion.
@@ -126,7 +129,10 @@ PostureFigures posture_figures(const PostureModel& m, const env::StepBatch& b, i
   return f;
 }
 
-PostureReward::PostureReward(PostureModel model, PostureMode mode) : model_(std::move(model)), mode_(mode) {
+PostureReward::PostureReward(PostureModel model, PostureMode mode, const std::string& support_side)
+    : model_(std::move(model)), mode_(mode) {
+  if (support_side == "left") support_foot_ = model_.left_foot;
+  if (support_side == "right") support_foot_ = model_.right_foot;
   auto add = [&](const char* name, double w) {
     names_.push_back(name);
     weights_.push_back(w);
@@ -162,7 +168,7 @@ env::RewardTerms PostureReward::evaluate(const env::StepBatch& b) {
   double wsum = 0.0;
   for (double w : weights_) wsum += w;
   for (size_t e = 0; e < n; ++e) {
-    const PostureFigures f = posture_figures(model_, b, static_cast<int>(e));
+    const PostureFigures f = posture_figures(model_, b, static_cast<int>(e), support_foot_);
     const double head = f.head_fraction >= 0.95 ? 1.0 : cauchy((0.95 - f.head_fraction) / 0.05);
     double total = 0.0;
     for (size_t t = 0; t + 1 < names_.size(); ++t) {
@@ -207,7 +213,7 @@ std::shared_ptr<PostureReward> make_posture_reward(const model::ModelSpec& spec,
     if (why) *why = pm.why + ": no posture terms";
     return nullptr;
   }
-  return std::make_shared<PostureReward>(std::move(pm.model), mode);
+  return std::make_shared<PostureReward>(std::move(pm.model), mode, support_side_for_instruction(instruction));
 }
 
 }  // namespace grove::reward

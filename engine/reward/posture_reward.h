@@ -6,7 +6,8 @@
 //   head_height    head above the mean foot height, against standing: 1 at >= 95% of it,
 //                  falling off as 1 / (1 + (shortfall / 5%)^2)                 (weight 100)
 //   balance        capture point = CoM + 0.2 s x CoM velocity (xy) against the centre of
-//                  the feet on the ground (one foot when the other is lifted):
+//                  the feet on the ground (one foot when the other is lifted; the stance
+//                  foot throughout for single-support skills, posture_mode.h):
 //                  1 / (1 + (d / 6 cm)^2)                                         (weight 50)
 //   com_velocity   horizontal CoM speed: 1 / (1 + (v / 0.15 m/s)^2)              (weight 10)
 //   joint_velocity mean squared joint speed: 1 / (1 + mean(qd^2) / 4)             (weight 1)
@@ -83,19 +84,25 @@ struct PostureFigures {
   double stance_width = 0.0;     // horizontal distance between the foot centres (m)
   bool trunk_contact = false;
 };
-PostureFigures posture_figures(const PostureModel& m, const env::StepBatch& b, int env);
+// support_foot: a body index (left_foot or right_foot) to balance over that foot alone
+// (single-support skills, posture_mode.h); -1 = over the feet on the ground.
+PostureFigures posture_figures(const PostureModel& m, const env::StepBatch& b, int env, int support_foot = -1);
 
 class PostureReward : public env::BatchReward {
  public:
-  PostureReward(PostureModel model, PostureMode mode);
+  // support_side: "left" | "right" balances over that foot (single support), "" over both.
+  PostureReward(PostureModel model, PostureMode mode, const std::string& support_side = "");
   env::RewardTerms evaluate(const env::StepBatch& batch) override;
   std::vector<std::string> component_names() const override;
   PostureMode mode() const { return mode_; }
+  // The foot body balanced over alone, -1 for both feet.
+  int support_foot() const { return support_foot_; }
   const PostureModel& model() const { return model_; }
 
  private:
   PostureModel model_;
   PostureMode mode_;
+  int support_foot_ = -1;
   std::vector<std::string> names_;   // the terms that apply, then "up"
   std::vector<double> weights_;      // per term (not "up")
 };

@@ -98,6 +98,33 @@ TEST(PostureReward, ModesPickTheirTermsAndSkillsThatGoDownGetNone) {
   EXPECT_EQ(posture_for_instruction("do a cartwheel and then roll on the floor"), PostureMode::Down);
 }
 
+TEST(PostureReward, SingleSupportSkillsBalanceOverTheStanceFoot) {
+  EXPECT_EQ(support_side_for_instruction("stand on one leg"), "left");
+  EXPECT_EQ(support_side_for_instruction("stand on the right leg"), "right");
+  EXPECT_EQ(support_side_for_instruction("kick with the left leg"), "right");
+  EXPECT_EQ(support_side_for_instruction("raise the right knee"), "left");
+  EXPECT_EQ(support_side_for_instruction("hop on the right leg"), "right");
+  EXPECT_EQ(support_side_for_instruction("raise both arms above your head"), "");
+  EXPECT_EQ(support_side_for_instruction("bend the right knee"), "") << "both feet may stay down";
+  EXPECT_EQ(support_side_for_instruction("kick with the left leg and kick with the right leg"), "")
+      << "two skills on different feet";
+  const model::ModelSpec spec = humanoid15();
+  auto both = make_posture_reward(spec, "raise both arms above your head");
+  auto one = make_posture_reward(spec, "stand on one leg");
+  ASSERT_NE(both, nullptr);
+  ASSERT_NE(one, nullptr);
+  EXPECT_EQ(both->support_foot(), -1);
+  // In the defined pose the CoM is between the feet: centred for two feet, half the stance
+  // width from the stance foot for one.
+  const env::StepBatch b = batch_of(spec, {pose(spec, 0.0, spec.bodies[0].pos)});
+  const PostureFigures f2 = posture_figures(both->model(), b, 0, both->support_foot());
+  const PostureFigures f1 = posture_figures(one->model(), b, 0, one->support_foot());
+  EXPECT_LT(f2.capture_distance, 0.05);
+  // The CoM sits a little behind the soles' centres: sideways half the stance width.
+  EXPECT_NEAR(f1.capture_distance, std::hypot(0.5 * one->model().rest_stance_width, f2.capture_distance), 0.01);
+  EXPECT_GT(f1.capture_distance, f2.capture_distance + 0.04);
+}
+
 TEST(PostureReward, AModelWithoutHeadAndFeetGetsNoneWithTheReason) {
   const model::ModelSpec cart = model::load_model(std::string(GROVE_SOURCE_DIR) + "/models/cartpole.xml");
   std::string why;

@@ -1,0 +1,137 @@
+#include "engine/plan/key_pose.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+#include <stdexcept>
+
+#include "engine/model/kinematics.h"
+#include "engine/model/spatial.h"
+
+namespace grove::plan {
+
+namespace {
+constexpr int W = 13;
+constexpr double kFloorGap = 0.002;      // the lowest point rests this far above z = 0
+constexpr double kContactBand = 0.01;    // a body this close to the floor touches it
+}  // namespace
+
+void pose_batch(const model::ModelSpec& spec, const std::vector<int>& actuator_dofs,
+                const std::vector<std::vector<double>>& targets, const std::vector<std::pair<double, double>>& tilts,
+                double progress, env::StepBatch* out) {
+  const int n = static_cast<int>(targets.size());
+  const int bodies = static_cast<int>(spec.bodies.size());
+  const std::vector<double> q0 = model::default_dof_positions(spec);
+  const int dofs = static_cast<int>(q0.size());
+  out->resize(n, bodies, dofs);
+  const model::Vec3 root_rest = bodies > 0 ? spec.bodies[0].pos : model::Vec3{0, 0, 0};
+  for (int k = 0; k < n; ++k) {
+    std::vector<double> q = q0;
+    for (size_t a = 0; a < actuator_dofs.size() && a < targets[k].size(); ++a)
+      if (actuator_dofs[a] >= 0 && actuator_dofs[a] < dofs) q[static_cast<size_t>(actuator_dofs[a])] = targets[k][a];
+    const auto [roll, pitch] = tilts[static_cast<size_t>(k)];
+    const model::Quat tilt = model::qmul(model::qaxisangle({0, 1, 0}, pitch), model::qaxisangle({1, 0, 0}, roll));
+    std::vector<model::BodyPose> poses = model::body_poses(spec, q, {root_rest[0], root_rest[1], 0.0}, tilt);
+    const model::ZExtent all = model::geom_z_extent(spec, poses);
+    const double lift = all.empty ? 0.0 : kFloorGap - all.lo;
+    for (auto& p : poses) p.pos[2] += lift;
+    const std::vector<model::ZExtent> ext = model::body_z_extents(spec, poses);
+    float* s = out->body_states.data() + static_cast<size_t>(k) * bodies * W;
+    for (int b = 0; b < bodies; ++b) {
+      const auto& p = poses[static_cast<size_t>(b)];
+      float* r = s + b * W;
+      r[0] = static_cast<float>(p.pos[0]), r[1] = static_cast<float>(p.pos[1]), r[2] = static_cast<float>(p.pos[2]);
+      // GROVE body states hold quaternions as x y z w.
+      r[3] = static_cast<float>(p.quat[1]), r[4] = static_cast<float>(p.quat[2]);
+      r[5] = static_cast<float>(p.quat[3]), r[6] = static_cast<float>(p.quat[0]);
+      for (int i = 7; i < W; ++i) r[i] = 0.0f;
+      const bool touch = b < static_cast<int>(ext.size()) && !ext[static_cast<size_t>(b)].empty &&
+                         ext[static_cast<size_t>(b)].lo < kFloorGap + kContactBand;
+      out->contacts[static_cast<size_t>(k) * bodies + b] = touch ? 1.0f : 0.0f;
+    }
+    for (int d = 0; d < dofs; ++d) {
+      out->dof_pos[static_cast<size_t>(k) * dofs + d] = static_cast<float>(q[static_cast<size_t>(d)]);
+      out->dof_vel[static_cast<size_t>(k) * dofs + d] = 0.0f;
+    }
+    out->progress[static_cast<size_t>(k)] = static_cast<float>(progress);
+  }
+}
+
+KeyPose search_key_pose(const model::ModelSpec& spec, env::BatchReward& reward, const KeyObjective& objective,
+                        const std::vector<int>& actuator_dofs, const std::vector<std::pair<double, double>>& ranges,
+                        const std::vector<double>& home, double progress, const KeyPoseOptions& o) {
+  const size_t na = ranges.size();
+  if (home.size() != na || actuator_dofs.size() != na)
+    throw std::invalid_argument("key pose: " + std::to_string(na) + " target ranges but " +
+                                std::to_string(home.size()) + " home targets and " +
+                                std::to_string(actuator_dofs.size()) + " actuator dofs");
+  const int N = std::max(2, o.samples);
+  const size_t E = static_cast<size_t>(std::clamp(o.elites, 1, N));
+  const size_t dim = na + 2;  // targets, root roll, root pitch
+  std::vector<double> lo(dim), hi(dim), half(dim), mean(dim), sigma(dim), rest(dim, 0.0);
+  for (size_t a = 0; a < na; ++a) {
+    lo[a] = ranges[a].first, hi[a] = ranges[a].second;
+    half[a] = std::max(1e-6, 0.5 * (hi[a] - lo[a]));
+    rest[a] = std::clamp(home[a], lo[a], hi[a]);
+  }
+  for (size_t i = na; i < dim; ++i) lo[i] = -o.root_tilt, hi[i] = o.root_tilt, half[i] = o.root_tilt;
+  mean = rest;
+  for (size_t i = 0; i < dim; ++i) sigma[i] = 0.35 * half[i];
+
+  std::mt19937_64 rng(o.seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::vector<std::vector<double>> x(static_cast<size_t>(N), std::vector<double>(dim));
+  std::vector<std::vector<double>> targets(static_cast<size_t>(N));
+  std::vector<std::pair<double, double>> tilts(static_cast<size_t>(N));
+  std::vector<double> score(static_cast<size_t>(N));
+  env::StepBatch batch;
+  KeyPose best;
+  best.score = -1e300;
+  auto home_pull = [&](const std::vector<double>& v) {
+    double d = 0.0;
+    for (size_t i = 0; i < dim; ++i) d += std::pow((v[i] - rest[i]) / half[i], 2);
+    return o.home_weight * d / static_cast<double>(dim);
+  };
+  for (int it = 0; it < std::max(1, o.iterations); ++it) {
+    for (int k = 0; k < N; ++k) {
+      auto& v = x[static_cast<size_t>(k)];
+      // Row 0 is the current mean; on the first iteration row 1 is the defined pose.
+      for (size_t i = 0; i < dim; ++i) {
+        const double z = k == 0 || (it == 0 && k == 1) ? 0.0 : normal(rng);
+        v[i] = std::clamp((it == 0 && k == 1 ? rest[i] : mean[i]) + sigma[i] * z, lo[i], hi[i]);
+      }
+      targets[static_cast<size_t>(k)].assign(v.begin(), v.begin() + static_cast<long>(na));
+      tilts[static_cast<size_t>(k)] = {v[na], v[na + 1]};
+    }
+    pose_batch(spec, actuator_dofs, targets, tilts, progress, &batch);
+    const env::RewardTerms terms = reward.evaluate(batch);
+    const std::vector<double> s = objective(terms);
+    if (static_cast<int>(s.size()) != N) throw std::runtime_error("key pose: the objective returned a wrong size");
+    for (int k = 0; k < N; ++k) {
+      const double v = std::isfinite(s[static_cast<size_t>(k)]) ? s[static_cast<size_t>(k)] - home_pull(x[static_cast<size_t>(k)])
+                                                                : -1e300;
+      score[static_cast<size_t>(k)] = v;
+      if (it == 0 && k == 1) best.home_score = v;
+      if (v > best.score) {
+        best.score = v;
+        best.targets = targets[static_cast<size_t>(k)];
+        best.roll = tilts[static_cast<size_t>(k)].first;
+        best.pitch = tilts[static_cast<size_t>(k)].second;
+      }
+    }
+    std::vector<size_t> order(static_cast<size_t>(N));
+    std::iota(order.begin(), order.end(), size_t{0});
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return score[a] > score[b]; });
+    for (size_t i = 0; i < dim; ++i) {
+      double m = 0.0, var = 0.0;
+      for (size_t e = 0; e < E; ++e) m += x[order[e]][i] / static_cast<double>(E);
+      for (size_t e = 0; e < E; ++e) var += std::pow(x[order[e]][i] - m, 2) / static_cast<double>(E);
+      mean[i] = 0.3 * mean[i] + 0.7 * m;
+      sigma[i] = std::max(0.02 * half[i], 0.3 * sigma[i] + 0.7 * std::sqrt(var));
+    }
+  }
+  return best;
+}
+
+}  // namespace grove::plan

@@ -113,8 +113,12 @@ SkillCheck bend(const SkillCall& call, const Ctx& c) {
   if (!has_all({c.m.torso, c.m.head})) return missing(name, "torso or head");
   double closest = 1e9, max_tilt = 0.0;
   SkillCheck k = held(c, name,
-                      fmt("spine (torso -> head) tilted %s by %.0f +/- %.0f deg from vertical", dir.c_str(), target, tol),
+                      fmt("spine (torso -> head) tilted %s by %.0f +/- %.0f deg from vertical, both feet on the floor",
+                          dir.c_str(), target, tol),
                       detail::need_s(call, 1.0), [&](int f) {
+                        // A bow is made standing: a leg swung back to balance it is not one.
+                        for (int foot : {c.m.foot[0], c.m.foot[1]})
+                          if (foot >= 0 && !c.r.touches_floor(f, foot)) return false;
                         double tilt, fwd, left;
                         spine(c, f, &tilt, &fwd, &left);
                         double along = dir == "backward" ? -fwd : dir == "left" ? left : dir == "right" ? -left : fwd;

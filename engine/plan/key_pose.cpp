@@ -86,6 +86,36 @@ KeyPose search_key_pose(const model::ModelSpec& spec, env::BatchReward& reward, 
   std::vector<std::pair<double, double>> tilts(static_cast<size_t>(N));
   std::vector<double> score(static_cast<size_t>(N));
   env::StepBatch batch;
+  // The bodies the defined pose stands on, and their resting orientation (xyzw).
+  std::vector<int> soles;
+  std::vector<model::Quat> sole_rest;
+  {
+    const std::vector<double> q0 = model::default_dof_positions(spec);
+    std::vector<double> defined(na, 0.0);
+    for (size_t a = 0; a < na; ++a)
+      if (actuator_dofs[a] >= 0 && actuator_dofs[a] < static_cast<int>(q0.size())) defined[a] = q0[static_cast<size_t>(actuator_dofs[a])];
+    pose_batch(spec, actuator_dofs, {defined}, {{0.0, 0.0}}, progress, &batch);
+    for (int b = 0; b < batch.bodies; ++b)
+      if (batch.contacts[static_cast<size_t>(b)] > 0.5f) {
+        const float* r = batch.body_states.data() + static_cast<size_t>(b) * 13;
+        soles.push_back(b);
+        sole_rest.push_back({r[6], r[3], r[4], r[5]});
+      }
+  }
+  auto unflat = [&](int k) {
+    double c = 0.0;
+    for (size_t i = 0; i < soles.size(); ++i) {
+      const int b = soles[i];
+      if (batch.contacts[static_cast<size_t>(k) * batch.bodies + b] < 0.5f) continue;
+      const float* r = batch.body_states.data() + (static_cast<size_t>(k) * batch.bodies + b) * 13;
+      // Tilt of the body's rest-frame z axis from vertical.
+      const model::Quat rel = model::qmul({r[6], r[3], r[4], r[5]}, model::qconj(sole_rest[i]));
+      const model::Vec3 z = model::qrotate(rel, {0, 0, 1});
+      const double tilt = std::acos(std::clamp(z[2], -1.0, 1.0));
+      c += tilt * tilt;
+    }
+    return o.flat_weight * c;
+  };
   KeyPose best;
   best.score = -1e300;
   auto home_pull = [&](const std::vector<double>& v) {
@@ -109,8 +139,9 @@ KeyPose search_key_pose(const model::ModelSpec& spec, env::BatchReward& reward, 
     const std::vector<double> s = objective(terms);
     if (static_cast<int>(s.size()) != N) throw std::runtime_error("key pose: the objective returned a wrong size");
     for (int k = 0; k < N; ++k) {
-      const double v = std::isfinite(s[static_cast<size_t>(k)]) ? s[static_cast<size_t>(k)] - home_pull(x[static_cast<size_t>(k)])
-                                                                : -1e300;
+      const double v = std::isfinite(s[static_cast<size_t>(k)])
+                           ? s[static_cast<size_t>(k)] - home_pull(x[static_cast<size_t>(k)]) - unflat(k)
+                           : -1e300;
       score[static_cast<size_t>(k)] = v;
       if (it == 0 && k == 1) best.home_score = v;
       if (v > best.score) {

@@ -31,6 +31,10 @@ struct KeyPoseOptions {
   int elites = 8;
   double home_weight = 0.05;  // score lost per unit of mean squared (offset / half-range) from home
   double root_tilt = 0.6;     // rad: bound of the root's roll and pitch
+  // Score lost per rad^2 of tilt of a body that stands on the floor in the defined pose (the
+  // feet) and touches it in the searched pose: a still pose on a tilted sole is not still,
+  // the body rolls onto the sole and its weight moves (open-loop PD fell within 1 s).
+  double flat_weight = 20.0;
   uint64_t seed = 1;
 };
 

@@ -116,6 +116,10 @@ PostureFigures posture_figures(const PostureModel& m, const env::StepBatch& b, i
   // Width counts while both feet are down; flatness for each foot that is down.
   f.stance_error = (l_down && r_down ? std::abs(f.stance_width - m.rest_stance_width) : 0.0) +
                    0.2 * (wl * (1.0 - up_z(lf)) + wr * (1.0 - up_z(rf)));
+  // Skills on both feet keep both down: a foot raised above the other (a leg swung back to
+  // counter a bow, a step out) counts twice its height, so lifting a foot cannot dodge the
+  // width term. Single-support skills lift one on purpose.
+  if (support_foot < 0) f.stance_error += 2.0 * std::max(0.0, std::abs(double(lf[2]) - double(rf[2])) - 0.02);
   f.com_speed = std::hypot(vx, vy);
   double q2 = 0.0;
   for (int d = 0; d < b.dofs; ++d) {

@@ -16,6 +16,7 @@
 //   stance         feet apart as in the defined pose (while both are down) and flat on the
 //                  ground (each foot that is down):
 //                  1 / (1 + (e / 5 cm)^2), e = |width - rest width| + 0.2 m x sum(1 - foot up.z)
+//                  + 2 x (height of one foot over the other - 2 cm) unless single support
 //                                                                                  (weight 20)
 //   up             the gate: 1 while the character is up (head height term for modes
 //                  that keep the head up, no trunk contact for Lower), else ~0. The

@@ -253,6 +253,22 @@ TEST(SkillChecks, ArmsUpWhileLyingOnTheBackFails) {
   EXPECT_TRUE(eval::all_passed(checks)) << dump(checks);
 }
 
+// A bow is made on both feet: the same bow with a leg swung up behind fails (the MPC's
+// early bows kicked a leg back to balance them).
+TEST(SkillChecks, ABowWithALegSwungBackFails) {
+  static const auto m = all_motions();
+  const Humanoid& h = humanoid();
+  const Motion bow = m.at("bow90");
+  std::vector<float> planted = h.run(bow, 3.0);
+  auto checks = eval::run_skill_checks("bow at a right angle", "skill", h.m, h.view(planted));
+  ASSERT_NE(find(checks, "bend_forward"), nullptr);
+  EXPECT_TRUE(find(checks, "bend_forward")->passed) << dump(checks);
+  std::vector<float> kicked = h.run([bow](double t) { Frame f = bow(t); f.q["right_knee"] = 1.6; return f; }, 3.0);
+  checks = eval::run_skill_checks("bow at a right angle", "skill", h.m, h.view(kicked));
+  ASSERT_NE(find(checks, "bend_forward"), nullptr);
+  EXPECT_FALSE(find(checks, "bend_forward")->passed) << dump(checks);
+}
+
 TEST(NoFall, ModesAndDetails) {
   const Humanoid& h = humanoid();
   auto m = motions();

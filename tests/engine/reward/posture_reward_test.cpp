@@ -123,6 +123,15 @@ TEST(PostureReward, SingleSupportSkillsBalanceOverTheStanceFoot) {
   // The CoM sits a little behind the soles' centres: sideways half the stance width.
   EXPECT_NEAR(f1.capture_distance, std::hypot(0.5 * one->model().rest_stance_width, f2.capture_distance), 0.01);
   EXPECT_GT(f1.capture_distance, f2.capture_distance + 0.04);
+  // A foot raised 10 cm over the other: a stance error for a skill on both feet, none for
+  // the stance foot's skill.
+  env::StepBatch lifted = b;
+  const int rf = one->model().right_foot;
+  lifted.body_states[static_cast<size_t>(rf) * 13 + 2] += 0.10f;
+  const PostureFigures s2 = posture_figures(both->model(), lifted, 0, both->support_foot());
+  const PostureFigures s1 = posture_figures(one->model(), lifted, 0, one->support_foot());
+  EXPECT_NEAR(s2.stance_error - f2.stance_error, 2.0 * (0.10 - 0.02), 0.01);
+  EXPECT_NEAR(s1.stance_error, f1.stance_error, 1e-6);
 }
 
 TEST(PostureReward, AModelWithoutHeadAndFeetGetsNoneWithTheReason) {

@@ -143,7 +143,7 @@ class Builder {
       rest = std::sqrt(rest);
       term(h + "_" + joint + "_bend_reward", {a, b}, {},
            "torch.relu(torch.norm(" + a + "_pos - " + b + "_pos, p=2, dim=1) - " + num(share * rest) + ")",
-           h + "_" + joint + "_bend_temp", 0.05,
+           h + "_" + joint + "_bend_temp", 0.15,
            "the " + h + " " + joint + " bent (" + to + " nearer the " + from + " than at rest)");
     }
   }
@@ -237,7 +237,7 @@ void Builder::part_target(const SkillCall& c) {
         parts.push_back("pelvis");
       }
     }
-    term(tgt + "_reward", parts, setup, err, tgt + "_temp", rel == "on" ? 0.1 : 0.15,
+    term(tgt + "_reward", parts, setup, err, tgt + "_temp", 0.25,
          "the " + word(part) + " " + what + " the " + word(target));
   }
 }
@@ -260,7 +260,7 @@ void terms_for(const SkillCall& c, const RewardModelInfo& info, TermSet* out) {
   } else if (s == "bend") {
     b.bend(c.direction.empty() ? "forward" : c.direction, c.degrees > 0 ? c.degrees : 60.0);
   } else if (s == "squat") {
-    b.pelvis_height(pelvis_rest * 0.6, "squat_depth_reward", 0.1, "the hips low, as in a squat");
+    b.pelvis_height(pelvis_rest * 0.6, "squat_depth_reward", 0.3, "the hips low, as in a squat");
     b.upright();
     for (const auto& h : hands("both"))
       b.term(h + "_foot_grounded_reward", {h + "_foot"}, {}, "torch.relu(" + h + "_foot_pos[:, 2] - 0.12)",
@@ -340,7 +340,7 @@ void terms_for(const SkillCall& c, const RewardModelInfo& info, TermSet* out) {
     std::string f = c.side == "both" ? "right" : c.side;
     b.term(f + "_foot_kick_reward", {f + "_foot", "pelvis"}, {},
            "torch.relu(0.4 - (" + f + "_foot_pos[:, 0] - pelvis_pos[:, 0])) + torch.relu(0.5 - " + f + "_foot_pos[:, 2])",
-           f + "_foot_kick_temp", 0.15, "the " + f + " foot forward and high");
+           f + "_foot_kick_temp", 0.4, "the " + f + " foot forward and high");
   } else if (s == "box") {
     b.hands_forward("both", 0.3, "guard");
     if (c.side == "left" || c.side == "right")
@@ -361,7 +361,7 @@ void terms_for(const SkillCall& c, const RewardModelInfo& info, TermSet* out) {
   } else if (s == "lift_leg") {
     std::string k = c.side == "both" ? "right" : c.side;
     b.term(k + "_knee_lift_reward", {k + "_shin", "pelvis"}, {},
-           "torch.relu(pelvis_pos[:, 2] - 0.2 - " + k + "_shin_pos[:, 2])", k + "_knee_lift_temp", 0.1,
+           "torch.relu(pelvis_pos[:, 2] - 0.2 - " + k + "_shin_pos[:, 2])", k + "_knee_lift_temp", 0.25,
            "the " + k + " knee raised towards hip height");
   } else if (s == "letter") {
     switch (c.letter) {
@@ -401,7 +401,7 @@ void terms_for(const SkillCall& c, const RewardModelInfo& info, TermSet* out) {
              {h + "_mouth_target = head_pos[:, 0] + mouth_offset_forward"},
              "torch.abs(" + h + "_hand_pos[:, 0] - " + h + "_mouth_target) + torch.abs(" + h +
                  "_hand_pos[:, 2] - (head_pos[:, 2] - 0.15)) + torch.abs(" + h + "_hand_pos[:, 1] - head_pos[:, 1])",
-             h + "_hand_mouth_temp", 0.15, "the " + h + " hand holding the instrument in front of the mouth");
+             h + "_hand_mouth_temp", 0.4, "the " + h + " hand holding the instrument in front of the mouth");
   } else if (s == "conduct") {
     b.hands_forward("both", 0.25, "baton");
     b.speed_of("right_hand", 0.8, "baton_motion_reward", "the right hand beating time");
@@ -427,7 +427,7 @@ void terms_for(const SkillCall& c, const RewardModelInfo& info, TermSet* out) {
   } else if (s == "sip") {
     b.term("right_hand_at_mouth_reward", {"right_hand", "head"}, {},
            "torch.norm(right_hand_pos - (head_pos + torch.tensor([0.12, 0.0, -0.1], device=head_pos.device)), p=2, dim=1)",
-           "sip_temp", 0.1, "the right hand (the cup) at the mouth");
+           "sip_temp", 0.35, "the right hand (the cup) at the mouth");
   } else if (s == "swim") {
     b.term("stroke_speed_reward", {"left_hand", "right_hand"}, {},
            "torch.relu(1.5 - 0.5 * (torch.norm(left_hand_vel, p=2, dim=1) + torch.norm(right_hand_vel, p=2, dim=1)))",

@@ -38,6 +38,8 @@ void add_reward_command(CLI::App& app);
 void add_play_command(CLI::App& app);
 void add_list_command(CLI::App& app);
 void add_gallery_command(CLI::App& app);
+void add_pose_command(CLI::App& app);
+void add_pose_check_command(CLI::App& app);
 
 // Benchmarks: subcommands of `grove bench`, each printing JSON (app/cli/bench_<name>.cpp).
 void add_bench_physics(CLI::App& bench);
@@ -46,5 +48,6 @@ void add_bench_reward(CLI::App& bench);
 void add_bench_mpc(CLI::App& bench);
 void add_bench_learn(CLI::App& bench);
 void add_bench_score(CLI::App& bench);
+void add_bench_pose(CLI::App& bench);
 
 }  // namespace grove::cli

@@ -30,7 +30,7 @@ class PoseDetector {
 
 struct DetectorOptions {
   std::string models_dir;   // empty = human_models_dir()
-  float min_person_score = 0.2f;  // multipose: boxes below are dropped
+  float min_person_score = 0.25f;  // single pose: mean keypoint score; multipose: box score
 };
 
 std::vector<std::string> detector_names();

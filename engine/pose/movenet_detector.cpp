@@ -35,12 +35,8 @@ std::vector<Person> MoveNetDetector::detect(const cv::Mat& bgr) {
   if (bgr.empty() || bgr.type() != CV_8UC3) throw std::invalid_argument(name() + ": needs an 8-bit BGR image");
   Letterbox lb;
   int w = size_, h = size_;
-  if (variant_ == "multipose") {
-    // Any size that is a multiple of 32: the long side at 256, the short side rounded up.
-    const double s = 256.0 / std::max(bgr.cols, bgr.rows);
-    w = std::max(32, int(std::ceil(bgr.cols * s / 32.0)) * 32);
-    h = std::max(32, int(std::ceil(bgr.rows * s / 32.0)) * 32);
-  }
+  // Multipose's graph would take any multiple of 32, but its signature pins 256 x 256: the
+  // image is letterboxed into that square like the single-pose models.
   NdArray in = letterbox_input(bgr, w, h, false, &lb);
   const std::string input_key = graph_.inputs().empty() ? "input" : graph_.inputs()[0].key;
   auto out = graph_.run({{input_key, in}});
@@ -72,7 +68,9 @@ std::vector<Person> MoveNetDetector::detect(const cv::Mat& bgr) {
     float sum = 0;
     for (int k = 0; k < 17; ++k) sum += o.at(3 * k + 2);
     person.score = sum / 17;
-    people.push_back(person);
+    // Single-pose MoveNet always answers; a mean keypoint score this low is no person (a
+    // grey frame scores ~0.05, a coffee cup 0.18, people in photos 0.4 and more).
+    if (person.score >= min_person_score_) people.push_back(person);
   }
   return people;
 }

@@ -20,7 +20,7 @@ NdArray letterbox_input(const cv::Mat& bgr, int width, int height, bool as_float
 class MoveNetDetector : public PoseDetector {
  public:
   // variant: "lightning" | "thunder" | "multipose"; model_json: its graph file.
-  MoveNetDetector(const std::string& variant, const std::string& model_json, float min_person_score = 0.2f);
+  MoveNetDetector(const std::string& variant, const std::string& model_json, float min_person_score = 0.25f);
   std::string name() const override { return "movenet-" + variant_; }
   std::vector<Person> detect(const cv::Mat& bgr) override;
   const TfjsGraph& graph() const { return graph_; }

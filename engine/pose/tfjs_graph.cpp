@@ -3,6 +3,7 @@
 #include "engine/pose/tfjs_graph.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -319,7 +320,8 @@ std::map<std::string, int> TfjsGraph::op_counts() const {
 }
 
 std::map<std::string, NdArray> TfjsGraph::run(const std::map<std::string, NdArray>& feeds,
-                                              const std::vector<std::string>& fetches) const {
+                                              const std::vector<std::string>& fetches,
+                                              std::map<std::string, double>* op_ms) const {
   const Impl& g = *impl_;
   torch::NoGradGuard no_grad;
   std::vector<std::string> want = fetches;
@@ -384,7 +386,9 @@ std::map<std::string, NdArray> TfjsGraph::run(const std::map<std::string, NdArra
         args.push_back(values[p][o]);
       }
       try {
+        const auto t0 = std::chrono::steady_clock::now();
         values[k] = (*tfjs::find_op(n.op))(n, args);
+        if (op_ms) (*op_ms)[n.op] += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       } catch (const std::exception& e) {
         std::string shapes;
         for (const torch::Tensor& a : args) {

@@ -53,8 +53,10 @@ class TfjsGraph {
   // Feeds inputs by placeholder name ("input" or the signature key "input:0") and returns the
   // requested outputs (signature keys or node refs; empty = every signature output), keyed as
   // asked. Throws TfjsError naming the node whose op failed.
+  // op_ms: when given, milliseconds spent per op type are added to it (grove bench pose).
   std::map<std::string, NdArray> run(const std::map<std::string, NdArray>& feeds,
-                                     const std::vector<std::string>& fetches = {}) const;
+                                     const std::vector<std::string>& fetches = {},
+                                     std::map<std::string, double>* op_ms = nullptr) const;
 
  private:
   struct Impl;

@@ -110,14 +110,34 @@ Tensor bias_of(const Node& n, const Tensors& x) {
   return {};
 }
 
+bool is_pointwise(const Node& n, const Tensor& f) {
+  if (f.size(0) != 1 || f.size(1) != 1) return false;
+  std::vector<int64_t> st = attr_ilist(n, "strides"), dl = attr_ilist(n, "dilations");
+  for (int64_t v : st) if (v != 1) return false;
+  for (int64_t v : dl) if (v != 1) return false;
+  return attr_s(n, "data_format", "NHWC") == "NHWC";
+}
+
 Tensor conv2d_op(const Node& n, const Tensors& x) {
   const Tensor& f = in(n, x, 1);  // HWIO
   if (f.dim() != 4) fail(n, "filter must be 4-D");
-  if (in(n, x, 0).dim() == 4 && in(n, x, 0).size(3) != f.size(2))
-    fail(n, "input has " + std::to_string(in(n, x, 0).size(3)) + " channels, filter expects " + std::to_string(f.size(2)));
-  Tensor w = n.prepared_filter.defined() ? n.prepared_filter : prepare_filter(n, f);
+  const Tensor& v = in(n, x, 0);
+  if (v.dim() != 4) fail(n, "input must be 4-D NHWC, got " + std::to_string(v.dim()) + "-D");
+  if (v.size(3) != f.size(2))
+    fail(n, "input has " + std::to_string(v.size(3)) + " channels, filter expects " + std::to_string(f.size(2)));
   const bool fused = n.op == "_FusedConv2D";
-  Tensor y = conv_nhwc(n, in(n, x, 0), w, fused ? bias_of(n, x) : Tensor(), 1, f.size(0), f.size(1));
+  const Tensor bias = fused ? bias_of(n, x) : Tensor();
+  Tensor y;
+  if (is_pointwise(n, f)) {
+    // A 1x1 convolution over NHWC is one GEMM: [N*H*W, C] x [C, O] (MobileNet's most common op).
+    Tensor x2 = v.contiguous().view({-1, f.size(2)});
+    Tensor w2 = f.view({f.size(2), f.size(3)});
+    y = bias.defined() ? torch::addmm(bias, x2, w2) : torch::mm(x2, w2);
+    y = y.view({v.size(0), v.size(1), v.size(2), f.size(3)});
+  } else {
+    Tensor w = n.prepared_filter.defined() ? n.prepared_filter : prepare_filter(n, f);
+    y = conv_nhwc(n, v, w, bias, 1, f.size(0), f.size(1));
+  }
   return fused ? apply_fused(n, y, x) : y;
 }
 

@@ -54,9 +54,13 @@ async function main() {
     const out = model.outputs.map((o) => o.name);
     for (let i = 0; i < 2; i++) (await run(model, input, out)).forEach((t) => t.dataSync());
     const t0 = process.hrtime.bigint();
+    const c0 = process.cpuUsage();
     for (let i = 0; i < Number(n); i++) (await run(model, input, out)).forEach((t) => t.dataSync());
     const ms = Number(process.hrtime.bigint() - t0) / 1e6 / Number(n);
-    console.log(JSON.stringify({ model: name, ms_per_image: ms, runs: Number(n), tfjs: tf.version.tfjs, backend: tf.getBackend() }));
+    const c = process.cpuUsage(c0);
+    const cpu = (c.user + c.system) / 1e3 / Number(n);
+    console.log(JSON.stringify({ model: name, ms_per_image: ms, cpu_ms_per_image: cpu, runs: Number(n),
+                                 tfjs: tf.version.tfjs, backend: tf.getBackend() }));
     return;
   }
   const modelsDir = args[0];

@@ -31,6 +31,7 @@ struct PoseArgs {
   std::string image;  // background for keypoint files
   std::string keypoints_out;
   std::string models_dir;
+  std::string openpose_dir;
   float angle_conf = 0.2f;
   float select_conf = 0.1f;
   bool json = false;
@@ -66,6 +67,7 @@ void do_pose(const PoseArgs& a) {
       cv::Mat img = load_image(a.input);
       DetectorOptions d;
       d.models_dir = a.models_dir;
+      d.openpose_dir = a.openpose_dir;
       std::unique_ptr<PoseDetector> det = make_detector(a.detector, d);
       r = estimate_pose(img, *det, specp, o, a.input);
     }
@@ -118,6 +120,8 @@ void add_pose_command(CLI::App& app) {
   c->add_option("--image", a->image, "background image for the debug picture of a keypoint file");
   c->add_option("--keypoints-out", a->keypoints_out, "write every person's BODY_25 keypoints as OpenPose JSON");
   c->add_option("--models-dir", a->models_dir, "folder of the TFJS model files (default: the model store's human-models-3.0.4)");
+  c->add_option("--openpose-dir", a->openpose_dir,
+                 "openpose-caffe: OpenPose's models folder (with pose/body_25/pose_deploy.prototxt and the caffemodel)");
   c->add_option("--min-conf", a->angle_conf, "confidence an angle's points need (default 0.2)");
   c->add_option("--select-conf", a->select_conf, "confidence a point needs to count in the person box (seed: 0.1)");
   c->add_flag("--json", a->json, "print the whole result as JSON");

@@ -5,6 +5,8 @@
 #include "engine/pose/detector.h"
 #include "engine/pose/human_models.h"
 #include "engine/pose/movenet_detector.h"
+#include "engine/pose/openpose_caffe_detector.h"
+#include "engine/reward/score/model_store.h"
 
 namespace grove::pose {
 
@@ -12,7 +14,7 @@ namespace fs = std::filesystem;
 
 std::vector<std::string> detector_names() {
   return {"movenet-lightning", "movenet-thunder", "movenet-multipose", "blazepose-lite", "blazepose-full",
-          "blazepose-heavy", "openpose-json"};
+          "blazepose-heavy", "openpose-caffe", "openpose-json"};
 }
 
 std::string human_models_dir() { return default_human_models_dir(); }
@@ -32,6 +34,17 @@ std::unique_ptr<PoseDetector> make_detector(const std::string& name, const Detec
   if (name == "blazepose-lite" || name == "blazepose-full" || name == "blazepose-heavy") {
     return std::make_unique<BlazePoseDetector>(name.substr(10), need(name + ".json", "blazepose"),
                                                need("movenet-lightning.json", "movenet"));
+  }
+  if (name == "openpose-caffe") {
+    // OpenPose's own folder layout: DIR/pose/body_25/pose_deploy.prototxt + pose_iter_584000.caffemodel.
+    const std::string od =
+        o.openpose_dir.empty() ? (fs::path(reward::score::default_models_dir()) / "openpose").string() : o.openpose_dir;
+    const fs::path proto = fs::path(od) / "pose" / "body_25" / "pose_deploy.prototxt";
+    const fs::path weights = fs::path(od) / "pose" / "body_25" / "pose_iter_584000.caffemodel";
+    if (!fs::exists(proto) || !fs::exists(weights))
+      throw DetectorUnavailable("detector 'openpose-caffe' needs " + proto.string() + " and " + weights.string() +
+                                " (OpenPose's models folder; pass it with --openpose-dir); no OpenPose weights ship with Grove");
+    return std::make_unique<OpenPoseCaffeDetector>(proto.string(), weights.string());
   }
   if (name == "openpose-json")
     throw std::invalid_argument("detector 'openpose-json' reads keypoint files, not images: pass the .json file as IMAGE");

@@ -36,8 +36,12 @@ struct PoseCheckArgs {
 void do_pose_check(const PoseCheckArgs& a) {
   using namespace grove::pose;
   const model::ModelSpec spec = model::load_model(score_cli::model_path(a.model));
-  if (spec.name != "humanoid15")
-    throw CliError(kUsage, "pose-check: the built-in poses are for humanoid15 (got '" + spec.name + "')");
+  std::vector<LoopCase> cases;
+  try {
+    cases = loop_cases_for(spec);
+  } catch (const std::invalid_argument& e) {
+    throw CliError(kUsage, std::string("pose-check: ") + e.what());
+  }
   std::unique_ptr<PoseDetector> det;
   try {
     DetectorOptions d;
@@ -62,15 +66,15 @@ void do_pose_check(const PoseCheckArgs& a) {
   o.progress = [](int done, int total) {
     if (done == total) std::cerr << "pose-check: " << total << " cases rendered and detected\n";
   };
-  const LoopReport r = run_closed_loop(spec, humanoid15_loop_cases(), *frames, *det, o);
+  const LoopReport r = run_closed_loop(spec, cases, *frames, *det, o);
   const std::string json = loop_report_json(r);
   if (!a.report.empty()) std::ofstream(a.report) << json << "\n";
   std::printf("closed loop: %zu cases (%s style, %dx%d), detector %s, %d comparisons, %d cases failed\n",
               r.cases.size(), a.style.c_str(), a.size, a.size, r.detector.c_str(), r.comparisons, r.failed_cases);
-  std::printf("  %-21s %-17s %6s %7s %8s %8s\n", "joint", "model joint", "scored", "missing", "mean deg", "max deg");
+  std::printf("  %-21s %-21s %6s %7s %8s %8s\n", "joint", "model joint", "scored", "missing", "mean deg", "max deg");
   bool ok = r.comparisons > 0;
   for (const JointError& e : r.joints) {
-    std::printf("  %-21s %-17s %6d %7d %8.1f %8.1f%s\n", e.logical.c_str(), e.model_joint.c_str(), e.scored, e.missing,
+    std::printf("  %-21s %-21s %6d %7d %8.1f %8.1f%s\n", e.logical.c_str(), e.model_joint.c_str(), e.scored, e.missing,
                 e.mean_abs_deg, e.max_abs_deg, e.mean_abs_deg > a.target ? "  over target" : "");
     ok = ok && e.mean_abs_deg <= a.target;
   }
@@ -87,9 +91,9 @@ void do_pose_check(const PoseCheckArgs& a) {
 void add_pose_check_command(CLI::App& app) {
   auto a = std::make_shared<PoseCheckArgs>();
   CLI::App* c = app.add_subcommand(
-      "pose-check", "Closed loop: render humanoid15 in 24 known poses, detect, retarget, report the error per joint");
+      "pose-check", "Closed loop: render humanoid15 (or walker16) in 24 known poses, detect, retarget, report the error per joint");
   c->add_option("--detector", a->detector, "detector name (see grove pose --help)");
-  c->add_option("--model", a->model, "humanoid15 (the poses are written for it)");
+  c->add_option("--model", a->model, "humanoid15 or walker16 (or a model with the seed's joint names)");
   c->add_option("--out", a->out_dir, "folder for the annotated renders");
   c->add_option("--report", a->report, "write the JSON report here");
   c->add_option("--models-dir", a->models_dir, "TFJS model folder");

@@ -92,6 +92,34 @@ std::vector<LoopCase> humanoid15_loop_cases() {
   return out;
 }
 
+std::vector<LoopCase> loop_cases_for(const model::ModelSpec& spec) {
+  if (model::dof_index(spec, "right_hip_y") >= 0) return humanoid15_loop_cases();
+  if (model::dof_index(spec, "right_hip_pitch") < 0)
+    throw std::invalid_argument("closed loop: model '" + spec.name +
+                                "' has neither humanoid15's joints nor the seed's (right_hip_pitch, ...)");
+  // humanoid15 joint -> seed joint and the sign between their conventions.
+  auto convert = [](const std::string& j, double deg) -> std::pair<std::string, double> {
+    const bool right = j.rfind("right_", 0) == 0;
+    const std::string side = right ? "right_" : "left_", what = j.substr(side.size());
+    if (what == "hip_y") return {side + "hip_pitch", -deg};
+    if (what == "shoulder_y") return {side + "shoulder_pitch", -deg};
+    if (what == "hip_x") return {side + "hip_roll", right ? -deg : deg};
+    if (what == "shoulder_x") return {side + "shoulder_roll", right ? -deg : deg};
+    if (what == "ankle_y") return {side + "ankle", -deg};
+    return {j, deg};  // knee, elbow
+  };
+  std::vector<LoopCase> out = humanoid15_loop_cases();
+  for (LoopCase& c : out) {
+    std::map<std::string, double> j;
+    for (const auto& [name, deg] : c.joints_deg) {
+      auto [n, d] = convert(name, deg);
+      j[n] = d;
+    }
+    c.joints_deg = j;
+  }
+  return out;
+}
+
 LoopReport run_closed_loop(const model::ModelSpec& spec, const std::vector<LoopCase>& cases, reward::FrameSource& frames,
                            PoseDetector& detector, const LoopOptions& o) {
   LoopReport rep;

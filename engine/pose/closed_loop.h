@@ -28,6 +28,10 @@ struct LoopCase {
 
 // The built-in set for humanoid15: 24 poses, 12 side views and 12 front/back views.
 std::vector<LoopCase> humanoid15_loop_cases();
+// The same poses for a model with the seed's joint names (walker16: right_hip_pitch, right_hip_roll,
+// ...; anatomical signs), or humanoid15's set for humanoid15. Throws std::invalid_argument for a
+// model with neither.
+std::vector<LoopCase> loop_cases_for(const model::ModelSpec& spec);
 
 struct JointError {
   std::string logical;

@@ -2,6 +2,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -34,10 +35,13 @@ std::string short_name(const std::string& n) {
 
 cv::Mat draw_debug_image(const cv::Mat& bgr, const std::vector<Person>& people, const MainSkeleton* main,
                          const JointAngles* angles, float thr) {
-  cv::Mat img = bgr.clone();
+  // Small pictures are drawn enlarged (to 640 px on the long side) so the labels stay legible.
+  const double up = std::max(1.0, 640.0 / std::max(bgr.cols, bgr.rows));
+  cv::Mat img;
+  if (up > 1) cv::resize(bgr, img, cv::Size(), up, up, cv::INTER_LINEAR); else img = bgr.clone();
   const double scale = std::max(1.0, std::max(img.cols, img.rows) / 640.0);
   const int thick = std::max(1, int(std::lround(2 * scale)));
-  auto pt = [](const Keypoint& k) { return cv::Point(int(std::lround(k.x)), int(std::lround(k.y))); };
+  auto pt = [up](const Keypoint& k) { return cv::Point(int(std::lround(k.x * up)), int(std::lround(k.y * up))); };
   for (size_t p = 0; p < people.size(); ++p) {
     const bool is_main = main && int(p) == main->index;
     const Person& person = people[p];
@@ -56,29 +60,45 @@ cv::Mat draw_debug_image(const cv::Mat& bgr, const std::vector<Person>& people, 
       if (k.c >= thr) cv::circle(img, pt(k), thick + 1, is_main ? cv::Scalar(0, 255, 255) : cv::Scalar(200, 200, 200), -1, cv::LINE_AA);
   }
   if (main) {
-    cv::rectangle(img, cv::Point(int(main->box.x0), int(main->box.y0)), cv::Point(int(main->box.x1), int(main->box.y1)),
+    cv::rectangle(img, cv::Point(int(main->box.x0 * up), int(main->box.y0 * up)),
+                  cv::Point(int(main->box.x1 * up), int(main->box.y1 * up)),
                   cv::Scalar(0, 255, 255), 1, cv::LINE_AA);
   }
   if (main && angles) {
     if (angles->frame) {
       const BodyFrame& f = *angles->frame;
-      const cv::Point o(int(f.origin_x), int(f.origin_y));
-      const double L = f.torso_length * 0.4;
+      const cv::Point o(int(f.origin_x * up), int(f.origin_y * up));
+      const double L = f.torso_length * 0.4 * up;
       cv::arrowedLine(img, o, o + cv::Point(int(f.up_x * L), int(f.up_y * L)), cv::Scalar(60, 220, 60), thick, cv::LINE_AA);
       cv::arrowedLine(img, o, o + cv::Point(int(f.lat_x * L), int(f.lat_y * L)), cv::Scalar(220, 60, 220), thick, cv::LINE_AA);
     }
-    // Labels stacked per joint so they do not overprint.
+    // Labels stacked per joint; right-side labels to the left of their joint, left-side ones to the
+    // right, so the two sides do not overprint in side views where the joints coincide.
     std::map<int, int> rows;
     const double fs = 0.4 * scale;
-    for (const auto& [name, rad] : angles->radians) {
+    for (const std::string& name : seed_joint_order()) {
+      auto it = angles->radians.find(name);
+      if (it == angles->radians.end()) continue;
+      const bool right = name.rfind("right_", 0) == 0;
       const int j = anchor_of(name);
       const Keypoint& k = main->person.kp[j];
       char buf[64];
-      std::snprintf(buf, sizeof buf, "%s %+.0f", short_name(name).c_str(), rad * 180.0 / M_PI);
+      std::snprintf(buf, sizeof buf, "%s %s %+.0f", right ? "R" : "L", short_name(name).c_str(), it->second * 180.0 / M_PI);
+      int base = 0;
+      const cv::Size ts = cv::getTextSize(buf, cv::FONT_HERSHEY_SIMPLEX, fs, 1, &base);
       const int row = rows[j]++;
-      const cv::Point at(int(k.x) + 6, int(k.y) - 4 + int(row * 14 * scale));
+      const int x = std::clamp(right ? int(k.x * up) - 6 - ts.width : int(k.x * up) + 6, 2, std::max(2, img.cols - ts.width - 2));
+      const cv::Point at(x, int(k.y * up) - 4 + int(row * (ts.height + 5)));
       cv::putText(img, buf, at, cv::FONT_HERSHEY_SIMPLEX, fs, cv::Scalar(0, 0, 0), thick + 2, cv::LINE_AA);
-      cv::putText(img, buf, at, cv::FONT_HERSHEY_SIMPLEX, fs, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+      cv::putText(img, buf, at, cv::FONT_HERSHEY_SIMPLEX, fs, right ? cv::Scalar(200, 220, 255) : cv::Scalar(255, 230, 200), 1,
+                  cv::LINE_AA);
+    }
+    const double lfs = 0.33 * scale;
+    const char* legend[2] = {"degrees: kn knee, hp/ha hip pitch/abd, an ankle,", "sp/sa shoulder pitch/abd, el elbow, wp wrist"};
+    for (int l = 0; l < 2; ++l) {
+      const cv::Point at(4, img.rows - 6 - int((1 - l) * 13 * scale));
+      cv::putText(img, legend[l], at, cv::FONT_HERSHEY_SIMPLEX, lfs, cv::Scalar(0, 0, 0), thick + 2, cv::LINE_AA);
+      cv::putText(img, legend[l], at, cv::FONT_HERSHEY_SIMPLEX, lfs, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
     }
   }
   return img;

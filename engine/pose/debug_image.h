@@ -1,5 +1,6 @@
 // The annotated debug image: every person's BODY_25 pairs (the main one in colour, others
-// grey), its box, the body frame axes, and the angles in degrees beside their joints.
+// grey), its box, the body frame axes, and the angles in degrees beside their joints. Pictures
+// smaller than 640 px on the long side come back enlarged to it (legible labels).
 #pragma once
 
 #include <opencv2/core.hpp>

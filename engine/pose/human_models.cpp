@@ -60,11 +60,10 @@ int run(const std::vector<std::string>& argv, const fs::path& cwd, const fs::pat
   posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
   posix_spawn_file_actions_adddup2(&fa, 1, 2);
   posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-  const fs::path old = fs::current_path();
-  fs::current_path(cwd);
+  // The child changes directory, not this process (glibc >= 2.29).
+  posix_spawn_file_actions_addchdir_np(&fa, cwd.c_str());
   pid_t pid = -1;
   const int rc = posix_spawnp(&pid, args[0], &fa, nullptr, args.data(), environ);
-  fs::current_path(old);
   posix_spawn_file_actions_destroy(&fa);
   if (rc != 0) return -1;
   int status = 0;

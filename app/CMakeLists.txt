@@ -1,5 +1,6 @@
-# grove (CLI): one file per subcommand in app/cli/. grove-studio: app/studio/ + app/panels/.
-file(GLOB grove_cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+# grove (CLI): one file per subcommand in app/cli/, the `grove bench` benchmarks in app/bench/.
+# grove-studio: app/studio/ + app/panels/.
+file(GLOB grove_cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
 add_executable(grove ${grove_cli_srcs})
 target_link_libraries(grove PRIVATE grove::project grove::render)
 target_include_directories(grove PRIVATE ${PROJECT_SOURCE_DIR})
@@ -30,20 +31,16 @@ foreach(b imgui_impl_glfw imgui_impl_opengl3)
 endforeach()
 list(LENGTH studio_backend_srcs n_backends)
 if(IMGUI_FOUND AND GLFW3_FOUND AND n_backends EQUAL 2)
-  # UI-free pieces (commands, state, script, frame stats, settings) form a library the app
-  # tests link; the window, controller, panels and main.cpp form the executable.
-  set(studio_core_names commands studio_state script frame_stats settings)
-  set(studio_core_srcs)
-  foreach(n ${studio_core_names})
-    list(APPEND studio_core_srcs ${CMAKE_CURRENT_SOURCE_DIR}/studio/${n}.cpp)
-  endforeach()
+  # The studio in three folders: core/ (commands, state, script, frame stats, settings: UI-free,
+  # a library the app tests link), parts/ (the controller and the bridge to the engine session)
+  # and ui/ (window, app, viewport, main) with the panels in app/panels/.
+  file(GLOB studio_core_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/studio/core/*.cpp)
   add_library(grove_studio_core STATIC ${studio_core_srcs})
   target_include_directories(grove_studio_core PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(grove_studio_core PUBLIC grove::model PkgConfig::TOMLPP
                         nlohmann_json::nlohmann_json Threads::Threads)
-  file(GLOB studio_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/studio/*.cpp
-       ${CMAKE_CURRENT_SOURCE_DIR}/panels/*.cpp)
-  list(REMOVE_ITEM studio_srcs ${studio_core_srcs})
+  file(GLOB studio_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/studio/parts/*.cpp
+       ${CMAKE_CURRENT_SOURCE_DIR}/studio/ui/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/panels/*.cpp)
   add_library(grove_studio_backends STATIC ${studio_backend_srcs})
   target_include_directories(grove_studio_backends PUBLIC /usr/include/imgui/backends)
   target_link_libraries(grove_studio_backends PUBLIC PkgConfig::IMGUI PkgConfig::GLFW3)

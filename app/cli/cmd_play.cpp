@@ -10,23 +10,22 @@
 // A rejected checkpoint is reported (file and reason) and the next good one is used.
 // --video writes videos, plots and a report into RUN/play-<date>/ (or --out DIR).
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <regex>
 
 #include "app/cli/commands.h"
 #include "app/cli/run_common.h"
 #include "engine/env/task_registry.h"
-#include "engine/learn/algorithm.h"
-#include "engine/learn/checkpoint.h"
 #include "engine/learn/metrics_log.h"
-#include "engine/learn/trainer.h"
 #include "engine/model/model_loader.h"
+#include "engine/project/policy_player.h"
 #include "engine/project/reward_setup.h"
+#include "engine/project/run_folder.h"
 #include "engine/project/run_pipeline.h"
 #include "engine/project/solvers.h"
 
@@ -60,26 +59,10 @@ std::string find_model(const project::Project& p) {
                                 " (from the run folder or the source tree)");
 }
 
-// reward/program_vN.py with the largest N; "" when there is none.
-std::string latest_reward_program(const std::string& run_dir) {
-  std::error_code ec;
-  fs::path dir = fs::path(run_dir) / "reward";
-  if (!fs::is_directory(dir, ec)) return "";
-  static const std::regex re("program_v([0-9]+)\\.py");
-  int best = -1;
-  std::string path;
-  for (const auto& e : fs::directory_iterator(dir, ec)) {
-    std::smatch m;
-    std::string name = e.path().filename().string();
-    if (std::regex_match(name, m, re) && std::stoi(m[1]) > best) best = std::stoi(m[1]), path = e.path().string();
-  }
-  return path;
-}
-
 // The run's curves from metrics.jsonl, so the play report plots training too.
 void load_curve(const std::string& run_dir, project::RunResult& r) {
   std::error_code ec;
-  std::string path = (fs::path(run_dir) / "metrics.jsonl").string();
+  std::string path = project::RunFolder(run_dir).metrics_jsonl();
   if (!fs::exists(path, ec)) return;
   r.curve_x = "iteration";
   for (const auto& row : learn::MetricsLog::read_jsonl(path)) {
@@ -113,8 +96,7 @@ int play(const PlayArgs& a) {
   std::vector<std::string> candidates;
   if (fs::is_directory(target, ec)) {
     run_dir = target;
-    fs::path ck = run_dir / "checkpoints";
-    for (const char* n : {"best.ckpt", "latest.ckpt", "latest.prev.ckpt"}) candidates.push_back((ck / n).string());
+    candidates = project::RunFolder(run_dir.string()).play_candidates();
   } else {
     fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
     run_dir = fs::exists(dir / "project.toml", ec) ? dir : dir.parent_path();
@@ -124,29 +106,20 @@ int play(const PlayArgs& a) {
       if (!fs::equivalent(c, target, ec)) candidates.push_back(c.string());
     }
   }
-  fs::path project_path = run_dir / "project.toml";
+  const project::RunFolder folder(run_dir.string());
+  fs::path project_path = folder.project_file();
   if (!fs::exists(project_path, ec))
     throw CliError(kBadInput, a.target + ": no project.toml found (looked in " + run_dir.string() + ")");
   project::Project p = load_project_or_fail(project_path.string());
   p.model.path = find_model(p);
 
   // The newest good checkpoint; every rejected file is named with its reason.
-  std::unique_ptr<learn::Algorithm> algo;
-  std::string used, meta_text;
-  std::vector<std::string> notes;
-  for (const auto& c : candidates) {
-    if (!fs::exists(c, ec)) continue;
-    try {
-      algo = learn::load_algorithm_from_checkpoint(c, &meta_text);
-      used = c;
-      break;
-    } catch (const std::exception& e) {
-      std::string msg = std::string("rejected checkpoint: ") + e.what();
-      std::cerr << "grove: warning: " << msg << "\n";
-      notes.push_back(msg);
-    }
-  }
-  if (!algo) throw CliError(kBadInput, a.target + ": no usable checkpoint (tried " + std::to_string(candidates.size()) + " file(s))");
+  project::LoadedPolicy policy = project::load_policy(candidates);
+  std::vector<std::string> notes = policy.rejected;
+  for (const auto& n : notes) std::cerr << "grove: warning: " << n << "\n";
+  if (!policy.algorithm)
+    throw CliError(kBadInput, a.target + ": no usable checkpoint (tried " + std::to_string(candidates.size()) + " file(s))");
+  const std::string used = policy.path, meta_text = policy.meta;
   if (!notes.empty()) std::cerr << "grove: using " << used << " instead\n";
 
   auto spec = std::make_shared<const model::ModelSpec>(model::load_model(p.model.path));
@@ -156,7 +129,7 @@ int play(const PlayArgs& a) {
   project::RunResult r;
   try {
     if (has_reward) {
-      std::string program = latest_reward_program(run_dir.string());
+      std::string program = folder.latest_reward_program();
       if (!program.empty()) p.reward.program = fs::absolute(program).string();
       reward = project::setup_reward(p, *spec, "", &observer);
       project::attach_expert_reward(p, *spec, reward);
@@ -169,7 +142,7 @@ int play(const PlayArgs& a) {
     r.task = p.task.name;
     r.solver = p.solver.name;
     r.model_path = p.model.path;
-    project::evaluate_policy(p, spec, has_reward ? &reward : nullptr, *algo, a.episodes, r, &observer);
+    project::evaluate_policy(p, spec, has_reward ? &reward : nullptr, *policy.algorithm, a.episodes, r, &observer);
     project::evaluate_naturalness(p, *spec, r);
   } catch (const project::ProjectError& e) {
     observer.bar().finish();

@@ -13,12 +13,13 @@
 #include <iostream>
 #include <sstream>
 
+#include "engine/model/body_state.h"
 #include "app/cli/commands.h"
 #include "engine/model/input_file.h"
 #include "engine/model/model_loader.h"
+#include "engine/project/reward_setup.h"
+#include "engine/reward/reward_author.h"
 #include "engine/reward/http_chat_client.h"
-#include "engine/reward/llm_author.h"
-#include "engine/reward/offline_author.h"
 #include "engine/reward/reward_program.h"
 #include "engine/reward/state_batches.h"
 #include "engine/reward/validate_program.h"
@@ -67,16 +68,12 @@ void run_author(const AuthorOpts& o) {
                            "\"raise both arms above the head\"");
   auto info = load_reward_model(o.model);
   std::unique_ptr<reward::RewardAuthor> a;
-  if (o.author == "offline") a = std::make_unique<reward::OfflineAuthor>();
-  else if (o.author == "llm") {
-    reward::LlmConfig c = o.llm;
-    c.run_dir = o.run_dir;
-    c.cache_dir = o.cache_dir.empty() && !o.run_dir.empty() ? o.run_dir + "/llm_cache" : o.cache_dir;
-    if (o.no_cache) c.cache_dir.clear();
-    a = std::make_unique<reward::LlmAuthor>(c);
-  } else {
-    throw CliError(kUsage, "--author must be offline or llm");
-  }
+  if (o.author != "offline" && o.author != "llm") throw CliError(kUsage, "--author must be offline or llm");
+  reward::LlmConfig c = o.llm;
+  c.run_dir = o.run_dir;
+  c.cache_dir = o.cache_dir.empty() && !o.run_dir.empty() ? o.run_dir + "/llm_cache" : o.cache_dir;
+  if (o.no_cache) c.cache_dir.clear();
+  a = project::make_author(o.author, c);  // the one author factory (engine/project/reward_setup.h)
   auto r = a->author(o.instruction, info);
   if (!r.ok) {
     bool unavailable = r.message.find("unavailable") != std::string::npos;
@@ -123,8 +120,8 @@ void run_eval(const std::string& file, const std::string& states, const std::str
   env::StepBatch b;
   reward::size_batch(b, t.frames(), t.bodies(), static_cast<int>(info.dof_names.size()));
   for (int i = 0; i < t.frames(); ++i) {
-    std::vector<float> row(t.states.begin() + static_cast<long>(i) * t.bodies() * 13,
-                           t.states.begin() + static_cast<long>(i + 1) * t.bodies() * 13);
+    std::vector<float> row(t.states.begin() + static_cast<long>(i) * t.bodies() * model::kBodyStateWidth,
+                           t.states.begin() + static_cast<long>(i + 1) * t.bodies() * model::kBodyStateWidth);
     reward::set_batch_row(b, i, row, t.frames() > 1 ? float(i) / float(t.frames() - 1) : 0.0f);
   }
   // Untrusted code: validate on these very states in the sandbox first.

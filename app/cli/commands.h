@@ -39,7 +39,7 @@ void add_play_command(CLI::App& app);
 void add_list_command(CLI::App& app);
 void add_gallery_command(CLI::App& app);
 
-// Benchmarks: subcommands of `grove bench`, each printing JSON (app/cli/bench_<name>.cpp).
+// Benchmarks: subcommands of `grove bench`, each printing JSON (app/bench/bench_<name>.cpp).
 void add_bench_physics(CLI::App& bench);
 void add_bench_render(CLI::App& bench);
 void add_bench_reward(CLI::App& bench);

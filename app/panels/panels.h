@@ -6,8 +6,8 @@
 
 #include <string>
 
-#include "app/studio/commands.h"
-#include "app/studio/studio_state.h"
+#include "app/studio/core/commands.h"
+#include "app/studio/core/studio_state.h"
 
 namespace grove::panels {
 

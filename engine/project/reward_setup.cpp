@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/model/body_state.h"
 #include "engine/env/weighted_reward.h"
 #include "engine/model/input_file.h"
 #include "engine/model/model_spec.h"
@@ -50,17 +51,6 @@ std::string refusal_text(const reward::AuthorResult& r) {
 
 namespace {
 
-std::unique_ptr<reward::RewardAuthor> make_author(const Project& project, const std::string& run_dir) {
-  if (project.reward.author == "llm") {
-    reward::LlmConfig cfg = project.llm.config;
-    cfg.run_dir = run_dir;
-    if (cfg.cache_dir.empty() && !run_dir.empty())
-      cfg.cache_dir = (fs::path(project.resolve(project.output.dir)) / ".llm_cache").string();
-    return std::make_unique<reward::LlmAuthor>(cfg);
-  }
-  return std::make_unique<reward::OfflineAuthor>();
-}
-
 void attach_vision(const Project& project, const model::ModelSpec& spec, const VisionDeps& deps, RunReward& out) {
   std::shared_ptr<reward::score::Scorer> scorer = deps.scorer;
   if (!scorer) {
@@ -79,6 +69,23 @@ void attach_vision(const Project& project, const model::ModelSpec& spec, const V
 }
 
 }  // namespace
+
+std::unique_ptr<reward::RewardAuthor> make_author(const std::string& kind, const reward::LlmConfig& llm) {
+  if (kind == "llm") return std::make_unique<reward::LlmAuthor>(llm);
+  if (kind == "offline") return std::make_unique<reward::OfflineAuthor>();
+  throw ProjectError("reward.author: '" + kind + "' is not an author (offline | llm)");
+}
+
+std::unique_ptr<reward::RewardAuthor> make_author(const Project& project, const std::string& run_dir) {
+  if (project.reward.author == "llm") {
+    reward::LlmConfig cfg = project.llm.config;
+    cfg.run_dir = run_dir;
+    if (cfg.cache_dir.empty() && !run_dir.empty())
+      cfg.cache_dir = (fs::path(project.resolve(project.output.dir)) / ".llm_cache").string();
+    return make_author("llm", cfg);
+  }
+  return make_author("offline", {});
+}
 
 reward::RewardWeights reward_weights(const Project& project) {
   reward::RewardWeights w;
@@ -127,6 +134,15 @@ RunReward setup_reward(const Project& project, const model::ModelSpec& spec, con
     out.author = r.author;
     out.provenance = r.provenance;
   }
+  build_reward(project, spec, out, observer, vision);
+  if (observer) observer->progress("author", 1.0, out.author);
+  if (!run_dir.empty()) save_reward_version(out, run_dir);
+  return out;
+}
+
+void build_reward(const Project& project, const model::ModelSpec& spec, RunReward& out, RunObserver* observer,
+                  const VisionDeps& vision) {
+  reward::RewardModelInfo info = reward::reward_model_info(spec);
   // Only the built-in author's programs run in this process; every other one (LLM, file)
   // lives in a sandbox child for every call (reward_program.h).
   std::unique_ptr<reward::RewardProgram> program = reward::RewardProgram::create_for(out.author, out.source, info);
@@ -136,16 +152,18 @@ RunReward setup_reward(const Project& project, const model::ModelSpec& spec, con
   out.program = std::move(program);
   const reward::RewardWeights w = reward_weights(project);
   std::shared_ptr<env::BatchReward> language(out.program);
+  // Always behind a WeightedReward, so weights set later (the studio's sliders, a trainer
+  // command) have a place to go; a weight of 1 leaves the total bit-identical.
+  out.weighted = std::make_shared<env::WeightedReward>(language, project.reward.component_weights);
+  language = out.weighted;
   if (!project.reward.component_weights.empty()) {
-    out.weighted = std::make_shared<env::WeightedReward>(language, project.reward.component_weights);
-    language = out.weighted;
     // A weight on a component this program does not have changes nothing: say so. The
     // program names its components when it runs: once, on the defined pose.
     env::StepBatch probe;
     probe.resize(1, static_cast<int>(info.body_names.size()), static_cast<int>(info.dof_names.size()));
     for (size_t b = 0; b < info.body_names.size(); ++b) {
-      for (int k = 0; k < 3; ++k) probe.body_states[b * 13 + k] = static_cast<float>(info.rest_pos[b][k]);
-      probe.body_states[b * 13 + 6] = 1.0f;  // identity quaternion (xyzw)
+      for (int k = 0; k < 3; ++k) probe.body_states[model::body_index(b, model::body_state::kPos + k)] = static_cast<float>(info.rest_pos[b][k]);
+      probe.body_states[model::body_index(b, model::body_state::kQuatW)] = 1.0f;  // identity quaternion
     }
     out.program->evaluate(probe);
     const std::vector<std::string> names = out.program->component_names();
@@ -160,9 +178,6 @@ RunReward setup_reward(const Project& project, const model::ModelSpec& spec, con
   out.combined = std::make_shared<reward::CombinedReward>(language, w);
   attach_posture(project, spec, *out.combined, observer);
   attach_vision(project, spec, vision, out);
-  if (observer) observer->progress("author", 1.0, out.author);
-  if (!run_dir.empty()) save_reward_version(out, run_dir);
-  return out;
 }
 
 RunReward regenerate_reward(const Project& project, const model::ModelSpec& spec, const std::string& run_dir,
@@ -195,15 +210,15 @@ void install_language_program(RunReward& reward) {
 }
 
 void save_reward_version(const RunReward& reward, const std::string& run_dir) {
-  fs::path dir = fs::path(run_dir) / "reward";
-  fs::create_directories(dir);
-  std::string stem = "program_v" + std::to_string(reward.version);
-  write_file_atomic((dir / (stem + ".py")).string(), reward.source);
+  const RunFolder folder(run_dir);
+  fs::create_directories(folder.reward_dir());
+  const std::string py = folder.reward_program(reward.version);
+  write_file_atomic(py, reward.source);
   nlohmann::json meta = {{"version", reward.version},
                          {"author", reward.author},
                          {"provenance", reward.provenance},
                          {"rewrites", reward.rewrites}};
-  write_file_atomic((dir / (stem + ".json")).string(), meta.dump(2) + "\n");
+  write_file_atomic(py.substr(0, py.size() - 3) + ".json", meta.dump(2) + "\n");
 }
 
 }  // namespace grove::project

@@ -14,6 +14,7 @@
 
 namespace grove::model { struct ModelSpec; }
 namespace grove::env { class WeightedReward; }
+namespace grove::reward { class RewardAuthor; struct LlmConfig; }
 namespace grove::reward { class CombinedReward; class FrameSource; class RewardProgram; struct RewardWeights; }
 namespace grove::reward::score { class Scorer; }
 
@@ -27,8 +28,8 @@ struct RunReward {
   std::vector<std::string> components;
   std::shared_ptr<reward::RewardProgram> program;
   std::shared_ptr<reward::CombinedReward> combined;  // what envs and planners call
-  // The program inside combined's language term with [reward.component_weights] applied;
-  // null when the project weights no component (the program is the term itself).
+  // The program inside combined's language term with [reward.component_weights] applied
+  // (every weight 1 when the project names none).
   std::shared_ptr<env::WeightedReward> weighted;
   int version = 1;
   bool vision = false;       // a scorer feeds R_V
@@ -40,6 +41,13 @@ struct VisionDeps {
   reward::FrameSource* frames = nullptr;
   std::shared_ptr<reward::score::Scorer> scorer;  // wins over [scorer] when set
 };
+
+// The one author factory: "offline" (built in) or "llm" (an OpenAI-compatible endpoint, the
+// key read by the author from the environment variable the config names). ProjectError for
+// any other kind. The project form takes reward.author and [llm]; the LLM transcript goes to
+// run_dir and its cache beside the project's runs.
+std::unique_ptr<reward::RewardAuthor> make_author(const std::string& kind, const reward::LlmConfig& llm);
+std::unique_ptr<reward::RewardAuthor> make_author(const Project& project, const std::string& run_dir);
 
 // The combined reward's weights from [reward] (w_language, w_vision, w_task, w_assist,
 // w_posture): one reading for grove run, training and the studio.
@@ -56,6 +64,13 @@ bool attach_posture(const Project& project, const model::ModelSpec& spec, reward
 // `grove models install` command). run_dir may be empty (nothing saved).
 RunReward setup_reward(const Project& project, const model::ModelSpec& spec,
                        const std::string& run_dir, RunObserver* observer, const VisionDeps& vision = {});
+
+// The reward of a known program: reward.source compiled (in this process for reward.author
+// "offline", in a sandbox child otherwise), its normalisation record, the component weights
+// of [reward.component_weights] (always through reward.weighted), the combined weights, the
+// posture layer and the vision term. setup_reward and the engine session both build it here.
+void build_reward(const Project& project, const model::ModelSpec& spec, RunReward& reward, RunObserver* observer,
+                  const VisionDeps& vision = {});
 
 // The regeneration rule fired (seed 000 C.1): ask the author again and compile the
 // new program as version old.version + 1 (saved in the run folder). The language

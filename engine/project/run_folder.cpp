@@ -8,6 +8,7 @@
 #include <cstring>
 #include <ctime>
 #include <filesystem>
+#include <regex>
 
 namespace grove::project {
 
@@ -66,6 +67,46 @@ std::string create_run_folder(const Project& project, const std::string& root) {
     if (ec) throw ProjectError(dir.string() + ": cannot create the run folder (" + ec.message() + ")");
   }
   throw ProjectError(base.string() + ": too many runs with the same name this second");
+}
+
+std::string RunFolder::studio_dir(const Project& p) {
+  return (fs::path(p.resolve(p.output.dir)) / ("studio-" + p.name)).string();
+}
+
+std::string RunFolder::project_file() const { return (fs::path(dir_) / "project.toml").string(); }
+std::string RunFolder::reward_dir() const { return (fs::path(dir_) / "reward").string(); }
+std::string RunFolder::reward_program(int version) const {
+  return (fs::path(reward_dir()) / ("program_v" + std::to_string(version) + ".py")).string();
+}
+std::string RunFolder::checkpoints_dir() const { return (fs::path(dir_) / "checkpoints").string(); }
+std::string RunFolder::best_checkpoint() const { return (fs::path(checkpoints_dir()) / "best.ckpt").string(); }
+std::string RunFolder::latest_checkpoint() const { return (fs::path(checkpoints_dir()) / "latest.ckpt").string(); }
+std::string RunFolder::previous_checkpoint() const {
+  return (fs::path(checkpoints_dir()) / "latest.prev.ckpt").string();
+}
+std::vector<std::string> RunFolder::play_candidates() const {
+  return {best_checkpoint(), latest_checkpoint(), previous_checkpoint()};
+}
+std::string RunFolder::metrics_csv() const { return (fs::path(dir_) / "metrics.csv").string(); }
+std::string RunFolder::metrics_jsonl() const { return (fs::path(dir_) / "metrics.jsonl").string(); }
+std::string RunFolder::result_states() const { return (fs::path(dir_) / "result" / "states.csv").string(); }
+std::string RunFolder::renders_dir() const { return (fs::path(dir_) / "renders").string(); }
+
+std::string RunFolder::latest_reward_program() const {
+  std::error_code ec;
+  fs::path dir = reward_dir();
+  if (!fs::is_directory(dir, ec)) return "";
+  static const std::regex re("program_v([0-9]+)\\.py");
+  long best = -1;
+  std::string path;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    std::smatch m;
+    std::string name = e.path().filename().string();
+    if (!std::regex_match(name, m, re) || m[1].length() > 9) continue;
+    long v = std::stol(m[1]);
+    if (v > best) best = v, path = e.path().string();
+  }
+  return path;
 }
 
 }  // namespace grove::project

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "engine/model/body_state.h"
 #include "engine/eval/assist_check.h"
 #include "engine/eval/naturalness.h"
 #include "engine/eval/reward_distance.h"
@@ -53,10 +54,10 @@ bool attach_expert(const Project& p, const model::ModelSpec& spec, RunReward& r)
 }
 
 void write_trajectory(const RunResult& r, const std::string& run_dir) {
-  fs::create_directories(fs::path(run_dir) / "result");
-  std::string path = (fs::path(run_dir) / "result" / "states.csv").string();
+  std::string path = RunFolder(run_dir).result_states();
+  fs::create_directories(fs::path(path).parent_path());
   sim::StateCsvWriter w(path + ".tmp", r.body_names);
-  size_t stride = r.body_names.size() * 13;
+  size_t stride = r.body_names.size() * model::kBodyStateWidth;
   for (int f = 0; f < r.frames; ++f) w.write(f, f * r.frame_dt, r.trajectory.data() + f * stride);
   w.close();
   fs::rename(path + ".tmp", path);
@@ -64,7 +65,7 @@ void write_trajectory(const RunResult& r, const std::string& run_dir) {
 
 // For mpc runs the curve is per control step; keep it as a CSV like training metrics.
 void write_mpc_metrics(const RunResult& r, const std::string& run_dir) {
-  std::string path = (fs::path(run_dir) / "metrics.csv").string();
+  std::string path = RunFolder(run_dir).metrics_csv();
   std::ofstream out(path + ".tmp");
   out << "time_s,reward";
   if (!r.curve.empty())
@@ -112,7 +113,7 @@ eval::SkillCheckModel skill_check_model(const model::ModelSpec& spec) { return e
 
 void evaluate_naturalness(const Project& project, const model::ModelSpec& spec, RunResult& result) {
   const int bodies = static_cast<int>(spec.bodies.size());
-  if (result.frames <= 0 || result.trajectory.size() < size_t(result.frames) * size_t(bodies) * 13) return;
+  if (result.frames <= 0 || result.trajectory.size() < size_t(result.frames) * size_t(bodies) * model::kBodyStateWidth) return;
   eval::TrajectoryView view{result.trajectory.data(), result.frames, bodies, result.frame_dt};
   eval::NaturalnessInputs ni;
   ni.assist_torque = &result.assist_torque;

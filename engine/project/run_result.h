@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "engine/model/body_state.h"
 #include "engine/eval/naturalness.h"
 #include "engine/eval/skill_checks.h"
 
@@ -37,7 +38,7 @@ struct RunResult {
   std::string reward_provenance;
   std::vector<std::string> reward_rewrites;
   int reward_versions = 1;
-  // The result as a trajectory for videos: [frames, bodies, 13] at frame_dt.
+  // The result as a trajectory for videos: [frames, bodies, kBodyStateWidth] at frame_dt.
   std::vector<std::string> body_names;
   std::vector<float> trajectory;
   int frames = 0;

@@ -1,6 +1,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "engine/model/body_state.h"
 #include "engine/model/model_spec.h"
 #include "engine/plan/preview.h"
 #include "engine/project/run_configs.h"
@@ -61,7 +62,7 @@ void solve_mpc(const Project& project, std::shared_ptr<const model::ModelSpec> s
     return true;
   });
   double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  result.frames = static_cast<int>(result.trajectory.size() / (spec->bodies.size() * 13));
+  result.frames = static_cast<int>(result.trajectory.size() / (spec->bodies.size() * model::kBodyStateWidth));
   result.sim_seconds = last.sim_time;
   result.wall_seconds = wall;
   result.realtime_factor = wall > 0 ? last.sim_time / wall : 0.0;

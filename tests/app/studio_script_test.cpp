@@ -7,11 +7,11 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "app/studio/commands.h"
-#include "app/studio/frame_stats.h"
-#include "app/studio/script.h"
-#include "app/studio/settings.h"
-#include "app/studio/studio_state.h"
+#include "app/studio/core/commands.h"
+#include "app/studio/core/frame_stats.h"
+#include "app/studio/core/script.h"
+#include "app/studio/core/settings.h"
+#include "app/studio/core/studio_state.h"
 
 using namespace grove::studio;
 

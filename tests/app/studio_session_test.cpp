@@ -16,7 +16,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "engine/learn/metrics_log.h"
 #include "engine/project/project_file.h"
+#include "engine/project/run_folder.h"
 #include "render/image_io.h"
 
 namespace fs = std::filesystem;
@@ -192,5 +194,70 @@ TEST(StudioSession, QuitWhileTrainingStopsWithCheckpoint) {
   bool latest = false;
   for (auto& e : fs::directory_iterator(ckpt)) latest |= e.path().filename().string().rfind("latest", 0) == 0;
   EXPECT_TRUE(latest) << "no latest checkpoint in " << ckpt;
+  fs::remove_all(s.dir);
+}
+
+// Issue 14: a studio session and `grove run` of the project it saved optimise the same reward
+// with the same settings — every logged value of the deterministic iterations is identical
+// (throughput aside). The session changes two weights first, so the saved file carries them.
+TEST(StudioSession, SavedSessionTrainsLikeGroveRun) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb)";
+  fs::path dir = session_dir("same");
+  auto qs = grove::project::load_project(std::string(GROVE_SOURCE_DIR) + "/projects/quickstart.toml");
+  qs.model.path = qs.resolve(qs.model.path);
+  qs.output.dir = (dir / "runs").string();
+  qs.output.video = false;
+  qs.solver.name = "ppo";
+  qs.solver.eval_episodes = 1;
+  qs.solver.ppo.rollout_steps = 16;
+  qs.solver.ppo.minibatches = 2;
+  qs.solver.ppo.epochs = 2;
+  qs.sim.num_envs = 2;
+  qs.task.episode_seconds = 1.0;
+  const std::string project = (dir / "small.toml").string();
+  grove::project::save_project(qs, project);
+  Session s = run_script("same",
+                         "open " + project + "\n"
+                         "author offline\n"
+                         "weight language 0.5\n"
+                         "weight language/left_hand_height_reward 2.5\n"
+                         "train 3\n"
+                         "save saved/project.toml\n"
+                         "quit\n",
+                         120);
+  ASSERT_EQ(s.rc, 0) << s.output;
+  const fs::path saved = s.dir / "saved" / "project.toml";
+  const std::string cmd = std::string("'" GROVE_CLI "' run '") + saved.string() + "' --iterations 3 --no-video -q > '" +
+                          (s.dir / "run.txt").string() + "' 2>&1";
+  int rc = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(rc)) << read(s.dir / "run.txt");
+  // The run folder grove run made (the one that is not the studio's).
+  fs::path cli_run;
+  for (auto& e : fs::directory_iterator(s.dir / "runs"))
+    if (e.path().filename().string().rfind("studio-", 0) != 0) cli_run = e.path();
+  ASSERT_FALSE(cli_run.empty()) << read(s.dir / "run.txt");
+  auto rows = [](const fs::path& run) {
+    return grove::learn::MetricsLog::read_jsonl(grove::project::RunFolder(run.string()).metrics_jsonl());
+  };
+  const auto studio = rows(s.dir / "runs" / "studio-quickstart");
+  const auto cli = rows(cli_run);
+  ASSERT_EQ(studio.size(), 3u) << s.output;
+  ASSERT_EQ(cli.size(), studio.size()) << read(s.dir / "run.txt");
+  size_t compared = 0;
+  for (size_t i = 0; i < cli.size(); ++i) {
+    EXPECT_EQ(cli[i].iteration, studio[i].iteration);
+    EXPECT_EQ(cli[i].env_steps, studio[i].env_steps);
+    ASSERT_EQ(cli[i].values.size(), studio[i].values.size()) << "iteration " << i;
+    for (size_t k = 0; k < cli[i].values.size(); ++k) {
+      const auto& [name, a] = cli[i].values[k];
+      const double b = studio[i].values[k].second;
+      EXPECT_EQ(name, studio[i].values[k].first);
+      if (name == "steps_per_second") continue;
+      EXPECT_TRUE(a == b || (std::isnan(a) && std::isnan(b)))
+          << name << " at iteration " << i << ": grove run " << a << ", studio " << b;
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 30u);
   fs::remove_all(s.dir);
 }

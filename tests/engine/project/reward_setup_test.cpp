@@ -57,8 +57,13 @@ size_t strongest(const env::RewardTerms& t) {
 TEST(RewardSetup, ComponentWeightsReweightTheLanguageTerm) {
   Fixture f;
   project::RunReward plain = project::setup_reward(f.project, *f.spec, "", nullptr);
-  EXPECT_EQ(plain.weighted, nullptr);
+  // Always a WeightedReward (weights set later need a place); with no weights the
+  // language term is the program's total, bit for bit.
+  ASSERT_NE(plain.weighted, nullptr);
   const env::RewardTerms t = plain.program->evaluate(f.batch);
+  const env::RewardTerms tw = plain.weighted->evaluate(f.batch);
+  ASSERT_EQ(tw.total.size(), t.total.size());
+  for (size_t i = 0; i < t.total.size(); ++i) EXPECT_EQ(tw.total[i], t.total[i]) << "row " << i;
   ASSERT_FALSE(t.names.empty());
   const size_t c = strongest(t);
   ASSERT_GT(std::fabs(t.values[c][0]), 1e-4) << "every component is 0 on the test poses";

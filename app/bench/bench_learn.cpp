@@ -1,0 +1,171 @@
+// grove bench learn: PPO throughput on humanoid15 (JSON on stdout).
+//
+//   PPO (humanoid net [400,200,100], seed 000 Table A3) on the hold task of
+//   humanoid15 (30 Hz policy / 120 Hz physics), with 1 worker (deterministic
+//   VecEnv, one LibTorch thread) and 2 workers (parallel VecEnv, two LibTorch
+//   threads): collection throughput (env steps/s while stepping the envs and
+//   running the policy) and update throughput (env steps of the rollout per second
+//   of PPO update), after one warm-up iteration. Process CPU time is reported next
+//   to wall time (CPU/wall near 1 per worker means the machine gave us the cores),
+//   and /proc/loadavg before and after, because other work competes for the CPU.
+//   Then the MPC numbers of `grove bench mpc` (rollouts/s, real-time factor).
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <ctime>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "app/bench/bench_mpc.h"
+#include "app/cli/commands.h"
+#include "app/cli/process_info.h"
+#include "engine/env/task_registry.h"
+#include "engine/env/vec_env.h"
+#include "engine/learn/algorithm.h"
+
+namespace grove::cli {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using nlohmann::ordered_json;
+
+double process_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+std::string loadavg() {
+  std::ifstream in("/proc/loadavg");
+  std::string s;
+  std::getline(in, s);
+  return s;
+}
+
+struct LearnArgs {
+  int iterations = 10;  // 3 iterations of 8 envs were too short: collection scaling read 0.9-1.06x
+  int envs = 16;
+  int rollout_steps = 32;
+  double mpc_seconds = 2.0;
+  bool no_mpc = false;
+  std::string model = "models/humanoid15.xml";
+  std::string task = "hold";
+};
+
+ordered_json bench_ppo(const LearnArgs& a, int workers, int torch_threads) {
+  env::TaskConfig tc;
+  tc.task = a.task;
+  tc.model = a.model;
+  tc.upright_assist = true;
+  env::VecEnvOptions vo;
+  vo.num_envs = a.envs;
+  vo.workers = workers;
+  vo.deterministic = workers == 1;
+  auto vec = std::make_unique<env::VecEnv>([tc](int) { return env::make_task(tc); }, vo);
+  if (workers == 1) learn::set_torch_deterministic(1);
+  else learn::set_torch_threads(torch_threads);
+  learn::KeyValues kv = {{"net.hidden", "400,200,100"},
+                         {"learning_rate", "5e-4"},
+                         {"rollout_steps", std::to_string(a.rollout_steps)}};
+  auto algo = learn::make_algorithm("ppo", kv, vec->obs_dim(), vec->act_dim(), 1);
+  algo->start(*vec, 1);
+  algo->iterate(*vec);  // warm-up: allocations, first-touch, LibTorch kernels
+
+  double collect = 0, update = 0;
+  int64_t steps = 0;
+  auto t0 = Clock::now();
+  double c0 = process_cpu_seconds();
+  for (int i = 0; i < a.iterations; ++i) {
+    learn::IterationStats s = algo->iterate(*vec);
+    collect += s.collect_seconds;
+    update += s.update_seconds;
+    steps += s.steps_this_iteration;
+  }
+  double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  double cpu = process_cpu_seconds() - c0;
+  ordered_json j;
+  j["workers"] = workers;
+  j["mode"] = workers == 1 ? "deterministic" : "parallel";
+  j["torch_threads"] = workers == 1 ? 1 : torch_threads;
+  j["num_envs"] = a.envs;
+  j["rollout_steps"] = a.rollout_steps;
+  j["iterations"] = a.iterations;
+  j["env_steps"] = steps;
+  j["collect_seconds"] = collect;
+  j["update_seconds"] = update;
+  j["collect_steps_per_s"] = collect > 0 ? steps / collect : 0.0;
+  j["update_steps_per_s"] = update > 0 ? steps / update : 0.0;
+  j["overall_steps_per_s"] = wall > 0 ? steps / wall : 0.0;
+  j["wall_seconds"] = wall;
+  j["cpu_seconds"] = cpu;
+  j["cpu_per_wall"] = wall > 0 ? cpu / wall : 0.0;
+  j["overall_steps_per_cpu_s"] = cpu > 0 ? steps / cpu : 0.0;
+  return j;
+}
+
+void run(const LearnArgs& a) {
+  ordered_json out;
+  out["benchmark"] = "learn";
+  const BlasInfo blas = loaded_blas();
+  out["blas"] = blas.path;
+  if (blas.reference) out["blas_warning"] = "reference BLAS: LibTorch runs ~15x slower; install libopenblas0-openmp";
+  out["model"] = a.model;
+  out["task"] = a.task;
+  out["algorithm"] = "ppo";
+  out["network"] = {400, 200, 100};
+  out["loadavg_before"] = loadavg();
+  ordered_json ppo = ordered_json::array();
+  // 1 worker; 2 env workers with LibTorch on 2 and on 1 intra-op thread (the update's
+  // minibatches are small, so a second thread may cost more than it gives).
+  ppo.push_back(bench_ppo(a, 1, 1));
+  ppo.push_back(bench_ppo(a, 2, 2));
+  ppo.push_back(bench_ppo(a, 2, 1));
+  out["ppo"] = ppo;
+  auto ratio = [&](size_t i, const char* key) {
+    const double base = ppo[0][key].get<double>();
+    return base > 0 ? ppo[i][key].get<double>() / base : 0.0;
+  };
+  out["collect_speedup_2_workers"] = ratio(1, "collect_steps_per_s");
+  out["overall_speedup_2_workers_torch_2"] = ratio(1, "overall_steps_per_s");
+  out["overall_speedup_2_workers_torch_1"] = ratio(2, "overall_steps_per_s");
+  if (!a.no_mpc) {
+    // The PPO numbers are kept when the MPC half cannot run (e.g. no reward sandbox).
+    try {
+      out["mpc"] = bench_mpc(env::resolve_model_path(a.model), a.mpc_seconds);
+    } catch (const std::exception& e) {
+      out["mpc"] = {{"error", e.what()}};
+    }
+  }
+  out["loadavg_after"] = loadavg();
+  std::cout << out.dump(2) << std::endl;
+}
+
+}  // namespace
+
+void add_bench_learn(CLI::App& bench) {
+  auto a = std::make_shared<LearnArgs>();
+  CLI::App* cmd = bench.add_subcommand(
+      "learn", "PPO collection/update env steps/s on humanoid15 (1 and 2 workers) and MPC rollouts/s + real-time factor");
+  cmd->add_option("--iterations", a->iterations, "timed PPO iterations per worker count (default 10)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--envs", a->envs, "envs in the VecEnv (default 16)")->check(CLI::PositiveNumber);
+  cmd->add_option("--rollout-steps", a->rollout_steps, "PPO rollout steps per env (default 32)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--task", a->task, "humanoid15 task: hold (default) or skill-free tasks of the registry");
+  cmd->add_option("--mpc-seconds", a->mpc_seconds, "simulated seconds of the MPC measurement (default 2)");
+  cmd->add_flag("--no-mpc", a->no_mpc, "skip the MPC measurement");
+  cmd->callback([a] {
+    try {
+      run(*a);
+    } catch (const std::invalid_argument& e) {
+      throw CliError(kBadInput, e.what());
+    }
+  });
+}
+
+}  // namespace grove::cli

@@ -1,0 +1,82 @@
+// Scripts (`grove-studio --script FILE`): one command per line, pushed through the same
+// Commands queue the widgets use, so a test drives the real studio under Xvfb.
+//
+//   # comment                      blank lines and comments are skipped
+//   open projects/quickstart.toml  new | save [PATH]
+//   instruction raise both arms    author [offline|llm]   program FILE   test-connection
+//   preview on|off                 rollouts N   horizon SECONDS   realtime FACTOR
+//   sim play|pause|step|reset      speed FACTOR
+//   weight NAME VALUE
+//   train N                        start training for N iterations and wait for them
+//   train-start N                  start without waiting    train pause|resume|stop
+//   play-best                      the best checkpoint's policy in the viewport
+//   wait SECONDS                   let the studio run (frames keep drawing)
+//   style sim|studio   overlay skeleton|contacts|com on|off   camera free|track|NAME
+//   screenshot PATH    video PATH [SECONDS]   sheet PATH   compare-styles   render-batch
+//   measure            restart the --report frame statistics (benchmarks: after set-up)
+//   log TEXT           quit
+//
+// Every line waits until its command is finished (or failed) before the next one starts.
+// Parse errors and run-time failures name the script file and line.
+#pragma once
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "app/studio/core/commands.h"
+#include "app/studio/core/studio_state.h"
+
+namespace grove::studio {
+
+struct ScriptError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct ScriptStep {
+  int line = 0;
+  std::string text;                 // the line as written, trimmed
+  std::optional<Command> command;   // pushed, then waited for
+  double wait_s = 0.0;              // `wait`: seconds to let run
+  int train_iterations = 0;         // `train N`: wait until N more iterations are done
+};
+
+// Parses a whole script; throws ScriptError "FILE:LINE: message" on the first bad line.
+// Relative paths stay as written (resolved against the working directory when run).
+std::vector<ScriptStep> parse_script(const std::string& text, const std::string& file);
+std::vector<ScriptStep> load_script(const std::string& path);
+
+// Which command kind finished: the Controller and the window acknowledge separately.
+struct Acks {
+  uint64_t controller_done = 0;
+  uint64_t window_done = 0;
+  uint64_t failed_seq = 0;
+  std::string failed_reason;
+};
+
+// Runs steps one at a time from the UI loop: call step() once a frame.
+class ScriptRunner {
+ public:
+  ScriptRunner(std::vector<ScriptStep> steps, std::string file, double step_timeout_s = 180.0);
+  enum class Status { Running, Done, Failed };
+  Status step(const StudioState& state, const Acks& acks, Commands& queue, double now_s);
+  const std::string& error() const { return error_; }
+  bool finished() const { return next_ >= steps_.size() && !waiting_; }
+
+ private:
+  bool fail(const ScriptStep& s, const std::string& why);
+  std::vector<ScriptStep> steps_;
+  std::string file_;
+  double timeout_s_;
+  size_t next_ = 0;
+  bool waiting_ = false;
+  uint64_t seq_ = 0;
+  bool window_cmd_ = false;
+  bool acked_ = false;
+  double started_ = 0.0;
+  int64_t train_base_ = 0;
+  std::string error_;
+};
+
+}  // namespace grove::studio

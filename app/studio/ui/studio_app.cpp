@@ -1,0 +1,287 @@
+#include "app/studio/ui/studio_app.h"
+
+#include <imgui.h>
+
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <optional>
+
+#include "app/panels/panels.h"
+#include "app/studio/core/commands.h"
+#include "app/studio/parts/controller.h"
+#include "app/studio/core/frame_stats.h"
+#include "app/studio/core/script.h"
+#include "app/studio/ui/viewport_renderer.h"
+#include "render/image_io.h"
+
+namespace grove::studio {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Everything the panels keep between frames.
+struct UiState {
+  panels::ViewportUi viewport;
+  panels::InstructionUi instruction;
+  panels::RewardUi reward;
+  panels::TrainingUi training;
+  panels::ScoringUi scoring;
+  panels::ExportUi exports;
+  panels::ProjectUi project;
+  panels::LogUi log;
+};
+
+// Fixed layout (no ini file): left column instruction + reward, centre viewport over the log,
+// right column preview, training and a tab window for scoring / export / project.
+void Layout(int w, int h, const StudioState& st, UiState& ui, Commands& cmds) {
+  const float menu = ImGui::GetFrameHeight();
+  const float left = 380.0f, right = 380.0f;
+  const float logh = 150.0f;
+  const float cw = w - left - right;
+  const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                 ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings;
+  auto place = [&](float x, float y, float ww, float hh) {
+    ImGui::SetNextWindowPos(ImVec2(x, y), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(ww, hh), ImGuiCond_Always);
+  };
+  if (ImGui::BeginMainMenuBar()) {
+    panels::ProjectMenu(st.project, &cmds);
+    ImGui::TextDisabled("  %s%s", st.project.loaded ? st.project.name.c_str() : "no project",
+                        st.project.dirty ? " *" : "");
+    if (st.busy) ImGui::TextDisabled("  working...");
+    ImGui::EndMainMenuBar();
+  }
+  const float instr_h = 190.0f;
+  place(0, menu, left, instr_h);
+  if (ImGui::Begin("Instruction", nullptr, fixed))
+    panels::InstructionPanel(st.instruction, st.project, ui.instruction, &cmds);
+  ImGui::End();
+  place(0, menu + instr_h, left, h - menu - instr_h);
+  if (ImGui::Begin("Reward", nullptr, fixed)) panels::RewardPanel(st.reward, ui.reward, &cmds);
+  ImGui::End();
+
+  place(left, menu, cw, h - menu - logh);
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(4, 4));
+  // No background: the viewport image is blitted under the UI (ViewportRenderer::blit).
+  if (ImGui::Begin("Viewport", nullptr, fixed | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoBackground))
+    panels::ViewportPanel(st.viewport, st.preview, ui.viewport, &cmds);
+  ImGui::End();
+  ImGui::PopStyleVar();
+  place(left, h - logh, cw, logh);
+  if (ImGui::Begin("Log", nullptr, fixed)) panels::LogPanel(st.log, ui.log);
+  ImGui::End();
+
+  const float prev_h = 150.0f, tools_h = 210.0f;
+  place(w - right, menu, right, prev_h);
+  if (ImGui::Begin("Preview", nullptr, fixed)) panels::PreviewPanel(st.preview, &cmds);
+  ImGui::End();
+  place(w - right, menu + prev_h, right, h - menu - prev_h - tools_h);
+  if (ImGui::Begin("Training", nullptr, fixed)) panels::TrainingPanel(st.training, ui.training, &cmds);
+  ImGui::End();
+  place(w - right, h - tools_h, right, tools_h);
+  if (ImGui::Begin("Tools", nullptr, fixed | ImGuiWindowFlags_NoTitleBar)) {
+    if (ImGui::BeginTabBar("tools")) {
+      if (ImGui::BeginTabItem("Scoring")) {
+        panels::ScoringPanel(st.scoring, ui.scoring, &cmds);
+        ImGui::EndTabItem();
+      }
+      if (ImGui::BeginTabItem("Export")) {
+        panels::ExportPanel(st.exports, ui.exports, &cmds);
+        ImGui::EndTabItem();
+      }
+      if (ImGui::BeginTabItem("Project")) {
+        panels::ProjectPanel(st.project, ui.project, &cmds);
+        ImGui::EndTabItem();
+      }
+      ImGui::EndTabBar();
+    }
+  }
+  ImGui::End();
+}
+
+// Uploads the compare-styles frames when they change.
+void UploadCompare(const render::GlApi& gl, const ScoringView& v, panels::ScoringUi& ui) {
+  if (ui.uploaded_version == v.compare_version) return;
+  for (size_t i = 0; i < 2; ++i) {
+    if (i >= v.compare.size() || v.compare[i].rgb.empty()) continue;
+    const auto& f = v.compare[i];
+    if (!ui.textures[i]) gl.GenTextures(1, &ui.textures[i]);
+    gl.BindTexture(GL_TEXTURE_2D, ui.textures[i]);
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, f.width, f.height, 0, GL_RGB, GL_UNSIGNED_BYTE, f.rgb.data());
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  }
+  ui.uploaded_version = v.compare_version;
+}
+
+}  // namespace
+
+int run_studio(const AppOptions& opt) {
+  // Parse the script first: a bad line fails before any window opens.
+  std::optional<ScriptRunner> script;
+  if (!opt.script.empty()) {
+    try {
+      script.emplace(load_script(opt.script), opt.script);
+    } catch (const ScriptError& e) {
+      std::cerr << "grove-studio: " << e.what() << "\n";
+      return 2;
+    }
+  }
+  std::string settings_path = opt.settings_path.empty() ? default_settings_path() : opt.settings_path;
+  std::string settings_warning;
+  ControllerOptions copt;
+  copt.settings = load_settings(settings_path, &settings_warning);
+  copt.settings_path = settings_path;
+  copt.echo_log = script.has_value();
+
+  std::unique_ptr<Window> window;
+  try {
+    window = std::make_unique<Window>(opt.window);
+  } catch (const std::exception& e) {
+    std::cerr << "grove-studio: " << e.what() << "\n";
+    return 4;
+  }
+  Controller controller(copt);
+  if (!settings_warning.empty()) controller.log(Level::Warning, settings_warning);
+  controller.log(Level::Info, "GL: " + window->gl_renderer());
+  ViewportRenderer viewport(window->gl());
+  Commands cmds;
+  if (!opt.project.empty()) cmds.push(OpenProject{opt.project});
+
+  UiState ui;
+  StudioState st;
+  FrameStats stats;
+  Acks acks;
+  std::optional<Screenshot> pending_shot;
+  uint64_t pending_shot_seq = 0;
+  bool quitting = false;
+  bool stop_sent = false;  // the training stop (with checkpoint) asked for on quit
+  Clock::time_point quit_started;
+  int exit_code = 0;
+  const auto t0 = Clock::now();
+  auto last = t0;
+  double last_cpu = thread_cpu_seconds();
+  int frame = 0;
+
+  while (true) {
+    window->begin_frame();
+    controller.copy_state(st);
+    acks.controller_done = st.done_seq;
+    if (st.failed_seq > acks.failed_seq) {
+      acks.failed_seq = st.failed_seq;
+      acks.failed_reason = st.failed_reason;
+    }
+    double now = std::chrono::duration<double>(Clock::now() - t0).count();
+    if (script && !quitting) {
+      auto s = script->step(st, acks, cmds, now);
+      if (s == ScriptRunner::Status::Failed) {
+        std::cerr << "grove-studio: " << script->error() << "\n";
+        controller.log(Level::Error, script->error());
+        exit_code = 1;
+        quitting = true;
+        quit_started = Clock::now();
+      }
+    }
+    // Route commands: window-side ones here, the rest to the controller.
+    for (auto& q : cmds.drain()) {
+      if (!is_window_command(q.command)) {
+        controller.submit(std::move(q));
+        continue;
+      }
+      if (auto* s = std::get_if<Screenshot>(&q.command)) {
+        pending_shot = *s;  // taken after this frame is drawn
+        pending_shot_seq = q.seq;
+        continue;
+      }
+      if (auto* v = std::get_if<ViewStyle>(&q.command)) ui.viewport.style = v->style;
+      if (auto* v = std::get_if<ViewOverlay>(&q.command)) {
+        if (v->name == "skeleton") ui.viewport.skeleton = v->on;
+        if (v->name == "contacts") ui.viewport.contacts = v->on;
+        if (v->name == "com") ui.viewport.com = v->on;
+      }
+      if (auto* v = std::get_if<ViewCamera>(&q.command)) ui.viewport.camera = v->name;
+      if (std::holds_alternative<MeasureFrames>(q.command)) {
+        stats = FrameStats(0);
+        controller.log(Level::Info, "frame statistics restarted");
+      }
+      if (std::holds_alternative<Quit>(q.command) && !quitting) {
+        quitting = true;
+        quit_started = Clock::now();
+      }
+      acks.window_done = q.seq;
+    }
+    // Closing the window while training: stop the run (it writes a checkpoint), keep
+    // drawing until it has, then exit.
+    if (window->should_close() && !quitting) {
+      quitting = true;
+      quit_started = Clock::now();
+    }
+    if (quitting) window->cancel_close();
+    if (quitting && st.training.running() && !stop_sent) {
+      cmds.push(TrainControl{TrainControl::Stop, true});
+      stop_sent = true;
+    }
+
+    Layout(window->width(), window->height(), st, ui, cmds);
+    if (quitting && st.training.running()) {
+      ImGui::SetNextWindowPos(ImVec2(window->width() * 0.5f, window->height() * 0.5f), ImGuiCond_Always,
+                              ImVec2(0.5f, 0.5f));
+      ImGui::Begin("Closing", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse);
+      ImGui::Text("Stopping training and writing a checkpoint...");
+      ImGui::End();
+    }
+    viewport.render(st.viewport, ui.viewport);
+    UploadCompare(window->gl(), st.scoring, ui.scoring);
+    const int fb_h = window->height();
+    window->end_frame([&] { viewport.blit(ui.viewport, fb_h); });
+    if (pending_shot) {
+      int w = 0, h = 0;
+      reward::Image img;
+      img.rgb = window->read_back_buffer(&w, &h);
+      img.width = w;
+      img.height = h;
+      try {
+        render::write_png(pending_shot->path, img);
+        controller.log(Level::Info, "screenshot " + pending_shot->path);
+      } catch (const std::exception& e) {
+        acks.failed_seq = pending_shot_seq;
+        acks.failed_reason = e.what();
+        controller.log(Level::Error, std::string("screenshot: ") + e.what());
+      }
+      acks.window_done = pending_shot_seq;
+      pending_shot.reset();
+    }
+    window->swap();
+
+    auto t = Clock::now();
+    double cpu = thread_cpu_seconds();
+    stats.add(std::chrono::duration<double>(t - last).count(), cpu - last_cpu);
+    last = t;
+    last_cpu = cpu;
+    ++frame;
+    if (opt.frames > 0 && frame >= opt.frames && !quitting) {
+      quitting = true;
+      quit_started = t;
+    }
+    if (quitting) {
+      bool training = st.training.running();
+      double waited = std::chrono::duration<double>(t - quit_started).count();
+      if (!training || waited > 120.0) break;
+    }
+  }
+  if (!opt.report.empty()) {
+    std::ofstream out(opt.report);
+    out << report_json(stats.summary(), window->width(), window->height(), window->gl_renderer(),
+                       st.training.running() || st.training.iteration > 0, st.training.iteration);
+    if (!out) {
+      std::cerr << "grove-studio: cannot write " << opt.report << "\n";
+      exit_code = exit_code ? exit_code : 1;
+    }
+  }
+  controller.shutdown();
+  return exit_code;
+}
+
+}  // namespace grove::studio

@@ -1,0 +1,163 @@
+#include "app/studio/ui/viewport_renderer.h"
+
+#include <chrono>
+#include <cstdio>
+
+#include "render/camera.h"
+#include "render/gl_context.h"
+#include "render/gl_renderer.h"
+#include "render/scene.h"
+
+namespace grove::studio {
+
+struct ViewportRenderer::Request {
+  uint64_t id = 0;
+  std::shared_ptr<const model::ModelSpec> spec;
+  std::vector<float> states;
+  std::vector<uint8_t> contacts;
+  panels::ViewportUi ui;  // style, overlays, camera, size (a copy)
+};
+
+struct ViewportRenderer::Result {
+  uint64_t id = 0;
+  reward::Image image;
+  double ms = 0.0;
+  std::string error;
+  // The framing the worker chose for an unset orbit (the UI adopts it).
+  float distance = 0.0f;
+  float target[3] = {0, 0, 0};
+};
+
+ViewportRenderer::ViewportRenderer(const render::GlApi& window_gl) : gl_(window_gl) {
+  worker_ = std::thread([this] { run(); });
+}
+
+ViewportRenderer::~ViewportRenderer() {
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    stop_ = true;
+  }
+  cv_.notify_all();
+  if (worker_.joinable()) worker_.join();
+  if (read_fbo_) gl_.DeleteFramebuffers(1, &read_fbo_);
+  if (tex_) gl_.DeleteTextures(1, &tex_);
+}
+
+void ViewportRenderer::blit(const panels::ViewportUi& ui, int fb_h) {
+  if (!tex_ || ui.image_w <= 0 || ui.texture != tex_) return;
+  if (!read_fbo_) gl_.GenFramebuffers(1, &read_fbo_);
+  gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, read_fbo_);
+  gl_.FramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex_, 0);
+  gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+  int x0 = static_cast<int>(ui.image_x), y_top = static_cast<int>(ui.image_y);
+  int w = ui.tex_width, h = ui.tex_height;
+  // Texture row 0 is the image's top: map it to the rect's top (GL y grows upward).
+  gl_.BlitFramebuffer(0, 0, w, h, x0, fb_h - y_top, x0 + w, fb_h - y_top - h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void ViewportRenderer::run() {
+  std::unique_ptr<render::GlContext> ctx;
+  std::unique_ptr<render::GlRenderer> renderer;
+  try {
+    ctx = render::create_offscreen_context();
+    renderer = std::make_unique<render::GlRenderer>(*ctx);
+  } catch (const std::exception& e) {
+    std::lock_guard<std::mutex> lock(mu_);
+    status_ = std::string("viewport unavailable: ") + e.what();
+    return;
+  }
+  while (true) {
+    std::unique_ptr<Request> rq;
+    {
+      std::unique_lock<std::mutex> lock(mu_);
+      cv_.wait(lock, [&] { return stop_ || pending_; });
+      if (stop_) return;
+      rq = std::move(pending_);
+    }
+    auto res = std::make_unique<Result>();
+    res->id = rq->id;
+    auto t0 = std::chrono::steady_clock::now();
+    try {
+      const auto& ui = rq->ui;
+      render::SceneOptions so;
+      so.skeleton = ui.skeleton;
+      so.com = ui.com;
+      if (ui.contacts) so.contacts = rq->contacts;
+      render::Scene scene = render::build_scene(*rq->spec, rq->states, so);
+      render::CameraPose cam;
+      if (ui.camera == "free") {
+        render::OrbitCamera orbit = render::framing_orbit(scene, ui.yaw_deg, ui.pitch_deg);
+        if (ui.distance > 0) orbit.distance = ui.distance;
+        if (ui.target_set) orbit.target = render::Vec3f(ui.target[0], ui.target[1], ui.target[2]);
+        res->distance = orbit.distance;
+        for (int i = 0; i < 3; ++i) res->target[i] = orbit.target[i];
+        cam = orbit.pose();
+      } else {
+        cam = render::resolve_camera(ui.camera, 0, *rq->spec, scene);
+      }
+      res->image = renderer->render_image(scene, cam, render::parse_style(ui.style), ui.want_width,
+                                          ui.want_height);
+    } catch (const std::exception& e) {
+      res->error = std::string("viewport: ") + e.what();
+    }
+    res->ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    std::lock_guard<std::mutex> lock(mu_);
+    done_ = std::move(res);
+  }
+}
+
+void ViewportRenderer::render(const ViewportView& view, panels::ViewportUi& ui) {
+  // ---- collect the newest finished image ----
+  std::unique_ptr<Result> res;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (!status_.empty()) {
+      ui.render_status = status_;
+      return;
+    }
+    res = std::move(done_);
+  }
+  if (res) {
+    ui.render_ms = res->ms;
+    ui.render_status = res->error;
+    if (ui.distance <= 0) ui.distance = res->distance;
+    if (!ui.target_set)
+      for (int i = 0; i < 3; ++i) ui.target[i] = res->target[i];
+    if (res->error.empty() && res->image.width > 0) {
+      if (!tex_) gl_.GenTextures(1, &tex_);
+      gl_.BindTexture(GL_TEXTURE_2D, tex_);
+      gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+      gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, res->image.width, res->image.height, 0, GL_RGB,
+                     GL_UNSIGNED_BYTE, res->image.rgb.data());
+      gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+      gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+      ui.texture = tex_;
+      ui.tex_width = res->image.width;
+      ui.tex_height = res->image.height;
+      ui.flip_v = false;  // rows arrive top first
+    }
+  }
+  // ---- ask for a new one when something visible changed ----
+  if (!view.spec || view.body_states.empty() || ui.want_width < 16 || ui.want_height < 16) return;
+  char key[512];
+  std::snprintf(key, sizeof key, "%llu|%d|%d|%s|%d%d%d|%s|%.3f|%.3f|%.3f|%.3f|%.3f|%.3f|%d",
+                static_cast<unsigned long long>(view.version), ui.want_width, ui.want_height,
+                ui.style.c_str(), ui.skeleton, ui.contacts, ui.com, ui.camera.c_str(), ui.yaw_deg,
+                ui.pitch_deg, ui.distance, ui.target[0], ui.target[1], ui.target[2], ui.target_set);
+  if (key == last_key_) return;
+  last_key_ = key;
+  auto rq = std::make_unique<Request>();
+  rq->id = ++next_id_;
+  rq->spec = view.spec;
+  rq->states = view.body_states;
+  rq->contacts = view.contacts;
+  rq->ui = ui;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    pending_ = std::move(rq);  // an older, not yet started request is simply replaced
+  }
+  cv_.notify_one();
+}
+
+}  // namespace grove::studio

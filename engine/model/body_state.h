@@ -1,0 +1,56 @@
+// The body-state format: the one place that knows how a body's state is laid out in the
+// arrays every stage shares (World::body_states, StepBatch::body_states, trajectories, the
+// reward programs' state_embeds, states CSV files, render scenes).
+//
+//   body_states   (bodies x kBodyStateWidth)            one frame, ModelSpec body order
+//   batch         (n x bodies x kBodyStateWidth)        StepBatch rows
+//   trajectory    (frames x bodies x kBodyStateWidth)   RunResult, TrajectoryView
+//
+// Per body, world frame, SI units:
+//   [kPos,    kPos + 3)     position x y z (m)
+//   [kQuat,   kQuat + 4)    orientation quaternion x y z w (kQuatW is w)
+//   [kLinVel, kLinVel + 3)  linear velocity (m/s)
+//   [kAngVel, kAngVel + 3)  angular velocity (rad/s)
+// scripts/lint_body_state.sh (run by tests/engine/model/body_state_test.cpp) keeps the width
+// and the offsets from being spelled anywhere else in engine/, render/ and app/.
+#pragma once
+
+#include <cstddef>
+
+namespace grove::model {
+
+namespace body_state {
+inline constexpr int kPos = 0;
+inline constexpr int kQuat = 3;
+inline constexpr int kQuatW = kQuat + 3;
+inline constexpr int kLinVel = 7;
+inline constexpr int kAngVel = 10;
+inline constexpr int kWidth = 13;
+static_assert(kAngVel + 3 == kWidth, "the fields fill the width");
+}  // namespace body_state
+
+inline constexpr int kBodyStateWidth = body_state::kWidth;
+
+// Index of body b's field `field` in a frame; frame f of a trajectory starts at
+// frame_offset(f, bodies).
+constexpr size_t body_index(size_t b, int field = 0) { return b * body_state::kWidth + static_cast<size_t>(field); }
+constexpr size_t frame_offset(size_t f, size_t bodies) { return f * bodies * body_state::kWidth; }
+constexpr size_t state_floats(size_t bodies, size_t frames = 1) { return frames * bodies * body_state::kWidth; }
+
+// A read-only view over one frame (bodies x kBodyStateWidth floats).
+class BodyStateView {
+ public:
+  BodyStateView(const float* data, int bodies) : data_(data), bodies_(bodies) {}
+  int bodies() const { return bodies_; }
+  const float* body(int b) const { return data_ + body_index(static_cast<size_t>(b)); }
+  float pos(int b, int axis) const { return body(b)[body_state::kPos + axis]; }
+  float quat(int b, int k) const { return body(b)[body_state::kQuat + k]; }  // k: 0..3 = x y z w
+  float lin_vel(int b, int axis) const { return body(b)[body_state::kLinVel + axis]; }
+  float ang_vel(int b, int axis) const { return body(b)[body_state::kAngVel + axis]; }
+
+ private:
+  const float* data_;
+  int bodies_;
+};
+
+}  // namespace grove::model

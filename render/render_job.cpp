@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/model/body_state.h"
 #include "engine/model/input_file.h"
 #include "engine/model/kinematics.h"
 #include "engine/model/model_loader.h"
@@ -43,7 +44,7 @@ Trajectory read_states_csv(const std::string& path, const model::ModelSpec& spec
                                   spec.name + "' has '" + spec.bodies[b].name + "' there");
   if (st.frames() == 0) throw RenderInputError(path + ": no frames");
   Trajectory t;
-  const size_t stride = spec.bodies.size() * 13;
+  const size_t stride = spec.bodies.size() * model::kBodyStateWidth;
   for (int f = 0; f < st.frames(); ++f)
     t.frames.emplace_back(st.states.begin() + f * stride, st.states.begin() + (f + 1) * stride);
   t.times = st.times;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/model/body_state.h"
 #include "engine/model/model_spec.h"
 #include "render/gl_renderer.h"
 
@@ -20,7 +21,7 @@ struct RenderInputError : std::invalid_argument {
 };
 
 
-// Trajectory of body states, one [bodies x 13] row per frame.
+// Trajectory of body states, one [bodies x kBodyStateWidth] row per frame.
 struct Trajectory {
   std::vector<std::vector<float>> frames;
   std::vector<double> times;  // seconds, when the file has them

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <map>
 
+#include "engine/model/body_state.h"
 #include "render/gl_context.h"
 #include "render/image_io.h"
 #include "render/line_plot.h"
@@ -78,7 +79,7 @@ void write_run_media(const model::ModelSpec& spec, project::RunResult& r, const 
                      const std::function<void(const std::string&, int, int)>& progress) {
   write_run_plots(r);
   if (!o.video || r.frames == 0) return;
-  const size_t stride = spec.bodies.size() * 13;
+  const size_t stride = spec.bodies.size() * model::kBodyStateWidth;
   if (r.trajectory.size() < stride * static_cast<size_t>(r.frames)) {
     r.messages.push_back("videos skipped: the result trajectory does not match the model");
     return;

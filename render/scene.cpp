@@ -4,6 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "engine/model/body_state.h"
 #include "engine/sim/world.h"
 
 namespace grove::render {
@@ -29,9 +30,10 @@ std::vector<float> defined_pose_states(const model::ModelSpec& spec) {
                             Eigen::Quaterniond(b.quat[0], b.quat[1], b.quat[2], b.quat[3]).normalized();
     world[i] = b.parent >= 0 ? world[b.parent] * local : local;
     Eigen::Quaterniond q(world[i].rotation());
-    float* s = &out[size_t(i) * sim::kBodyStateWidth];
-    for (int k = 0; k < 3; ++k) s[k] = float(world[i].translation()[k]);
-    s[3] = float(q.x()), s[4] = float(q.y()), s[5] = float(q.z()), s[6] = float(q.w());
+    namespace bs = model::body_state;
+    float* s = &out[model::body_index(size_t(i))];
+    for (int k = 0; k < 3; ++k) s[bs::kPos + k] = float(world[i].translation()[k]);
+    s[bs::kQuat] = float(q.x()), s[bs::kQuat + 1] = float(q.y()), s[bs::kQuat + 2] = float(q.z()), s[bs::kQuatW] = float(q.w());
   }
   return out;
 }
@@ -75,7 +77,7 @@ Scene build_scene(const model::ModelSpec& spec, const std::vector<float>& states
   if (states.size() != size_t(n) * sim::kBodyStateWidth)
     throw std::invalid_argument("body states have " + std::to_string(states.size()) +
                                 " values; model '" + spec.name + "' needs " + std::to_string(n) +
-                                " bodies x 13 = " + std::to_string(n * sim::kBodyStateWidth));
+                                " bodies x " + std::to_string(sim::kBodyStateWidth) + " = " + std::to_string(n * sim::kBodyStateWidth));
   for (int i = 0; i < n; ++i)
     for (int k = 0; k < 7; ++k)
       if (!std::isfinite(states[size_t(i) * sim::kBodyStateWidth + k]))
@@ -89,10 +91,10 @@ Scene build_scene(const model::ModelSpec& spec, const std::vector<float>& states
   double mass = 0;
   Eigen::Vector3d com = Eigen::Vector3d::Zero();
   for (int i = 0; i < n; ++i) {
-    const float* s = &states[size_t(i) * sim::kBodyStateWidth];
-    Eigen::Quaternionf q(s[6], s[3], s[4], s[5]);
+    const model::BodyStateView v(states.data(), n);
+    Eigen::Quaternionf q(v.quat(i, 3), v.quat(i, 0), v.quat(i, 1), v.quat(i, 2));
     if (q.norm() < 1e-6f) q = Eigen::Quaternionf::Identity();
-    Mat4f body = pose_matrix(Vec3f(s[0], s[1], s[2]), q);
+    Mat4f body = pose_matrix(Vec3f(v.pos(i, 0), v.pos(i, 1), v.pos(i, 2)), q);
     const auto& b = spec.bodies[i];
     scene.bones[i] = {b.name, b.parent, body};
     grow(lo, hi, body.block<3, 1>(0, 3));

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/model/body_state.h"
 #include "engine/model/model_spec.h"
 
 namespace grove::render {
@@ -81,7 +82,7 @@ struct SceneOptions {
   std::vector<Label> labels;
 };
 
-// Throws std::invalid_argument when body_states is not [spec.bodies x 13] or not finite.
+// Throws std::invalid_argument when body_states is not [spec.bodies x kBodyStateWidth] or not finite.
 Scene build_scene(const model::ModelSpec& spec, const std::vector<float>& body_states,
                   const SceneOptions& options = {});
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/model/body_state.h"
 #include "engine/model/model_spec.h"
 #include "render/frame_source_gl.h"
 #include "render/scene.h"
@@ -35,7 +36,7 @@ struct TrajectoryVideoRequest {
   std::vector<double> times;     // per frame, for captions (optional)
 };
 
-// frames: one [bodies x 13] state vector each. Throws std::runtime_error when the
+// frames: one [bodies x kBodyStateWidth] state vector each. Throws std::runtime_error when the
 // video does not read back with the frame count and size written.
 TrajectoryVideo render_trajectory_video(GlFrameSource& gl, const model::ModelSpec& spec,
                                         const std::vector<std::vector<float>>& frames,

@@ -1,5 +1,6 @@
 #include "engine/env/character_env.h"
 
+#include "engine/model/body_state.h"
 #include "engine/sim/upright_assist.h"
 
 #include <algorithm>
@@ -177,13 +178,14 @@ std::vector<float> CharacterEnv::observe() const {
   world_->body_states(s.data());
   std::vector<float> o;
   o.reserve(obs_dim());
-  o.push_back(s[2]);
-  for (int k = 3; k < 13; ++k) o.push_back(s[k]);
+  // The root: its height, then orientation and velocities (every field after the position).
+  o.push_back(s[model::body_state::kPos + 2]);
+  for (int k = model::body_state::kQuat; k < model::kBodyStateWidth; ++k) o.push_back(s[k]);
   std::vector<double> q = world_->dof_positions(), qd = world_->dof_velocities();
   for (int d = 0; d < nd; ++d) o.push_back((float)q[d]);
   for (int d = 0; d < nd; ++d) o.push_back((float)(0.1 * qd[d]));
   for (int b = 1; b < nb; ++b)
-    for (int k = 0; k < 3; ++k) o.push_back(s[b * 13 + k] - s[k]);
+    for (int k = 0; k < 3; ++k) o.push_back(s[model::body_index(b, model::body_state::kPos + k)] - s[model::body_state::kPos + k]);
   o.push_back(progress());
   const size_t base = o.size();
   o.resize(base + task_obs_dim(), 0.0f);
@@ -197,7 +199,7 @@ void CharacterEnv::fill_batch_row(StepBatch& batch, int row) const {
   const int nb = world_->body_count(), nd = world_->dof_count();
   if (row < 0 || row >= batch.n || batch.bodies != nb || batch.dofs != nd)
     throw std::invalid_argument("fill_batch_row: batch shape does not match the env");
-  world_->body_states(batch.body_states.data() + (size_t)row * nb * 13);
+  world_->body_states(batch.body_states.data() + (size_t)row * nb * model::kBodyStateWidth);
   std::vector<double> q = world_->dof_positions(), qd = world_->dof_velocities();
   for (int d = 0; d < nd; ++d) {
     batch.dof_pos[(size_t)row * nd + d] = (float)q[d];

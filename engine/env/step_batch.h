@@ -5,6 +5,7 @@
 
 #include <string>
 #include <vector>
+#include "engine/model/body_state.h"
 
 namespace grove::env {
 
@@ -13,7 +14,7 @@ struct StepBatch {
   int n = 0;
   int bodies = 0;
   int dofs = 0;
-  std::vector<float> body_states;   // [n, bodies, 13]: pos xyz, quat xyzw, linvel, angvel
+  std::vector<float> body_states;   // [n, bodies, kBodyStateWidth]: pos xyz, quat xyzw, linvel, angvel
   std::vector<float> dof_pos;       // [n, dofs]
   std::vector<float> dof_vel;       // [n, dofs]
   std::vector<float> contacts;      // [n, bodies] 1 = in contact

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "engine/model/body_state.h"
 #include "engine/model/kinematics.h"
 #include "engine/model/spatial.h"
 #include "engine/reward/offline_vocabulary.h"
@@ -116,13 +117,13 @@ SkillCheckModel make_check_model(const model::ModelSpec& spec) {
 }
 
 V3 FrameReader::pos(int f, int b) const {
-  const float* s = t_.states + (static_cast<size_t>(f) * t_.bodies + b) * 13;
-  return {s[0], s[1], s[2] - m_.floor_z};
+  const model::BodyStateView v(t_.states + model::frame_offset(static_cast<size_t>(f), static_cast<size_t>(t_.bodies)), t_.bodies);
+  return {v.pos(b, 0), v.pos(b, 1), v.pos(b, 2) - m_.floor_z};
 }
 
 model::Quat FrameReader::quat(int f, int b) const {
-  const float* s = t_.states + (static_cast<size_t>(f) * t_.bodies + b) * 13;
-  return model::qnormalized({s[6], s[3], s[4], s[5]});
+  const model::BodyStateView v(t_.states + model::frame_offset(static_cast<size_t>(f), static_cast<size_t>(t_.bodies)), t_.bodies);
+  return model::qnormalized({v.quat(b, 3), v.quat(b, 0), v.quat(b, 1), v.quat(b, 2)});  // w x y z
 }
 
 V3 FrameReader::point(int f, int b, const V3& local) const {

@@ -1,5 +1,5 @@
 // What the skill checks and naturalness figures know of a model, and how they read a
-// result trajectory ([frames x bodies x 13] body states, sim/world.h layout).
+// result trajectory ([frames x bodies x kBodyStateWidth] body states, engine/model/body_state.h).
 //
 // Everything is built once from a ModelSpec (make_check_model): the canonical parts
 // (pelvis, head, hands, feet, ... resolved like the offline author's names), the defined
@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/model/body_state.h"
 #include "engine/model/model_spec.h"
 #include "engine/reward/reward_inputs.h"
 
@@ -68,7 +69,7 @@ SkillCheckModel make_check_model(const model::ModelSpec& spec);
 inline int side_index(const std::string& side) { return side == "left" ? 0 : 1; }
 
 struct TrajectoryView {
-  const float* states = nullptr;  // [frames, bodies, 13]
+  const float* states = nullptr;  // [frames, bodies, kBodyStateWidth]
   int frames = 0;
   int bodies = 0;
   double dt = 1.0 / 30.0;

@@ -1,5 +1,5 @@
 // Joint angles read back from body states: result trajectories store body poses
-// ([frames x bodies x 13]), not dof positions, so the naturalness figures recover the
+// ([frames x bodies x kBodyStateWidth]), not dof positions, so the naturalness figures recover the
 // hinge angles from the relative rotation of each body to its parent.
 //
 // For a body with hinges a_1..a_n (ball joints count as hinges about x, y, z, as in
@@ -12,6 +12,7 @@
 
 #include <vector>
 
+#include "engine/model/body_state.h"
 #include "engine/eval/check_model.h"
 
 namespace grove::eval {

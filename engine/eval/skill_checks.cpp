@@ -5,6 +5,7 @@
 #include <cstdarg>
 #include <cstdio>
 
+#include "engine/model/body_state.h"
 #include "engine/eval/check_util.h"
 #include "engine/eval/no_fall.h"
 
@@ -129,7 +130,7 @@ SkillCheck check_forward_speed(const TrajectoryView& t, double min_speed) {
     return c;
   }
   int a = t.frames / 2, b = t.frames - 1;
-  double dx = t.states[static_cast<size_t>(b) * t.bodies * 13] - t.states[static_cast<size_t>(a) * t.bodies * 13];
+  double dx = t.states[static_cast<size_t>(b) * t.bodies * model::kBodyStateWidth] - t.states[static_cast<size_t>(a) * t.bodies * model::kBodyStateWidth];
   double speed = dx / ((b - a) * t.dt);
   c.value = speed;
   c.passed = speed >= min_speed;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "engine/model/body_state.h"
 #include "engine/model/spatial.h"
 
 namespace grove::model {
@@ -99,16 +100,14 @@ std::vector<BodyPose> poses_impl(const ModelSpec& spec, const std::vector<double
 }
 
 std::vector<float> to_states(const std::vector<BodyPose>& poses) {
-  std::vector<float> s(poses.size() * 13, 0.0f);
+  std::vector<float> s(poses.size() * kBodyStateWidth, 0.0f);
   for (size_t b = 0; b < poses.size(); ++b) {
-    float* o = &s[b * 13];
-    o[0] = float(poses[b].pos[0]);
-    o[1] = float(poses[b].pos[1]);
-    o[2] = float(poses[b].pos[2]);
-    o[3] = float(poses[b].quat[1]);
-    o[4] = float(poses[b].quat[2]);
-    o[5] = float(poses[b].quat[3]);
-    o[6] = float(poses[b].quat[0]);
+    float* o = &s[body_index(b)];
+    namespace bs = body_state;
+    for (int k = 0; k < 3; ++k) o[bs::kPos + k] = float(poses[b].pos[k]);
+    // Quat is w x y z; the body state stores x y z w.
+    for (int k = 0; k < 3; ++k) o[bs::kQuat + k] = float(poses[b].quat[1 + k]);
+    o[bs::kQuatW] = float(poses[b].quat[0]);
   }
   return s;
 }

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/model/body_state.h"
 #include "engine/model/model_spec.h"
 
 namespace grove::model {
@@ -48,7 +49,7 @@ std::vector<BodyPose> body_poses(const ModelSpec& spec, const std::vector<double
                                  const Vec3& root_pos, const Quat& root_quat_wxyz);
 std::vector<BodyPose> body_poses(const ModelSpec& spec, const std::vector<double>& dof_positions);
 
-// GROVE body states [bodies x 13] (sim/world.h layout): pos xyz, quat xyzw, then zero
+// GROVE body states [bodies x kBodyStateWidth] (sim/world.h layout): pos xyz, quat xyzw, then zero
 // linear and angular velocities.
 std::vector<float> forward_kinematics(const ModelSpec& spec, const std::vector<double>& dof_positions,
                                       const Vec3& root_pos, const Quat& root_quat_wxyz);

@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/model/body_state.h"
 #include "engine/env/step_batch.h"
 #include "engine/plan/planner_config.h"
 #include "engine/plan/predictive_sampler.h"
@@ -69,7 +70,7 @@ struct PreviewFrame {
   double sim_time = 0.0;           // seconds since reset
   int64_t control_steps = 0;       // since reset
   int bodies = 0;
-  std::vector<float> body_states;  // [bodies x 13], World::body_states layout
+  std::vector<float> body_states;  // [bodies x kBodyStateWidth], World::body_states layout
   std::vector<double> controls;    // PD targets executed this step, per actuator
   float reward = 0.0f;             // weighted total of the executed state
   std::vector<std::string> component_names;

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "engine/model/body_state.h"
+
 namespace grove::reward {
 
 namespace {
@@ -12,7 +14,7 @@ class AntForward : public env::BatchReward {
   env::RewardTerms evaluate(const env::StepBatch& b) override {
     env::RewardTerms t;
     t.total.resize(b.n);
-    for (int i = 0; i < b.n; ++i) t.total[i] = b.body_states[static_cast<size_t>(i) * b.bodies * 13 + 7 + axis_];
+    for (int i = 0; i < b.n; ++i) t.total[i] = b.body_states[model::frame_offset(i, b.bodies) + model::body_state::kLinVel + axis_];
     t.names = {"forward_velocity"};
     t.values = {t.total};
     return t;
@@ -48,7 +50,7 @@ BowBodies bow_bodies(const RewardModelInfo& info) {
   return k;
 }
 double angle_deg(const env::StepBatch& b, int row, const BowBodies& k) {
-  auto p = [&](int body, int c) { return static_cast<double>(b.body_states[(static_cast<size_t>(row) * b.bodies + body) * 13 + c]); };
+  auto p = [&](int body, int c) { return static_cast<double>(b.body_states[(static_cast<size_t>(row) * b.bodies + body) * model::kBodyStateWidth + c]); };
   // The spine from the torso (chest) body when there is one, else from the pelvis.
   const int base = k.torso >= 0 && k.torso != k.head ? k.torso : k.pelvis;
   double sx = p(k.head, 0) - p(base, 0), sy = p(k.head, 1) - p(base, 1), sz = p(k.head, 2) - p(base, 2);

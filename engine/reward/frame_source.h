@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/model/body_state.h"
 #include "engine/model/model_spec.h"
 
 namespace grove::reward {
@@ -33,7 +34,7 @@ struct FrameJob {
 class FrameSource {
  public:
   virtual ~FrameSource() = default;
-  // body_states: [bodies x 13] in model order (sim/world.h layout).
+  // body_states: [bodies x kBodyStateWidth] in model order (engine/model/body_state.h).
   virtual Image render(const model::ModelSpec& spec, const std::vector<float>& body_states,
                        const FrameRequest& request) = 0;
   // Many frames at once, in order; scorers ask this way so a renderer can amortise its

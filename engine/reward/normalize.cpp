@@ -1,4 +1,6 @@
 #include "engine/reward/normalize.h"
+
+#include "engine/model/body_state.h"
 #include "engine/reward/python_text.h"
 #include "engine/reward/source_limits.h"
 
@@ -238,10 +240,11 @@ bool Normalizer::rewrite_line(Line& l, bool in_entry) {
         int a = m[2].str().empty() ? 0 : std::stoi(m[2]);
         int b = std::stoi(m[3]);
         std::string name;
-        if (a == 0 && b == 3) name = "body_pos";
-        else if (a == 3 && b == 7) name = "body_rot";
-        else if (a == 7 && b == 10) name = "body_vel";
-        else if (a == 10 && b == 13) name = "body_ang_vel";
+        namespace bs = model::body_state;
+        if (a == bs::kPos && b == bs::kQuat) name = "body_pos";
+        else if (a == bs::kQuat && b == bs::kLinVel) name = "body_rot";
+        else if (a == bs::kLinVel && b == bs::kAngVel) name = "body_vel";
+        else if (a == bs::kAngVel && b == bs::kWidth) name = "body_ang_vel";
         else {
           return std::string("torch.cat([body_pos, body_rot, body_vel, body_ang_vel], dim=2)[:, :, ") +
                  std::to_string(a) + ":" + std::to_string(b) + "]";

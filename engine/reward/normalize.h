@@ -13,7 +13,7 @@
 // | body-name-list    | a top-level `SMPL_BONE_ORDER_NAMES = [...]` list          | removed (indices come from the loaded model)      |
 // | entry             | several defs                                              | the entry is the last def whose name contains "reward", else the last def |
 // | signature         | `(self)`, a subset of the inputs, wrong/missing annotations, any return annotation | the canonical signature (all inputs, bound by name) |
-// | state-embeds      | `self.infos["state_embeds"][:, :15, :3]` (3:7, 7:10, 10:13) | body_pos / body_rot / body_vel / body_ang_vel    |
+// | state-embeds      | `self.infos["state_embeds"][:, :15, :3]` (3:7, 7:10, 10:13) | body_pos / body_rot / body_vel / body_ang_vel    |  // lint: not a body state
 // | state-embeds      | other uses of `infos["state_embeds"]`                     | `torch.cat([body_pos, body_rot, body_vel, body_ang_vel], dim=2)` |
 // | self-attr         | `self._rigid_body_pos`, `self.body_pos`, `self._dof_pos`, `self.progress_buf`, `self.device` ... | the input (or `body_pos.device`) |
 // | name-index        | `SMPL_BONE_ORDER_NAMES.index("left_hand")` (any *NAMES*/*BONE*/*BODY* list) | the literal index in the loaded model |

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/model/body_state.h"
 #include "engine/model/model_spec.h"
 #include "engine/model/spatial.h"
 #include "engine/reward/offline_vocabulary.h"
@@ -12,10 +13,10 @@ namespace grove::reward {
 
 namespace {
 
-constexpr int W = 13;            // body state width: pos 3, quat xyzw 4, linvel 3, angvel 3
+constexpr int W = model::kBodyStateWidth;            // body state width: pos 3, quat xyzw 4, linvel 3, angvel 3
 constexpr double kFallTime = 0.2;  // capture-point look-ahead (MJPC Humanoid Stand)
 // A capture point this far from the feet's centre is still over the feet (humanoid-sized
-// feet: ~12 cm from the centre to the toe, ~13 cm to the outer edge).
+// feet: ~12 cm from the centre to the toe, ~13 cm to the outer edge).  // lint: not a body state
 constexpr double kSupportRadius = 0.08;
 constexpr double kLeanAllowance = 0.26;  // rad
 constexpr double kStanceAllowance = 0.08;  // m of stance error (feet ~8 cm wider, narrower or staggered)

@@ -1,5 +1,6 @@
 #include "engine/reward/reward_inputs.h"
 
+#include "engine/model/body_state.h"
 #include "engine/model/kinematics.h"
 
 #include <cmath>
@@ -27,7 +28,10 @@ RewardModelInfo reward_model_info(const model::ModelSpec& spec) {
   for (size_t i = 0; i < spec.bodies.size(); ++i) {
     info.body_names.push_back(spec.bodies[i].name);
     info.body_parents.push_back(spec.bodies[i].parent);
-    info.rest_pos.push_back({rest[i * 13], rest[i * 13 + 1], rest[i * 13 + 2]});
+    {
+      const model::BodyStateView v(rest.data(), static_cast<int>(spec.bodies.size()));
+      info.rest_pos.push_back({v.pos(static_cast<int>(i), 0), v.pos(static_cast<int>(i), 1), v.pos(static_cast<int>(i), 2)});
+    }
   }
   // Dofs in sim/world.h order: hinge/slide 1, ball 3 (x/y/z), free and fixed none.
   for (const auto& j : spec.joints) {
@@ -59,7 +63,7 @@ RewardModelInfo humanoid15_info() {
       {"left_hand", 7, {0, 0.18, 0.87}},      {"right_thigh", 0, {0, -0.09, 0.90}},
       {"right_shin", 9, {0, -0.09, 0.50}},     {"right_foot", 10, {0, -0.09, 0.09}},
       {"left_thigh", 0, {0, 0.09, 0.90}},      {"left_shin", 12, {0, 0.09, 0.50}},
-      {"left_foot", 13, {0, 0.09, 0.09}}};
+      {"left_foot", 13, {0, 0.09, 0.09}}};  // lint: not a body state
   for (const auto& b : bodies) {
     info.body_names.push_back(b.name);
     info.body_parents.push_back(b.parent);

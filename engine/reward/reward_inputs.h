@@ -16,13 +16,14 @@
 // head, ...), D dofs follow sim/world.h (hinge/slide joints, ball joints as 3). The
 // program may declare any subset of these parameters, in any order; they are bound by
 // name. Everything is float32 on the CPU. The arrays come from env::StepBatch
-// (body_states [N, B, 13] split into pos/rot/vel/ang_vel). describe_inputs() renders
+// (body_states [N, B, kBodyStateWidth] split into pos/rot/vel/ang_vel). describe_inputs() renders
 // this same contract for the LLM prompt from a loaded model.
 #pragma once
 
 #include <array>
 #include <string>
 #include <vector>
+#include "engine/model/body_state.h"
 
 namespace grove::model { struct ModelSpec; }
 

@@ -6,6 +6,7 @@
 
 #include <sstream>
 
+#include "engine/model/body_state.h"
 #include "engine/reward/op_allowlist.h"
 
 namespace grove::reward {
@@ -119,9 +120,9 @@ env::RewardTerms RewardProgram::evaluate(const env::StepBatch& b) {
     return t;
   }
   const int64_t N = b.n, B = b.bodies;
-  if (static_cast<int64_t>(b.body_states.size()) != N * B * 13)
+  if (static_cast<int64_t>(b.body_states.size()) != N * B * model::kBodyStateWidth)
     throw ProgramError("check", "StepBatch body_states has " + std::to_string(b.body_states.size()) +
-                                    " floats, expected n*bodies*13 = " + std::to_string(N * B * 13));
+                                    " floats, expected n*bodies*" + std::to_string(model::kBodyStateWidth) + " = " + std::to_string(N * B * model::kBodyStateWidth));
   return evaluate(BatchView::of(b));
 }
 
@@ -135,7 +136,7 @@ env::RewardTerms RewardProgram::evaluate(const BatchView& b) {
   auto blob = [&](const float* p, at::IntArrayRef shape) {
     return p ? torch::from_blob(const_cast<float*>(p), shape, f32) : torch::zeros(shape, f32);
   };
-  auto bs = blob(b.body_states, {N, B, 13});
+  auto bs = blob(b.body_states, {N, B, model::kBodyStateWidth});
   auto dof_pos = blob(b.dof_pos, {N, D});
   auto dof_vel = blob(b.dof_vel, {N, D});
   auto contacts = blob(b.contacts, {N, B});

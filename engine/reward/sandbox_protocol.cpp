@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/model/body_state.h"
+
 namespace grove::reward {
 
 using nlohmann::json;
@@ -166,7 +168,7 @@ ShmLayout ShmLayout::of(int n, int bodies, int dofs) {
   const size_t N = static_cast<size_t>(n), B = static_cast<size_t>(bodies), D = static_cast<size_t>(dofs);
   size_t at = 0;
   l.body_states = at;
-  at += N * B * 13;
+  at += N * B * model::kBodyStateWidth;
   l.dof_pos = at;
   at += N * D;
   l.dof_vel = at;

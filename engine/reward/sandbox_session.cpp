@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/model/body_state.h"
 #include "engine/reward/sandbox_protocol.h"
 #include "engine/reward/source_limits.h"
 #include "engine/reward/subprocess.h"
@@ -149,9 +150,9 @@ env::RewardTerms SandboxSession::evaluate(const env::StepBatch& b) {
   if (!im.child.running()) throw ProgramError("sandbox", "the reward program was not loaded");
   const ShmLayout L = ShmLayout::of(b.n, b.bodies, b.dofs);
   const size_t N = static_cast<size_t>(std::max(0, b.n));
-  if (b.body_states.size() != N * b.bodies * 13)
+  if (b.body_states.size() != N * b.bodies * model::kBodyStateWidth)
     throw ProgramError("check", "StepBatch body_states has " + std::to_string(b.body_states.size()) +
-                                    " floats, expected n*bodies*13 = " + std::to_string(N * b.bodies * 13));
+                                    " floats, expected n*bodies*" + std::to_string(model::kBodyStateWidth) + " = " + std::to_string(N * b.bodies * model::kBodyStateWidth));
   // Grow the mapping when the batch needs more (it never shrinks: sealed).
   const size_t bytes = std::max<size_t>(L.floats * sizeof(float), 4096);
   if (bytes > im.mapped) {
@@ -168,7 +169,7 @@ env::RewardTerms SandboxSession::evaluate(const env::StepBatch& b) {
     if (v.size() == count) std::memcpy(im.map + at, v.data(), count * sizeof(float));
     else std::memset(im.map + at, 0, count * sizeof(float));
   };
-  put(L.body_states, b.body_states, N * b.bodies * 13);
+  put(L.body_states, b.body_states, N * b.bodies * model::kBodyStateWidth);
   put(L.dof_pos, b.dof_pos, N * b.dofs);
   put(L.dof_vel, b.dof_vel, N * b.dofs);
   put(L.contacts, b.contacts, N * b.bodies);

@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/model/body_state.h"
 #include "engine/env/step_batch.h"
 #include "engine/reward/normalize.h"
 #include "engine/reward/program_error.h"
@@ -43,7 +44,7 @@ struct SandboxLimits {
 // Borrowed row-major float32 arrays; null dof/contact/progress arrays read as zeros.
 struct BatchView {
   int n = 0, bodies = 0, dofs = 0;
-  const float* body_states = nullptr;  // [n, bodies, 13]
+  const float* body_states = nullptr;  // [n, bodies, kBodyStateWidth]
   const float* dof_pos = nullptr;      // [n, dofs]
   const float* dof_vel = nullptr;
   const float* contacts = nullptr;     // [n, bodies]

@@ -1,5 +1,6 @@
 #include "engine/reward/state_batches.h"
 
+#include "engine/model/body_state.h"
 #include "engine/model/spatial.h"
 
 #include <cmath>
@@ -58,18 +59,17 @@ std::vector<float> pose_states(const RewardModelInfo& info, const Pose& pose, co
   world_pose(info, pose, &p0, &r0);
   if (next) world_pose(info, *next, &p1, &r1);
   const size_t B = info.body_names.size();
-  std::vector<float> out(B * 13, 0.0f);
+  std::vector<float> out(B * model::kBodyStateWidth, 0.0f);
   for (size_t i = 0; i < B; ++i) {
-    float* o = &out[i * 13];
-    for (int k = 0; k < 3; ++k) o[k] = static_cast<float>(p0[i][k]);
-    o[3] = static_cast<float>(r0[i][1]);
-    o[4] = static_cast<float>(r0[i][2]);
-    o[5] = static_cast<float>(r0[i][3]);
-    o[6] = static_cast<float>(r0[i][0]);
+    namespace bs = model::body_state;
+    float* o = &out[model::body_index(i)];
+    for (int k = 0; k < 3; ++k) o[bs::kPos + k] = static_cast<float>(p0[i][k]);
+    for (int k = 0; k < 3; ++k) o[bs::kQuat + k] = static_cast<float>(r0[i][1 + k]);  // w x y z -> x y z w
+    o[bs::kQuatW] = static_cast<float>(r0[i][0]);
     if (next) {
-      for (int k = 0; k < 3; ++k) o[7 + k] = static_cast<float>((p1[i][k] - p0[i][k]) / dt);
+      for (int k = 0; k < 3; ++k) o[bs::kLinVel + k] = static_cast<float>((p1[i][k] - p0[i][k]) / dt);
       V3 w = ang_vel(r0[i], r1[i], dt);
-      for (int k = 0; k < 3; ++k) o[10 + k] = static_cast<float>(w[k]);
+      for (int k = 0; k < 3; ++k) o[bs::kAngVel + k] = static_cast<float>(w[k]);
     }
   }
   return out;
@@ -79,7 +79,7 @@ void size_batch(env::StepBatch& b, int n, int bodies, int dofs) {
   b.n = n;
   b.bodies = bodies;
   b.dofs = dofs;
-  b.body_states.assign(static_cast<size_t>(n) * bodies * 13, 0.0f);
+  b.body_states.assign(static_cast<size_t>(n) * bodies * model::kBodyStateWidth, 0.0f);
   b.dof_pos.assign(static_cast<size_t>(n) * dofs, 0.0f);
   b.dof_vel.assign(static_cast<size_t>(n) * dofs, 0.0f);
   b.contacts.assign(static_cast<size_t>(n) * bodies, 0.0f);
@@ -87,13 +87,13 @@ void size_batch(env::StepBatch& b, int n, int bodies, int dofs) {
 }
 
 void set_batch_row(env::StepBatch& b, int row, const std::vector<float>& states, float progress) {
-  const size_t w = static_cast<size_t>(b.bodies) * 13;
+  const size_t w = static_cast<size_t>(b.bodies) * model::kBodyStateWidth;
   std::copy(states.begin(), states.begin() + static_cast<long>(std::min(w, states.size())),
             b.body_states.begin() + static_cast<long>(row * w));
   b.progress[row] = progress;
   // Contacts: bodies within 5 cm of the ground.
   for (int i = 0; i < b.bodies; ++i)
-    b.contacts[static_cast<size_t>(row) * b.bodies + i] = states[i * 13 + 2] < 0.12f ? 1.0f : 0.0f;
+    b.contacts[static_cast<size_t>(row) * b.bodies + i] = states[model::body_index(i, model::body_state::kPos + 2)] < 0.12f ? 1.0f : 0.0f;
 }
 
 env::StepBatch dry_batch(const RewardModelInfo& info, int n, uint64_t seed) {

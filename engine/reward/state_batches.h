@@ -4,13 +4,14 @@
 // its rest offset from its parent, rotated by the parent's world rotation; each body
 // adds a local rotation (axis-angle, radians, in the parent's frame at rest). It only
 // needs the names and rest positions, so it works for any loaded model without the
-// simulator. Layout of the output: sim/world.h [bodies x 13] (pos, quat xyzw, linvel, angvel).
+// simulator. Layout of the output: engine/model/body_state.h [bodies x kBodyStateWidth] (pos, quat xyzw, linvel, angvel).
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <vector>
 
+#include "engine/model/body_state.h"
 #include "engine/env/step_batch.h"
 #include "engine/reward/reward_inputs.h"
 
@@ -22,11 +23,11 @@ struct Pose {
   std::vector<std::array<double, 3>> local;      // per body axis-angle, empty = rest
 };
 
-// [bodies x 13] body states of a pose; velocities from (next - pose) / dt when next is given.
+// [bodies x kBodyStateWidth] body states of a pose; velocities from (next - pose) / dt when next is given.
 std::vector<float> pose_states(const RewardModelInfo& info, const Pose& pose, const Pose* next = nullptr,
                                double dt = 1.0 / 30.0);
 
-// Puts `states` ([bodies x 13]) into row `row` of `batch` (which must be sized).
+// Puts `states` ([bodies x kBodyStateWidth]) into row `row` of `batch` (which must be sized).
 void set_batch_row(env::StepBatch& batch, int row, const std::vector<float>& states, float progress);
 // Sizes all arrays of a StepBatch (zero-filled).
 void size_batch(env::StepBatch& batch, int n, int bodies, int dofs);

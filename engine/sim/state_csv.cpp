@@ -6,13 +6,14 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "engine/model/body_state.h"
 #include "engine/model/input_file.h"
 
 namespace grove::sim {
 
 namespace {
 
-const char* kSuffix[13] = {"px", "py", "pz", "qx", "qy", "qz", "qw", "vx", "vy", "vz", "wx", "wy", "wz"};
+const char* kSuffix[model::kBodyStateWidth] = {"px", "py", "pz", "qx", "qy", "qz", "qw", "vx", "vy", "vz", "wx", "wy", "wz"};
 
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> out;
@@ -50,7 +51,7 @@ void StateCsvWriter::write(int64_t step, double time, const float* states) {
   char buf[48];
   std::snprintf(buf, sizeof buf, "%lld,%.9g", (long long)step, time);
   out_ << buf;
-  for (size_t k = 0; k < bodies_ * 13; ++k) {
+  for (size_t k = 0; k < bodies_ * model::kBodyStateWidth; ++k) {
     float v = std::isfinite(states[k]) ? states[k] : 0.0f;
     std::snprintf(buf, sizeof buf, ",%.9g", (double)v);
     out_ << buf;
@@ -79,20 +80,20 @@ StateTrajectory parse_state_csv(const std::string& text, const std::string& name
       header = f;
       if (f.size() < 2 || f[0] != "step" || f[1] != "time")
         fail(name, lineno, 1, "the header must start with 'step,time'");
-      if ((f.size() - 2) % 13 != 0)
+      if ((f.size() - 2) % model::kBodyStateWidth != 0)
         fail(name, lineno, 0, "the header has " + std::to_string(f.size() - 2) +
-                                  " state columns, not a multiple of 13");
-      for (size_t b = 0; b < (f.size() - 2) / 13; ++b) {
-        const std::string& first = f[2 + b * 13];
+                                  " state columns, not a multiple of " + std::to_string(model::kBodyStateWidth));
+      for (size_t b = 0; b < (f.size() - 2) / model::kBodyStateWidth; ++b) {
+        const std::string& first = f[2 + b * model::kBodyStateWidth];
         const std::string suffix = "_px";
         if (first.size() <= suffix.size() || first.compare(first.size() - 3, 3, suffix) != 0)
-          fail(name, lineno, (int)(3 + b * 13), "expected a '<body>_px' column, found '" + first + "'");
+          fail(name, lineno, (int)(3 + b * model::kBodyStateWidth), "expected a '<body>_px' column, found '" + first + "'");
         std::string body = first.substr(0, first.size() - 3);
-        for (int k = 0; k < 13; ++k) {
+        for (int k = 0; k < model::kBodyStateWidth; ++k) {
           const std::string want = body + "_" + kSuffix[k];
-          if (f[2 + b * 13 + k] != want)
-            fail(name, lineno, (int)(3 + b * 13 + k), "expected column '" + want + "', found '" +
-                                                          f[2 + b * 13 + k] + "'");
+          if (f[2 + b * model::kBodyStateWidth + k] != want)
+            fail(name, lineno, (int)(3 + b * model::kBodyStateWidth + k), "expected column '" + want + "', found '" +
+                                                          f[2 + b * model::kBodyStateWidth + k] + "'");
         }
         t.body_names.push_back(body);
       }

@@ -7,6 +7,7 @@
 // kp 300-600 with kd = kp / 10-20 is stable; kp 2000 / kd 100 diverges).
 #pragma once
 
+#include "engine/model/body_state.h"
 #include "engine/model/model_spec.h"
 
 namespace grove::sim {
@@ -19,7 +20,7 @@ struct UprightAssistGains {
   double max = 150.0; // N m, bound on |tau|
 };
 
-// The torque (world frame) for one body state [13] (pos, quat xyzw, linvel, angvel).
+// The torque (world frame) for one body state [kBodyStateWidth] (pos, quat xyzw, linvel, angvel).
 model::Vec3 upright_assist_torque(const float* body_state, const UprightAssistGains& gains);
 // Sets that torque on `body` of the world for the next step(s); returns its magnitude.
 double apply_upright_assist(World& world, int body, const UprightAssistGains& gains);

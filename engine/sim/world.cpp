@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/model/body_state.h"
 #include "engine/sim/ode_runtime.h"
 #include "engine/sim/world_impl.h"
 
@@ -142,8 +143,8 @@ void World::body_states(float* out) const {
     V3 p = V3(dBodyGetPosition(body)) - rc;
     V3 w(dBodyGetAngularVel(body));
     V3 v = V3(dBodyGetLinearVel(body)) - detail::cross(w, rc);  // velocity of the frame origin
-    const double vals[13] = {p.x, p.y, p.z, q.x, q.y, q.z, q.w, v.x, v.y, v.z, w.x, w.y, w.z};
-    for (int k = 0; k < 13; ++k) {
+    const double vals[model::kBodyStateWidth] = {p.x, p.y, p.z, q.x, q.y, q.z, q.w, v.x, v.y, v.z, w.x, w.y, w.z};
+    for (int k = 0; k < model::kBodyStateWidth; ++k) {
       double x = vals[k];
       *out++ = std::isfinite(x) ? (float)x : 0.0f;  // never leaks: the state is checked every step
     }

@@ -6,7 +6,7 @@
 //     the last good state and reports Status::Diverged until reset()/restore().
 //   - restore(snapshot()) followed by the same controls continues bit-identically
 //     (in deterministic mode; see sim/ode_runtime.h).
-//   - Body states are [bodies x 13] in ModelSpec body order:
+//   - Body states are [bodies x kBodyStateWidth] in ModelSpec body order:
 //     pos xyz, quat xyzw, linear velocity xyz, angular velocity xyz (world frame),
 //     the layout of GROVE's state_embeds.
 //   - An ODE internal check that fails during a step (a fault) never ends the process and
@@ -24,11 +24,12 @@
 #include <string>
 #include <vector>
 
+#include "engine/model/body_state.h"
 #include "engine/model/model_spec.h"
 
 namespace grove::sim {
 
-inline constexpr int kBodyStateWidth = 13;
+inline constexpr int kBodyStateWidth = model::kBodyStateWidth;
 inline constexpr int kMaxOdeFaults = 8;  // per World; then it refuses to step
 
 enum class Status { Ok, Diverged };
@@ -98,7 +99,7 @@ class World {
   // universal, ball): the constraint drift the solver left this step (0 in an exact solution).
   double joint_anchor_error() const;
 
-  std::vector<float> body_states() const;              // [bodies x 13]
+  std::vector<float> body_states() const;              // [bodies x kBodyStateWidth]
   void body_states(float* out) const;                   // same into a caller buffer
   std::vector<double> dof_positions() const;
   std::vector<double> dof_velocities() const;

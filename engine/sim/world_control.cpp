@@ -92,7 +92,7 @@ void decompose(const JointGroup& g, const Q& rel, double* t) {
       dt[2] = detail::dot(c0, detail::cross(c1, rb)) / det;
     }
     for (int k = 0; k < n; ++k) t[k] += dt[k];
-    if (std::fabs(dt[0]) + std::fabs(dt[1]) + std::fabs(dt[2]) < 1e-13) break;
+    if (std::fabs(dt[0]) + std::fabs(dt[1]) + std::fabs(dt[2]) < 1e-13) break;  // lint: not a body state
   }
 }
 

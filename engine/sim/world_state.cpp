@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "engine/model/body_state.h"
 #include "engine/sim/ode_quaternion.h"
 #include "engine/sim/ode_runtime.h"
 #include "engine/sim/world_impl.h"
@@ -13,7 +14,7 @@ using detail::V3;
 
 namespace {
 
-constexpr int kRawPerBody = 13;  // ODE state: com pos 3, quat wxyz 4, linvel 3, angvel 3
+constexpr int kRawPerBody = 3 + 4 + 3 + 3;  // ODE state: com pos 3, quat wxyz 4, linvel 3, angvel 3
 constexpr double kSnapshotMagic = 20261212.0;
 
 }  // namespace

@@ -15,7 +15,7 @@
 #include "engine/reward/score/clip_preprocess.h"
 #include "engine/reward/score/http_fetch.h"
 #include "engine/reward/score/model_store.h"
-#include "engine/sim/world.h"
+#include "engine/model/body_state.h"
 
 namespace fs = std::filesystem;
 
@@ -308,7 +308,7 @@ ChatRating ChatScorer::rate(const std::vector<Image>& frames, const std::string&
 std::vector<float> ChatScorer::score(const ScoreBatch& batch) {
   if (!frames_) throw std::runtime_error("the chat scorer needs a frame source (renderer) and none was given");
   if (!batch.spec) throw std::runtime_error("ScoreBatch without a model");
-  const size_t row = static_cast<size_t>(batch.bodies) * sim::kBodyStateWidth;
+  const size_t row = static_cast<size_t>(batch.bodies) * model::kBodyStateWidth;
   if (batch.body_states.size() != row * batch.n) throw std::runtime_error("ScoreBatch body_states size mismatch");
   std::vector<float> out(batch.n, 0.0f);
   for (int i = 0; i < batch.n; ++i) {

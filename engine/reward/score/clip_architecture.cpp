@@ -14,7 +14,7 @@
 namespace grove::reward::score {
 namespace {
 
-int64_t layer_params(int64_t w) { return 12 * w * w + 13 * w; }
+int64_t layer_params(int64_t w) { return 12 * w * w + 13 * w; }  // lint: not a body state
 
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("CLIP architecture: " + what);

@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "engine/reward/score/clip_preprocess.h"
-#include "engine/sim/world.h"
+#include "engine/model/body_state.h"
 
 namespace grove::reward::score {
 
@@ -85,7 +85,7 @@ std::vector<float> ClipScorer::image_features(const std::vector<Image>& images) 
 std::vector<float> ClipScorer::pose_features(const ScoreBatch& batch) {
   if (!frames_) throw std::runtime_error("the clip scorer needs a frame source (renderer) and none was given");
   if (!batch.spec) throw std::runtime_error("ScoreBatch without a model");
-  const size_t row = static_cast<size_t>(batch.bodies) * sim::kBodyStateWidth;
+  const size_t row = static_cast<size_t>(batch.bodies) * model::kBodyStateWidth;
   if (batch.body_states.size() != row * batch.n) throw std::runtime_error("ScoreBatch body_states size mismatch");
   // Render and encode in chunks of batch_size poses: the frame source draws each chunk's
   // views as one batch, and memory stays bounded for thousands of envs.

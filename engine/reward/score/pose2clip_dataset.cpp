@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <unordered_set>
 
+#include "engine/model/body_state.h"
 #include "engine/reward/score/clip_model.h"
 #include "engine/reward/score/clip_preprocess.h"
 #include "engine/reward/score/model_store.h"
@@ -39,7 +40,7 @@ void PoseLibrary::add_random(int count, uint64_t seed, const ForwardFn& forward)
 }
 
 void PoseLibrary::add_rollout(const std::vector<float>& states, int frames, int sample_rate, const std::string& name) {
-  const size_t row = spec_->bodies.size() * 13;
+  const size_t row = spec_->bodies.size() * model::kBodyStateWidth;
   if (states.size() != row * frames) throw std::invalid_argument("rollout '" + name + "': size mismatch");
   if (sample_rate < 1) sample_rate = 1;
   for (int f = 0; f < frames; f += sample_rate)
@@ -47,7 +48,7 @@ void PoseLibrary::add_rollout(const std::vector<float>& states, int frames, int 
 }
 
 void PoseLibrary::add_pose(const std::vector<float>& body_states, const std::string& name) {
-  if (body_states.size() != spec_->bodies.size() * 13) throw std::invalid_argument("pose '" + name + "': size mismatch");
+  if (body_states.size() != spec_->bodies.size() * model::kBodyStateWidth) throw std::invalid_argument("pose '" + name + "': size mismatch");
   poses_.push_back({body_states, "pose:" + name});
 }
 

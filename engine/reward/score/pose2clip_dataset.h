@@ -1,6 +1,6 @@
 // Pose2CLIP dataset: (pose input, CLIP image feature) pairs (seed 000 D.1, E.2).
 //
-// Pose library: poses as body states [bodies x 13] from
+// Pose library: poses as body states [bodies x kBodyStateWidth] from
 //   - random poses within the joint limits (uniform per dof, seeded),
 //   - rollouts (state trajectories, e.g. CSV files of trained runs), kept 1 in
 //     `sample_rate` frames (Table A1 uses 1/5),
@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/model/body_state.h"
 #include "engine/model/model_spec.h"
 #include "engine/reward/frame_source.h"
 
@@ -30,7 +31,7 @@ namespace grove::reward::score {
 class ClipModel;
 
 struct PoseSample {
-  std::vector<float> body_states;  // [bodies x 13]
+  std::vector<float> body_states;  // [bodies x kBodyStateWidth]
   std::string source;              // "random", "rollout:<name>", "pose:<name>"
 };
 
@@ -41,7 +42,7 @@ class PoseLibrary {
   // body states computed by the given forward function (e.g. sim::World).
   using ForwardFn = std::function<std::vector<float>(const std::vector<double>& dof_positions)>;
   void add_random(int count, uint64_t seed, const ForwardFn& forward);
-  // A rollout [frames x bodies x 13]; keeps frames 0, rate, 2 rate, ...
+  // A rollout [frames x bodies x kBodyStateWidth]; keeps frames 0, rate, 2 rate, ...
   void add_rollout(const std::vector<float>& states, int frames, int sample_rate, const std::string& name);
   void add_pose(const std::vector<float>& body_states, const std::string& name);
   // Removes near duplicates (see above); returns how many were dropped.

@@ -3,7 +3,7 @@
 #include <stdexcept>
 
 #include "engine/reward/score/pose_angles.h"
-#include "engine/sim/world.h"
+#include "engine/model/body_state.h"
 
 namespace grove::reward::score {
 
@@ -20,7 +20,7 @@ Pose2ClipScorer::Pose2ClipScorer(std::shared_ptr<const Pose2ClipModel> model, st
 
 std::vector<float> Pose2ClipScorer::pose_features(const ScoreBatch& batch) const {
   if (!batch.spec) throw std::runtime_error("ScoreBatch without a model");
-  const size_t row = static_cast<size_t>(batch.bodies) * sim::kBodyStateWidth;
+  const size_t row = static_cast<size_t>(batch.bodies) * model::kBodyStateWidth;
   if (batch.body_states.size() != row * batch.n) throw std::runtime_error("ScoreBatch body_states size mismatch");
   const int in_dim = pose2clip_input_dim(model_->variant(), *batch.spec);
   if (in_dim != model_->input_dim())

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "engine/model/body_state.h"
+
 namespace grove::reward::score {
 
 const char* const kSmplJointNames[kSmplJoints] = {
@@ -75,9 +77,9 @@ std::vector<float> body_euler_angles(const model::ModelSpec& spec, const float* 
   const int nb = static_cast<int>(spec.bodies.size());
   std::vector<float> out(static_cast<size_t>(nb) * 3);
   for (int b = 0; b < nb; ++b) {
-    Quat q = state_quat(s + b * 13);
+    Quat q = state_quat(s + b * model::kBodyStateWidth);
     int p = spec.bodies[b].parent;
-    if (p >= 0) q = qmul(qconj(state_quat(s + p * 13)), q);
+    if (p >= 0) q = qmul(qconj(state_quat(s + p * model::kBodyStateWidth)), q);
     auto e = quat_to_euler_xyz(q[0], q[1], q[2], q[3]);
     for (int k = 0; k < 3; ++k) out[b * 3 + k] = static_cast<float>(e[k]);
   }
@@ -103,7 +105,7 @@ int smpl_joint_for_body(const std::string& body_name) {
   if (has("shin") || has("knee") || has("lower_leg") || has("calf")) return 4 + l;
   if (has("foot") || has("ankle")) return 7 + l;
   if (has("toe")) return 10 + l;
-  if (has("clavicle") || has("collar")) return 13 + l;
+  if (has("clavicle") || has("collar")) return 13 + l;  // lint: not a body state
   if (has("upper_arm") || has("shoulder")) return 16 + l;
   if (has("lower_arm") || has("forearm") || has("elbow")) return 18 + l;
   if (has("hand") || has("wrist")) return 20 + l;

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/model/body_state.h"
 #include "engine/model/model_spec.h"
 
 namespace grove::reward::score {
@@ -29,7 +30,7 @@ std::array<double, 3> quat_to_euler_xyz(double x, double y, double z, double w);
 // XYZ Euler -> quaternion (x, y, z, w); inverse of quat_to_euler_xyz.
 std::array<double, 4> euler_xyz_to_quat(double ax, double ay, double az);
 
-// body_states: [bodies x 13]. Returns bodies * 3 floats.
+// body_states: [bodies x kBodyStateWidth]. Returns bodies * 3 floats.
 std::vector<float> body_euler_angles(const model::ModelSpec& spec, const float* body_states);
 // SMPL joint index (0..23) a body stands for, or -1 (name heuristics:
 // pelvis/root, torso/chest/spine, head, neck, {left,right}_{thigh,shin,foot,

@@ -12,20 +12,21 @@
 #include <string>
 #include <vector>
 
+#include "engine/model/body_state.h"
 #include "engine/reward/frame_source.h"
 
 namespace grove::model { struct ModelSpec; }
 
 namespace grove::reward::score {
 
-// The states to score, batched over n envs (layouts of sim/world.h).
+// The states to score, batched over n envs (layout: engine/model/body_state.h).
 struct ScoreBatch {
   const model::ModelSpec* spec = nullptr;  // the character; must outlive the call
   std::string instruction;                 // the task prompt, e.g. "a person raising both arms"
   int n = 0;
   int bodies = 0;
   int dofs = 0;
-  std::vector<float> body_states;  // [n, bodies, 13]: pos xyz, quat xyzw, linvel, angvel
+  std::vector<float> body_states;  // [n, bodies, kBodyStateWidth]: pos xyz, quat xyzw, linvel, angvel
   std::vector<float> dof_pos;      // [n, dofs] (optional: may be empty)
 };
 

@@ -7,7 +7,7 @@
 #include "app/cli/commands.h"
 #include "engine/model/model_loader.h"
 #include "engine/project/run_report.h"
-#include "render/run_media.h"
+#include "app/cli/run_media.h"
 
 namespace grove::cli {
 
@@ -26,11 +26,11 @@ project::Project load_project_or_fail(const std::string& path) {
 
 int finish_run(const project::Project& p, project::RunResult& r, CliRunObserver& obs, bool video) {
   model::ModelSpec spec = model::load_model(r.model_path);
-  render::RunMediaOptions mo;
+  RunMediaOptions mo;
   mo.styles = p.output.styles;
   mo.video = video && p.output.video;
   mo.height = p.output.video_size;
-  render::write_run_media(spec, r, mo, [&](const std::string& stage, int i, int n) {
+  write_run_media(spec, r, mo, [&](const std::string& stage, int i, int n) {
     obs.progress(stage, double(i) / std::max(1, n), std::to_string(i) + "/" + std::to_string(n) + " frames");
   });
   project::write_report(p, r);

@@ -5,6 +5,19 @@
 
 namespace grove::project {
 
+sim::WorldOptions world_options(const Project& p) {
+  sim::WorldOptions w;
+  w.solver_iterations = p.sim.solver_iterations;  // check_project: in [1, 1000]
+  return w;
+}
+
+sim::UprightAssistGains assist_gains(const Project& p) {
+  sim::UprightAssistGains g;
+  if (p.assist.kp > 0) g.kp = p.assist.kp;
+  if (p.assist.kd > 0) g.kd = p.assist.kd;
+  return g;
+}
+
 env::TaskConfig task_config(const Project& p, std::shared_ptr<const model::ModelSpec> spec,
                             std::shared_ptr<env::BatchReward> reward) {
   env::TaskConfig tc;
@@ -13,10 +26,13 @@ env::TaskConfig task_config(const Project& p, std::shared_ptr<const model::Model
   tc.control_hz = p.sim.control_hz;
   tc.physics_hz = p.sim.physics_hz;
   tc.max_steps = std::max(1, static_cast<int>(std::lround(p.task.episode_seconds * p.sim.control_hz)));
-  tc.solver_iterations = p.sim.solver_iterations;
+  const sim::WorldOptions world = world_options(p);
+  const sim::UprightAssistGains gains = assist_gains(p);
+  tc.solver_iterations = world.solver_iterations;
   tc.upright_assist = p.assist.upright;
-  tc.assist_kp = p.assist.kp;
-  tc.assist_kd = p.assist.kd;
+  tc.assist_kp = gains.kp;
+  tc.assist_kd = gains.kd;
+  tc.assist_max = gains.max;
   if (p.task.name == "skill") {
     if (!reward) throw ProjectError(p.file + ": task 'skill' needs a reward program");
     tc.reward = std::move(reward);
@@ -28,14 +44,16 @@ plan::PreviewConfig preview_config(const Project& p) {
   plan::PreviewConfig cfg;
   cfg.control_hz = p.sim.control_hz;
   cfg.physics_hz = p.sim.physics_hz;
-  cfg.solver_iterations = p.sim.solver_iterations;
+  cfg.solver_iterations = world_options(p).solver_iterations;
   cfg.episode_seconds = p.task.episode_seconds;
   cfg.planner = p.solver.mpc;
   if (p.sim.deterministic) cfg.planner.deterministic = true;
   cfg.planner.seed = p.sim.seed;
   cfg.assist.enabled = p.assist.upright;
-  if (p.assist.kp > 0) cfg.assist.kp = p.assist.kp;
-  if (p.assist.kd > 0) cfg.assist.kd = p.assist.kd;
+  const sim::UprightAssistGains gains = assist_gains(p);
+  cfg.assist.kp = gains.kp;
+  cfg.assist.kd = gains.kd;
+  cfg.assist.max = gains.max;
   return cfg;
 }
 

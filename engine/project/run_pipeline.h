@@ -8,7 +8,7 @@
 //   4. evaluate: skill checks on the result trajectory, expert reward distance
 //   5. write result/states.csv (the result trajectory) and metrics for mpc runs
 // Media (videos in both styles, plots) and report.md/json are written after it by
-// render/run_media.h and run_report.h, because engine/ never draws.
+// app/cli/run_media.h and run_report.h, because engine/ never draws.
 #pragma once
 
 #include <string>

@@ -64,3 +64,28 @@ TEST(RunConfigs, SolverIterationsOutOfRangeAreNamed) {
   for (const auto& s : project::check_project(p)) named = named || s.find("sim.solver_iterations") != std::string::npos;
   EXPECT_TRUE(named);
 }
+
+// The assist gains are resolved once (0 in the file = sim/upright_assist.h's default) and the
+// task and the planner get the same numbers.
+TEST(RunConfigs, AssistGainsResolvedOnceForTaskAndPlanner) {
+  project::Project p = quickstart();
+  p.assist.upright = true;
+  const sim::UprightAssistGains def;
+  sim::UprightAssistGains g = project::assist_gains(p);
+  EXPECT_EQ(g.kp, def.kp);
+  EXPECT_EQ(g.kd, def.kd);
+  p.assist.kp = 123.0;
+  p.assist.kd = 4.5;
+  g = project::assist_gains(p);
+  EXPECT_EQ(g.kp, 123.0);
+  EXPECT_EQ(g.kd, 4.5);
+  EXPECT_EQ(g.max, def.max);
+  auto reward = std::make_shared<reward::CombinedReward>(nullptr, project::reward_weights(p));
+  const env::TaskConfig tc = project::task_config(p, humanoid(), reward);
+  const plan::PreviewConfig pc = project::preview_config(p);
+  EXPECT_EQ(tc.assist_kp, pc.assist.kp);
+  EXPECT_EQ(tc.assist_kd, pc.assist.kd);
+  EXPECT_EQ(tc.assist_max, pc.assist.max);
+  EXPECT_EQ(tc.solver_iterations, project::world_options(p).solver_iterations);
+  EXPECT_EQ(pc.solver_iterations, project::world_options(p).solver_iterations);
+}

@@ -1,4 +1,4 @@
-#include "render/run_media.h"
+#include "app/cli/run_media.h"
 
 #include <cmath>
 #include <filesystem>
@@ -10,9 +10,10 @@
 #include "render/line_plot.h"
 #include "render/trajectory_video.h"
 
-namespace grove::render {
+namespace grove::cli {
 
 namespace fs = std::filesystem;
+using namespace grove::render;  // plots, PNG, GL frames and trajectory videos
 
 void write_run_plots(project::RunResult& r) {
   if (r.curve.empty()) return;
@@ -120,4 +121,4 @@ void write_run_media(const model::ModelSpec& spec, project::RunResult& r, const 
   }
 }
 
-}  // namespace grove::render
+}  // namespace grove::cli

@@ -1,6 +1,7 @@
 // Media of a finished run: result videos in each requested style (MP4 read back,
 // plus a contact sheet) and plots (return / reward over training or time, and each
-// component). Paths are added to RunResult::media relative to the run folder.
+// component). Paths are added to RunResult::media relative to the run folder. Here, not in
+// render/, because it reads the engine's RunResult: the renderer stays below engine/project.
 #pragma once
 
 #include <functional>
@@ -10,7 +11,7 @@
 #include "engine/model/model_spec.h"
 #include "engine/project/run_result.h"
 
-namespace grove::render {
+namespace grove::cli {
 
 struct RunMediaOptions {
   std::vector<std::string> styles{"sim", "studio"};
@@ -29,4 +30,4 @@ void write_run_media(const model::ModelSpec& spec, project::RunResult& result, c
 // Plots only (used by write_run_media; public for tests and `grove play`).
 void write_run_plots(project::RunResult& result);
 
-}  // namespace grove::render
+}  // namespace grove::cli

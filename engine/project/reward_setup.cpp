@@ -205,8 +205,14 @@ RunReward regenerate_reward(const Project& project, const model::ModelSpec& spec
 
 void install_language_program(RunReward& reward) {
   std::shared_ptr<env::BatchReward> program(reward.program);
-  if (reward.weighted) reward.weighted->swap_program(program);
-  else reward.combined->swap_language(program);
+  // Through the weights (always there since build_reward); re-installing the weighted term
+  // counts the swap in the combined reward's language_version.
+  if (reward.weighted) {
+    reward.weighted->swap_program(program);
+    reward.combined->swap_language(reward.weighted);
+  } else {
+    reward.combined->swap_language(program);
+  }
 }
 
 void save_reward_version(const RunReward& reward, const std::string& run_dir) {

@@ -74,7 +74,7 @@ PostureModelResult posture_model(const model::ModelSpec& spec) {
   return r;
 }
 
-PostureFigures posture_figures(const PostureModel& m, const env::StepBatch& b, int env) {
+PostureFigures posture_figures(const PostureModel& m, const env::StepBatch& b, int env, int support_foot) {
   PostureFigures f;
   const float* s = b.body_states.data() + static_cast<size_t>(env) * b.bodies * W;
   const float* lf = s + m.left_foot * W;
@@ -102,8 +102,11 @@ PostureFigures posture_figures(const PostureModel& m, const env::StepBatch& b, i
     if (!l_down && !r_down) l_down = r_down = true;
   }
   const double wl = l_down ? 1.0 : 0.0, wr = r_down ? 1.0 : 0.0;
-  const double fx = (wl * (lf[0] + ls[0]) + wr * (rf[0] + rs[0])) / (wl + wr);
-  const double fy = (wl * (lf[1] + ls[1]) + wr * (rf[1] + rs[1])) / (wl + wr);
+  // Balance target: the stance foot alone for single support, else the feet that are down.
+  const double tl = support_foot < 0 ? wl : support_foot == m.left_foot ? 1.0 : 0.0;
+  const double tr = support_foot < 0 ? wr : 1.0 - tl;
+  const double fx = (tl * (lf[0] + ls[0]) + tr * (rf[0] + rs[0])) / (tl + tr);
+  const double fy = (tl * (lf[1] + ls[1]) + tr * (rf[1] + rs[1])) / (tl + tr);
   f.capture_distance = std::hypot(cx + kFallTime * vx - fx, cy + kFallTime * vy - fy);
   f.stance_width = std::hypot(lf[0] + ls[0] - rf[0] - rs[0], lf[1] + ls[1] - rf[1] - rs[1]);
   // z of a body's local z axis in the world, from its xyzw quaternion.
@@ -114,6 +117,10 @@ PostureFigures posture_figures(const PostureModel& m, const env::StepBatch& b, i
   // Width counts while both feet are down; flatness for each foot that is down.
   f.stance_error = (l_down && r_down ? std::abs(f.stance_width - m.rest_stance_width) : 0.0) +
                    0.2 * (wl * (1.0 - up_z(lf)) + wr * (1.0 - up_z(rf)));
+  // Skills on both feet keep both down: a foot raised above the other (a leg swung back to
+  // counter a bow, a step out) counts twice its height, so lifting a foot cannot dodge the
+  // width term. Single-support skills lift one on purpose.
+  if (support_foot < 0) f.stance_error += 2.0 * std::max(0.0, std::abs(double(lf[2]) - double(rf[2])) - 0.02);
   f.com_speed = std::hypot(vx, vy);
   double q2 = 0.0;
   for (int d = 0; d < b.dofs; ++d) {
@@ -127,7 +134,10 @@ PostureFigures posture_figures(const PostureModel& m, const env::StepBatch& b, i
   return f;
 }
 
-PostureReward::PostureReward(PostureModel model, PostureMode mode) : model_(std::move(model)), mode_(mode) {
+PostureReward::PostureReward(PostureModel model, PostureMode mode, const std::string& support_side)
+    : model_(std::move(model)), mode_(mode) {
+  if (support_side == "left") support_foot_ = model_.left_foot;
+  if (support_side == "right") support_foot_ = model_.right_foot;
   auto add = [&](const char* name, double w) {
     names_.push_back(name);
     weights_.push_back(w);
@@ -163,7 +173,7 @@ env::RewardTerms PostureReward::evaluate(const env::StepBatch& b) {
   double wsum = 0.0;
   for (double w : weights_) wsum += w;
   for (size_t e = 0; e < n; ++e) {
-    const PostureFigures f = posture_figures(model_, b, static_cast<int>(e));
+    const PostureFigures f = posture_figures(model_, b, static_cast<int>(e), support_foot_);
     const double head = f.head_fraction >= 0.95 ? 1.0 : cauchy((0.95 - f.head_fraction) / 0.05);
     double total = 0.0;
     for (size_t t = 0; t + 1 < names_.size(); ++t) {
@@ -208,7 +218,7 @@ std::shared_ptr<PostureReward> make_posture_reward(const model::ModelSpec& spec,
     if (why) *why = pm.why + ": no posture terms";
     return nullptr;
   }
-  return std::make_shared<PostureReward>(std::move(pm.model), mode);
+  return std::make_shared<PostureReward>(std::move(pm.model), mode, support_side_for_instruction(instruction));
 }
 
 }  // namespace grove::reward

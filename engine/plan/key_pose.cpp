@@ -6,13 +6,14 @@
 #include <random>
 #include <stdexcept>
 
+#include "engine/model/body_state.h"
 #include "engine/model/kinematics.h"
 #include "engine/model/spatial.h"
 
 namespace grove::plan {
 
 namespace {
-constexpr int W = 13;
+constexpr int W = model::kBodyStateWidth;
 constexpr double kFloorGap = 0.002;      // the lowest point rests this far above z = 0
 constexpr double kContactBand = 0.01;    // a body this close to the floor touches it
 }  // namespace
@@ -45,7 +46,7 @@ void pose_batch(const model::ModelSpec& spec, const std::vector<int>& actuator_d
       // GROVE body states hold quaternions as x y z w.
       r[3] = static_cast<float>(p.quat[1]), r[4] = static_cast<float>(p.quat[2]);
       r[5] = static_cast<float>(p.quat[3]), r[6] = static_cast<float>(p.quat[0]);
-      for (int i = 7; i < W; ++i) r[i] = 0.0f;
+      for (int i = model::body_state::kLinVel; i < W; ++i) r[i] = 0.0f;
       const bool touch = b < static_cast<int>(ext.size()) && !ext[static_cast<size_t>(b)].empty &&
                          ext[static_cast<size_t>(b)].lo < kFloorGap + kContactBand;
       out->contacts[static_cast<size_t>(k) * bodies + b] = touch ? 1.0f : 0.0f;
@@ -97,7 +98,7 @@ KeyPose search_key_pose(const model::ModelSpec& spec, env::BatchReward& reward, 
     pose_batch(spec, actuator_dofs, {defined}, {{0.0, 0.0}}, progress, &batch);
     for (int b = 0; b < batch.bodies; ++b)
       if (batch.contacts[static_cast<size_t>(b)] > 0.5f) {
-        const float* r = batch.body_states.data() + static_cast<size_t>(b) * 13;
+        const float* r = batch.body_states.data() + model::body_index(static_cast<size_t>(b));
         soles.push_back(b);
         sole_rest.push_back({r[6], r[3], r[4], r[5]});
       }
@@ -107,7 +108,7 @@ KeyPose search_key_pose(const model::ModelSpec& spec, env::BatchReward& reward, 
     for (size_t i = 0; i < soles.size(); ++i) {
       const int b = soles[i];
       if (batch.contacts[static_cast<size_t>(k) * batch.bodies + b] < 0.5f) continue;
-      const float* r = batch.body_states.data() + (static_cast<size_t>(k) * batch.bodies + b) * 13;
+      const float* r = batch.body_states.data() + model::frame_offset(static_cast<size_t>(k), static_cast<size_t>(batch.bodies)) + model::body_index(static_cast<size_t>(b));
       // Tilt of the body's rest-frame z axis from vertical.
       const model::Quat rel = model::qmul({r[6], r[3], r[4], r[5]}, model::qconj(sole_rest[i]));
       const model::Vec3 z = model::qrotate(rel, {0, 0, 1});

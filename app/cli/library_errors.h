@@ -1,5 +1,5 @@
 // Runs a subcommand body and maps library exceptions to the CLI's exit codes (commands.h):
-// missing GL, assets or model weights -> kUnavailable; bad model, project, states or other input
+// missing GL, assets or model weights, or a scorer endpoint that does not answer -> kUnavailable; bad model, project, states or other input
 // files -> kBadInput;
 // invalid arguments -> kUsage. One mapping for every subcommand that renders or scores.
 #pragma once
@@ -12,6 +12,7 @@
 #include "engine/project/project_error.h"
 #include "engine/sim/state_csv.h"
 #include "engine/reward/score/model_store.h"
+#include "engine/reward/score/scorer.h"
 #include "render/gl_context.h"
 #include "render/mannequin.h"
 #include "render/render_job.h"
@@ -25,6 +26,8 @@ void guarded(F&& fn) {
   } catch (const CliError&) {
     throw;
   } catch (const reward::score::ModelUnavailable& e) {
+    throw CliError(kUnavailable, e.what());
+  } catch (const reward::score::ScorerUnavailable& e) {
     throw CliError(kUnavailable, e.what());
   } catch (const render::GlUnavailable& e) {
     throw CliError(kUnavailable, e.what());

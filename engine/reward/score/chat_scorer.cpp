@@ -27,8 +27,10 @@ std::string lower(std::string s) {
   return s;
 }
 
-// A number from a JSON value: 7, 7.5, "7", "7/10", "7 out of 10".
-bool to_number(const nlohmann::json& v, double* out) {
+// A number from a JSON value: 7, 7.5, "7", "7/10", "7 out of 10", {"score": 7}. The nesting
+// of {"score": ...} is followed 4 deep at most: a reply nesting it 100,000 deep must not
+// recurse that far.
+bool to_number(const nlohmann::json& v, double* out, int depth = 0) {
   if (v.is_number()) {
     *out = v.get<double>();
     return true;
@@ -43,14 +45,18 @@ bool to_number(const nlohmann::json& v, double* out) {
     *out = d;
     return true;
   }
-  if (v.is_object() && v.contains("score")) return to_number(v["score"], out);
+  if (v.is_object() && v.contains("score") && depth < 4) return to_number(v["score"], out, depth + 1);
   return false;
 }
 
-// The first balanced {...} in text that parses as a JSON object.
+// The first balanced {...} in text that parses as a JSON object, trying at most 32 opening
+// braces: each try scans to the end in the worst case, so without the cap a reply of 20,000
+// '{' took minutes (quadratic); answers put their object among the first few braces.
 bool find_json_object(const std::string& text, nlohmann::json* out) {
-  for (size_t start = text.find('{'); start != std::string::npos; start = text.find('{', start + 1)) {
-    int depth = 0;
+  int tries = 0;
+  for (size_t start = text.find('{'); start != std::string::npos && tries < 32;
+       start = text.find('{', start + 1), ++tries) {
+    int depth = 0, nest = 0;
     bool in_str = false, esc = false;
     for (size_t i = start; i < text.size(); ++i) {
       char c = text[i];
@@ -59,6 +65,12 @@ bool find_json_object(const std::string& text, nlohmann::json* out) {
         else if (c == '\\') esc = true;
         else if (c == '"') in_str = false;
         continue;
+      }
+      // Nesting ({ and [) past 64 is no rating: nlohmann's copies of such a value recurse.
+      if (c == '{' || c == '[') {
+        if (++nest > 64) break;
+      } else if (c == '}' || c == ']') {
+        --nest;
       }
       if (c == '"') in_str = true;
       else if (c == '{') ++depth;
@@ -291,6 +303,7 @@ ChatRating ChatScorer::rate(const std::vector<Image>& frames, const std::string&
       break;
     }
     r = ChatRating{};
+    r.unavailable = true;
     if (resp.status == 0) r.error = "no answer from " + url + " (" + resp.error + ")";
     else r.error = "HTTP " + std::to_string(resp.status) + " from " + url;
     const bool retry = resp.status == 0 || resp.status == 429 || resp.status >= 500;
@@ -323,8 +336,16 @@ std::vector<float> ChatScorer::score(const ScoreBatch& batch) {
       frames.push_back(frames_->render(*batch.spec, states, req));
     }
     ChatRating r = rate(frames, batch.instruction);
-    double c = r.criterion(options_.criterion);
-    out[i] = std::isfinite(c) ? static_cast<float>(c / 10.0) : 0.0f;
+    const double c = r.criterion(options_.criterion);
+    // Fail loudly: a missing rating is not a rating of 0 (issue #21).
+    const std::string where = "chat scorer (" + options_.model + " at " + options_.endpoint + "), pose " +
+                              std::to_string(i + 1) + " of " + std::to_string(batch.n) + ": ";
+    if (r.unavailable) throw ScorerUnavailable(where + r.error);
+    if (!r.valid) throw std::runtime_error(where + r.error);
+    if (!std::isfinite(c))
+      throw std::runtime_error(where + "the answer has no '" + options_.criterion + "' rating (" +
+                               (r.reason.empty() ? "no reason given" : "reason: " + r.reason.substr(0, 200)) + ")");
+    out[i] = static_cast<float>(c / 10.0);
   }
   return out;
 }

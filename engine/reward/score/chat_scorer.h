@@ -28,6 +28,7 @@ struct ChatRating {
   double physics = NAN;      // physics 0-10
   bool valid = false;        // at least one criterion parsed
   bool refused = false;      // the model declined
+  bool unavailable = false;  // no answer at all: transport error, timeout or HTTP error status
   bool clamped = false;      // a value was out of [0, 10]
   bool cached = false;
   std::string reason;        // the model's explanation, when given
@@ -61,6 +62,8 @@ class ChatScorer : public Scorer {
  public:
   ChatScorer(FrameSource* frames, ChatScorerOptions options);
   std::string name() const override { return "chat"; }
+  // Throws ScorerUnavailable when the endpoint gives no answer (unreachable, timeout, HTTP
+  // error) and std::runtime_error when an answer holds no rating for the criterion: never a 0.
   std::vector<float> score(const ScoreBatch& batch) override;
   // One rating for a set of frames (e.g. a clip's key frames).
   ChatRating rate(const std::vector<Image>& frames, const std::string& instruction);

@@ -101,19 +101,38 @@ HttpResponse http_get_stream(const std::string& url, const std::function<bool(co
 }
 
 HttpResponse http_post(const std::string& url, const std::string& body, const std::string& content_type,
-                       const Headers& headers, double timeout_s) {
+                       const Headers& headers, double timeout_s, size_t max_reply_bytes) {
   ParsedUrl p = parse_url(url);
   httplib::Client cli(p.scheme_host_port);
   set_timeouts(cli, timeout_s);
   cli.set_follow_location(true);
-  httplib::Headers h;
-  for (const auto& kv : headers) h.emplace(kv.first, kv.second);
+  httplib::Request req;
+  req.method = "POST";
+  req.path = p.path;
+  for (const auto& kv : headers) req.headers.emplace(kv.first, kv.second);
+  req.headers.emplace("Content-Type", content_type);
+  req.body = body;
+  // The reply is collected here, bounded, instead of in httplib's unbounded Response::body.
+  std::string reply;
+  bool too_large = false;
+  req.content_receiver = [&](const char* data, size_t n, uint64_t, uint64_t) {
+    if (reply.size() + n > max_reply_bytes) {
+      too_large = true;
+      return false;
+    }
+    reply.append(data, n);
+    return true;
+  };
   RequestDeadline deadline(timeout_s > 0 ? timeout_s : 60.0, [&cli] { cli.stop(); });
-  auto res = cli.Post(p.path, h, body, content_type);
+  auto res = cli.send(req);
   deadline.done();
   HttpResponse out;
   if (deadline.expired()) {
     out.error = "request cut at its total deadline of " + std::to_string(timeout_s) + " s";
+    return out;
+  }
+  if (too_large) {
+    out.error = "the reply is larger than " + std::to_string(max_reply_bytes) + " bytes: cut";
     return out;
   }
   if (!res) {
@@ -121,7 +140,7 @@ HttpResponse http_post(const std::string& url, const std::string& body, const st
     return out;
   }
   out.status = res->status;
-  out.body = res->body;
+  out.body = std::move(reply);
   return out;
 }
 

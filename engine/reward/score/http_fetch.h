@@ -34,8 +34,11 @@ using Headers = std::vector<std::pair<std::string, std::string>>;
 HttpResponse http_get_stream(const std::string& url, const std::function<bool(const char*, size_t)>& sink,
                              const std::function<bool(int64_t, int64_t)>& progress, double timeout_s,
                              double deadline_s = 0, double min_bytes_per_s = 1024);
-// The whole request (connect, send, reply) ends at timeout_s, not only each read.
+// The whole request (connect, send, reply) ends at timeout_s, not only each read. A reply body
+// above max_reply_bytes is cut while it arrives (status 0, error says so): a hostile endpoint
+// cannot make the caller hold more than that.
+inline constexpr size_t kMaxPostReplyBytes = 4u << 20;
 HttpResponse http_post(const std::string& url, const std::string& body, const std::string& content_type,
-                       const Headers& headers, double timeout_s);
+                       const Headers& headers, double timeout_s, size_t max_reply_bytes = kMaxPostReplyBytes);
 
 }  // namespace grove::reward::score

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -29,11 +30,19 @@ struct ScoreBatch {
   std::vector<float> dof_pos;      // [n, dofs] (optional: may be empty)
 };
 
+// A scorer's external resource (the chat endpoint) gave no usable answer: no connection, a
+// timeout or an HTTP error. The CLI exits 4 (resource unavailable). A scorer never turns such a
+// failure into a score of 0; an answer that is there but holds no rating is a std::runtime_error.
+struct ScorerUnavailable : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 class Scorer {
  public:
   virtual ~Scorer() = default;
   virtual std::string name() const = 0;
-  // One score per env (size batch.n). Throws std::runtime_error on unusable input.
+  // One score per env (size batch.n). Throws std::runtime_error on unusable input or an answer
+  // without a score, ScorerUnavailable when a remote scorer cannot be reached.
   virtual std::vector<float> score(const ScoreBatch& batch) = 0;
 };
 

@@ -275,3 +275,67 @@ TEST(ChatScorer, ScoresABatchThroughTheFrameSource) {
   EXPECT_FLOAT_EQ(s[0], 0.8f);
   EXPECT_EQ(frames.calls, 4);
 }
+
+// Issue #21: score() never turns a failed rating into 0. No answer or an HTTP error is
+// ScorerUnavailable (the CLI's exit 4); an answer without the criterion's rating is a plain
+// runtime_error (exit 1); both name the model, the endpoint and the pose.
+TEST(ChatScorer, ScoreFailsLoudlyInsteadOfReturningZero) {
+  FakeChat fake;
+  test::BlobFrames frames;
+  model::ModelSpec spec = test::toy_spec();
+  ScoreBatch b;
+  b.spec = &spec;
+  b.instruction = "bow";
+  b.n = 1;
+  b.bodies = 3;
+  b.body_states = test::toy_forward({0.3, 0.1});
+  auto failure = [&](ChatScorerOptions o, bool* unavailable) {
+    ChatScorer scorer(&frames, o);
+    try {
+      std::vector<float> s = scorer.score(b);
+      ADD_FAILURE() << "scored " << (s.empty() ? -1.0f : s[0]) << " instead of failing";
+      return std::string();
+    } catch (const ScorerUnavailable& e) {
+      *unavailable = true;
+      return std::string(e.what());
+    } catch (const std::runtime_error& e) {
+      *unavailable = false;
+      return std::string(e.what());
+    }
+  };
+  bool unavailable = false;
+  fake.mode = "status";
+  fake.status = 500;
+  std::string e = failure(fake.options(""), &unavailable);
+  EXPECT_TRUE(unavailable) << e;
+  EXPECT_NE(e.find("HTTP 500"), std::string::npos) << e;
+  EXPECT_NE(e.find("fake-vlm"), std::string::npos) << e;
+  EXPECT_NE(e.find("pose 1 of 1"), std::string::npos) << e;
+  fake.mode = "content";
+  for (const char* garbage : {"this is not json at all", "{\"task_completion\": \"high\"}", "", "\x01\x02\x7f"}) {
+    fake.reply = garbage;
+    e = failure(fake.options(""), &unavailable);
+    EXPECT_FALSE(unavailable) << garbage << ": " << e;
+    EXPECT_NE(e.find("no ratings found"), std::string::npos) << garbage << ": " << e;
+  }
+  fake.reply = "{\"motion_naturalness\": 7}";  // valid, but not for the criterion asked
+  e = failure(fake.options(""), &unavailable);
+  EXPECT_FALSE(unavailable) << e;
+  EXPECT_NE(e.find("no 'task' rating"), std::string::npos) << e;
+  ChatScorerOptions closed = fake.options("");
+  closed.endpoint = "http://127.0.0.1:1/v1";  // nothing listens on port 1
+  e = failure(closed, &unavailable);
+  EXPECT_TRUE(unavailable) << e;
+  EXPECT_NE(e.find("no answer from"), std::string::npos) << e;
+}
+
+// A reply of any size is cut at 4 MB while it arrives (http_post's bound), reported, not held.
+TEST(ChatScorer, OversizedReplyIsCutWhileItArrives) {
+  FakeChat fake;
+  fake.reply = std::string(5u << 20, 'x');
+  ChatScorer scorer(nullptr, fake.options(""));
+  ChatRating r = scorer.rate({solid(16, 16)}, "wave");
+  EXPECT_FALSE(r.valid);
+  EXPECT_TRUE(r.unavailable);
+  EXPECT_NE(r.error.find("larger than"), std::string::npos) << r.error;
+}

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "engine/model/input_file.h"
+
 namespace grove::render {
 
 cv::Mat to_bgr(const reward::Image& img) {
@@ -41,8 +43,31 @@ void write_png(const std::string& path, const cv::Mat& bgr) {
 void write_png(const std::string& path, const reward::Image& img) { write_png(path, to_bgr(img)); }
 
 reward::Image read_png(const std::string& path) {
-  cv::Mat m = cv::imread(path, cv::IMREAD_COLOR);
-  if (m.empty()) throw std::runtime_error("cannot read image " + path);
+  // Bounded: a FIFO or /dev/zero is refused, and the header's size is checked before OpenCV
+  // allocates (a 30-byte PNG can declare 2^31 x 2^31 pixels).
+  const std::string bytes = model::read_input_file(path, kMaxImageFileBytes, "image");
+  static const unsigned char kSig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (bytes.size() < 24 || bytes.compare(0, 8, reinterpret_cast<const char*>(kSig), 8) != 0 ||
+      bytes.compare(12, 4, "IHDR") != 0)
+    throw std::runtime_error(path + ": not a PNG file (no PNG signature and IHDR header)");
+  auto be32 = [&](size_t at) {
+    long long v = 0;
+    for (size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(bytes[at + i]);
+    return v;
+  };
+  const long long w = be32(16), h = be32(20);
+  if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide || w * h > kMaxImagePixels)
+    throw std::runtime_error(path + ": the PNG declares " + std::to_string(w) + " x " + std::to_string(h) +
+                             " pixels; at most " + std::to_string(kMaxImageSide) + " a side and " +
+                             std::to_string(kMaxImagePixels) + " in all are read");
+  cv::Mat m;
+  try {
+    const cv::Mat raw(1, static_cast<int>(bytes.size()), CV_8UC1, const_cast<char*>(bytes.data()));
+    m = cv::imdecode(raw, cv::IMREAD_COLOR);
+  } catch (const cv::Exception& e) {
+    throw std::runtime_error(path + ": the PNG does not decode (" + model::quote_for_message(e.what(), 200) + ")");
+  }
+  if (m.empty()) throw std::runtime_error(path + ": the PNG does not decode (truncated or corrupt)");
   return from_bgr(m);
 }
 

@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # libFuzzer over every tests/fuzz/ target for a bounded time, then a summary table.
 #
-#   scripts/fuzz.sh [SECONDS]      total time over all targets (default 120), split evenly
+#   scripts/fuzz.sh [SECONDS] [TARGET...]   total time (default 120), split evenly over the targets
+#                                           given (default: all of them)
 #
 # Builds into build-fuzz/ with clang (-DGROVE_FUZZ=ON: ASan + UBSan + fuzzer instrumentation)
-# only the fuzz targets and the engine libraries they need (model, sim; no LibTorch code).
+# only the fuzz targets and the engine libraries they need (model, sim, the reward normaliser's
+# sources; no LibTorch code).
 # Before fuzzing, every file in tests/fuzz/regressions/<target>/ is replayed (each one a crash found
 # once and fixed). A new crash, leak or hang is written to tests/fuzz/regressions/<target>/ (keep
 # it, fix it, commit it) and the script exits 1. Corpora grow in build-fuzz/corpus/<target>/,
@@ -13,7 +15,14 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 total=${1:-120}
 build="${GROVE_FUZZ_BUILD_DIR:-$root/build-fuzz}"
-targets=(fuzz_mjcf fuzz_urdf fuzz_toml fuzz_states_csv fuzz_pose fuzz_checkpoint)
+targets=(fuzz_mjcf fuzz_urdf fuzz_toml fuzz_states_csv fuzz_pose fuzz_checkpoint fuzz_reward_source)
+if [ $# -gt 1 ]; then
+  shift
+  for t in "$@"; do
+    [[ " ${targets[*]} " == *" $t "* ]] || { echo "fuzz.sh: no target '$t' (targets: ${targets[*]})" >&2; exit 2; }
+  done
+  targets=("$@")
+fi
 command -v clang++ >/dev/null || { echo "fuzz.sh: clang++ not found (apt-get install clang)" >&2; exit 4; }
 ls /usr/lib/llvm-*/lib/clang/*/lib/linux/libclang_rt.fuzzer-x86_64.a >/dev/null 2>&1 ||
   { echo "fuzz.sh: libFuzzer runtime not found (apt-get install libclang-rt-14-dev)" >&2; exit 4; }
@@ -40,6 +49,7 @@ seed fuzz_toml "$root"/projects/*.toml "$root"/tests/testdata/**/*.toml
 seed fuzz_states_csv "$root"/tests/fuzz/seeds/states_csv/*
 seed fuzz_pose "$root"/assets/**/*.json "$root"/tests/fuzz/seeds/pose/*
 seed fuzz_checkpoint "$root"/tests/fuzz/seeds/checkpoint/*
+seed fuzz_reward_source "$root"/tests/testdata/reward/*.py "$root"/tests/fuzz/seeds/reward_source/*
 
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:allocator_may_return_null=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"

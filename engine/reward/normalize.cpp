@@ -504,13 +504,22 @@ NormalizeResult normalize_reward_source(const std::string& source, const RewardM
   return r;
 }
 
+namespace {
+// The number of a "line N" reference; 0 when it has more digits than any line count (the
+// error text quotes untrusted source: std::stoi threw out_of_range on "line 99999999999").
+int line_number(const std::string& digits) {
+  if (digits.empty() || digits.size() > 9) return 0;
+  return std::stoi(digits);
+}
+}  // namespace
+
 std::string NormalizeResult::map_error(const std::string& e) const {
   static const std::regex re(R"(\bline (\d+))");
   std::string out;
   std::smatch m;
   std::string s = e;
   while (std::regex_search(s, m, re)) {
-    int n = std::stoi(m[1]);
+    int n = line_number(m[1]);
     out += m.prefix().str();
     if (n >= 1 && n <= static_cast<int>(line_map.size()) && line_map[n - 1] > 0 && line_map[n - 1] != n)
       out += "line " + std::to_string(line_map[n - 1]) + " (normalised line " + std::to_string(n) + ")";
@@ -525,7 +534,7 @@ int NormalizeResult::first_error_line(const std::string& e) const {
   static const std::regex re(R"(\bline (\d+))");
   std::smatch m;
   if (!std::regex_search(e, m, re)) return 0;
-  int n = std::stoi(m[1]);
+  int n = line_number(m[1]);
   if (n >= 1 && n <= static_cast<int>(line_map.size())) return line_map[n - 1];
   return 0;
 }

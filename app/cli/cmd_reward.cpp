@@ -79,7 +79,7 @@ void run_author(const AuthorOpts& o) {
   }
   auto r = a->author(o.instruction, info);
   if (!r.ok) {
-    bool unavailable = r.message.find("unavailable") != std::string::npos;
+    const bool unavailable = r.unavailable;  // exit 4: the endpoint, not the instruction, failed
     std::string msg = r.message;
     if (!r.suggestions.empty()) msg += "\nNearest supported phrasings:";
     for (const auto& s : r.suggestions) msg += "\n  - " + s;
@@ -96,6 +96,10 @@ void run_author(const AuthorOpts& o) {
   std::cerr << r.validation.report();
 }
 
+// A program the sandbox rejects is an invalid input file (3), whatever the stage (limits,
+// normalise, compile, ops, dry run, time or memory); a sandbox that cannot start is 4.
+int rejection_code(const std::string& stage) { return stage == "sandbox" ? kUnavailable : kBadInput; }
+
 void run_check(const std::string& file, const std::string& model) {
   auto info = load_reward_model(model);
   reward::RewardSandbox box;
@@ -104,8 +108,8 @@ void run_check(const std::string& file, const std::string& model) {
   // Which isolation layers the child applied (when it was started: oversized sources are refused before).
   if (box.isolation().rlimits || !box.isolation().notes.empty())
     std::cerr << "sandbox: " << box.isolation().summary() << "\n";
-  if (!v.ok) throw CliError(kFailure, file + ": " + v.stage + " error" +
-                                          (v.line ? " at line " + std::to_string(v.line) : std::string()));
+  if (!v.ok) throw CliError(rejection_code(v.stage), file + ": " + v.stage + " error" +
+                                                        (v.line ? " at line " + std::to_string(v.line) : std::string()));
 }
 
 void run_eval(const std::string& file, const std::string& states, const std::string& model) {
@@ -129,15 +133,15 @@ void run_eval(const std::string& file, const std::string& states, const std::str
   }
   // Untrusted code: validate on these very states in the sandbox first.
   auto v = reward::validate_program(src, info, &b);
-  if (!v.ok) throw CliError(kFailure, v.report());
+  if (!v.ok) throw CliError(rejection_code(v.stage), file + ": " + v.report());
   // Evaluated in the sandbox child as well: only the numbers come back.
   env::RewardTerms terms;
   try {
     auto prog = reward::RewardProgram::create_sandboxed(src, info);
     terms = prog->evaluate(b);
   } catch (const reward::ProgramError& e) {
-    throw CliError(kFailure, file + ": " + e.stage + " error" + (e.line ? " at line " + std::to_string(e.line) : "") +
-                                 ": " + e.what());
+    throw CliError(rejection_code(e.stage), file + ": " + e.stage + " error" +
+                                                (e.line ? " at line " + std::to_string(e.line) : "") + ": " + e.what());
   }
   nlohmann::json j;
   j["frames"] = t.frames();

@@ -65,6 +65,9 @@ int execute(const RunArgs& a, bool training) {
   } catch (const project::RunFolderBusy& e) {
     observer.bar().finish();
     throw CliError(kUnavailable, e.what());
+  } catch (const project::ResourceUnavailable& e) {
+    observer.bar().finish();
+    throw CliError(kUnavailable, e.what());
   } catch (const project::ProjectError& e) {
     observer.bar().finish();
     throw CliError(kBadInput, e.what());

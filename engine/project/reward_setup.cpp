@@ -122,6 +122,8 @@ RunReward setup_reward(const Project& project, const model::ModelSpec& spec, con
   } else {
     std::unique_ptr<reward::RewardAuthor> author = make_author(project, run_dir);
     reward::AuthorResult r = author->author(project.task.instruction, info);
+    if (!r.ok && r.unavailable)
+      throw ResourceUnavailable("cannot author a reward for \"" + project.task.instruction + "\": " + refusal_text(r));
     if (!r.ok) throw ProjectError("cannot author a reward for \"" + project.task.instruction + "\": " + refusal_text(r));
     out.source = r.source;
     out.author = r.author;
@@ -174,6 +176,7 @@ RunReward regenerate_reward(const Project& project, const model::ModelSpec& spec
     out.provenance = "regeneration asked, but the program is a fixed file: kept (" + old.provenance + ")";
   } else {
     reward::AuthorResult r = make_author(project, run_dir)->author(project.task.instruction, info);
+    if (!r.ok && r.unavailable) throw ResourceUnavailable("regeneration: the author failed: " + refusal_text(r));
     if (!r.ok) throw ProjectError("regeneration: the author failed: " + refusal_text(r));
     out.source = r.source;
     out.provenance = "regenerated (seed 000 C.1: vision score fell 8 times in a row below 0.1): " + r.provenance;

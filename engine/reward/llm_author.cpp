@@ -113,9 +113,11 @@ AuthorResult LlmAuthor::author(const std::string& instruction, const RewardModel
         std::string e = "request error: " + reply.error;
         reports.push_back(e);
         all_errors.push_back("round " + std::to_string(round) + " sample " + std::to_string(s + 1) + ": " + e);
-        if (reply.retryable_failure) {
-          // The endpoint is unavailable: more rounds would fail the same way.
+        // Unavailable: gave up after retries, or refused us as a client (no key or a wrong one,
+        // no such path or model). More samples and rounds would fail the same way.
+        if (reply.retryable_failure || reply.status == 401 || reply.status == 403 || reply.status == 404) {
           r.message = "the LLM endpoint " + cfg_.base_url + " is unavailable: " + reply.error;
+          r.unavailable = true;
           tr.write({{"event", "failed"}, {"round", round}, {"message", r.message}});
           return r;
         }

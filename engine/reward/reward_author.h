@@ -16,6 +16,7 @@ struct AuthorResult {
   std::string author;                    // "offline" | "llm"
   std::string provenance;                // how it was made (terms chosen / model, round, sample)
   std::string message;                   // on failure: why, in plain words (a refusal says so)
+  bool unavailable = false;              // on failure: a resource (the LLM endpoint) could not be reached
   std::vector<std::string> suggestions;  // nearest supported phrasings (offline refusals)
   ValidationResult validation;           // the sandbox dry run of `source`
 };

@@ -213,6 +213,14 @@ TEST_F(LlmAuthorTest, RetriesThenSucceedsOrGivesUp) {
   EXPECT_FALSE(bad.ok);
   EXPECT_NE(bad.message.find("unavailable"), std::string::npos) << bad.message;
   EXPECT_NE(bad.message.find("500"), std::string::npos);
+  EXPECT_TRUE(bad.unavailable);  // the CLI's exit 4 (issue #21)
+  // An endpoint refusing us as a client (unknown model: 404) is unavailable at once too.
+  run_ = run_.parent_path() / "NoSuchModel";
+  fs::remove_all(run_);
+  auto missing = run(config("no-such-model"), 10);
+  EXPECT_FALSE(missing.ok);
+  EXPECT_TRUE(missing.unavailable) << missing.message;
+  EXPECT_NE(missing.message.find("HTTP 404"), std::string::npos) << missing.message;
   run_ = run_.parent_path() / "Slow";
   fs::remove_all(run_);
   auto c = config("slow");

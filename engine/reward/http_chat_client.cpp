@@ -119,8 +119,32 @@ ChatReply chat_completion(const LlmConfig& cfg, const std::vector<ChatMessage>& 
     if (log) log("request", "POST " + origin + path + "/chat/completions (attempt " + std::to_string(attempt + 1) + ")");
     // The whole attempt, not only each read, ends at the deadline.
     RequestDeadline deadline(total_s, [&cli] { cli.stop(); });
-    auto res = cli.Post((path + "/chat/completions").c_str(), headers, payload, "application/json");
+    // The body is collected here and cut past kMaxReplyBytes while it arrives (httplib's own
+    // Response::body would hold whatever the endpoint sends until the deadline).
+    httplib::Request req;
+    req.method = "POST";
+    req.path = path + "/chat/completions";
+    req.headers = headers;
+    req.headers.emplace("Content-Type", "application/json");
+    req.body = payload;
+    std::string body_in;
+    size_t body_seen = 0;
+    req.content_receiver = [&](const char* data, size_t n, uint64_t, uint64_t) {
+      body_seen += n;
+      if (body_seen > kMaxReplyBytes) return false;
+      body_in.append(data, n);
+      return true;
+    };
+    auto res = cli.send(req);
     deadline.done();
+    if (body_seen > kMaxReplyBytes) {
+      r.status = res ? res->status : 0;
+      r.error = "the reply is more than " + std::to_string(kMaxReplyBytes) + " bytes; at most " +
+                std::to_string(kMaxReplyBytes) + " are accepted (cut while it arrived)";
+      if (log) log("error", r.error);
+      return r;
+    }
+    if (res) res->body = std::move(body_in);
     bool retry = false;
     double wait = backoff;
     if (deadline.expired()) {

@@ -63,6 +63,31 @@ TEST(CliHostile, RewardProgramFromADeviceIsExit3) {
   EXPECT_NE(r.output.find("not a regular file"), std::string::npos) << r.output;
 }
 
+// The reward program: a 100,000-character string literal crashed the normaliser's
+// std::regex in the grove process. Now refused by the source limits, like any program the
+// sandbox rejects: an invalid input file, exit 3, with the line, for check and eval alike.
+TEST(CliHostile, RewardProgramWithAHugeLiteralIsExit3) {
+  fs::path d = temp_dir("hostile");
+  grove::test::TempCleanup::remove_at_exit(d);
+  write_text(d / "long.py", "def compute_reward(body_pos: torch.Tensor):\n    name = '" + std::string(100000, 'a') +
+                                "'\n    h = body_pos[:, 2, 2]\n    return h, {'h': h}\n");
+  write_text(d / "syntax.py", "def compute_reward(body_pos: torch.Tensor):\n    h = (body_pos[:, 2, 2]\n    return h, {}\n");
+  write_text(d / "states.csv", "");
+  CliResult sim = run_grove("sim models/humanoid15.xml --steps 3 --out '" + (d / "states.csv").string() + "'");
+  ASSERT_EQ(sim.code, 0) << sim.output;
+  for (const char* name : {"long.py", "syntax.py"}) {
+    const std::string f = name;
+    const std::string path = (d / f).string();
+    CliResult c = run_grove("reward check '" + path + "'");
+    EXPECT_EQ(c.code, 3) << f << "\n" << c.output.substr(0, 2000);
+    EXPECT_NE(c.output.find(path), std::string::npos) << c.output.substr(0, 2000);
+    EXPECT_NE(c.output.find(f == "long.py" ? "line 2" : "line "), std::string::npos) << c.output.substr(0, 2000);
+    EXPECT_LT(c.output.size(), 5000u) << f;
+    CliResult e = run_grove("reward eval '" + path + "' --states '" + (d / "states.csv").string() + "'");
+    EXPECT_EQ(e.code, 3) << f << "\n" << e.output.substr(0, 2000);
+  }
+}
+
 TEST(CliHostile, InfoJsonWithInvalidUtf8NamesIsExit0) {
   fs::path d = temp_dir("hostile");
   grove::test::TempCleanup::remove_at_exit(d);

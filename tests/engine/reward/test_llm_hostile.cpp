@@ -93,6 +93,8 @@ struct HostileServer {
           std::this_thread::sleep_for(std::chrono::milliseconds(300));
           return sink.write(" ", 1);
         });
+      } else if (model == "huge") {
+        reply(std::string(5u << 20, 'x'));  // a 5 MB reply: above the 4 MB bound
       } else {
         reply(hostile(model));
       }
@@ -253,4 +255,17 @@ TEST_F(LlmHostileTest, TricklingEndpointIsCutAtTheTotalDeadline) {
   EXPECT_FALSE(ar.ok);
   EXPECT_LT(std::chrono::duration<double>(Clock::now() - t0).count(), 3.5);
   EXPECT_EQ(cache_entries(c.cache_dir), 0);
+}
+
+// A reply above the 4 MB bound is cut while it arrives (never held whole), reported with the
+// bound, and not retried.
+TEST_F(LlmHostileTest, OversizedReplyIsCutWhileItArrives) {
+  LlmConfig c = config("huge");
+  c.max_rounds = 1;
+  const int before = server_->calls;
+  LlmAuthor a(c);
+  AuthorResult r = a.author("stand tall", humanoid15_info());
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.message.find("at most 4194304"), std::string::npos) << r.message;
+  EXPECT_EQ(server_->calls - before, c.samples);  // one request per sample, no retries
 }

@@ -57,6 +57,20 @@ void check_settings(const Project& p, const std::function<void(const std::string
   c.in("solver.checkpoint_every", s.checkpoint_every, 1, 1e6);
   c.in("solver.eval_episodes", s.eval_episodes, 0, 10000);
   c.in("solver.mpc_seconds", s.mpc_seconds, 0, 3600);
+  // The planner keeps one batch of every rollout's state per horizon step: rollouts x
+  // ceil(horizon x control_hz) x ~1000 floats for a large character. Inside their own ranges,
+  // 4096 rollouts over a 60 s horizon at 30 Hz reached 7.6 GB (issue #21): estimated here.
+  const plan::PlannerConfig& mpc = s.mpc;
+  if (mpc.rollouts > 0 && std::isfinite(mpc.horizon) && mpc.horizon > 0 && std::isfinite(p.sim.control_hz) &&
+      p.sim.control_hz > 0) {
+    const double steps = std::ceil(mpc.horizon * p.sim.control_hz);
+    const double bytes = (double)mpc.rollouts * steps * 1000.0 * 4.0;
+    if (bytes > kMaxPlannedBytes)
+      bad("solver.mpc.rollouts", std::to_string(mpc.rollouts) + " rollouts over " + num(steps) +
+                                     " horizon steps (solver.mpc.horizon x sim.control_hz) need about " +
+                                     num(bytes / (1 << 30)) + " GiB (limit " + num(kMaxPlannedBytes / (1 << 30)) +
+                                     " GiB)");
+  }
 
   const learn::PpoConfig& ppo = s.ppo;
   c.in("solver.ppo.rollout_steps", ppo.rollout_steps, 1, 100000);

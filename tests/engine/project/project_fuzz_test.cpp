@@ -89,6 +89,7 @@ TEST(ProjectFuzz, MeaninglessSettingsAreRefusedWithTheirLine) {
       {"[solver.ppo]\nlearning_rate = -0.001\n", "solver.ppo.learning_rate"},
       {"[solver.ppo.net]\nhidden = [100000000]\n", "solver.ppo.net.hidden"},
       {"[solver.sac]\nreplay_capacity = 2000000000\n", "solver.sac.replay_capacity"},
+      {"[solver.mpc]\nrollouts = 4096\nhorizon = 60.0\n", "solver.mpc.rollouts"},  // 7.6 GB before
   };
   int i = 0;
   for (const Case& c : cases) {

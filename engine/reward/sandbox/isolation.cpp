@@ -59,10 +59,29 @@ int count_threads() {
   return n;
 }
 
+// AddressSanitizer's shadow memory is terabytes of address space: under RLIMIT_AS every later
+// mmap fails. In a sanitizer build (scripts/test.sh --sanitize) the address-space limit is left
+// off and said so; sandbox/main.cpp caps single allocations through ASan's own options instead.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kUnderAsan = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kUnderAsan = true;
+#else
+constexpr bool kUnderAsan = false;
+#endif
+#else
+constexpr bool kUnderAsan = false;
+#endif
+
 bool apply_rlimits(long memory_mb, IsolationReport& r) {
   const rlim_t as = static_cast<rlim_t>(memory_mb) << 20;
   rlimit mem{as, as}, zero{0, 0};
-  bool ok = setrlimit(RLIMIT_AS, &mem) == 0;
+  bool ok = true;
+  if (kUnderAsan)
+    r.notes.push_back("RLIMIT_AS left off: AddressSanitizer build (single allocations capped at 4096 MB by ASan)");
+  else
+    ok = setrlimit(RLIMIT_AS, &mem) == 0;
   ok = setrlimit(RLIMIT_FSIZE, &zero) == 0 && ok;
   ok = setrlimit(RLIMIT_CORE, &zero) == 0 && ok;
   signal(SIGXFSZ, SIG_IGN);  // a write past the limit fails with EFBIG instead of killing

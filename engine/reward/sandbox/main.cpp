@@ -23,6 +23,23 @@
 #include "engine/reward/sandbox/probe.h"
 #include "engine/reward/sandbox_protocol.h"
 
+// In a sanitizer build (scripts/test.sh --sanitize) RLIMIT_AS cannot hold (isolation.cpp), so
+// ASan itself refuses a single allocation above the default 4096 MB limit as out of memory (the
+// "memory" stage, as RLIMIT_AS gives), and leak checking is off: it needs ptrace, which the
+// seccomp filter refuses, and LibTorch keeps allocations until exit.
+#if defined(__SANITIZE_ADDRESS__)
+#define GROVE_SANDBOX_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define GROVE_SANDBOX_ASAN 1
+#endif
+#endif
+#ifdef GROVE_SANDBOX_ASAN
+extern "C" const char* __asan_default_options() {
+  return "allocator_may_return_null=1:max_allocation_size_mb=4096:detect_leaks=0";
+}
+#endif
+
 namespace {
 
 using namespace grove::reward;

@@ -48,7 +48,6 @@ std::vector<unsigned char> b64decode(const std::string& s, size_t max_out) {
 }
 
 struct FakeChat {
-  test::LocalServer srv;
   std::mutex mu;
   std::string reply = "{\"task_completion\": 8, \"motion_naturalness\": 6.5, \"physics\": \"9/10\", \"reason\": \"ok\"}";
   std::string mode = "content";   // content | refusal_field | sleep | status
@@ -57,6 +56,9 @@ struct FakeChat {
   std::atomic<int> hits{0};
   int max_png_side = 0;
   std::string last_auth;
+  // Declared last, so destroyed first: its destructor stops the server and waits for handlers
+  // still running (a sleeping one read `reply` after it was freed: ASan, TimeoutIsReportedNotHung).
+  test::LocalServer srv;
   FakeChat() {
     srv.server.Post("/v1/chat/completions", [this](const httplib::Request& req, httplib::Response& res) {
       std::lock_guard<std::mutex> lock(mu);

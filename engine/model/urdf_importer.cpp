@@ -27,6 +27,10 @@ struct Link {
   int parent_joint = -1;        // index into joints_
   std::vector<int> child_joints;
   int body = -1;
+  // Pose of this link's frame in its body's frame: identity unless the link was lumped
+  // into an ancestor's body through fixed joints.
+  Vec3 off_pos{0, 0, 0};
+  Quat off_quat = kIdentityQuat;
 };
 
 struct Joint {
@@ -46,7 +50,9 @@ class UrdfImporter {
   void origin(const XMLElement* parent, const SourceLocation& w, Vec3* pos, Quat* quat) const;
   std::string resolve_mesh(const std::string& filename, const SourceLocation& w) const;
   void add_geoms(const XMLElement* link_e, const Link& link, int body);
-  void read_inertial(const XMLElement* link_e, const Link& link, BodySpec* b);
+  // The link's <inertial> in its body frame (re-expressed through the link's offset), or
+  // a zero mass when it has none.
+  MassProps read_inertial(const XMLElement* link_e, const Link& link);
   void read_joint(const Joint& j, int body, const std::string& link_name);
 
   const XMLDocument& doc_;
@@ -118,6 +124,7 @@ void UrdfImporter::add_geoms(const XMLElement* link_e, const Link& link, int bod
       g.where = w;
       if (c->Attribute("name")) g.name = c->Attribute("name");
       origin(c, w, &g.pos, &g.quat);
+      compose(link.off_pos, link.off_quat, g.pos, g.quat, &g.pos, &g.quat);
       const XMLElement* geo = c->FirstChildElement("geometry");
       if (!geo) throw ModelError(w, std::string("<") + kind + "> without <geometry>");
       const XMLElement* shape = geo->FirstChildElement();
@@ -187,9 +194,9 @@ void UrdfImporter::add_geoms(const XMLElement* link_e, const Link& link, int bod
   }
 }
 
-void UrdfImporter::read_inertial(const XMLElement* link_e, const Link& link, BodySpec* b) {
+MassProps UrdfImporter::read_inertial(const XMLElement* link_e, const Link& link) {
   const XMLElement* in = link_e->FirstChildElement("inertial");
-  if (!in) return;
+  if (!in) return MassProps{};
   SourceLocation w = loc(in, "link '" + link.name + "' inertial");
   Vec3 pos;
   Quat q;
@@ -206,7 +213,8 @@ void UrdfImporter::read_inertial(const XMLElement* link_e, const Link& link, Bod
     return v ? xml::parse_number(v, a, iw) : 0.0;
   };
   Mat3 I{val("ixx"), val("ixy"), val("ixz"), val("ixy"), val("iyy"), val("iyz"), val("ixz"), val("iyz"), val("izz")};
-  store(MassProps{mass, pos, rotate_inertia(I, q)}, b);
+  compose(link.off_pos, link.off_quat, pos, q, &pos, &q);
+  return MassProps{mass, pos, rotate_inertia(I, q)};
 }
 
 void UrdfImporter::read_joint(const Joint& j, int body, const std::string& link_name) {
@@ -353,15 +361,17 @@ ModelSpec UrdfImporter::run() {
   bool world_link = rl.name == "world" && !rl.e->FirstChildElement("inertial") &&
                     !rl.e->FirstChildElement("visual") && !rl.e->FirstChildElement("collision");
   // Depth-first, parents first, iteratively (a deep chain must not overflow the stack).
-  struct Item { int link; int parent_body; int depth; };
+  struct Item { int link; int parent_body; int parent_link; int depth; };
   std::vector<Item> stack;
   if (world_link) {
     for (auto it = rl.child_joints.rbegin(); it != rl.child_joints.rend(); ++it)
-      stack.push_back({link_index_[joints_[*it].child], -1, 1});
+      stack.push_back({link_index_[joints_[*it].child], -1, -1, 1});
   } else {
-    stack.push_back({root_link, -1, 1});
+    stack.push_back({root_link, -1, -1, 1});
   }
   size_t visited = world_link ? 1 : 0;
+  // Mass parts per body: a body lumps its own link and every link fixed to it.
+  std::vector<std::vector<MassProps>> parts;
   while (!stack.empty()) {
     Item it = stack.back();
     stack.pop_back();
@@ -371,19 +381,49 @@ ModelSpec UrdfImporter::run() {
       throw ModelError(loc(L.e, "link '" + L.name + "'"),
                        "links nested deeper than " + std::to_string(opt_.max_body_depth) + " levels");
     ++visited;
-    int bi = static_cast<int>(spec_.bodies.size());
-    L.body = bi;
-    BodySpec b;
-    b.name = L.name;
-    b.parent = it.parent_body;
-    b.where = loc(L.e, "link '" + L.name + "'");
-    spec_.bodies.push_back(b);
-    read_inertial(L.e, L, &spec_.bodies[bi]);
-    if (L.parent_joint >= 0)
-      read_joint(joints_[L.parent_joint], bi, L.name);
+    const Joint* pj = L.parent_joint >= 0 ? &joints_[L.parent_joint] : nullptr;
+    int bi;
+    if (pj && pj->type == "fixed" && it.parent_body >= 0) {
+      // Links joined by a fixed joint are one rigid body (as in MuJoCo and PyBullet): the link
+      // is lumped into its parent's body, its frame kept as a site of that body.
+      const Link& P = links_[it.parent_link];
+      Vec3 jp;
+      Quat jq;
+      origin(pj->e, loc(pj->e, "joint '" + pj->name + "'"), &jp, &jq);
+      compose(P.off_pos, P.off_quat, jp, jq, &L.off_pos, &L.off_quat);
+      bi = it.parent_body;
+      L.body = bi;
+      spec_.sites.push_back(SiteSpec{L.name, bi, L.off_pos, L.off_quat});
+    } else {
+      bi = static_cast<int>(spec_.bodies.size());
+      L.body = bi;
+      BodySpec b;
+      b.name = L.name;
+      b.parent = it.parent_body;
+      b.where = loc(L.e, "link '" + L.name + "'");
+      spec_.bodies.push_back(b);
+      parts.emplace_back();
+      if (pj) {
+        read_joint(*pj, bi, L.name);
+        if (it.parent_link >= 0) {
+          // The joint origin is given in the parent link's frame, which may be lumped.
+          const Link& P = links_[it.parent_link];
+          BodySpec& nb = spec_.bodies[bi];
+          compose(P.off_pos, P.off_quat, nb.pos, nb.quat, &nb.pos, &nb.quat);
+        }
+      }
+    }
+    MassProps mp = read_inertial(L.e, L);
+    if (mp.mass > 0 || L.e->FirstChildElement("inertial")) parts[bi].push_back(mp);
     add_geoms(L.e, L, bi);
     for (auto c = L.child_joints.rbegin(); c != L.child_joints.rend(); ++c)
-      stack.push_back({link_index_[joints_[*c].child], bi, it.depth + 1});
+      stack.push_back({link_index_[joints_[*c].child], bi, it.link, it.depth + 1});
+  }
+  // One link: its inertial as written; several: the sum about the combined centre of mass
+  // (parallel axis theorem, in combine()).
+  for (size_t b = 0; b < parts.size(); ++b) {
+    if (parts[b].size() == 1) store(parts[b][0], &spec_.bodies[b]);
+    else if (parts[b].size() > 1) store(combine(parts[b]), &spec_.bodies[b]);
   }
   if (visited != links_.size()) {
     for (const Link& L : links_)

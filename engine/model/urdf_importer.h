@@ -19,8 +19,8 @@
 // DIR/rest, and for every search path S: S/PKG/rest, S/rest (DIR = the URDF's
 // directory); relative paths try DIR/path then S/path; file:// is stripped.
 //
-// Inertia comes only from <inertial> (URDF semantics); a moving link without it fails
-// validation, naming the link.
+// Inertia comes only from <inertial> (URDF semantics); a moving body without mass (its own and
+// its lumped links' together) fails validation, naming the link.
 //
 // Actuators: every revolute, continuous or prismatic joint whose <limit effort> is > 0
 // gets one actuator named after the joint: gear 1, ctrl range [-effort, effort] (a

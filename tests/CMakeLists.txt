@@ -35,6 +35,7 @@ grove_test(score engine/reward/score grove::reward grove::render grove::learn gr
 grove_test(learn engine/learn grove::learn)
 grove_test(plan engine/plan grove::plan grove::reward)
 grove_test(eval engine/eval grove::eval)
+grove_test(robot engine/robot grove::robot grove::project)
 grove_test(project engine/project grove::project)
 grove_test(render render grove::render)
 if(GROVE_BUILD_APP)

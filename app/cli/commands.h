@@ -38,6 +38,7 @@ void add_reward_command(CLI::App& app);
 void add_play_command(CLI::App& app);
 void add_list_command(CLI::App& app);
 void add_gallery_command(CLI::App& app);
+void add_robot_command(CLI::App& app);
 
 // Benchmarks: subcommands of `grove bench`, each printing JSON (app/cli/bench_<name>.cpp).
 void add_bench_physics(CLI::App& bench);

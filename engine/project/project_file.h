@@ -13,6 +13,7 @@
 #include "engine/project/project_error.h"
 #include "engine/project/registry.h"
 #include "engine/project/solver_sections.h"
+#include "engine/robot/robot_config.h"
 #include "engine/sim/world.h"
 
 namespace grove::project {
@@ -106,6 +107,7 @@ struct Project {
   LlmSection llm;
   ScorerSection scorer;
   SolverSection solver;
+  robot::RobotConfig robot;  // PD rates, gains, default pose, policy adapter (grove robot)
 
   std::string file;  // where it was loaded from (not serialised)
 
@@ -122,6 +124,7 @@ struct Project {
     v.section("llm", llm);
     v.section("scorer", scorer);
     v.section("solver", solver);
+    v.section("robot", robot);
   }
 
   // Paths in the project resolved against the project file's folder.

@@ -42,6 +42,10 @@ struct WorldOptions {
   double divergence_bound = 1.0e3;
   // Constraint solver iterations for QuickStep.
   int solver_iterations = 20;
+  // dWorldStep (ODE's direct LCP solver, exact, cost O(constraints^3)) instead of QuickStep: for
+  // robots whose light links sit between heavy ones (a 0.05 kg waist link under a 9.6 kg torso),
+  // where QuickStep's iterations do not converge and the joints come apart under PD torques.
+  bool exact_solver = false;
 };
 
 // Everything needed to continue a simulation exactly: opaque outside sim/.

@@ -187,7 +187,10 @@ Status World::step(int substeps) {
       m.prepare_motors();
       m.collide();
       dRandSetSeed(m.rng);
-      dWorldQuickStep(m.world, m.h);
+      if (m.options.exact_solver)
+        dWorldStep(m.world, m.h);
+      else
+        dWorldQuickStep(m.world, m.h);
       m.rng = dRandGetSeed();
       dRandSetSeed(saved);
       dJointGroupEmpty(m.contact_group);

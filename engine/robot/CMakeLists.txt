@@ -1,0 +1,1 @@
+grove_library(robot TORCH grove::sim grove::model)

@@ -129,7 +129,8 @@ int run_robot(const RobotArgs& a, bool walk) {
 
   std::printf("time:     %.2f s simulated in %.1f s wall (%.2fx real time), %lld policy steps\n", m.seconds,
               m.wall_seconds, m.wall_seconds > 0 ? m.seconds / m.wall_seconds : 0.0, (long long)m.policy_steps);
-  std::printf("distance: %.2f m (forward %.2f m, lateral %.2f m)\n", m.distance_m, m.forward_m, m.lateral_m);
+  std::printf("distance: %.2f m (forward %.2f m, lateral %.2f m), path %.2f m (%.3f m/s)\n", m.distance_m, m.forward_m,
+              m.lateral_m, m.path_m, m.mean_path_speed);
   std::printf("speed:    forward %.3f m/s, lateral %.3f m/s, yaw rate %.3f rad/s\n", m.mean_forward_speed,
               m.mean_lateral_speed, m.mean_yaw_rate);
   std::printf("heading:  drift %.1f deg (yaw change minus commanded yaw rate x time)\n", m.heading_drift_deg);
@@ -143,7 +144,7 @@ int run_robot(const RobotArgs& a, bool walk) {
   fs::create_directories(out);
   nlohmann::json j = {{"project", a.project}, {"model", model_path}, {"mode", walk ? "walk" : "stand"},
                       {"command", ro.command}, {"seconds", m.seconds}, {"wall_seconds", m.wall_seconds},
-                      {"distance_m", m.distance_m}, {"forward_m", m.forward_m}, {"lateral_m", m.lateral_m},
+                      {"distance_m", m.distance_m}, {"forward_m", m.forward_m}, {"lateral_m", m.lateral_m}, {"path_m", m.path_m}, {"mean_path_speed", m.mean_path_speed},
                       {"mean_forward_speed", m.mean_forward_speed}, {"mean_lateral_speed", m.mean_lateral_speed},
                       {"mean_yaw_rate", m.mean_yaw_rate}, {"heading_drift_deg", m.heading_drift_deg},
                       {"fell", m.fell}, {"fall_time", m.fall_time}, {"fall_reason", m.fall_reason},
@@ -210,6 +211,7 @@ void add_robot_command(CLI::App& app) {
   add_mode(r, "walk",
            "Run a TorchScript locomotion policy through the project's observation/action adapter with a velocity command",
            true);
+  add_robot_library(r);
 }
 
 }  // namespace grove::cli

@@ -39,6 +39,7 @@ void add_play_command(CLI::App& app);
 void add_list_command(CLI::App& app);
 void add_gallery_command(CLI::App& app);
 void add_robot_command(CLI::App& app);
+void add_robot_library(CLI::App* robot);  // grove robot library (cmd_robot_library.cpp)
 
 // Benchmarks: subcommands of `grove bench`, each printing JSON (app/cli/bench_<name>.cpp).
 void add_bench_physics(CLI::App& bench);

@@ -29,6 +29,7 @@ RolloutResult run_rollout(RobotRig& rig, PolicyAdapter* adapter, TorchPolicy* po
   RootState start = rig.root();
   m.start_root_height = m.min_root_height = start.pos[2];
   double yaw_unwrapped = 0.0, prev_yaw = start.yaw;
+  double prev_x = start.pos[0], prev_y = start.pos[1];
   const double c0 = std::cos(start.yaw), s0 = std::sin(start.yaw);
   if (record_every) {
     res.frames.push_back(rig.world().body_states());
@@ -48,6 +49,8 @@ RolloutResult run_rollout(RobotRig& rig, PolicyAdapter* adapter, TorchPolicy* po
     }
     ++m.policy_steps;
     const RootState now = rig.root();
+    m.path_m += std::hypot(now.pos[0] - prev_x, now.pos[1] - prev_y);
+    prev_x = now.pos[0], prev_y = now.pos[1];
     yaw_unwrapped += wrap(now.yaw - prev_yaw);
     prev_yaw = now.yaw;
     m.min_root_height = std::min(m.min_root_height, now.pos[2]);
@@ -83,6 +86,7 @@ RolloutResult run_rollout(RobotRig& rig, PolicyAdapter* adapter, TorchPolicy* po
   m.lateral_m = -s0 * dx + c0 * dy;
   if (m.seconds > 0) {
     m.mean_forward_speed = m.forward_m / m.seconds;
+    m.mean_path_speed = m.path_m / m.seconds;
     m.mean_lateral_speed = m.lateral_m / m.seconds;
     m.mean_yaw_rate = yaw_unwrapped / m.seconds;
   }

@@ -29,6 +29,8 @@ struct RolloutMetrics {
   double distance_m = 0.0;         // |xy displacement| of the root
   double forward_m = 0.0;          // displacement along the initial heading
   double lateral_m = 0.0;          // displacement to the left of the initial heading
+  double path_m = 0.0;             // length of the root's xy path (turning walks loop)
+  double mean_path_speed = 0.0;    // path_m / seconds
   double mean_forward_speed = 0.0;  // forward_m / seconds
   double mean_lateral_speed = 0.0;
   double mean_yaw_rate = 0.0;      // rad/s

@@ -1,5 +1,6 @@
 #include "engine/robot/policy_adapter.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace grove::robot {

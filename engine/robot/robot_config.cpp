@@ -1,6 +1,7 @@
 // resolve_robot: a RobotConfig checked against one model, every driven joint mapped to its
 // World dof and actuator.
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 #include "engine/model/model_loader.h"

@@ -86,6 +86,27 @@ TEST(Robot, MotionPtWalksTheOdeG1) {
   EXPECT_EQ(m.policy_steps, 500);
 }
 
+TEST(Robot, WhyItFirstFell) {
+  // The README's finding, kept true: without rotor inertia (armature) or with ODE's QuickStep the
+  // same policy, rates and observation fall within 3 s; with both fixes it walks.
+  auto walk3 = [](void (*edit)(RobotConfig&)) {
+    G1 g = load_g1("g1_walk.toml");
+    edit(g.p.robot);
+    g.rr = resolve_robot(g.p.robot, g.spec, g.p.sim.physics_hz);
+    RobotRig rig(g.spec, g.rr, g.p.sim.solver_iterations);
+    auto ad = make_adapter(g.p.robot.adapter, g.rr);
+    auto pol = TorchPolicy::load(g.p.resolve(g.p.robot.policy), ad->obs_dim(), ad->act_dim());
+    RolloutOptions o;
+    o.seconds = 3.0;
+    o.command = {0.5, 0.0, 0.0};
+    o.record_hz = 0;
+    return run_rollout(rig, ad.get(), pol.get(), o).metrics.fell;
+  };
+  EXPECT_FALSE(walk3([](RobotConfig&) {}));
+  EXPECT_TRUE(walk3([](RobotConfig& c) { c.armature.clear(); }));
+  EXPECT_TRUE(walk3([](RobotConfig& c) { c.solver = "quickstep"; }));
+}
+
 TEST(Robot, LeggedGymObservationLayout) {
   G1 g = load_g1("g1_walk.toml");
   RobotRig rig(g.spec, g.rr, g.p.sim.solver_iterations);

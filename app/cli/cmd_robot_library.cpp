@@ -91,9 +91,38 @@ void run_library(const LibraryArgs& a) {
               a.out.c_str(), a.out.c_str());
 }
 
+struct ClipArgs {
+  std::vector<std::string> files;
+  int joints = 29;
+};
+
+// Reads every clip fully (the checks of read_clip) and prints one line per file.
+void check_clips(const ClipArgs& a) {
+  int bad = 0;
+  for (const auto& f : a.files) {
+    try {
+      robot::MotionClip c = robot::read_clip(f, a.joints);
+      std::printf("%s: ok, %s from %s, %d frames (%.2f s at %.0f Hz), %zu joints, %zu keypoints, %zu descriptions: \"%s\"\n",
+                  f.c_str(), c.robot.c_str(), c.source.c_str(), c.frames(), c.seconds(), c.fps, c.joint_names.size(),
+                  c.keypoint_names.size(), c.descriptions.size(), c.descriptions[0].c_str());
+    } catch (const robot::ClipError& e) {
+      std::fprintf(stderr, "grove: error: %s\n", e.what());
+      ++bad;
+    }
+  }
+  if (bad) throw CliError(kBadInput, std::to_string(bad) + " of " + std::to_string(a.files.size()) + " clip files are invalid");
+}
+
 }  // namespace
 
 void add_robot_library(CLI::App* robot) {
+  auto ca = std::make_shared<ClipArgs>();
+  CLI::App* cc = robot->add_subcommand("clip", "Check motion clip files (format, joint count, finite values) and summarise them");
+  cc->add_option("FILES", ca->files, "clip files (.clip.json)")->required();
+  cc->add_option("--joints", ca->joints, "joint count every clip must have (default 29, the G1; 0 = any)");
+  cc->footer("Exit code 3 when a file is invalid; the message names the file, key and frame.");
+  cc->callback([ca] { check_clips(*ca); });
+
   auto a = std::make_shared<LibraryArgs>();
   CLI::App* c = robot->add_subcommand(
       "library", "Motion-library source: the project's walking policy under a command grid, each successful rollout a clip with descriptions");

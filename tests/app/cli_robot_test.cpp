@@ -81,3 +81,23 @@ TEST(CliRobot, UrdfWithAMissingMesh) {
   EXPECT_NE(r.output.find("link 'left_knee_link'"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("g1_broken.urdf:"), std::string::npos) << r.output;
 }
+
+TEST(CliRobot, ClipCheckNamesBadFiles) {
+  fs::path d = temp_dir("robot");
+  // A clip with 2 joints where the G1 needs 29, and one with a NaN written as JSON's NaN token.
+  const std::string head =
+      "{\"format\":\"grove-motion-clip\",\"version\":1,\"robot\":\"g1_29dof\",\"source\":\"test\",\"fps\":50,"
+      "\"joint_names\":[\"a\",\"b\"],\"keypoint_names\":[],\"descriptions\":[\"stand still\"],"
+      "\"root_pos\":[[0,0,0.8]],\"root_quat\":[[1,0,0,0]],\"keypoints\":[[]],";
+  std::ofstream(d / "two.clip.json") << head << "\"q\":[[0.1,0.2]],\"qd\":[[0,0]]}";
+  std::ofstream(d / "nan.clip.json") << head << "\"q\":[[0.1,NaN]],\"qd\":[[0,0]]}";
+  CliResult r = run_grove("robot clip '" + (d / "two.clip.json").string() + "'");
+  EXPECT_EQ(r.code, 3) << r.output;
+  EXPECT_NE(r.output.find("'joint_names' has 2 joints, expected 29"), std::string::npos) << r.output;
+  r = run_grove("robot clip --joints 2 '" + (d / "two.clip.json").string() + "'");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("1 frames"), std::string::npos) << r.output;
+  r = run_grove("robot clip --joints 2 '" + (d / "nan.clip.json").string() + "'");
+  EXPECT_EQ(r.code, 3) << r.output;
+  EXPECT_NE(r.output.find("nan.clip.json"), std::string::npos) << r.output;
+}

@@ -96,7 +96,7 @@ cv::Mat draw_debug_image(const cv::Mat& bgr, const std::vector<Person>& people, 
     const double lfs = 0.33 * scale;
     const char* legend[2] = {"degrees: kn knee, hp/ha hip pitch/abd, an ankle,", "sp/sa shoulder pitch/abd, el elbow, wp wrist"};
     for (int l = 0; l < 2; ++l) {
-      const cv::Point at(4, img.rows - 6 - int((1 - l) * 13 * scale));
+      const cv::Point at(4, img.rows - 6 - int((1 - l) * 13 * scale));  // lint: not a body state (text line height)
       cv::putText(img, legend[l], at, cv::FONT_HERSHEY_SIMPLEX, lfs, cv::Scalar(0, 0, 0), thick + 2, cv::LINE_AA);
       cv::putText(img, legend[l], at, cv::FONT_HERSHEY_SIMPLEX, lfs, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
     }

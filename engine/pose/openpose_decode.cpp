@@ -10,7 +10,7 @@ namespace grove::pose {
 const std::vector<std::pair<int, int>>& openpose_body25_limbs() {
   static const std::vector<std::pair<int, int>> limbs = {
       {1, 8},  {1, 2},  {1, 5},   {2, 3},   {3, 4},   {5, 6},   {6, 7},   {8, 9},   {9, 10},
-      {10, 11}, {8, 12}, {12, 13}, {13, 14}, {1, 0},   {0, 15},  {15, 17}, {0, 16},  {16, 18},
+      {10, 11}, {8, 12}, {12, 13}, {13, 14}, {1, 0},   {0, 15},  {15, 17}, {0, 16},  {16, 18},  // lint: not a body state (keypoint index)
       {2, 17}, {5, 18}, {14, 19}, {19, 20}, {14, 21}, {11, 22}, {22, 23}, {11, 24}};
   return limbs;
 }
@@ -18,7 +18,7 @@ const std::vector<std::pair<int, int>>& openpose_body25_limbs() {
 const std::vector<std::pair<int, int>>& openpose_body25_paf_channels() {
   static const std::vector<std::pair<int, int>> paf = {
       {0, 1},   {14, 15}, {22, 23}, {16, 17}, {18, 19}, {24, 25}, {26, 27}, {6, 7},   {2, 3},
-      {4, 5},   {8, 9},   {10, 11}, {12, 13}, {30, 31}, {32, 33}, {36, 37}, {34, 35}, {38, 39},
+      {4, 5},   {8, 9},   {10, 11}, {12, 13}, {30, 31}, {32, 33}, {36, 37}, {34, 35}, {38, 39},  // lint: not a body state (keypoint index)
       {20, 21}, {28, 29}, {40, 41}, {42, 43}, {44, 45}, {46, 47}, {48, 49}, {50, 51}};
   return paf;
 }

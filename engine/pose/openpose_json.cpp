@@ -49,7 +49,7 @@ std::vector<Person> parse_openpose_json(const std::string& text, const std::stri
       for (int i = 0; i < kBody25Count; ++i) pr.kp[i] = {v[3 * i], v[3 * i + 1], v[3 * i + 2]};
     } else {
       // COCO-18 (OpenPose's older layout) equals BODY_25's first 19 points less MidHip.
-      const int map[18] = {0, 1, 2, 3, 4, 5, 6, 7, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18};
+      const int map[18] = {0, 1, 2, 3, 4, 5, 6, 7, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18};  // lint: not a body state (keypoint index)
       for (int i = 0; i < 18; ++i) pr.kp[map[i]] = {v[3 * i], v[3 * i + 1], v[3 * i + 2]};
       const Keypoint& a = pr.kp[kRHip];
       const Keypoint& b = pr.kp[kLHip];

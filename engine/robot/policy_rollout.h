@@ -47,7 +47,7 @@ struct RolloutMetrics {
 
 struct RolloutResult {
   RolloutMetrics metrics;
-  std::vector<std::vector<float>> frames;  // [bodies x 13] at record_hz
+  std::vector<std::vector<float>> frames;  // [bodies x kBodyStateWidth] at record_hz
   std::vector<double> times;
 };
 

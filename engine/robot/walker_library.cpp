@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "engine/model/body_state.h"
+
 namespace grove::robot {
 
 std::vector<WalkerCommand> walker_grid() {
@@ -126,7 +128,10 @@ MotionClip record_walker_clip(RobotRig& rig, PolicyAdapter& adapter, TorchPolicy
     c.qd.push_back(rig.qd());
     const std::vector<float> st = rig.world().body_states();
     std::vector<std::array<double, 3>> pts;
-    for (int b : kb) pts.push_back({st[b * sim::kBodyStateWidth], st[b * sim::kBodyStateWidth + 1], st[b * sim::kBodyStateWidth + 2]});
+    for (int b : kb) {
+      const float* p = st.data() + model::body_index(static_cast<size_t>(b)) + model::body_state::kPos;
+      pts.push_back({p[0], p[1], p[2]});
+    }
     c.keypoints.push_back(pts);
   }
   return c;

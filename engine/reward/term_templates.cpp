@@ -260,7 +260,7 @@ void terms_for(const SkillCall& c, const RewardModelInfo& info, TermSet* out) {
   } else if (s == "bend") {
     b.bend(c.direction.empty() ? "forward" : c.direction, c.degrees > 0 ? c.degrees : 60.0);
   } else if (s == "squat") {
-    b.pelvis_height(pelvis_rest * 0.6, "squat_depth_reward", 0.3, "the hips low, as in a squat");
+    b.pelvis_height(pelvis_rest * 0.6, "squat_depth_reward", 0.2, "the hips low, as in a squat");
     b.upright();
     for (const auto& h : hands("both"))
       b.term(h + "_foot_grounded_reward", {h + "_foot"}, {}, "torch.relu(" + h + "_foot_pos[:, 2] - 0.12)",

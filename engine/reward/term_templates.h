@@ -4,7 +4,7 @@
 // variables the code writer extracts from the inputs.
 //
 // A temperature is of the scale of the distance its term must cover from standing (hands
-// to the mouth ~0.9 m: 0.4; hips down to a squat ~0.4 m: 0.3): a term that is ~0 while
+// to the mouth ~0.9 m: 0.4; hips down to a squat ~0.4 m: 0.2): a term that is ~0 while
 // the character stands (exp(-6) at 0.15) gives a sampling planner nothing to climb, and it
 // stands still (the gallery's flute, squat, kick and knee lift did).
 #pragma once

@@ -87,7 +87,8 @@ struct Preview::Impl {
   double step_rtf = 0.0;
   bool realtime = false;
   double speed = 1.0;
-  bool failed = false;
+  // Written under step_mu by the stepping thread, read under mu by state(): atomic.
+  std::atomic<bool> failed{false};
   bool diverged = false;
   std::string error;
   float reward_total = 0.0f;
@@ -422,7 +423,15 @@ void Preview::stop() {
   m.publish();
 }
 
-PreviewState Preview::state() const { return impl_->current_state(); }
+PreviewState Preview::state() const {
+  const PreviewState s = impl_->current_state();
+  // A failure is set and its frame (with the error) published in one step_mu section: wait
+  // for that section to end, so that frame() after state() == Failed carries the error.
+  if (s == PreviewState::Failed) {
+    std::lock_guard<std::mutex> barrier(impl_->step_mu);
+  }
+  return s;
+}
 
 void Preview::set_reward(std::shared_ptr<env::BatchReward> reward) {
   Impl* m = impl_.get();

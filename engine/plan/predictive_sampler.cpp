@@ -411,7 +411,9 @@ const PlanStats& PredictiveSampler::plan(const sim::World& world, env::BatchRewa
   stats_.best_index = best;
   if (best == key_slot || best == balance_slot) ++stats_.key_wins;
   if (config_.home_candidate && K > 2 && best == K - 1) ++stats_.home_wins;
-  if (std::getenv("GROVE_KEY_POSES") && stats_.iteration % 30 == 0)
+  // Read once: plan() runs every control step.
+  static const bool trace_keys = std::getenv("GROVE_KEY_POSES") != nullptr;
+  if (trace_keys && stats_.iteration % 30 == 0)
     std::fprintf(stderr, "plan %lld: best %d (key %d, balance %d), key wins %lld, home wins %lld; cost best %.3f nominal %.3f key %.3f balance %.3f\n",
                  static_cast<long long>(stats_.iteration), best, key_slot, balance_slot,
                  static_cast<long long>(stats_.key_wins), static_cast<long long>(stats_.home_wins),

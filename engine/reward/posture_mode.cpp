@@ -1,5 +1,6 @@
 #include "engine/reward/posture_mode.h"
 
+#include <algorithm>
 #include <cctype>
 #include <sstream>
 
@@ -78,6 +79,17 @@ std::string support_side_for_instruction(const std::string& instruction) {
     side = s;
   }
   return side;
+}
+
+double stance_width_for_skill(const std::string& skill, char letter) {
+  return skill == "letter" && letter == 'X' ? kLetterXFeetApart : 0.0;
+}
+
+double stance_width_for_instruction(const std::string& instruction) {
+  double w = 0.0;
+  for (const auto& c : offline::parse_instruction(instruction).skills)
+    w = std::max(w, stance_width_for_skill(c.skill, c.letter));
+  return w;
 }
 
 PostureMode posture_for_instruction(const std::string& instruction) {

@@ -43,6 +43,13 @@ std::string support_side_for_skill(const std::string& skill, const std::string& 
 // The instruction's: the one side every single-support skill agrees on, else "".
 std::string support_side_for_instruction(const std::string& instruction);
 
+// Wide stance: the foot distance (m) a skill asks for ("make the letter X": 0.5, as its
+// feet_apart term), so the stance term holds that width instead of fighting it; 0 = the
+// defined pose's width. The widest of the instruction's skills.
+constexpr double kLetterXFeetApart = 0.5;  // m sideways between the feet (the template's feet_apart term)
+double stance_width_for_skill(const std::string& skill, char letter);
+double stance_width_for_instruction(const std::string& instruction);
+
 // Whether the character is expected on its feet (every mode but Down).
 inline bool keeps_feet(PostureMode m) { return m != PostureMode::Down; }
 

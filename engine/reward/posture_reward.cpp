@@ -65,6 +65,7 @@ PostureModelResult posture_model(const model::ModelSpec& spec) {
     const auto& l = info.rest_pos[m.left_foot];
     const auto& rr = info.rest_pos[m.right_foot];
     m.rest_stance_width = std::hypot(l[0] + m.left_sole[0] - rr[0] - m.right_sole[0], l[1] + m.left_sole[1] - rr[1] - m.right_sole[1]);
+    m.target_stance_width = m.rest_stance_width;
   }
   if (!(m.standing_head_height > 0.1) || !(m.total_mass > 0)) {
     r.why = "model " + spec.name + ": the head is not above the feet in the defined pose";
@@ -102,9 +103,11 @@ PostureFigures posture_figures(const PostureModel& m, const env::StepBatch& b, i
     if (!l_down && !r_down) l_down = r_down = true;
   }
   const double wl = l_down ? 1.0 : 0.0, wr = r_down ? 1.0 : 0.0;
-  // Balance target: the stance foot alone for single support, else the feet that are down.
-  const double tl = support_foot < 0 ? wl : support_foot == m.left_foot ? 1.0 : 0.0;
-  const double tr = support_foot < 0 ? wr : 1.0 - tl;
+  // Balance target: the stance foot alone for single support, else the centre of both feet.
+  // Not the feet that happen to touch: a foot that skims off for a frame would jump the
+  // target by half a stance and the planner would chase it (T-pose fell that way).
+  const double tl = support_foot < 0 ? 1.0 : support_foot == m.left_foot ? 1.0 : 0.0;
+  const double tr = support_foot < 0 ? 1.0 : 1.0 - tl;
   const double fx = (tl * (lf[0] + ls[0]) + tr * (rf[0] + rs[0])) / (tl + tr);
   const double fy = (tl * (lf[1] + ls[1]) + tr * (rf[1] + rs[1])) / (tl + tr);
   f.capture_distance = std::hypot(cx + kFallTime * vx - fx, cy + kFallTime * vy - fy);
@@ -115,7 +118,7 @@ PostureFigures posture_figures(const PostureModel& m, const env::StepBatch& b, i
   f.trunk_tilt = m.torso >= 0 ? std::max(f.pelvis_tilt, std::acos(std::clamp(up_z(s + m.torso * W), -1.0, 1.0)))
                               : f.pelvis_tilt;
   // Width counts while both feet are down; flatness for each foot that is down.
-  f.stance_error = (l_down && r_down ? std::abs(f.stance_width - m.rest_stance_width) : 0.0) +
+  f.stance_error = (l_down && r_down ? std::abs(f.stance_width - m.target_stance_width) : 0.0) +
                    0.2 * (wl * (1.0 - up_z(lf)) + wr * (1.0 - up_z(rf)));
   // Skills on both feet keep both down: a foot raised above the other (a leg swung back to
   // counter a bow, a step out) counts twice its height, so lifting a foot cannot dodge the
@@ -134,8 +137,10 @@ PostureFigures posture_figures(const PostureModel& m, const env::StepBatch& b, i
   return f;
 }
 
-PostureReward::PostureReward(PostureModel model, PostureMode mode, const std::string& support_side)
+PostureReward::PostureReward(PostureModel model, PostureMode mode, const std::string& support_side,
+                             double stance_width)
     : model_(std::move(model)), mode_(mode) {
+  if (stance_width > 0) model_.target_stance_width = stance_width;
   if (support_side == "left") support_foot_ = model_.left_foot;
   if (support_side == "right") support_foot_ = model_.right_foot;
   auto add = [&](const char* name, double w) {
@@ -218,7 +223,8 @@ std::shared_ptr<PostureReward> make_posture_reward(const model::ModelSpec& spec,
     if (why) *why = pm.why + ": no posture terms";
     return nullptr;
   }
-  return std::make_shared<PostureReward>(std::move(pm.model), mode, support_side_for_instruction(instruction));
+  return std::make_shared<PostureReward>(std::move(pm.model), mode, support_side_for_instruction(instruction),
+                                         stance_width_for_instruction(instruction));
 }
 
 }  // namespace grove::reward

@@ -61,6 +61,7 @@ struct PostureModel {
   int pelvis = 0;                               // the root
   int torso = -1;
   double rest_stance_width = 0.0;               // foot centres apart in the defined pose (m)
+  double target_stance_width = 0.0;             // the stance term's width (m): the rest width unless a skill asks for wider
 };
 
 // Empty optional-style result: ok false with the reason when the model has no head or feet
@@ -92,7 +93,9 @@ PostureFigures posture_figures(const PostureModel& m, const env::StepBatch& b, i
 class PostureReward : public env::BatchReward {
  public:
   // support_side: "left" | "right" balances over that foot (single support), "" over both.
-  PostureReward(PostureModel model, PostureMode mode, const std::string& support_side = "");
+  // stance_width: the foot distance the stance term holds (m); 0 = the defined pose's.
+  PostureReward(PostureModel model, PostureMode mode, const std::string& support_side = "",
+                double stance_width = 0.0);
   env::RewardTerms evaluate(const env::StepBatch& batch) override;
   std::vector<std::string> component_names() const override;
   PostureMode mode() const { return mode_; }

@@ -7,6 +7,7 @@
 #include "engine/reward/body_targets.h"
 
 #include "engine/reward/offline_vocabulary.h"
+#include "engine/reward/posture_mode.h"
 
 namespace grove::reward::offline {
 
@@ -388,7 +389,7 @@ void terms_for(const SkillCall& c, const RewardModelInfo& info, TermSet* out) {
         b.hands_wide(0.35, "wide", false);
         if (c.letter == 'X')
           b.term("feet_apart_reward", {"left_foot", "right_foot"}, {},
-                 "torch.relu(0.5 - torch.abs(left_foot_pos[:, 1] - right_foot_pos[:, 1]))", "feet_apart_temp", 0.1,
+                 "torch.relu(" + num(kLetterXFeetApart) + " - torch.abs(left_foot_pos[:, 1] - right_foot_pos[:, 1]))", "feet_apart_temp", 0.1,
                  "the feet wide apart");
         break;
       default:

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "engine/env/step_batch.h"
+#include "engine/model/body_state.h"
 #include "engine/model/kinematics.h"
 #include "engine/model/model_loader.h"
 #include "engine/model/pose_file.h"
@@ -132,6 +133,51 @@ TEST(PostureReward, SingleSupportSkillsBalanceOverTheStanceFoot) {
   const PostureFigures s1 = posture_figures(one->model(), lifted, 0, one->support_foot());
   EXPECT_NEAR(s2.stance_error - f2.stance_error, 2.0 * (0.10 - 0.02), 0.01);
   EXPECT_NEAR(s1.stance_error, f1.stance_error, 1e-6);
+}
+
+// A skill on both feet balances over the centre of both, whichever touches: a foot that
+// skims off the floor for a frame must not move the target by half a stance (T-pose and
+// "make the letter T" fell chasing it).
+TEST(PostureReward, TwoFootSkillsBalanceOverBothFeetWhicheverTouches) {
+  const model::ModelSpec spec = humanoid15();
+  auto both = make_posture_reward(spec, "T-pose");
+  ASSERT_NE(both, nullptr);
+  env::StepBatch b = batch_of(spec, {pose(spec, 0.0, spec.bodies[0].pos)});
+  const int lf = both->model().left_foot, rf = both->model().right_foot;
+  b.contacts[static_cast<size_t>(lf)] = b.contacts[static_cast<size_t>(rf)] = 1.0f;
+  const PostureFigures down = posture_figures(both->model(), b, 0, both->support_foot());
+  b.contacts[static_cast<size_t>(lf)] = 0.0f;  // the left foot skims off
+  const PostureFigures skim = posture_figures(both->model(), b, 0, both->support_foot());
+  EXPECT_NEAR(skim.capture_distance, down.capture_distance, 1e-6);
+  EXPECT_LT(down.capture_distance, 0.05);
+}
+
+// "Make the letter X" asks for the feet wide apart: the stance term holds that width
+// instead of pulling the feet back to the defined pose's.
+TEST(PostureReward, AWideStanceSkillHoldsItsWidth) {
+  const model::ModelSpec spec = humanoid15();
+  auto x = make_posture_reward(spec, "make the letter X");
+  auto t = make_posture_reward(spec, "make the letter T");
+  ASSERT_NE(x, nullptr);
+  ASSERT_NE(t, nullptr);
+  EXPECT_NEAR(x->model().target_stance_width, kLetterXFeetApart, 1e-9);
+  EXPECT_NEAR(t->model().target_stance_width, t->model().rest_stance_width, 1e-9);
+  // Feet moved apart sideways to the X's width: no stance error for the X, a large one for the T.
+  env::StepBatch b = batch_of(spec, {pose(spec, 0.0, spec.bodies[0].pos)});
+  const int lf = x->model().left_foot, rf = x->model().right_foot;
+  b.contacts[static_cast<size_t>(lf)] = b.contacts[static_cast<size_t>(rf)] = 1.0f;
+  const double extra = 0.5 * (kLetterXFeetApart - x->model().rest_stance_width);
+  const float side = b.body_states[model::body_index(static_cast<size_t>(lf), 1)] >
+                             b.body_states[model::body_index(static_cast<size_t>(rf), 1)]
+                         ? 1.0f
+                         : -1.0f;
+  b.body_states[model::body_index(static_cast<size_t>(lf), 1)] += side * static_cast<float>(extra);
+  b.body_states[model::body_index(static_cast<size_t>(rf), 1)] -= side * static_cast<float>(extra);
+  const PostureFigures fx = posture_figures(x->model(), b, 0, x->support_foot());
+  const PostureFigures ft = posture_figures(t->model(), b, 0, t->support_foot());
+  EXPECT_NEAR(fx.stance_width, kLetterXFeetApart, 0.02);
+  EXPECT_LT(fx.stance_error, 0.03);
+  EXPECT_GT(ft.stance_error, 0.2);
 }
 
 TEST(PostureReward, AModelWithoutHeadAndFeetGetsNoneWithTheReason) {

@@ -166,4 +166,38 @@ KeyPose search_key_pose(const model::ModelSpec& spec, env::BatchReward& reward, 
   return best;
 }
 
+SkillKeyPoses search_skill_key_poses(const model::ModelSpec& spec, env::BatchReward& reward,
+                                     const env::ComponentWeights& weights, const std::vector<int>& dofs,
+                                     const std::vector<std::pair<double, double>>& ranges,
+                                     const std::vector<double>& home, const std::vector<double>& points,
+                                     const KeyPoseOptions& o) {
+  const KeyObjective full = [&weights](const env::RewardTerms& t) {
+    const std::vector<float> r = env::weighted_total(t, weights);
+    return std::vector<double>(r.begin(), r.end());
+  };
+  // Balance alone: the posture layer's total while its gate is open (no posture layer, no key).
+  const KeyObjective balance = [](const env::RewardTerms& t) {
+    const std::vector<float>* total = nullptr;
+    const std::vector<float>* up = nullptr;
+    for (size_t i = 0; i < t.names.size(); ++i) {
+      if (t.names[i] == "posture") total = &t.values[i];
+      if (t.names[i] == "posture/up") up = &t.values[i];
+    }
+    std::vector<double> s(t.total.size(), 0.0);
+    if (!total || !up) return s;
+    for (size_t k = 0; k < s.size(); ++k) s[k] = (*total)[k] * (*up)[k];
+    return s;
+  };
+  SkillKeyPoses out;
+  out.balance = search_key_pose(spec, reward, balance, dofs, ranges, home, 0.0, o);
+  if (!(out.balance.score > out.balance.home_score + 1e-3)) out.balance.targets.clear();
+  const std::vector<double>& start = out.balance.targets.empty() ? home : out.balance.targets;
+  for (double p : points) {
+    KeyPose kp = search_key_pose(spec, reward, full, dofs, ranges, start, p, o);
+    if (!(kp.score > kp.home_score + 1e-3)) kp.targets.clear();
+    out.skill.emplace_back(p, std::move(kp));
+  }
+  return out;
+}
+
 }  // namespace grove::plan

@@ -21,13 +21,14 @@
 #include <vector>
 
 #include "engine/env/step_batch.h"
+#include "engine/env/weighted_reward.h"
 #include "engine/model/model_spec.h"
 
 namespace grove::plan {
 
 struct KeyPoseOptions {
-  int samples = 48;          // poses per search iteration (one reward call)
-  int iterations = 30;
+  int samples = 128;         // poses per search iteration (one reward call)
+  int iterations = 80;
   int elites = 8;
   double home_weight = 0.05;  // score lost per unit of mean squared (offset / half-range) from home
   double root_tilt = 0.6;     // rad: bound of the root's roll and pitch
@@ -59,5 +60,20 @@ void pose_batch(const model::ModelSpec& spec, const std::vector<int>& actuator_d
 KeyPose search_key_pose(const model::ModelSpec& spec, env::BatchReward& reward, const KeyObjective& objective,
                         const std::vector<int>& actuator_dofs, const std::vector<std::pair<double, double>>& ranges,
                         const std::vector<double>& home, double progress, const KeyPoseOptions& options = {});
+
+// The planner's key poses of a reward (its component weights applied): the balance key (the
+// posture layer's total while its gate is open, searched from home) and, searched from the
+// balance key so that the way there changes what the skill needs and not the stance under
+// it, the skill's key at each progress point (sequences reward different poses early and
+// late). A key whose score does not beat its start's by 1e-3 has empty targets.
+struct SkillKeyPoses {
+  KeyPose balance;
+  std::vector<std::pair<double, KeyPose>> skill;  // (progress, pose)
+};
+SkillKeyPoses search_skill_key_poses(const model::ModelSpec& spec, env::BatchReward& reward,
+                                     const env::ComponentWeights& weights, const std::vector<int>& actuator_dofs,
+                                     const std::vector<std::pair<double, double>>& ranges,
+                                     const std::vector<double>& home, const std::vector<double>& progress_points,
+                                     const KeyPoseOptions& options = {});
 
 }  // namespace grove::plan

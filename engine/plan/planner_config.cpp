@@ -46,6 +46,8 @@ void validate(const PlannerConfig& c) {
     bad("background_noise", num(c.background_noise), "must be in [0, 1]");
   if (!std::isfinite(c.home_relax) || c.home_relax < 0.0 || c.home_relax > 1000.0)
     bad("home_relax", num(c.home_relax), "must be in [0, 1000] (per second)");
+  if (!std::isfinite(c.key_relax) || c.key_relax < 0.0 || c.key_relax > 1000.0)
+    bad("key_relax", num(c.key_relax), "must be in [0, 1000] (per second)");
   if (c.iterations < 1 || c.iterations > 100)
     bad("iterations", std::to_string(c.iterations), "must be in [1, 100]");
   if (c.threads < 1 || c.threads > 256) bad("threads", std::to_string(c.threads), "must be in [1, 256]");

@@ -30,6 +30,8 @@ struct PlannerConfig {
   int iterations = 1;                 // planning iterations per control step (MJPC plans continuously)
   bool home_candidate = true;         // one candidate holds the defined pose's targets
   bool key_poses = false;             // candidates that move toward the reward's best still poses (plan/key_pose.h)
+  bool key_poses_when_lowering = true;  // key_poses for skills that lower the body on purpose (posture mode lower)
+  double key_relax = 1.0;             // 1/s: with key_poses, the nominal targets relax toward the key pose
   int threads = 2;                    // rollout threads (parallel mode)
   bool deterministic = false;         // one rollout thread, fixed seed: same numbers every run
   int64_t seed = 1;                   // noise generator seed
@@ -61,8 +63,14 @@ struct PlannerConfig {
     v.field("key_poses", key_poses,
             "two candidates move toward still poses found by a kinematic search of the reward (the best pose, "
             "and the best balance over the support, e.g. the weight over the stance foot): skills far from "
-            "standing get a destination no small perturbation finds. Experimental, off by default: on 12 "
-            "still-pose skills it traded falls for poses not reached (README, 'Key poses')");
+            "standing get a destination no small perturbation finds. Off by default for other skills: on "
+            "standing skills (raise the arms, the letter I) it made them fail (README, 'Key poses')");
+    v.field("key_poses_when_lowering", key_poses_when_lowering,
+            "turn key_poses on for skills that lower the body on purpose (bow, bend, squat, touch the toes: "
+            "posture mode lower), where sampling alone does not find the pose; the project resolves it");
+    v.field("key_relax", key_relax,
+            "with key_poses: rate (1/s) at which every nominal target relaxes toward the current key pose, "
+            "so the pose is held once reached (0 = only the key candidates pull)");
     v.field("threads", threads, "rollout worker threads in parallel mode (each owns a World)");
     v.field("deterministic", deterministic,
             "one rollout thread and a fixed seed: the same executed controls every run");

@@ -165,11 +165,6 @@ void PredictiveSampler::update_key_poses(env::BatchReward& reward) {
   const std::vector<int> dofs = actuator_dof_indices(*spec_);
   KeyPoseOptions o;
   o.seed = static_cast<uint64_t>(config_.seed);
-  const ComponentWeights w = weights_;
-  const KeyObjective full = [w](const env::RewardTerms& t) {
-    const std::vector<float> r = weighted_total(t, w);
-    return std::vector<double>(r.begin(), r.end());
-  };
   // GROVE_KEY_POSES=DIR: a diagnostic, each key pose as a still states CSV in DIR (render it
   // with `grove render MODEL --states DIR/key_*.csv`) and its score on stderr.
   const char* dump = std::getenv("GROVE_KEY_POSES");
@@ -188,33 +183,16 @@ void PredictiveSampler::update_key_poses(env::BatchReward& reward) {
     for (int f = 0; f < 10; ++f) w.write(f, f * 0.1, b.body_states.data());
     w.close();
   };
-  // Balance alone: the posture layer's total while its gate is open (no posture layer, no key).
-  const KeyObjective balance = [](const env::RewardTerms& t) {
-    const std::vector<float>* total = nullptr;
-    const std::vector<float>* up = nullptr;
-    for (size_t i = 0; i < t.names.size(); ++i) {
-      if (t.names[i] == "posture") total = &t.values[i];
-      if (t.names[i] == "posture/up") up = &t.values[i];
-    }
-    std::vector<double> s(t.total.size(), 0.0);
-    if (!total || !up) return s;
-    for (size_t k = 0; k < s.size(); ++k) s[k] = (*total)[k] * (*up)[k];
-    return s;
-  };
-  const KeyPose bk = search_key_pose(*spec_, reward, balance, dofs, ranges_, home_, 0.0, o);
-  report("balance", 0.0, bk);
-  if (bk.score > bk.home_score + 1e-3) balance_key_ = bk.targets;
-  // The skill's pose is searched from the balanced one and pulled toward it, so that the
-  // way there changes what the skill needs (a lifted leg) and not the stance under it.
-  const std::vector<double>& start = balance_key_.empty() ? home_ : balance_key_;
   // Progress points: sequences ("X then Y") reward different poses early and late.
   const std::vector<double> points = episode_seconds_ > 0.0 ? std::vector<double>{0.25, 0.75} : std::vector<double>{0.0};
-  for (double p : points) {
-    const KeyPose kp = search_key_pose(*spec_, reward, full, dofs, ranges_, start, p, o);
+  SkillKeyPoses found = search_skill_key_poses(*spec_, reward, weights_, dofs, ranges_, home_, points, o);
+  report("balance", 0.0, found.balance);
+  balance_key_ = std::move(found.balance.targets);
+  for (auto& [p, kp] : found.skill) {
     report("skill", p, kp);
     KeyAt k;
     k.progress = p;
-    if (kp.score > kp.home_score + 1e-3) k.targets = kp.targets;
+    k.targets = std::move(kp.targets);
     keys_.push_back(std::move(k));
   }
 }
@@ -390,14 +368,23 @@ const PlanStats& PredictiveSampler::plan(const sim::World& world, env::BatchRewa
     nominal_.values() = candidates_[static_cast<size_t>(best)].values();
   }
 
-  // The background joints relax toward home, once per unit of world time.
-  if (config_.home_relax > 0.0 && !scale_.empty() && world.time() > relaxed_until_) {
+  // The background joints relax toward home, once per unit of world time. With a key pose,
+  // every joint relaxes toward it at key_relax instead: the pose is an attractor the search
+  // balances around, not only a candidate that must win each step (a bow reached in 1 s was
+  // left again within 1 s when only the candidate pulled).
+  if (world.time() > relaxed_until_) {
     const double dt = relaxed_until_ < 0.0 ? control_dt_ : world.time() - relaxed_until_;
-    const double alpha = 1.0 - std::exp(-config_.home_relax * dt);
+    const bool keyed = key && config_.key_relax > 0.0;
+    const double alpha_home = 1.0 - std::exp(-config_.home_relax * dt);
+    const double alpha_key = keyed ? 1.0 - std::exp(-config_.key_relax * dt) : 0.0;
     for (int i = 0; i < nominal_.knots(); ++i) {
       double* x = nominal_.knot(i);
-      for (int a = 0; a < na; ++a)
-        if (scale_[static_cast<size_t>(a)] < 1.0) x[a] += alpha * (home_[static_cast<size_t>(a)] - x[a]);
+      for (int a = 0; a < na; ++a) {
+        const size_t s = static_cast<size_t>(a);
+        const bool background = !scale_.empty() && scale_[s] < 1.0;
+        if (keyed && !background) x[a] += alpha_key * ((*key)[s] - x[a]);
+        else if (config_.home_relax > 0.0 && background) x[a] += alpha_home * (home_[s] - x[a]);
+      }
     }
     relaxed_until_ = world.time();
   }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/reward/posture_mode.h"
+
 namespace grove::project {
 
 sim::WorldOptions world_options(const Project& p) {
@@ -47,6 +49,9 @@ plan::PreviewConfig preview_config(const Project& p) {
   cfg.solver_iterations = world_options(p).solver_iterations;
   cfg.episode_seconds = p.task.episode_seconds;
   cfg.planner = p.solver.mpc;
+  if (cfg.planner.key_poses_when_lowering && p.task.name == "skill" &&
+      reward::posture_for_instruction(p.task.instruction) == reward::PostureMode::Lower)
+    cfg.planner.key_poses = true;
   if (p.sim.deterministic) cfg.planner.deterministic = true;
   cfg.planner.seed = p.sim.seed;
   cfg.assist.enabled = p.assist.upright;

@@ -1,6 +1,8 @@
 #include "render/camera.h"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace grove::render {
 
@@ -47,33 +49,89 @@ CameraPose OrbitCamera::pose() const {
   return c;
 }
 
-OrbitCamera framing_orbit(const Scene& scene, float yaw_deg, float pitch_deg, float fovy_deg) {
+OrbitCamera framing_orbit(const Scene& scene, float yaw_deg, float pitch_deg, float fovy_deg, float aspect) {
   OrbitCamera o;
   o.yaw_deg = yaw_deg;
   o.pitch_deg = pitch_deg;
   o.fovy_deg = fovy_deg;
   o.target = scene.center();
   float r = std::max(scene.radius(), 0.25f);
-  o.distance = 1.08f * r / std::sin(rad(fovy_deg) * 0.5f);
+  // The narrower of the two fields holds the bounding sphere.
+  const float half_v = rad(fovy_deg) * 0.5f;
+  const float half_h = std::atan(std::tan(half_v) * std::max(0.05f, aspect));
+  o.distance = 1.08f * r / std::sin(std::min(half_v, half_h));
   return o;
 }
 
-CameraPose track_camera(const Scene& scene) {
-  // Fixed distance (from the figure's size, not its pose) so motion reads as motion.
+namespace {
+
+// Bounding spheres (world centre, radius) of the body geoms; meshes add the scene's box corners.
+std::vector<std::pair<Vec3f, float>> body_spheres(const Scene& scene) {
+  std::vector<std::pair<Vec3f, float>> out;
+  bool mesh = false;
+  for (const auto& it : scene.items) {
+    if (it.body < 0) continue;
+    const Vec3f c = it.transform.block<3, 1>(0, 3);
+    switch (it.type) {
+      case model::GeomType::Sphere: out.push_back({c, it.size[0]}); break;
+      case model::GeomType::Capsule: out.push_back({c, it.size[0] + it.size[1]}); break;
+      case model::GeomType::Cylinder: out.push_back({c, std::hypot(it.size[0], it.size[1])}); break;
+      case model::GeomType::Box: out.push_back({c, it.size.norm()}); break;
+      default: mesh = true;
+    }
+  }
+  if (mesh || out.empty())
+    for (int k = 0; k < 8; ++k)
+      out.push_back({Vec3f(k & 1 ? scene.bounds_max.x() : scene.bounds_min.x(),
+                           k & 2 ? scene.bounds_max.y() : scene.bounds_min.y(),
+                           k & 4 ? scene.bounds_max.z() : scene.bounds_min.z()),
+                     0.0f});
+  return out;
+}
+
+}  // namespace
+
+float fit_distance(const Scene& scene, const Vec3f& target, float yaw_deg, float pitch_deg, float fovy_deg,
+                   float aspect, float margin) {
+  const float y = rad(yaw_deg), p = rad(pitch_deg);
+  const Vec3f dir(std::cos(p) * std::cos(y), std::cos(p) * std::sin(y), std::sin(p));
+  const Vec3f f = -dir;
+  Vec3f up(0, 0, 1);
+  Vec3f s = f.cross(up).normalized();
+  Vec3f u = s.cross(f);
+  const float shrink = std::clamp(1.0f - 2.0f * margin, 0.1f, 1.0f);
+  const float ky = std::tan(rad(fovy_deg) * 0.5f) * shrink;
+  const float kx = std::tan(rad(fovy_deg) * 0.5f) * std::max(0.05f, aspect) * shrink;
+  float d = 0.0f;
+  // A sphere stays inside the frustum plane x = k z when (k z - |x|) / sqrt(1 + k^2) >= r,
+  // where z = d - q.dir is its depth: solve for d.
+  for (const auto& [c, r] : body_spheres(scene)) {
+    const Vec3f q = c - target;
+    const float along = q.dot(dir);
+    d = std::max(d, along + (std::abs(q.dot(s)) + r * std::sqrt(1 + kx * kx)) / kx);
+    d = std::max(d, along + (std::abs(q.dot(u)) + r * std::sqrt(1 + ky * ky)) / ky);
+  }
+  return d;
+}
+
+CameraPose track_camera(const Scene& scene, float aspect) {
+  // The figure's size sets the usual distance, so motion reads as motion; a pose that would
+  // leave the frame (raised arms, a kicking leg) pushes the camera back until it fits.
   OrbitCamera o;
   o.yaw_deg = -35.0f;
   o.pitch_deg = 12.0f;
   o.target = scene.root;
-  // Frame about 1.4x the figure's height (top of its geoms above the floor).
+  o.target.z() = 0.5f * (scene.floor_z + scene.bounds_max.z());
   const float extent = std::max(scene.bounds_max.z() - scene.floor_z, 1.0f);
-  o.distance = 1.4f * extent / (2.0f * std::tan(rad(o.fovy_deg) * 0.5f));
+  const float usual = 1.4f * extent / (2.0f * std::tan(rad(o.fovy_deg) * 0.5f));
+  o.distance = std::max(usual, fit_distance(scene, o.target, o.yaw_deg, o.pitch_deg, o.fovy_deg, aspect, 0.08f));
   return o.pose();
 }
 
-CameraPose ring_camera(const Scene& scene, int count, int view) {
+CameraPose ring_camera(const Scene& scene, int count, int view, float aspect) {
   if (count <= 0) count = 1;
   view = ((view % count) + count) % count;
-  return framing_orbit(scene, 360.0f * float(view) / float(count), 12.0f).pose();
+  return framing_orbit(scene, 360.0f * float(view) / float(count), 12.0f, 45.0f, aspect).pose();
 }
 
 CameraPose model_camera(const model::ModelSpec& spec, const Scene& scene, int index) {
@@ -121,10 +179,10 @@ int ring_count(const std::string& name) {
 }
 
 CameraPose resolve_camera(const std::string& name, int view, const model::ModelSpec& spec,
-                          const Scene& scene) {
-  if (name == "free") return framing_orbit(scene, -30.0f, 15.0f).pose();
-  if (name == "track") return track_camera(scene);
-  if (int n = ring_count(name)) return ring_camera(scene, n, view);
+                          const Scene& scene, float aspect) {
+  if (name == "free") return framing_orbit(scene, -30.0f, 15.0f, 45.0f, aspect).pose();
+  if (name == "track") return track_camera(scene, aspect);
+  if (int n = ring_count(name)) return ring_camera(scene, n, view, aspect);
   for (size_t i = 0; i < spec.cameras.size(); ++i)
     if (spec.cameras[i].name == name) return model_camera(spec, scene, int(i));
   std::string valid;

@@ -1,7 +1,9 @@
 // Cameras: where the eye is. All resolve to a CameraPose (eye, target, up, field of view).
 // World is z up; characters face +x.
 //   free     orbit (yaw, pitch, distance, target); default frames the whole scene
-//   track    follows the root body (pelvis) at a fixed distance from the front-right
+//   track    follows the root body (pelvis) from the front-right, at a distance from the
+//            figure's size that steps back when a pose (raised arms, a kick) would leave the
+//            frame: every geom's bounds stay inside it with a margin, at the image's aspect
 //   ring:N   N viewpoints evenly around the character (view 0 in front), seed 000 uses 5
 //   NAME     a camera from the model (MJCF convention: looks along -z, y up)
 #pragma once
@@ -37,10 +39,17 @@ struct OrbitCamera {
   CameraPose pose() const;
 };
 
-// An orbit that frames the scene's bounds from (yaw, pitch).
-OrbitCamera framing_orbit(const Scene& scene, float yaw_deg, float pitch_deg, float fovy_deg = 45.0f);
-CameraPose track_camera(const Scene& scene);
-CameraPose ring_camera(const Scene& scene, int count, int view);
+// An orbit that frames the scene's bounds from (yaw, pitch); aspect = width / height of the
+// image (a tall image narrows the horizontal field).
+OrbitCamera framing_orbit(const Scene& scene, float yaw_deg, float pitch_deg, float fovy_deg = 45.0f,
+                          float aspect = 1.0f);
+CameraPose track_camera(const Scene& scene, float aspect = 1.0f);
+// The smallest distance from `target` along the orbit direction of (yaw, pitch) at which
+// every corner of every body geom's bounds projects inside the central (1 - 2 margin) of
+// an image of this aspect.
+float fit_distance(const Scene& scene, const Vec3f& target, float yaw_deg, float pitch_deg, float fovy_deg,
+                   float aspect, float margin);
+CameraPose ring_camera(const Scene& scene, int count, int view, float aspect = 1.0f);
 CameraPose model_camera(const model::ModelSpec& spec, const Scene& scene, int camera_index);
 
 // Every camera name valid for this model ("free", "track", "ring:N", then the model's own,
@@ -50,7 +59,8 @@ std::vector<std::string> camera_names(const model::ModelSpec& spec);
 int ring_count(const std::string& name);
 // Resolves a camera name (view picks the viewpoint of a ring). Unknown -> UnknownCamera listing
 // the valid names.
+// aspect: width / height of the image the camera is for (framing keeps the body inside it).
 CameraPose resolve_camera(const std::string& name, int view, const model::ModelSpec& spec,
-                          const Scene& scene);
+                          const Scene& scene, float aspect = 1.0f);
 
 }  // namespace grove::render

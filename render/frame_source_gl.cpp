@@ -19,7 +19,8 @@ reward::Image GlFrameSource::render(const model::ModelSpec& spec, const std::vec
   const Style style = parse_style(request.style);
   check_frame_size(request.width, request.height);
   const Scene scene = build_scene(spec, body_states);
-  const CameraPose cam = resolve_camera(request.camera, request.view, spec, scene);
+  const CameraPose cam = resolve_camera(request.camera, request.view, spec, scene,
+                                        float(request.width) / float(request.height));
   return renderer_->render_image(scene, cam, style, request.width, request.height);
 }
 
@@ -46,7 +47,8 @@ std::vector<reward::Image> GlFrameSource::render_batch(const model::ModelSpec& s
     while (b < jobs.size() && styles[b] == styles[a] && jobs[b].request.width == first.width &&
            jobs[b].request.height == first.height) {
       const Scene& scene = scenes.at(jobs[b].body_states);
-      views.push_back({&scene, resolve_camera(jobs[b].request.camera, jobs[b].request.view, spec, scene)});
+      views.push_back({&scene, resolve_camera(jobs[b].request.camera, jobs[b].request.view, spec, scene,
+                                                   float(first.width) / float(first.height))});
       ++b;
     }
     for (reward::Image& img : renderer_->render_images(views, styles[a], first.width, first.height))

@@ -230,7 +230,7 @@ BatchResult run_batch(const BatchSpec& b, const std::function<void(int, int)>& p
     } else {
       if (!gl) gl = std::make_unique<GlFrameSource>();
       const Scene scene = build_scene(spec, it.states);
-      const CameraPose cam = resolve_camera(it.camera.camera, it.camera.view, spec, scene);
+      const CameraPose cam = resolve_camera(it.camera.camera, it.camera.view, spec, scene, float(b.width) / float(b.height));
       const reward::Image img = gl->renderer().render_image(scene, cam, it.style, b.width, b.height);
       const fs::path tmp = out.string() + ".tmp.png";
       write_png(tmp.string(), img);

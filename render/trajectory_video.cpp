@@ -27,7 +27,8 @@ TrajectoryVideo render_trajectory_video(GlFrameSource& gl, const model::ModelSpe
   for (size_t f = 0; f < n; f += every) {
     const Scene scene = build_scene(spec, frames[f], rq.overlays);
     const reward::Image img =
-        gl.renderer().render_image(scene, resolve_camera(rq.camera, rq.view, spec, scene), rq.style, rq.width, rq.height);
+        gl.renderer().render_image(scene, resolve_camera(rq.camera, rq.view, spec, scene, float(rq.width) / float(rq.height)), rq.style,
+                                   rq.width, rq.height);
     video.write(img);
     if (!rq.sheet_path.empty() && f % sheet_every == 0) {
       char caption[32];

@@ -144,7 +144,7 @@ void run_render(const RenderArgs& a) {
     std::vector<SheetCell> ring;
     for (size_t i = 0; i < views.size(); ++i) {
       const auto& v = views[i];
-      const reward::Image img = gl.renderer().render_image(scene, resolve_camera(v.camera, v.view, spec, scene), s, w, h);
+      const reward::Image img = gl.renderer().render_image(scene, resolve_camera(v.camera, v.view, spec, scene, float(w) / float(h)), s, w, h);
       const std::string path = (fs::path(a.out) / (stem + "_" + to_string(s) + "_" + cam_tag +
                                                     (views.size() > 1 ? "_" + std::to_string(v.view) : "") + ".png")).string();
       write_png(path, img);

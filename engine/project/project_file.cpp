@@ -1,6 +1,7 @@
 #include "engine/project/project_file.h"
 
 
+
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -13,6 +14,7 @@
 #include "engine/project/run_folder.h"
 #include "engine/project/settings_check.h"
 #include "engine/project/toml_binding.h"
+#include "engine/project/toml_text.h"
 
 namespace grove::project {
 
@@ -72,16 +74,42 @@ Project load_project(const std::string& path) {
   return parse_project(text, path);
 }
 
+namespace {
+
+// Drops string keys that are empty both here and in the defaults (`program = ''` says
+// nothing a reader would not assume); the file still loads to the same structs.
+void drop_empty_defaults(toml::table& t, const toml::table& defaults) {
+  std::vector<std::string> drop;
+  for (auto& [k, node] : t) {
+    const toml::node* d = defaults.get(k.str());
+    if (auto* sub = node.as_table()) {
+      if (d && d->as_table()) drop_empty_defaults(*sub, *d->as_table());
+    } else if (auto* s = node.as_string()) {
+      const toml::value<std::string>* ds = d ? d->as_string() : nullptr;
+      if (s->get().empty() && ds && ds->get().empty()) drop.push_back(std::string(k.str()));
+    }
+  }
+  for (const auto& k : drop) t.erase(k);
+}
+
+}  // namespace
+
 std::string to_toml(const Project& project) {
   Project copy = project;
   toml::table table;
   TomlWriter writer(table);
   copy.visit(writer);
+  Project defaults;
+  toml::table default_table;
+  TomlWriter default_writer(default_table);
+  defaults.visit(default_writer);
+  drop_empty_defaults(table, default_table);
   std::ostringstream out;
   out << "# Grove Studio project (schema " << kSchemaVersion << "). Run: grove run <this file>\n";
   out << toml::toml_formatter(table);
   out << "\n";
-  return out.str();
+  // Floats in their shortest round-trip form (0.7, not 0.69999999999999996).
+  return shortest_floats(out.str());
 }
 
 void save_project(const Project& project, const std::string& path) {

@@ -197,3 +197,98 @@ TEST(StudioSettings, RoundTripWithoutKey) {
   EXPECT_NE(warning.find("using defaults"), std::string::npos);
   std::filesystem::remove_all(dir);
 }
+
+// Issue 18: `expect-fail LINE` asserts a failure and goes on; a success there fails the script.
+TEST(StudioScript, ExpectFailAssertsAFailureAndContinues) {
+  auto steps = parse_script("instruction do a backflip\nexpect-fail author offline\nlog after\n", "s.txt");
+  ASSERT_EQ(steps.size(), 4u);  // instruction, choose author, author, log
+  EXPECT_FALSE(steps[1].expect_fail);  // choosing the author cannot fail
+  EXPECT_TRUE(steps[2].expect_fail);
+  ScriptRunner r(steps, "s.txt");
+  Commands q;
+  StudioState st;
+  Acks acks;
+  for (int i = 0; i < 2; ++i) {  // instruction, choose author: acknowledged
+    EXPECT_EQ(r.step(st, acks, q, 0.1 * i), ScriptRunner::Status::Running);
+    acks.controller_done = q.drain().at(0).seq;
+  }
+  EXPECT_EQ(r.step(st, acks, q, 0.3), ScriptRunner::Status::Running);
+  auto author = q.drain();
+  ASSERT_EQ(author.size(), 1u);
+  ASSERT_TRUE(std::holds_alternative<Author>(author[0].command));
+  acks.failed_seq = author[0].seq;
+  acks.failed_reason = "outside the offline vocabulary";
+  EXPECT_EQ(r.step(st, acks, q, 0.4), ScriptRunner::Status::Running);  // goes on: log pushed
+  auto log = q.drain();
+  ASSERT_EQ(log.size(), 1u);
+  EXPECT_TRUE(std::holds_alternative<LogMessage>(log[0].command));
+  auto notes = r.take_notes();
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("s.txt:2: failed as expected: outside the offline vocabulary"), std::string::npos);
+  acks.controller_done = log[0].seq;
+  EXPECT_EQ(r.step(st, acks, q, 0.5), ScriptRunner::Status::Done);
+  EXPECT_TRUE(r.failures().empty());
+}
+
+TEST(StudioScript, ExpectFailOnASucceedingLineFailsTheScript) {
+  auto steps = parse_script("expect-fail log fine\n", "s.txt");
+  ScriptRunner r(steps, "s.txt");
+  Commands q;
+  StudioState st;
+  Acks acks;
+  r.step(st, acks, q, 0.0);
+  acks.controller_done = q.drain().at(0).seq;
+  EXPECT_EQ(r.step(st, acks, q, 0.1), ScriptRunner::Status::Failed);
+  EXPECT_EQ(r.error(), "s.txt:1: log fine: expected this line to fail, but it succeeded");
+}
+
+// `on-error continue`: failed lines are recorded (the session exits 1) and the rest runs.
+TEST(StudioScript, OnErrorContinueRecordsFailuresAndGoesOn) {
+  auto steps = parse_script("on-error continue\nsave\nlog still here\non-error stop\nsave\n", "s.txt");
+  ScriptRunner r(steps, "s.txt");
+  Commands q;
+  StudioState st;
+  Acks acks;
+  r.step(st, acks, q, 0.0);
+  auto save = q.drain().at(0);
+  acks.failed_seq = save.seq;
+  acks.failed_reason = "no project to save";
+  EXPECT_EQ(r.step(st, acks, q, 0.1), ScriptRunner::Status::Running);
+  ASSERT_EQ(r.failures().size(), 1u);
+  EXPECT_EQ(r.failures()[0], "s.txt:2: save: no project to save");
+  auto log = q.drain().at(0);
+  EXPECT_TRUE(std::holds_alternative<LogMessage>(log.command));
+  acks.controller_done = log.seq;
+  r.step(st, acks, q, 0.2);  // on-error stop, then the second save
+  auto save2 = q.drain().at(0);
+  acks.failed_seq = save2.seq;
+  EXPECT_EQ(r.step(st, acks, q, 0.3), ScriptRunner::Status::Failed);
+  EXPECT_EQ(r.error(), "s.txt:5: save: no project to save");
+}
+
+TEST(StudioScript, VideoWaitsForTheFileAndSolverAndLayoutCheckParse) {
+  auto steps = parse_script("video out.mp4 2\nsolver ppo\nlayout-check l.json\n", "s.txt");
+  ASSERT_EQ(steps.size(), 3u);
+  EXPECT_DOUBLE_EQ(std::get<RecordVideo>(*steps[0].command).seconds, 2.0);
+  EXPECT_TRUE(steps[0].wait_export);
+  EXPECT_EQ(std::get<TrainSettings>(*steps[1].command).solver, "ppo");
+  EXPECT_EQ(std::get<LayoutCheck>(*steps[2].command).path, "l.json");
+  EXPECT_TRUE(is_window_command(*steps[2].command));
+  EXPECT_THROW(parse_script("video a.mp4 0\n", "s.txt"), ScriptError);
+  EXPECT_THROW(parse_script("solver adam\n", "s.txt"), ScriptError);
+  EXPECT_THROW(parse_script("expect-fail wait 1\n", "s.txt"), ScriptError);
+  EXPECT_THROW(parse_script("on-error maybe\n", "s.txt"), ScriptError);
+  // The runner holds the line until the recording is written.
+  ScriptRunner r(steps, "s.txt");
+  Commands q;
+  StudioState st;
+  Acks acks;
+  r.step(st, acks, q, 0.0);
+  acks.controller_done = q.drain().at(0).seq;
+  st.exports.recording = true;
+  EXPECT_EQ(r.step(st, acks, q, 0.1), ScriptRunner::Status::Running);
+  EXPECT_TRUE(q.drain().empty());
+  st.exports.recording = false;
+  EXPECT_EQ(r.step(st, acks, q, 0.2), ScriptRunner::Status::Running);
+  EXPECT_EQ(q.drain().size(), 1u);  // solver pushed
+}

@@ -35,6 +35,8 @@ std::string command_name(const Command& c) {
         else if constexpr (std::is_same_v<T, ViewCamera>) return "camera";
         else if constexpr (std::is_same_v<T, Quit>) return "quit";
         else if constexpr (std::is_same_v<T, MeasureFrames>) return "measure";
+        else if constexpr (std::is_same_v<T, LayoutCheck>) return "layout-check";
+        else if constexpr (std::is_same_v<T, ShowPanel>) return "panel";
         else return "log";
       },
       c);
@@ -43,7 +45,8 @@ std::string command_name(const Command& c) {
 bool is_window_command(const Command& c) {
   return std::holds_alternative<Screenshot>(c) || std::holds_alternative<ViewStyle>(c) ||
          std::holds_alternative<ViewOverlay>(c) || std::holds_alternative<ViewCamera>(c) ||
-         std::holds_alternative<Quit>(c) || std::holds_alternative<MeasureFrames>(c);
+         std::holds_alternative<Quit>(c) || std::holds_alternative<MeasureFrames>(c) ||
+         std::holds_alternative<LayoutCheck>(c) || std::holds_alternative<ShowPanel>(c);
 }
 
 uint64_t Commands::push(Command c) {

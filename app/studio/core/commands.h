@@ -37,11 +37,15 @@ struct PreviewSettings { int rollouts = 16; double horizon_s = 0.5; double realt
 struct SimControl { enum Op { Play, Pause, Step, Reset } op = Play; };
 struct SimSpeed { double speed = 1.0; };
 // ---- training ----
+// Training settings into the session's project (so "save" writes them). Each field left at
+// its "keep" value stays as the project has it; a new solver shows that solver's own
+// learning rate and steps from the project unless they are given too.
 struct TrainSettings {
-  std::string solver = "ppo";
-  int num_envs = 8;
-  double learning_rate = 3e-4;
-  int steps_per_iteration = 32;  // env steps per env each iteration (PPO rollout_steps)
+  std::string solver;            // "" keep; mpc | ppo | sac | dqn
+  int num_envs = -1;             // <= 0 keep
+  double learning_rate = -1.0;   // < 0 keep (the selected solver's learning rate)
+  int steps_per_iteration = -1;  // <= 0 keep (env steps per env each iteration)
+  int64_t iterations = -1;       // <= 0 keep ([solver] iterations)
 };
 struct TrainStart { int iterations = 0; };          // 0: until stopped
 struct TrainControl { enum Op { Pause, Resume, Stop } op = Pause; bool checkpoint = true; };
@@ -58,6 +62,11 @@ struct ViewOverlay { std::string name; bool on = true; };  // skeleton | contact
 struct ViewCamera { std::string name = "free"; };   // free | track | a model camera
 struct Quit {};
 struct MeasureFrames {};                            // restart the --report frame statistics here
+// Writes, as JSON, every window whose content is wider than the window (text cut at its
+// right edge) and every text item that leaves its window: the layout test reads it.
+struct LayoutCheck { std::string path; };
+// Brings a tabbed panel to the front: training | joints | scoring | export | project.
+struct ShowPanel { std::string name; };
 struct LogMessage { std::string text; };
 
 using Command =
@@ -65,7 +74,7 @@ using Command =
                  Author, SetProgram, SetWeight, SetPreview, PreviewSettings, SimControl, SimSpeed,
                  TrainSettings, TrainStart, TrainControl, PlayBest, CompareStyles, RecordVideo,
                  ContactSheet, RenderBatch, Screenshot, ViewStyle, ViewOverlay, ViewCamera, Quit,
-                 MeasureFrames, LogMessage>;
+                 MeasureFrames, LogMessage, LayoutCheck, ShowPanel>;
 
 // A short human-readable name ("open", "weight", ...), for logs and errors.
 std::string command_name(const Command& c);

@@ -47,7 +47,9 @@ bool on_off(const std::string& w) {
 const char* kKnown =
     "open, new, save, instruction, author, program, test-connection, preview, rollouts, horizon, "
     "realtime, sim, speed, weight, train, train-start, wait, style, overlay, camera, screenshot, "
-    "video, sheet, compare-styles, render-batch, play-best, measure, log, quit";
+    "video, sheet, compare-styles, render-batch, play-best, measure, solver, layout-check, panel, expect-fail, "
+    "on-error, "
+    "log, quit";
 
 // One line (without comment) -> a step. Throws std::invalid_argument with the reason.
 ScriptStep parse_line(const std::string& text) {
@@ -160,7 +162,32 @@ ScriptStep parse_line(const std::string& text) {
     st.command = Screenshot{rest};
   } else if (verb == "video") {
     want(1, 2, "video PATH [SECONDS]");
-    st.command = RecordVideo{w[1], w.size() == 3 ? to_number(w[2], "seconds") : 4.0};
+    const double seconds = w.size() == 3 ? to_number(w[2], "seconds") : 4.0;
+    if (!(seconds > 0) || seconds > 600) throw std::invalid_argument("video SECONDS must be in (0, 600]");
+    st.command = RecordVideo{w[1], seconds};
+    st.wait_export = true;
+  } else if (verb == "solver") {
+    want(1, 1, "solver mpc|ppo|sac|dqn");
+    if (w[1] != "mpc" && w[1] != "ppo" && w[1] != "sac" && w[1] != "dqn")
+      throw std::invalid_argument("solver must be mpc, ppo, sac or dqn, got '" + w[1] + "'");
+    TrainSettings t;
+    t.solver = w[1];
+    st.command = t;
+  } else if (verb == "layout-check") {
+    if (rest.empty()) throw std::invalid_argument("usage: layout-check PATH.json");
+    st.command = LayoutCheck{rest};
+  } else if (verb == "panel") {
+    want(1, 1, "panel training|joints|scoring|export|project");
+    static const char* names[] = {"training", "joints", "scoring", "export", "project"};
+    bool ok = false;
+    for (const char* n : names) ok |= w[1] == n;
+    if (!ok) throw std::invalid_argument("panel takes training, joints, scoring, export or project, got '" + w[1] + "'");
+    st.command = ShowPanel{w[1]};
+  } else if (verb == "on-error") {
+    want(1, 1, "on-error continue|stop");
+    if (w[1] != "continue" && w[1] != "stop")
+      throw std::invalid_argument("on-error takes continue or stop, got '" + w[1] + "'");
+    st.on_error = w[1] == "continue" ? 1 : 2;
   } else if (verb == "sheet") {
     want(1, 1, "sheet PATH");
     st.command = ContactSheet{w[1]};
@@ -197,16 +224,29 @@ std::vector<ScriptStep> parse_script(const std::string& text, const std::string&
     std::string t = trim(raw);
     if (t.empty() || t[0] == '#') continue;
     try {
+      // `expect-fail LINE`: LINE parsed as usual, marked.
+      bool expect_fail = false;
+      if (t.rfind("expect-fail", 0) == 0 && (t.size() == 11 || t[11] == ' ' || t[11] == '\t')) {
+        t = trim(t.substr(11));
+        if (t.empty()) throw std::invalid_argument("usage: expect-fail COMMAND ...");
+        if (t.rfind("expect-fail", 0) == 0 || t.rfind("wait", 0) == 0 || t.rfind("on-error", 0) == 0 ||
+            t.rfind("quit", 0) == 0)
+          throw std::invalid_argument("expect-fail takes a command that can fail, got '" + t + "'");
+        expect_fail = true;
+      }
       ScriptStep st = parse_line(t);
+      st.expect_fail = expect_fail;
       st.line = line;
       // `author offline|llm` = choose the author, then author.
       bool choose_then_author = st.command && std::holds_alternative<SetAuthor>(*st.command);
       steps.push_back(st);
       if (choose_then_author) {
+        steps.back().expect_fail = false;  // choosing the author cannot fail; authoring can
         ScriptStep a;
         a.line = line;
         a.text = t;
         a.command = Author{};
+        a.expect_fail = expect_fail;
         steps.push_back(a);
       }
     } catch (const std::invalid_argument& e) {
@@ -228,7 +268,12 @@ ScriptRunner::ScriptRunner(std::vector<ScriptStep> steps, std::string file, doub
     : steps_(std::move(steps)), file_(std::move(file)), timeout_s_(step_timeout_s) {}
 
 bool ScriptRunner::fail(const ScriptStep& s, const std::string& why) {
-  error_ = file_ + ":" + std::to_string(s.line) + ": " + s.text + ": " + why;
+  const std::string msg = file_ + ":" + std::to_string(s.line) + ": " + s.text + ": " + why;
+  if (keep_going_) {
+    failures_.push_back(msg);
+    return true;
+  }
+  error_ = msg;
   return false;
 }
 
@@ -238,40 +283,62 @@ ScriptRunner::Status ScriptRunner::step(const StudioState& state, const Acks& ac
   while (true) {
     if (waiting_) {
       const ScriptStep& s = steps_[next_ - 1];
+      bool failed = false;
+      std::string why;
       if (now - started_ > std::max(timeout_s_, s.wait_s + 5.0)) {
-        fail(s, "timed out after " + std::to_string(static_cast<int>(now - started_)) + " s");
-        return Status::Failed;
+        // A hung step is never the failure an `expect-fail` asks for.
+        waiting_ = false;
+        if (!fail(s, "timed out after " + std::to_string(static_cast<int>(now - started_)) + " s"))
+          return Status::Failed;
+        continue;
       }
       if (s.command && !acked_) {
         if (acks.failed_seq == seq_) {
-          fail(s, acks.failed_reason);
-          return Status::Failed;
+          failed = true;
+          why = acks.failed_reason;
+        } else {
+          uint64_t done = window_cmd_ ? acks.window_done : acks.controller_done;
+          if (done < seq_) return Status::Running;
+          acked_ = true;
         }
-        uint64_t done = window_cmd_ ? acks.window_done : acks.controller_done;
-        if (done < seq_) return Status::Running;
-        acked_ = true;
       }
-      if (s.wait_s > 0 && now - started_ < s.wait_s) return Status::Running;
-      if (s.train_iterations > 0) {
-        using P = TrainingView::Phase;
-        const auto& t = state.training;
-        if (t.phase == P::Failed) {
-          fail(s, "training failed: " + t.status);
-          return Status::Failed;
+      if (!failed) {
+        if (s.wait_s > 0 && now - started_ < s.wait_s) return Status::Running;
+        if (s.train_iterations > 0) {
+          using P = TrainingView::Phase;
+          const auto& t = state.training;
+          if (t.phase == P::Failed) {
+            failed = true;
+            why = "training failed: " + t.status;
+          } else if (t.phase == P::Running || t.phase == P::Stopping || t.phase == P::Paused || t.phase == P::Idle) {
+            // The run has N as its limit: wait until it has ended by itself (its last
+            // checkpoint written), so the next line sees a finished run.
+            return Status::Running;
+          } else if (t.iteration < s.train_iterations) {
+            failed = true;
+            why = "training ended after " + std::to_string(t.iteration) + " iterations: " + t.status;
+          }
         }
-        // The run has N as its limit: wait until it has ended by itself (its last
-        // checkpoint written), so the next line sees a finished run.
-        if (t.phase == P::Running || t.phase == P::Stopping || t.phase == P::Paused || t.phase == P::Idle)
-          return Status::Running;
-        if (t.iteration < s.train_iterations) {
-          fail(s, "training ended after " + std::to_string(t.iteration) + " iterations: " + t.status);
-          return Status::Failed;
-        }
+        if (!failed && s.wait_export && state.exports.recording) return Status::Running;
       }
       waiting_ = false;
+      if (s.expect_fail) {
+        if (failed) {
+          notes_.push_back(file_ + ":" + std::to_string(s.line) + ": failed as expected: " + why);
+          failed = false;
+        } else {
+          failed = true;
+          why = "expected this line to fail, but it succeeded";
+        }
+      }
+      if (failed && !fail(s, why)) return Status::Failed;
     }
     if (next_ >= steps_.size()) return Status::Done;
     const ScriptStep& s = steps_[next_++];
+    if (s.on_error) {
+      keep_going_ = s.on_error == 1;
+      continue;
+    }
     waiting_ = true;
     acked_ = false;
     started_ = now;
@@ -287,6 +354,12 @@ ScriptRunner::Status ScriptRunner::step(const StudioState& state, const Acks& ac
       return Status::Running;
     }
   }
+}
+
+std::vector<std::string> ScriptRunner::take_notes() {
+  std::vector<std::string> out;
+  out.swap(notes_);
+  return out;
 }
 
 }  // namespace grove::studio

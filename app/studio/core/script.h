@@ -14,10 +14,20 @@
 //   style sim|studio   overlay skeleton|contacts|com on|off   camera free|track|NAME
 //   screenshot PATH    video PATH [SECONDS]   sheet PATH   compare-styles   render-batch
 //   measure            restart the --report frame statistics (benchmarks: after set-up)
+//   solver mpc|ppo|sac|dqn   the Training panel's solver (saved with the project)
+//   layout-check PATH  write every window's text that does not fit its window (JSON)
+//   panel training|joints|scoring|export|project   bring that tab to the front
 //   log TEXT           quit
 //
-// Every line waits until its command is finished (or failed) before the next one starts.
-// Parse errors and run-time failures name the script file and line.
+//   expect-fail LINE   run LINE and require it to fail (a refused instruction, a bad path):
+//                      the failure is logged and the script goes on; if LINE succeeds the
+//                      script fails there
+//   on-error continue|stop   after `continue`, a failed line is logged and the script goes
+//                      on; the session still exits 1 at the end, naming every failed line
+//
+// Every line waits until its command is finished (or failed) before the next one starts;
+// `video` also waits until the file is written. Parse errors and run-time failures name the
+// script file and line.
 #pragma once
 
 #include <optional>
@@ -40,6 +50,9 @@ struct ScriptStep {
   std::optional<Command> command;   // pushed, then waited for
   double wait_s = 0.0;              // `wait`: seconds to let run
   int train_iterations = 0;         // `train N`: wait until N more iterations are done
+  bool wait_export = false;         // `video`: wait until the recording is written
+  bool expect_fail = false;         // `expect-fail LINE`: the step must fail
+  int on_error = 0;                 // `on-error`: 1 continue, 2 stop (0: not this verb)
 };
 
 // Parses a whole script; throws ScriptError "FILE:LINE: message" on the first bad line.
@@ -62,9 +75,15 @@ class ScriptRunner {
   enum class Status { Running, Done, Failed };
   Status step(const StudioState& state, const Acks& acks, Commands& queue, double now_s);
   const std::string& error() const { return error_; }
+  // Lines that failed while `on-error continue` was in force (the session exits 1).
+  const std::vector<std::string>& failures() const { return failures_; }
+  // Messages for the log since the last call (expected failures, with their reasons).
+  std::vector<std::string> take_notes();
   bool finished() const { return next_ >= steps_.size() && !waiting_; }
 
  private:
+  // A failed step: ends the script, or (on-error continue) is recorded; returns true when
+  // the script goes on.
   bool fail(const ScriptStep& s, const std::string& why);
   std::vector<ScriptStep> steps_;
   std::string file_;
@@ -76,7 +95,10 @@ class ScriptRunner {
   bool acked_ = false;
   double started_ = 0.0;
   int64_t train_base_ = 0;
+  bool keep_going_ = false;
   std::string error_;
+  std::vector<std::string> failures_;
+  std::vector<std::string> notes_;
 };
 
 }  // namespace grove::studio

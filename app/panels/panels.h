@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "app/panels/trace_plot.h"
 #include "app/studio/core/commands.h"
 #include "app/studio/core/studio_state.h"
 
@@ -32,10 +33,14 @@ struct ViewportUi {
   bool blit = true;
   float image_x = 0, image_y = 0, image_w = 0, image_h = 0;  // image_w 0: not shown
   std::string render_status;     // "" or why the viewport cannot render
-  double render_ms = 0.0;
+  double render_ms = 0.0;        // the last viewport image's render time (its own thread)
+  int render_width = 0, render_height = 0;  // its internal resolution (lower while moving)
+  bool info = true;              // the info overlay (time, frame rates, planner)
 };
-void ViewportPanel(const studio::ViewportView& view, const studio::PreviewView& sim, ViewportUi& ui,
-                   Commands* cmds);
+// `inspect` feeds the info overlay and the fall banner drawn over the image; `ui_fps` is the
+// studio's own frame rate.
+void ViewportPanel(const studio::ViewportView& view, const studio::PreviewView& sim,
+                   const studio::InspectView& inspect, double ui_fps, ViewportUi& ui, Commands* cmds);
 
 // ---- instruction ----
 struct InstructionUi {
@@ -44,6 +49,10 @@ struct InstructionUi {
   std::string base_url, model, key_env;
   bool synced = false;  // copied from the view once (and after each open)
   std::string synced_file;
+  std::string seen_instruction;  // the view's instruction last copied into the box
+  std::string seen_author;
+  float content_h = 0.0f;        // the panel's height last frame (the layout sizes its window)
+  bool editing = false;          // the box had the keyboard last frame (a sync would eat the typing)
 };
 void InstructionPanel(const studio::InstructionView& view, const studio::ProjectView& project,
                       InstructionUi& ui, Commands* cmds);
@@ -54,20 +63,31 @@ struct RewardUi {
   uint64_t editor_version = ~0ull;  // the view's source_version copied into the editor
   bool edited = false;
   bool show_editor = true;
+  TracePlotUi components_plot, total_plot;
 };
 void RewardPanel(const studio::RewardView& view, RewardUi& ui, Commands* cmds);
 
-// ---- preview ----
-void PreviewPanel(const studio::PreviewView& view, Commands* cmds);
+// ---- preview (settings, the planner's costs) ----
+struct PreviewUi {
+  TracePlotUi cost_plot;
+};
+void PreviewPanel(const studio::PreviewView& view, PreviewUi& ui, Commands* cmds);
+
+// ---- joints: angles, PD targets and limits per limb; action traces ----
+struct JointsUi {
+  std::string group;  // the limb whose action traces are plotted ("" = the first)
+  TracePlotUi action_plot;
+};
+void JointsPanel(const studio::InspectView& view, JointsUi& ui);
 
 // ---- training ----
 struct TrainingUi {
-  int iterations = 20;
-  bool synced = false;
-  std::string solver = "ppo";
-  int num_envs = 8;
-  float learning_rate = 3e-4f;
+  uint64_t settings_version = ~0ull;  // the view's settings last copied into the fields
+  int64_t iterations = 200;
+  int num_envs = 1;
+  double learning_rate = 3e-4;
   int steps_per_iteration = 32;  // env steps per env each iteration (PPO rollout_steps)
+  TracePlotUi return_plot, components_plot;
 };
 void TrainingPanel(const studio::TrainingView& view, TrainingUi& ui, Commands* cmds);
 
@@ -75,8 +95,10 @@ void TrainingPanel(const studio::TrainingView& view, TrainingUi& ui, Commands* c
 struct ScoringUi {
   unsigned textures[2] = {0, 0};  // compare-styles images (uploaded by the app)
   uint64_t uploaded_version = 0;
+  bool details = false;       // the missing scorer's full message, unfolded
+  std::string install_hint;   // after "install": the command, copied to the clipboard
 };
-void ScoringPanel(const studio::ScoringView& view, const ScoringUi& ui, Commands* cmds);
+void ScoringPanel(const studio::ScoringView& view, ScoringUi& ui, Commands* cmds);
 
 // ---- export ----
 struct ExportUi {
@@ -107,6 +129,9 @@ void LogPanel(const std::vector<studio::LogLine>& log, LogUi& ui);
 // A labelled ImGui::PlotLines over a ring buffer, with its current value and range.
 void PlotRing(const char* label, const studio::Ring& ring, float height = 40.0f,
               const char* unit = "");
+// Puts the next item, `width` pixels wide, on the current row when it fits there, else on a
+// new row (rows of chips and toolbars wrap instead of running past the window's edge).
+void SameLineIfFits(float width);
 // Grey text saying why a part is missing (when `why` is not empty); returns true if shown.
 bool Unavailable(const std::string& why);
 

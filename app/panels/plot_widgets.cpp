@@ -29,6 +29,14 @@ void PlotRing(const char* label, const studio::Ring& ring, float height, const c
   ImGui::PopID();
 }
 
+void SameLineIfFits(float width) {
+  // Decided before SameLine: a SameLine followed by a NewLine would count the spacing as
+  // content past the last item (and past the window's edge).
+  const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+  const float x = ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x;
+  if (x + width <= right) ImGui::SameLine();
+}
+
 bool Unavailable(const std::string& why) {
   if (why.empty()) return false;
   ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.95f, 0.65f, 0.3f, 1.0f));

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "app/panels/panels.h"
+#include "app/studio/core/plot_axis.h"
 
 namespace grove::panels {
 
@@ -16,25 +17,40 @@ void RewardPanel(const studio::RewardView& v, RewardUi& ui, Commands* cmds) {
     ui.editor = v.source;
     ui.editor_version = v.source_version;
   }
-  if (!v.provenance.empty()) ImGui::TextDisabled("%s", v.provenance.c_str());
+  if (!v.provenance.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("%s", v.provenance.c_str());
+    ImGui::PopStyleColor();
+  }
 
-  // ---- components: weight slider + live plot each ----
-  for (size_t i = 0; i < v.components.size(); ++i) {
+  // ---- live plots: every component that has values, and the weighted total ----
+  std::vector<Trace> traces;
+  for (const auto& c : v.components)
+    if (!c.values.empty()) traces.push_back({studio::short_component_name(c.name), &c.values, c.name});
+  if (!traces.empty() || !v.total.empty()) {
+    ImGui::TextUnformatted("components (executed state)");
+    TracePlot("components", "sim s", &v.time, traces, ui.components_plot, 120.0f);
+    ImGui::TextUnformatted("total reward");
+    TracePlot("total", "sim s", &v.time, {{"total", &v.total, "weighted total of the executed state"}},
+              ui.total_plot, 70.0f);
+  }
+  // ---- weights: a drag field each (no grabber over the digits), the full name beside it ----
+  const bool show_weights =
+      !v.components.empty() &&
+      ImGui::CollapsingHeader("weights (drag, or double-click to type)", ImGuiTreeNodeFlags_DefaultOpen);
+  for (size_t i = 0; show_weights && i < v.components.size(); ++i) {
     const auto& c = v.components[i];
     ImGui::PushID(static_cast<int>(i));
     float w = static_cast<float>(c.weight);
-    ImGui::SetNextItemWidth(90);
-    if (ImGui::SliderFloat("##w", &w, 0.0f, 2.0f, "w %.2f")) {
+    ImGui::SetNextItemWidth(64);
+    if (ImGui::DragFloat("##w", &w, 0.01f, 0.0f, 4.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp))
       cmds->push(studio::SetWeight{c.name, w});
-    }
     ImGui::SameLine();
-    PlotRing(c.name.c_str(), c.values, 34.0f);
+    ImGui::TextWrapped("%s", c.name.c_str());
     ImGui::PopID();
   }
-  if (!v.components.empty() || !v.total.empty()) PlotRing("total", v.total, 50.0f);
   if (v.components.empty() && v.unavailable.empty() && v.source.empty())
-    ImGui::TextDisabled("No reward yet: type an instruction and press \"Author reward\".");
-
+    Unavailable("No reward yet: type an instruction and press \"Author reward\".");
   // ---- program editor ----
   if (!v.source.empty() || ui.edited) {
     ImGui::Separator();

@@ -3,8 +3,10 @@
 #include <imgui.h>
 
 #include <cstdio>
+#include <filesystem>
 
 #include "app/panels/panels.h"
+#include "app/studio/core/plot_axis.h"
 
 namespace grove::panels {
 namespace {
@@ -24,52 +26,69 @@ const char* phase_name(studio::TrainingView::Phase p) {
 
 void TrainingPanel(const studio::TrainingView& v, TrainingUi& ui, Commands* cmds) {
   if (Unavailable(v.unavailable)) return;
-  if (!ui.synced) {
-    ui.solver = v.solver;
+  // The fields show the session project's solver section; they follow it whenever it
+  // changes (open, a script's `solver`, a run starting), and every edit goes back into it.
+  if (ui.settings_version != v.settings_version) {
+    ui.iterations = v.iterations;
     ui.num_envs = v.num_envs;
-    ui.learning_rate = static_cast<float>(v.learning_rate);
+    ui.learning_rate = v.learning_rate;
     ui.steps_per_iteration = v.steps_per_iteration;
-    ui.synced = true;
+    ui.settings_version = v.settings_version;
   }
   bool running = v.running();
+  const bool plans = v.solver == "mpc";
   // ---- settings (locked while a run is going) ----
   ImGui::BeginDisabled(running);
-  bool edit = false;
-  ImGui::SetNextItemWidth(80);
-  if (ImGui::BeginCombo("solver", ui.solver.c_str())) {
+  const float field = ImGui::CalcTextSize("0000000").x + ImGui::GetStyle().FramePadding.x * 2;
+  ImGui::SetNextItemWidth(field);
+  if (ImGui::BeginCombo("solver", v.solver.c_str())) {
     for (const auto& s : v.solvers)
-      if (ImGui::Selectable(s.c_str(), s == ui.solver)) {
-        ui.solver = s;
-        edit = true;
+      if (ImGui::Selectable(s.c_str(), s == v.solver)) {
+        studio::TrainSettings t;
+        t.solver = s;
+        cmds->push(t);
       }
     ImGui::EndCombo();
   }
-  ImGui::SameLine();
-  ImGui::SetNextItemWidth(70);
-  edit |= ImGui::InputInt("envs", &ui.num_envs, 0);
-  ImGui::SetNextItemWidth(80);
-  edit |= ImGui::InputFloat("lr", &ui.learning_rate, 0, 0, "%.1e");
-  ImGui::SameLine();
-  ImGui::SetNextItemWidth(70);
-  edit |= ImGui::InputInt("steps/env/iter", &ui.steps_per_iteration, 0);
-  if (edit)
-    cmds->push(studio::TrainSettings{ui.solver, ui.num_envs, ui.learning_rate, ui.steps_per_iteration});
-  ImGui::SetNextItemWidth(70);
-  ImGui::InputInt("iterations", &ui.iterations, 0);
-  ImGui::SameLine();
-  if (ImGui::Button("Start")) cmds->push(studio::TrainStart{ui.iterations < 0 ? 0 : ui.iterations});
+  if (plans) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("mpc plans live (the Preview panel) and `grove run` plans the episode: it does not train. "
+                       "Choose ppo, sac or dqn to train a policy.");
+    ImGui::PopStyleColor();
+  } else {
+    studio::TrainSettings t;
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(field);
+    if (ImGui::InputInt("envs", &ui.num_envs, 0)) t.num_envs = ui.num_envs;
+    ImGui::SetNextItemWidth(field * 1.3f);
+    if (ImGui::InputDouble("lr", &ui.learning_rate, 0, 0, "%.2g") && ui.learning_rate > 0) t.learning_rate = ui.learning_rate;
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(field);
+    if (ImGui::InputInt("steps/env/iter", &ui.steps_per_iteration, 0)) t.steps_per_iteration = ui.steps_per_iteration;
+    int iters = static_cast<int>(ui.iterations);
+    ImGui::SetNextItemWidth(field);
+    if (ImGui::InputInt("iterations", &iters, 0)) {
+      ui.iterations = iters;
+      t.iterations = iters;
+    }
+    if (t.num_envs > 0 || t.learning_rate > 0 || t.steps_per_iteration > 0 || t.iterations > 0) cmds->push(t);
+    ImGui::SameLine();
+    if (ImGui::Button("Start")) cmds->push(studio::TrainStart{static_cast<int>(std::max<int64_t>(0, ui.iterations))});
+  }
   ImGui::EndDisabled();
   // ---- run control ----
-  ImGui::BeginDisabled(!running);
-  ImGui::SameLine();
-  if (v.phase == studio::TrainingView::Phase::Paused) {
-    if (ImGui::Button("Resume")) cmds->push(studio::TrainControl{studio::TrainControl::Resume});
-  } else if (ImGui::Button("Pause")) {
-    cmds->push(studio::TrainControl{studio::TrainControl::Pause});
+  if (!plans || running) {
+    ImGui::BeginDisabled(!running);
+    ImGui::SameLine();
+    if (v.phase == studio::TrainingView::Phase::Paused) {
+      if (ImGui::Button("Resume")) cmds->push(studio::TrainControl{studio::TrainControl::Resume});
+    } else if (ImGui::Button("Pause")) {
+      cmds->push(studio::TrainControl{studio::TrainControl::Pause});
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Stop")) cmds->push(studio::TrainControl{studio::TrainControl::Stop});
+    ImGui::EndDisabled();
   }
-  ImGui::SameLine();
-  if (ImGui::Button("Stop")) cmds->push(studio::TrainControl{studio::TrainControl::Stop});
-  ImGui::EndDisabled();
 
   char progress[128];
   if (v.eta_s >= 0)
@@ -83,24 +102,30 @@ void TrainingPanel(const studio::TrainingView& v, TrainingUi& ui, Commands* cmds
                       static_cast<long long>(v.env_steps), v.elapsed_s);
   if (!v.status.empty()) ImGui::TextWrapped("%s", v.status.c_str());
 
-  PlotRing("return", v.returns, 60.0f);
-  for (size_t i = 0; i < v.components.size(); ++i) {
-    ImGui::PushID(static_cast<int>(i));
-    PlotRing(v.components[i].name.c_str(), v.components[i].values, 26.0f);
-    ImGui::PopID();
+  if (!v.returns.empty() || running) {
+    TracePlot("return", "iteration", nullptr, {{"return", &v.returns, "mean episode return per iteration"}},
+              ui.return_plot, 70.0f);
+    std::vector<Trace> comps;
+    for (const auto& c : v.components)
+      comps.push_back({studio::short_component_name(c.name), &c.values, c.name + ": mean per step over the iteration"});
+    if (!comps.empty()) TracePlot("train_components", "iteration", nullptr, comps, ui.components_plot, 80.0f);
   }
   if (!v.checkpoints.empty() && ImGui::TreeNode("Checkpoints")) {
-    for (const auto& c : v.checkpoints)
-      ImGui::BulletText("%s%s  iter %lld  %.3f", c.best ? "* " : "", c.path.c_str(),
-                        static_cast<long long>(c.iteration), c.score);
+    for (const auto& c : v.checkpoints) {
+      const std::string file = std::filesystem::path(c.path).filename().string();
+      ImGui::Bullet();
+      ImGui::TextWrapped("%s%s  iter %lld  %.3f", c.best ? "* " : "", file.c_str(),
+                         static_cast<long long>(c.iteration), c.score);
+    }
     ImGui::TreePop();
   }
   ImGui::BeginDisabled(v.checkpoints.empty());
   if (ImGui::Button("Play best")) cmds->push(studio::PlayBest{});
   ImGui::EndDisabled();
   if (!v.run_dir.empty()) {
-    ImGui::SameLine();
-    ImGui::TextDisabled("%s", v.run_dir.c_str());
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("run folder: %s", v.run_dir.c_str());
+    ImGui::PopStyleColor();
   }
 }
 

@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <string>
 
 #include "app/panels/panels.h"
 #include "render/camera.h"
@@ -17,24 +20,78 @@ void Toggle(const char* label, bool* v, const char* overlay, Commands* cmds) {
   if (ImGui::Checkbox(label, v)) cmds->push(studio::ViewOverlay{overlay, *v});
 }
 
+// SameLine when an item `w` wide still fits on this row, else a new row: the toolbar wraps
+// instead of running past the window's edge at small sizes.
+void Next(float w) { SameLineIfFits(w); }
+float CheckW(const char* label) {
+  return ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize(label).x;
+}
+float ButtonW(const char* label) { return ImGui::CalcTextSize(label).x + 2 * ImGui::GetStyle().FramePadding.x; }
+
+// The info overlay (top left of the image) and the fall banner (top centre): drawn over
+// the blitted image with a dark backing so they read on the floor and the sky alike.
+void Overlay(const studio::PreviewView& sim, const studio::InspectView& in, double ui_fps, const ViewportUi& ui,
+             ImVec2 a, ImVec2 b) {
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const float lh = ImGui::GetTextLineHeightWithSpacing();
+  if (ui.info) {
+    char lines[6][160];
+    int n = 0;
+    std::snprintf(lines[n++], 160, "sim t %.2f s   %.2fx real time", sim.sim_time, sim.realtime_measured);
+    std::snprintf(lines[n++], 160, "UI %.0f fps   viewport %.0f ms/frame (%dx%d %s)", ui_fps, ui.render_ms,
+                  ui.render_width, ui.render_height, ui.style.c_str());
+    if (sim.on)
+      std::snprintf(lines[n++], 160, "planner %.0f ms/plan   %.0f rollouts/s   best cost %.3g", sim.planner_ms,
+                    sim.rollouts_per_second, sim.best_cost.empty() ? 0.0 : double(sim.best_cost.last()));
+    if (sim.assist_on)
+      std::snprintf(lines[n++], 160, "upright assist %.1f%% of m g h (max %.1f%%)", 100 * sim.assist_share_mean,
+                    100 * sim.assist_share_max);
+    if (in.no_fall_checked)
+      std::snprintf(lines[n++], 160, "no_fall so far: %s", in.no_fall_pass ? "PASS" : "FAIL");
+    float w = 0;
+    for (int i = 0; i < n; ++i) w = std::max(w, ImGui::CalcTextSize(lines[i]).x);
+    const ImVec2 p(a.x + 6, a.y + 6);
+    dl->AddRectFilled(ImVec2(p.x - 4, p.y - 3), ImVec2(p.x + w + 4, p.y + n * lh), IM_COL32(0, 0, 0, 150), 3.0f);
+    for (int i = 0; i < n; ++i) {
+      const bool fail = std::strncmp(lines[i], "no_fall so far: FAIL", 20) == 0;
+      dl->AddText(ImVec2(p.x, p.y + i * lh), fail ? IM_COL32(255, 120, 100, 255) : IM_COL32(235, 235, 235, 255),
+                  lines[i]);
+    }
+  }
+  if (!in.up) {
+    // The report's no-fall rule says down; louder when the reward still pays for it.
+    std::string msg = in.down_but_rewarded
+                          ? "ON THE FLOOR while the reward reads " + std::to_string(in.reward).substr(0, 4) +
+                                ": the reward pays for a fall"
+                          : "the character is down";
+    if (!in.up_detail.empty()) msg += "\n" + in.up_detail;
+    const float wrap = std::max(100.0f, (b.x - a.x) * 0.6f);
+    const ImVec2 ts = ImGui::CalcTextSize(msg.c_str(), nullptr, false, wrap);
+    const ImVec2 p((a.x + b.x - ts.x) * 0.5f, a.y + 8);
+    dl->AddRectFilled(ImVec2(p.x - 8, p.y - 4), ImVec2(p.x + ts.x + 8, p.y + ts.y + 4),
+                      in.down_but_rewarded ? IM_COL32(170, 30, 25, 220) : IM_COL32(150, 90, 20, 210), 4.0f);
+    dl->AddText(ImGui::GetFont(), ImGui::GetFontSize(), p, IM_COL32(255, 255, 255, 255), msg.c_str(), nullptr, wrap);
+  }
+}
+
 }  // namespace
 
-void ViewportPanel(const studio::ViewportView& view, const studio::PreviewView& sim, ViewportUi& ui,
-                   Commands* cmds) {
-  // ---- toolbar ----
+void ViewportPanel(const studio::ViewportView& view, const studio::PreviewView& sim,
+                   const studio::InspectView& inspect, double ui_fps, ViewportUi& ui, Commands* cmds) {
+  // ---- toolbar (wraps to a second row when narrow) ----
   int style = ui.style == "studio" ? 1 : 0;
   if (ImGui::RadioButton("sim", &style, 0)) cmds->push(studio::ViewStyle{"sim"});
-  ImGui::SameLine();
+  Next(CheckW("studio"));
   if (ImGui::RadioButton("studio", &style, 1)) cmds->push(studio::ViewStyle{"studio"});
-  ImGui::SameLine();
-  ImGui::TextDisabled("|");
-  ImGui::SameLine();
+  Next(CheckW("skeleton"));
   Toggle("skeleton", &ui.skeleton, "skeleton", cmds);
-  ImGui::SameLine();
+  Next(CheckW("contacts"));
   Toggle("contacts", &ui.contacts, "contacts", cmds);
-  ImGui::SameLine();
+  Next(CheckW("COM"));
   Toggle("COM", &ui.com, "com", cmds);
-  ImGui::SameLine();
+  Next(CheckW("info"));
+  ImGui::Checkbox("info", &ui.info);
+  Next(90);
   ImGui::SetNextItemWidth(90);
   if (ImGui::BeginCombo("##camera", ui.camera.c_str())) {
     std::vector<std::string> names{"free", "track"};
@@ -44,19 +101,22 @@ void ViewportPanel(const studio::ViewportView& view, const studio::PreviewView& 
     ImGui::EndCombo();
   }
   // transport
+  Next(ButtonW("Pause"));
   if (ImGui::Button(sim.playing ? "Pause" : "Play"))
     cmds->push(studio::SimControl{sim.playing ? studio::SimControl::Pause : studio::SimControl::Play});
-  ImGui::SameLine();
+  Next(ButtonW("Step"));
   if (ImGui::Button("Step")) cmds->push(studio::SimControl{studio::SimControl::Step});
-  ImGui::SameLine();
+  Next(ButtonW("Reset"));
   if (ImGui::Button("Reset")) cmds->push(studio::SimControl{studio::SimControl::Reset});
-  ImGui::SameLine();
   float speed = static_cast<float>(sim.sim_speed);
-  ImGui::SetNextItemWidth(120);
+  Next(110 + CheckW("speed"));
+  ImGui::SetNextItemWidth(110);
   if (ImGui::SliderFloat("speed", &speed, 0.1f, 4.0f, "%.2fx", ImGuiSliderFlags_Logarithmic))
     cmds->push(studio::SimSpeed{speed});
-  ImGui::SameLine();
-  ImGui::TextDisabled("%s  t=%.2f s  %.1f ms", view.source.c_str(), sim.sim_time, ui.render_ms);
+  char src[64];
+  std::snprintf(src, sizeof src, "showing: %s", view.source.c_str());
+  Next(ImGui::CalcTextSize(src).x);
+  ImGui::TextDisabled("%s", src);
 
   // ---- image ----
   ui.image_w = 0;
@@ -75,7 +135,8 @@ void ViewportPanel(const studio::ViewportView& view, const studio::PreviewView& 
     ImGui::TextDisabled(view.spec ? "rendering..." : "no model: open a project");
     return;
   }
-  ImVec2 size(static_cast<float>(ui.tex_width), static_cast<float>(ui.tex_height));
+  // The display size; the texture may be smaller (rendered at a lower resolution while moving).
+  ImVec2 size(static_cast<float>(ui.want_width), static_cast<float>(ui.want_height));
   if (ui.blit) {
     // The app copies the image here under the UI; this only reserves the space (and gets
     // the hover for the mouse).
@@ -91,6 +152,7 @@ void ViewportPanel(const studio::ViewportView& view, const studio::PreviewView& 
     ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(ui.texture)), size,
                  ImVec2(0, ui.flip_v ? 1.0f : 0.0f), ImVec2(1, ui.flip_v ? 0.0f : 1.0f));
   }
+  Overlay(sim, inspect, ui_fps, ui, ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
   if (!ImGui::IsItemHovered() && !ImGui::IsItemActive()) return;
   // ---- mouse: orbit (left), pan (right / middle), zoom (wheel) ----
   ImGuiIO& io = ImGui::GetIO();

@@ -102,6 +102,7 @@ TEST(StudioSession, ScriptedSessionUnderXvfb) {
                          "weight language 0.5\n"
                          "weight language/left_hand_height_reward 2.5\n"
                          "style studio\n"
+                         "solver ppo\n"
                          "train 2\n"
                          "screenshot trained.png\n"
                          "save saved/project.toml\n"
@@ -185,6 +186,7 @@ TEST(StudioSession, QuitWhileTrainingStopsWithCheckpoint) {
   Session s = run_script("quit",
                          "open " + (dir / "quickstart.toml").string() + "\n"
                          "author offline\n"
+                         "solver ppo\n"
                          "train-start 0\n"
                          "wait 2\n"
                          "quit\n");

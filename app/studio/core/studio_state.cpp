@@ -49,6 +49,7 @@ void copy_state(const StudioState& from, StudioState& to) {
   to.instruction = from.instruction;
   to.reward = from.reward;
   to.preview = from.preview;
+  to.inspect = from.inspect;
   to.training = from.training;
   if (same_frames) {
     to.scoring.scorer = from.scoring.scorer;

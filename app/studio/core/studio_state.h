@@ -96,6 +96,7 @@ struct RewardView {
   std::vector<ProgramError> errors;
   std::vector<ComponentView> components;
   Ring total;
+  Ring time;  // sim seconds of each sample (the plots' x axis), pushed with total
   std::string unavailable;
 };
 
@@ -117,6 +118,37 @@ struct PreviewView {
   bool assist_on = false;
   double assist_share_mean = 0.0, assist_share_max = 0.0;
   bool fallen = false;
+  // The planner's internals per plan (x: time), for the Planner plot and the overlay.
+  Ring time, best_cost, mean_cost, nominal_cost;
+  double rollouts_per_second = 0.0;
+  int diverged_rollouts = 0;
+  int best_index = 0;
+};
+
+// One actuated joint: its angle read back from the body states (engine/eval/joint_angles.h),
+// the PD target the preview executed, and its limits (radians).
+struct JointRow {
+  std::string name;
+  std::string group;          // limb: spine, head, left arm, right arm, left leg, right leg, other
+  bool limited = false;
+  double lo = 0.0, hi = 0.0;
+  double angle = 0.0;
+  bool has_target = false;
+  double target = 0.0;
+  Ring targets{300};          // the executed targets over time (the action traces)
+};
+
+// Inspection of the executed state: joints, and the no-fall rule of the report
+// (engine/eval/no_fall.h) applied live, so the studio and `grove run` agree on "fallen".
+struct InspectView {
+  std::vector<JointRow> joints;
+  bool up = true;                 // this frame passes the no-fall rule (head height, floor contacts)
+  std::string up_detail;          // why not, e.g. "head 0.31 m (21% of standing)"
+  bool no_fall_checked = false;   // the check over the preview so far
+  bool no_fall_pass = true;
+  std::string no_fall_detail;
+  bool down_but_rewarded = false;  // on the floor while the reward reads high: the reward pays for it
+  double reward = 0.0;
 };
 
 struct CheckpointView {
@@ -128,11 +160,15 @@ struct CheckpointView {
 
 struct TrainingView {
   std::string unavailable;
-  std::vector<std::string> solvers{"ppo", "sac", "dqn"};
-  std::string solver = "ppo";
-  int num_envs = 8;
-  double learning_rate = 3e-4;
+  // The session project's solver settings, as `grove run` of the saved file uses them;
+  // settings_version bumps whenever they change so the panel's fields follow.
+  std::vector<std::string> solvers{"mpc", "ppo", "sac", "dqn"};
+  std::string solver = "mpc";
+  int num_envs = 1;
+  double learning_rate = 3e-4;   // the selected solver's (0 for mpc)
   int steps_per_iteration = 32;  // env steps per env each iteration (PPO rollout_steps)
+  int64_t iterations = 200;      // [solver] iterations
+  uint64_t settings_version = 0;
   enum class Phase { Idle, Running, Paused, Stopping, Done, Failed } phase = Phase::Idle;
   int64_t iteration = 0;
   int64_t target_iterations = 0;  // 0: until stopped
@@ -166,6 +202,7 @@ struct ScoringView {
 
 struct ExportView {
   bool busy = false;
+  bool recording = false;  // a video is being recorded (a script's `video` waits for it)
   std::string status;
   std::vector<std::string> outputs;  // files written, newest last
 };
@@ -184,6 +221,7 @@ struct StudioState {
   InstructionView instruction;
   RewardView reward;
   PreviewView preview;
+  InspectView inspect;
   TrainingView training;
   ScoringView scoring;
   ExportView exports;

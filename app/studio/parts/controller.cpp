@@ -34,6 +34,7 @@ struct Controller::Impl {
   // Owned by the worker thread.
   project::Project project;
   bool have_project = false;
+  std::string described_instruction;  // the instruction project.description was written for
   std::unique_ptr<EngineParts> parts;
 
   std::thread worker;
@@ -126,6 +127,7 @@ struct Controller::Impl {
     project = project::Project{};
     project.file.clear();
     have_project = true;
+    described_instruction = project.task.instruction;
     st.project.dirty = true;
     show_project();
     parts->open_project(project, st);
@@ -144,6 +146,7 @@ struct Controller::Impl {
     parts->close_project(st);
     project = std::move(p);
     have_project = true;
+    described_instruction = project.task.instruction;
     st.project.error.clear();
     st.project.dirty = false;
     opt.settings.add_recent(project.file.empty() ? c.path : project.file);
@@ -158,6 +161,13 @@ struct Controller::Impl {
     if (path.empty()) throw std::runtime_error("this project has never been saved: give a path");
     parts->store_into(project);  // weights, program, solver settings
     project.task.instruction = st.instruction.instruction;
+    // The description was written for the instruction the file had: a new instruction gets
+    // a description of what the session now holds, not the old one's.
+    if (project.task.instruction != described_instruction) {
+      project.description = "\"" + project.task.instruction + "\" (" + project.reward.author + " author, " +
+                            project.solver.name + ")";
+      described_instruction = project.task.instruction;
+    }
     // Relative paths inside the project are relative to its file: rebase them on save-as.
     rebase_paths(path);
     std::filesystem::path parent = std::filesystem::path(path).parent_path();
@@ -271,10 +281,8 @@ struct Controller::Impl {
   }
   // ---- training ----
   void on(const TrainSettings& c) {
-    st.training.solver = c.solver;
-    st.training.num_envs = std::max(1, c.num_envs);
-    st.training.learning_rate = c.learning_rate;
-    st.training.steps_per_iteration = std::max(1, c.steps_per_iteration);
+    require_project();
+    parts->train_settings(c, st);
     st.project.dirty = true;
   }
   void on(const TrainStart& c) {
@@ -299,6 +307,8 @@ struct Controller::Impl {
   void on(const ViewCamera&) {}
   void on(const Quit&) {}
   void on(const MeasureFrames&) {}
+  void on(const LayoutCheck&) {}
+  void on(const ShowPanel&) {}
 
   void require_project() const {
     if (!have_project) throw std::runtime_error("no project open (open one or create a new one)");

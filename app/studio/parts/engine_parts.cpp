@@ -49,10 +49,7 @@ void Parts::open_project(const project::Project& p, StudioState& st) {
   st.instruction.base_url = p.llm.config.base_url;
   st.instruction.model = p.llm.config.model;
   st.instruction.key_env = p.llm.config.api_key_env;
-  if (p.solver.name != "mpc") st.training.solver = p.solver.name;
-  st.training.num_envs = p.sim.num_envs;
-  st.training.learning_rate = p.solver.ppo.learning_rate;
-  st.training.steps_per_iteration = p.solver.ppo.rollout_steps;
+  show_training_settings(st);
   log_(Level::Info, "model " + spec_->name + ": " + std::to_string(spec_->bodies.size()) + " bodies, " +
                         std::to_string(spec_->actuators.size()) + " actuators");
   make_scorer(st);
@@ -118,6 +115,7 @@ void Parts::poll(StudioState& st) {
 }
 
 void Parts::shutdown(StudioState& st) {
+  finish_recording(st);  // a video cut short is still a playable file
   if (session_) session_->shutdown();
   poll_training(st);
   if (batch_.joinable()) batch_.join();

@@ -36,6 +36,8 @@ class EngineParts {
   virtual void preview_settings(StudioState& st) = 0;
   virtual void sim_control(int op, StudioState& st) = 0;  // SimControl::Op, or -1 for speed
 
+  // Solver, envs, learning rate, steps, iterations into the session project (TrainSettings).
+  virtual void train_settings(const struct TrainSettings& c, StudioState& st) = 0;
   virtual void train_start(const project::Project& p, int iterations, StudioState& st) = 0;
   virtual void train_control(int op, bool checkpoint, StudioState& st) = 0;  // TrainControl::Op
   virtual void play_best(StudioState& st) = 0;

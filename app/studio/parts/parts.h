@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/studio/core/commands.h"
 #include "app/studio/parts/engine_parts.h"
 #include "engine/model/model_spec.h"
 #include "engine/project/project_file.h"
@@ -43,6 +44,7 @@ class Parts : public EngineParts {
   void preview_settings(StudioState& st) override;
   void sim_control(int op, StudioState& st) override;
 
+  void train_settings(const TrainSettings& c, StudioState& st) override;
   void train_start(const project::Project& p, int iterations, StudioState& st) override;
   void train_control(int op, bool checkpoint, StudioState& st) override;
   void play_best(StudioState& st) override;
@@ -62,6 +64,7 @@ class Parts : public EngineParts {
   void poll_preview(StudioState& st);
   // parts_training.cpp
   void poll_training(StudioState& st);
+  void show_training_settings(StudioState& st);  // the session project's solver -> panel
   // parts_export.cpp
   void make_scorer(StudioState& st);
   void poll_scoring(StudioState& st);
@@ -81,6 +84,7 @@ class Parts : public EngineParts {
   size_t transcript_seen_ = 0;  // bytes of llm_transcript.jsonl already in the log
 
   uint64_t preview_seen_ = 0;
+  std::unique_ptr<class LiveInspector> inspector_;  // joints, contacts, live no-fall (live_inspector.h)
   bool preview_on_ = false;
 
   int64_t trainer_seen_ = -1;
@@ -101,6 +105,7 @@ class Parts : public EngineParts {
   struct Recording;
   std::unique_ptr<Recording> recording_;
   void poll_recording(StudioState& st);
+  void finish_recording(StudioState& st);  // closes the file with the frames so far
 };
 
 }  // namespace grove::studio

@@ -2,11 +2,14 @@
 // batch (render::run_batch, as `grove render --batch`). Off-screen frames come from render::GlFrameSource (OSMesa) on the
 // Controller's thread, never from the window's context.
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
+#include "app/studio/parts/live_inspector.h"
 #include "app/studio/parts/parts.h"
 #include "engine/plan/preview.h"
 #include "engine/project/run_folder.h"
@@ -27,7 +30,8 @@ struct Parts::Recording {
   std::unique_ptr<render::VideoWriter> writer;
   std::string path, style;
   double seconds = 0;
-  double started = 0;
+  double fps = 30;
+  int target_frames = 1;  // seconds x fps: the video is that long, however fast the preview runs
   uint64_t last_version = 0;
 };
 
@@ -131,47 +135,70 @@ void Parts::compare_styles(StudioState& st) {
   log_(Level::Info, scorer_ ? "compared styles" : "compared styles (not scored: " + scorer_error_ + ")");
 }
 
+// The video holds `seconds` of simulated motion at the control rate: one frame per new
+// executed state while the preview runs (the recording lasts as long as the preview needs
+// to simulate them), or the still pose repeated when nothing moves it.
 void Parts::record_video(const std::string& path, double seconds, StudioState& st) {
   if (!spec_) throw std::runtime_error("no model loaded");
   if (recording_) throw std::runtime_error("already recording " + recording_->path);
+  if (!(seconds > 0) || seconds > 600) throw std::runtime_error("video length must be in (0, 600] seconds");
   auto r = std::make_unique<Recording>();
   r->path = path;
   r->seconds = seconds;
-  r->started = wall_now();
+  r->fps = project().sim.control_hz > 0 ? project().sim.control_hz : 30.0;
+  r->target_frames = std::max(1, static_cast<int>(std::lround(seconds * r->fps)));
   r->style = "studio";
-  r->writer = std::make_unique<render::VideoWriter>(path, 480, 360, project().sim.control_hz);
+  r->last_version = st.viewport.version - 1;  // the current state is the first frame
+  r->writer = std::make_unique<render::VideoWriter>(path, 480, 360, r->fps);
   recording_ = std::move(r);
-  st.exports.status = "recording " + path + " (" + std::to_string(seconds) + " s)";
+  st.exports.recording = true;
+  st.exports.status = "recording " + path + " (" + std::to_string(recording_->target_frames) + " frames)";
   log_(Level::Info, st.exports.status);
 }
 
-// One frame per new viewport state, until the duration has passed.
 void Parts::poll_recording(StudioState& st) {
   if (!recording_) return;
   auto& r = *recording_;
-  if (st.viewport.version != r.last_version && !st.viewport.body_states.empty()) {
-    r.last_version = st.viewport.version;
-    reward::FrameRequest rq;
-    rq.style = r.style;
-    rq.camera = "track";
-    rq.width = 480;
-    rq.height = 360;
-    try {
+  const bool moving = session_ && session_->preview() && st.preview.on && st.preview.playing &&
+                      st.viewport.source == "preview";
+  reward::FrameRequest rq;
+  rq.style = r.style;
+  rq.camera = "track";
+  rq.width = 480;
+  rq.height = 360;
+  try {
+    if (st.viewport.version != r.last_version && !st.viewport.body_states.empty()) {
+      r.last_version = st.viewport.version;
       r.writer->write(frames().render(*spec_, st.viewport.body_states, rq));
-    } catch (const std::exception& e) {
-      st.exports.status = std::string("video failed: ") + e.what();
-      recording_.reset();
-      return;
+    } else if (!moving && !st.viewport.body_states.empty()) {
+      // Nothing moves the character: the rest of the video is this pose.
+      const reward::Image still = frames().render(*spec_, st.viewport.body_states, rq);
+      while (r.writer->frames() < r.target_frames) r.writer->write(still);
     }
-  }
-  if (wall_now() - r.started >= r.seconds) {
-    int n = r.writer->frames();
-    r.writer->close();
-    outputs_.push_back(r.path);
-    st.exports.status = "wrote " + r.path + " (" + std::to_string(n) + " frames)";
-    log_(Level::Info, st.exports.status);
+  } catch (const std::exception& e) {
+    st.exports.status = std::string("video failed: ") + e.what();
+    log_(Level::Error, st.exports.status);
     recording_.reset();
+    std::error_code ec;
+    fs::remove(r.path, ec);  // no half-written file
+    st.exports.recording = false;
+    return;
   }
+  if (r.writer->frames() >= r.target_frames) finish_recording(st);
+}
+
+void Parts::finish_recording(StudioState& st) {
+  if (!recording_) return;
+  auto& r = *recording_;
+  const int n = r.writer->frames();
+  r.writer->close();
+  outputs_.push_back(r.path);
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%d frames, %.2f s at %.0f fps", n, n / r.fps, r.fps);
+  st.exports.status = "wrote " + r.path + " (" + buf + ")";
+  log_(Level::Info, st.exports.status);
+  recording_.reset();
+  st.exports.recording = false;
 }
 
 void Parts::contact_sheet(const std::string& path, StudioState& st) {

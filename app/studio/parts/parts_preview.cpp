@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "app/studio/core/commands.h"
+#include "app/studio/parts/live_inspector.h"
 #include "app/studio/parts/parts.h"
 #include "engine/model/kinematics.h"
 #include "engine/plan/preview.h"
@@ -28,6 +29,11 @@ void Parts::start_preview(StudioState& st) {
   assist_share_count_ = 0;
   st.preview.assist_share_mean = st.preview.assist_share_max = 0.0;
   plan::Preview& preview = session_->start_preview(c);
+  inspector_ = std::make_unique<LiveInspector>(spec_, session_->project().task.instruction,
+                                               1.0 / std::max(1.0, session_->project().sim.control_hz));
+  inspector_->reset(st.inspect);
+  for (Ring* r : {&st.preview.time, &st.preview.best_cost, &st.preview.mean_cost, &st.preview.nominal_cost}) r->clear();
+  st.reward.time.clear();
   if (!st.preview.playing) preview.pause();
   preview_seen_ = 0;
   log_(Level::Info, "preview: " + std::to_string(c.planner.rollouts) + " rollouts, " +
@@ -63,7 +69,10 @@ void Parts::sim_control(int op, StudioState& st) {
   switch (op) {
     case SimControl::Play: preview_->resume(); break;
     case SimControl::Pause: preview_->pause(); break;
-    case SimControl::Reset: preview_->reset(); break;
+    case SimControl::Reset:
+      preview_->reset();
+      if (inspector_) inspector_->reset(st.inspect);  // the live check starts again with the character
+      break;
     case SimControl::Step:
       // One control step headless (the thread must be stopped for advance()).
       preview_->stop();
@@ -112,6 +121,22 @@ void Parts::poll_preview(StudioState& st) {
     for (auto& c : rv.components)
       if (c.name == f.component_names[i]) c.values.push(f.components[i]);
   rv.total.push(f.reward);
+  rv.time.push(static_cast<float>(f.sim_time));
+  // The planner's internals: costs of this plan, throughput.
+  pv.time.push(static_cast<float>(f.sim_time));
+  pv.best_cost.push(static_cast<float>(f.planner.best_cost));
+  pv.mean_cost.push(static_cast<float>(f.planner.mean_cost));
+  pv.nominal_cost.push(static_cast<float>(f.planner.nominal_cost));
+  pv.rollouts_per_second = f.planner.rollouts_per_second;
+  pv.diverged_rollouts = f.planner.diverged_rollouts;
+  pv.best_index = f.planner.best_index;
+  if (inspector_ && !f.body_states.empty()) {
+    const bool was_up = st.inspect.up;
+    inspector_->frame(f.body_states, f.controls, f.reward, st.inspect, &vp.contacts);
+    if (was_up && !st.inspect.up)
+      log_(Level::Warning, "t = " + std::to_string(f.sim_time).substr(0, 5) + " s: the character is down (no_fall: " +
+                               st.inspect.up_detail + ")");
+  }
 }
 
 }  // namespace grove::studio

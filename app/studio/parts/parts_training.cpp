@@ -31,8 +31,59 @@ TrainingView::Phase phase_of(learn::TrainerState s) {
 
 }  // namespace
 
-// The panel's solver settings go into the session's project (so "save" writes them and
-// `grove run` of the saved file trains the same way); the session assembles the run.
+// What the Training panel shows is the session project's solver section: the same
+// values "save" writes and `grove run` of the saved file trains with.
+void Parts::show_training_settings(StudioState& st) {
+  const project::Project& p = project();
+  auto& tv = st.training;
+  tv.solver = p.solver.name;
+  tv.num_envs = p.sim.num_envs;
+  tv.iterations = p.solver.iterations;
+  if (p.solver.name == "ppo") {
+    tv.learning_rate = p.solver.ppo.learning_rate;
+    tv.steps_per_iteration = p.solver.ppo.rollout_steps;
+  } else if (p.solver.name == "sac") {
+    tv.learning_rate = p.solver.sac.actor_lr;
+    tv.steps_per_iteration = p.solver.sac.steps_per_iteration;
+  } else if (p.solver.name == "dqn") {
+    tv.learning_rate = p.solver.dqn.learning_rate;
+    tv.steps_per_iteration = p.solver.dqn.steps_per_iteration;
+  } else {  // mpc plans; it has no learning rate
+    tv.learning_rate = 0.0;
+    tv.steps_per_iteration = 0;
+  }
+  ++tv.settings_version;
+}
+
+void Parts::train_settings(const TrainSettings& c, StudioState& st) {
+  if (!session_) throw std::runtime_error("no project open");
+  if (session_->training() && session_->training()->running())
+    throw std::runtime_error("training settings are locked while a run is going");
+  project::Project& sp = session_->edit_project();
+  if (!c.solver.empty()) {
+    bool known = false;
+    for (const auto& s : st.training.solvers) known |= s == c.solver;
+    if (!known) throw std::runtime_error("unknown solver '" + c.solver + "' (mpc, ppo, sac or dqn)");
+    sp.solver.name = c.solver;
+  }
+  if (c.num_envs > 0) sp.sim.num_envs = c.num_envs;
+  if (c.iterations > 0) sp.solver.iterations = c.iterations;
+  const std::string& s = sp.solver.name;
+  if (c.learning_rate > 0 && std::isfinite(c.learning_rate)) {
+    if (s == "ppo") sp.solver.ppo.learning_rate = c.learning_rate;
+    if (s == "sac") sp.solver.sac.actor_lr = sp.solver.sac.critic_lr = c.learning_rate;
+    if (s == "dqn") sp.solver.dqn.learning_rate = c.learning_rate;
+  }
+  if (c.steps_per_iteration > 0) {
+    if (s == "ppo") sp.solver.ppo.rollout_steps = c.steps_per_iteration;
+    if (s == "sac") sp.solver.sac.steps_per_iteration = c.steps_per_iteration;
+    if (s == "dqn") sp.solver.dqn.steps_per_iteration = c.steps_per_iteration;
+  }
+  show_training_settings(st);
+}
+
+// The session's project already holds the panel's settings (train_settings); the session
+// assembles the run.
 void Parts::train_start(const project::Project& p, int iterations, StudioState& st) {
   if (!session_) throw std::runtime_error("no project open");
   if (!session_->has_program() && project().task.name == "skill")
@@ -41,21 +92,10 @@ void Parts::train_start(const project::Project& p, int iterations, StudioState& 
   auto& tv = st.training;
   project::Project& sp = session_->edit_project();
   sp.task.instruction = p.task.instruction;
-  sp.solver.name = tv.solver;
-  sp.sim.num_envs = std::max(1, tv.num_envs);
-  const int steps = std::max(1, tv.steps_per_iteration);
-  if (tv.solver == "ppo") {
-    sp.solver.ppo.learning_rate = tv.learning_rate;
-    sp.solver.ppo.rollout_steps = steps;
-  } else if (tv.solver == "sac") {
-    sp.solver.sac.actor_lr = tv.learning_rate;
-    sp.solver.sac.critic_lr = tv.learning_rate;
-    sp.solver.sac.steps_per_iteration = steps;
-  } else {
-    sp.solver.dqn.learning_rate = tv.learning_rate;
-    sp.solver.dqn.steps_per_iteration = steps;
-  }
-  if (iterations > 0) sp.solver.iterations = iterations;
+  if (sp.solver.name == "mpc")
+    throw std::runtime_error("the project's solver is mpc, which plans live in the Preview and does not train: "
+                             "choose ppo, sac or dqn in the Training panel (script: solver ppo)");
+  // A run of N iterations leaves the project's [solver] iterations as they are.
   if (sp.scorer.enabled)
     log_(Level::Warning, "training in the studio has no vision term R_V (the scorer needs the render thread); "
                          "`grove run` of the saved project adds it — the rewards differ by w_vision R_V");
@@ -73,6 +113,7 @@ void Parts::train_start(const project::Project& p, int iterations, StudioState& 
   tv.run_dir = t->run_dir();
   tv.returns.clear();
   tv.components.clear();
+  show_training_settings(st);
   log_(Level::Info, "training " + tv.solver + (iterations ? " for " + std::to_string(iterations) + " iterations" : "") +
                         " into " + tv.run_dir);
 }

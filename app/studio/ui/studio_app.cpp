@@ -2,16 +2,20 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <iostream>
 #include <optional>
+
+#include <nlohmann/json.hpp>
 
 #include "app/panels/panels.h"
 #include "app/studio/core/commands.h"
 #include "app/studio/parts/controller.h"
 #include "app/studio/core/frame_stats.h"
 #include "app/studio/core/script.h"
+#include "app/studio/ui/layout_check.h"
 #include "app/studio/ui/viewport_renderer.h"
 #include "render/image_io.h"
 
@@ -26,21 +30,39 @@ struct UiState {
   panels::InstructionUi instruction;
   panels::RewardUi reward;
   panels::TrainingUi training;
+  panels::PreviewUi preview;
+  panels::JointsUi joints;
   panels::ScoringUi scoring;
   panels::ExportUi exports;
   panels::ProjectUi project;
   panels::LogUi log;
+  double fps = 0.0;          // the UI's frame rate (smoothed), for the info overlay
+  std::string select_tab;    // a script's `panel NAME`: selected on the next frame
+  float preview_h = 0.0f;    // the Preview panel's content height last frame
 };
 
-// Fixed layout (no ini file): left column instruction + reward, centre viewport over the log,
-// right column preview, training and a tab window for scoring / export / project.
+// ImGuiTabItemFlags_SetSelected for the tab a script asked for (once).
+ImGuiTabItemFlags Tab(UiState& ui, const char* name) {
+  if (ui.select_tab != name) return 0;
+  ui.select_tab.clear();
+  return ImGuiTabItemFlags_SetSelected;
+}
+
+// Fixed layout (no ini file), proportional to the window: left column instruction + reward,
+// centre viewport over the log, right column preview (with the planner), a tab window for
+// training / joints, and one for scoring / export / project. The instruction and preview
+// windows take the height their content had last frame (a refusal's suggestions, the
+// planner plot), within bounds.
 void Layout(int w, int h, const StudioState& st, UiState& ui, Commands& cmds) {
   const float menu = ImGui::GetFrameHeight();
-  const float left = 380.0f, right = 380.0f;
-  const float logh = 150.0f;
+  const float side = std::clamp(w * 0.28f, 340.0f, 560.0f);
+  const float left = side, right = side;
+  const float logh = std::clamp(h * 0.2f, 110.0f, 240.0f);
   const float cw = w - left - right;
+  const float body = h - menu;
   const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                                  ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings;
+  const float pad = ImGui::GetStyle().WindowPadding.y;
   auto place = [&](float x, float y, float ww, float hh) {
     ImGui::SetNextWindowPos(ImVec2(x, y), ImGuiCond_Always);
     ImGui::SetNextWindowSize(ImVec2(ww, hh), ImGuiCond_Always);
@@ -52,45 +74,61 @@ void Layout(int w, int h, const StudioState& st, UiState& ui, Commands& cmds) {
     if (st.busy) ImGui::TextDisabled("  working...");
     ImGui::EndMainMenuBar();
   }
-  const float instr_h = 190.0f;
+  const float instr_h = std::clamp(ui.instruction.content_h + pad, 150.0f, body * 0.5f);
   place(0, menu, left, instr_h);
   if (ImGui::Begin("Instruction", nullptr, fixed))
     panels::InstructionPanel(st.instruction, st.project, ui.instruction, &cmds);
   ImGui::End();
-  place(0, menu + instr_h, left, h - menu - instr_h);
+  place(0, menu + instr_h, left, body - instr_h);
   if (ImGui::Begin("Reward", nullptr, fixed)) panels::RewardPanel(st.reward, ui.reward, &cmds);
   ImGui::End();
 
-  place(left, menu, cw, h - menu - logh);
+  place(left, menu, cw, body - logh);
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(4, 4));
   // No background: the viewport image is blitted under the UI (ViewportRenderer::blit).
   if (ImGui::Begin("Viewport", nullptr, fixed | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoBackground))
-    panels::ViewportPanel(st.viewport, st.preview, ui.viewport, &cmds);
+    panels::ViewportPanel(st.viewport, st.preview, st.inspect, ui.fps, ui.viewport, &cmds);
   ImGui::End();
   ImGui::PopStyleVar();
   place(left, h - logh, cw, logh);
   if (ImGui::Begin("Log", nullptr, fixed)) panels::LogPanel(st.log, ui.log);
   ImGui::End();
 
-  const float prev_h = 150.0f, tools_h = 210.0f;
+  const float tools_h = std::clamp(body * 0.3f, 190.0f, 360.0f);
+  const float prev_h = std::clamp(ui.preview_h + pad, 130.0f, body * 0.42f);
   place(w - right, menu, right, prev_h);
-  if (ImGui::Begin("Preview", nullptr, fixed)) panels::PreviewPanel(st.preview, &cmds);
+  if (ImGui::Begin("Preview", nullptr, fixed)) {
+    panels::PreviewPanel(st.preview, ui.preview, &cmds);
+    ui.preview_h = ImGui::GetCursorPosY();
+  }
   ImGui::End();
-  place(w - right, menu + prev_h, right, h - menu - prev_h - tools_h);
-  if (ImGui::Begin("Training", nullptr, fixed)) panels::TrainingPanel(st.training, ui.training, &cmds);
+  place(w - right, menu + prev_h, right, body - prev_h - tools_h);
+  if (ImGui::Begin("Inspect", nullptr, fixed | ImGuiWindowFlags_NoTitleBar)) {
+    if (ImGui::BeginTabBar("inspect")) {
+      if (ImGui::BeginTabItem("Training", nullptr, Tab(ui, "training"))) {
+        panels::TrainingPanel(st.training, ui.training, &cmds);
+        ImGui::EndTabItem();
+      }
+      if (ImGui::BeginTabItem("Joints", nullptr, Tab(ui, "joints"))) {
+        panels::JointsPanel(st.inspect, ui.joints);
+        ImGui::EndTabItem();
+      }
+      ImGui::EndTabBar();
+    }
+  }
   ImGui::End();
   place(w - right, h - tools_h, right, tools_h);
   if (ImGui::Begin("Tools", nullptr, fixed | ImGuiWindowFlags_NoTitleBar)) {
     if (ImGui::BeginTabBar("tools")) {
-      if (ImGui::BeginTabItem("Scoring")) {
+      if (ImGui::BeginTabItem("Scoring", nullptr, Tab(ui, "scoring"))) {
         panels::ScoringPanel(st.scoring, ui.scoring, &cmds);
         ImGui::EndTabItem();
       }
-      if (ImGui::BeginTabItem("Export")) {
+      if (ImGui::BeginTabItem("Export", nullptr, Tab(ui, "export"))) {
         panels::ExportPanel(st.exports, ui.exports, &cmds);
         ImGui::EndTabItem();
       }
-      if (ImGui::BeginTabItem("Project")) {
+      if (ImGui::BeginTabItem("Project", nullptr, Tab(ui, "project"))) {
         panels::ProjectPanel(st.project, ui.project, &cmds);
         ImGui::EndTabItem();
       }
@@ -156,6 +194,9 @@ int run_studio(const AppOptions& opt) {
   Acks acks;
   std::optional<Screenshot> pending_shot;
   uint64_t pending_shot_seq = 0;
+  std::optional<LayoutCheck> pending_layout;
+  uint64_t pending_layout_seq = 0;
+  size_t failures_logged = 0;
   bool quitting = false;
   bool stop_sent = false;  // the training stop (with checkpoint) asked for on quit
   Clock::time_point quit_started;
@@ -176,6 +217,7 @@ int run_studio(const AppOptions& opt) {
     double now = std::chrono::duration<double>(Clock::now() - t0).count();
     if (script && !quitting) {
       auto s = script->step(st, acks, cmds, now);
+      for (const auto& note : script->take_notes()) controller.log(Level::Info, note);
       if (s == ScriptRunner::Status::Failed) {
         std::cerr << "grove-studio: " << script->error() << "\n";
         controller.log(Level::Error, script->error());
@@ -183,11 +225,22 @@ int run_studio(const AppOptions& opt) {
         quitting = true;
         quit_started = Clock::now();
       }
+      // `on-error continue`: each failure logged once as it happens; the exit code says so.
+      for (; failures_logged < script->failures().size(); ++failures_logged) {
+        controller.log(Level::Error, "failed (continuing): " + script->failures()[failures_logged]);
+        std::cerr << "grove-studio: " << script->failures()[failures_logged] << "\n";
+        exit_code = 1;
+      }
     }
     // Route commands: window-side ones here, the rest to the controller.
     for (auto& q : cmds.drain()) {
       if (!is_window_command(q.command)) {
         controller.submit(std::move(q));
+        continue;
+      }
+      if (auto* c = std::get_if<LayoutCheck>(&q.command)) {
+        pending_layout = *c;  // checked after this frame's windows are submitted
+        pending_layout_seq = q.seq;
         continue;
       }
       if (auto* s = std::get_if<Screenshot>(&q.command)) {
@@ -202,6 +255,7 @@ int run_studio(const AppOptions& opt) {
         if (v->name == "com") ui.viewport.com = v->on;
       }
       if (auto* v = std::get_if<ViewCamera>(&q.command)) ui.viewport.camera = v->name;
+      if (auto* v = std::get_if<ShowPanel>(&q.command)) ui.select_tab = v->name;
       if (std::holds_alternative<MeasureFrames>(q.command)) {
         stats = FrameStats(0);
         controller.log(Level::Info, "frame statistics restarted");
@@ -225,6 +279,30 @@ int run_studio(const AppOptions& opt) {
     }
 
     Layout(window->width(), window->height(), st, ui, cmds);
+    if (pending_layout) {
+      const LayoutReport r = check_layout(window->width(), window->height());
+      // With what the widgets show (tests compare them with the session).
+      nlohmann::json j = nlohmann::json::parse(r.json);
+      j["widgets"] = {{"instruction_box", ui.instruction.text},
+                      {"training",
+                       {{"solver", st.training.solver},
+                        {"iterations", ui.training.iterations},
+                        {"num_envs", ui.training.num_envs},
+                        {"learning_rate", ui.training.learning_rate},
+                        {"steps_per_iteration", ui.training.steps_per_iteration}}}};
+      std::ofstream out(pending_layout->path);
+      out << j.dump(1) << "\n";
+      if (!out) {
+        acks.failed_seq = pending_layout_seq;
+        acks.failed_reason = "cannot write " + pending_layout->path;
+      }
+      controller.log(r.clipped ? Level::Warning : Level::Info,
+                     "layout check " + pending_layout->path + ": " + std::to_string(r.clipped) +
+                         " window(s) with clipped content at " + std::to_string(window->width()) + "x" +
+                         std::to_string(window->height()));
+      acks.window_done = pending_layout_seq;
+      pending_layout.reset();
+    }
     if (quitting && st.training.running()) {
       ImGui::SetNextWindowPos(ImVec2(window->width() * 0.5f, window->height() * 0.5f), ImGuiCond_Always,
                               ImVec2(0.5f, 0.5f));
@@ -257,7 +335,9 @@ int run_studio(const AppOptions& opt) {
 
     auto t = Clock::now();
     double cpu = thread_cpu_seconds();
-    stats.add(std::chrono::duration<double>(t - last).count(), cpu - last_cpu);
+    const double dt = std::chrono::duration<double>(t - last).count();
+    stats.add(dt, cpu - last_cpu);
+    if (dt > 0) ui.fps = ui.fps > 0 ? 0.9 * ui.fps + 0.1 / dt : 1.0 / dt;
     last = t;
     last_cpu = cpu;
     ++frame;

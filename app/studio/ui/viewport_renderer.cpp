@@ -1,6 +1,8 @@
 #include "app/studio/ui/viewport_renderer.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 #include "render/camera.h"
@@ -16,12 +18,14 @@ struct ViewportRenderer::Request {
   std::vector<float> states;
   std::vector<uint8_t> contacts;
   panels::ViewportUi ui;  // style, overlays, camera, size (a copy)
+  bool scaled_for_motion = false;
 };
 
 struct ViewportRenderer::Result {
   uint64_t id = 0;
   reward::Image image;
   double ms = 0.0;
+  bool scaled_for_motion = false;
   std::string error;
   // The framing the worker chose for an unset orbit (the UI adopts it).
   float distance = 0.0f;
@@ -50,9 +54,12 @@ void ViewportRenderer::blit(const panels::ViewportUi& ui, int fb_h) {
   gl_.FramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex_, 0);
   gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
   int x0 = static_cast<int>(ui.image_x), y_top = static_cast<int>(ui.image_y);
-  int w = ui.tex_width, h = ui.tex_height;
-  // Texture row 0 is the image's top: map it to the rect's top (GL y grows upward).
-  gl_.BlitFramebuffer(0, 0, w, h, x0, fb_h - y_top, x0 + w, fb_h - y_top - h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  const int w = static_cast<int>(ui.image_w), h = static_cast<int>(ui.image_h);
+  // Texture row 0 is the image's top: map it to the rect's top (GL y grows upward). A
+  // texture rendered below the display size (while moving) is scaled up here.
+  const bool scaled = ui.tex_width != w || ui.tex_height != h;
+  gl_.BlitFramebuffer(0, 0, ui.tex_width, ui.tex_height, x0, fb_h - y_top, x0 + w, fb_h - y_top - h,
+                      GL_COLOR_BUFFER_BIT, scaled ? GL_LINEAR : GL_NEAREST);
   gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
@@ -77,6 +84,7 @@ void ViewportRenderer::run() {
     }
     auto res = std::make_unique<Result>();
     res->id = rq->id;
+    res->scaled_for_motion = rq->scaled_for_motion;
     auto t0 = std::chrono::steady_clock::now();
     try {
       const auto& ui = rq->ui;
@@ -87,14 +95,15 @@ void ViewportRenderer::run() {
       render::Scene scene = render::build_scene(*rq->spec, rq->states, so);
       render::CameraPose cam;
       if (ui.camera == "free") {
-        render::OrbitCamera orbit = render::framing_orbit(scene, ui.yaw_deg, ui.pitch_deg);
+        render::OrbitCamera orbit = render::framing_orbit(scene, ui.yaw_deg, ui.pitch_deg, 45.0f,
+                                                                   float(ui.want_width) / float(ui.want_height));
         if (ui.distance > 0) orbit.distance = ui.distance;
         if (ui.target_set) orbit.target = render::Vec3f(ui.target[0], ui.target[1], ui.target[2]);
         res->distance = orbit.distance;
         for (int i = 0; i < 3; ++i) res->target[i] = orbit.target[i];
         cam = orbit.pose();
       } else {
-        cam = render::resolve_camera(ui.camera, 0, *rq->spec, scene);
+        cam = render::resolve_camera(ui.camera, 0, *rq->spec, scene, float(ui.want_width) / float(ui.want_height));
       }
       res->image = renderer->render_image(scene, cam, render::parse_style(ui.style), ui.want_width,
                                           ui.want_height);
@@ -120,6 +129,10 @@ void ViewportRenderer::render(const ViewportView& view, panels::ViewportUi& ui) 
   }
   if (res) {
     ui.render_ms = res->ms;
+    // Internal resolution while the scene moves: aim at ~30 images per second on this
+    // rasteriser (software GL pays per pixel), between 50% and 100% of the display size.
+    if (res->error.empty() && res->ms > 0 && res->scaled_for_motion)
+      motion_scale_ = std::clamp(motion_scale_ * static_cast<float>(std::pow(30.0 / res->ms, 0.3)), 0.5f, 1.0f);
     ui.render_status = res->error;
     if (ui.distance <= 0) ui.distance = res->distance;
     if (!ui.target_set)
@@ -140,9 +153,21 @@ void ViewportRenderer::render(const ViewportView& view, panels::ViewportUi& ui) 
   }
   // ---- ask for a new one when something visible changed ----
   if (!view.spec || view.body_states.empty() || ui.want_width < 16 || ui.want_height < 16) return;
+  // Moving: a new state arrived in the last half second. Still: the full resolution.
+  const auto now = std::chrono::steady_clock::now();
+  if (view.version != seen_version_) {
+    seen_version_ = view.version;
+    last_motion_ = now;
+  }
+  const bool moving = std::chrono::duration<double>(now - last_motion_).count() < 0.5;
+  const float scale = moving ? motion_scale_ : 1.0f;
+  const int rw = std::max(16, static_cast<int>(ui.want_width * scale) & ~1);
+  const int rh = std::max(16, static_cast<int>(ui.want_height * scale) & ~1);
+  ui.render_width = rw;
+  ui.render_height = rh;
   char key[512];
   std::snprintf(key, sizeof key, "%llu|%d|%d|%s|%d%d%d|%s|%.3f|%.3f|%.3f|%.3f|%.3f|%.3f|%d",
-                static_cast<unsigned long long>(view.version), ui.want_width, ui.want_height,
+                static_cast<unsigned long long>(view.version), rw, rh,
                 ui.style.c_str(), ui.skeleton, ui.contacts, ui.com, ui.camera.c_str(), ui.yaw_deg,
                 ui.pitch_deg, ui.distance, ui.target[0], ui.target[1], ui.target[2], ui.target_set);
   if (key == last_key_) return;
@@ -153,6 +178,9 @@ void ViewportRenderer::render(const ViewportView& view, panels::ViewportUi& ui) 
   rq->states = view.body_states;
   rq->contacts = view.contacts;
   rq->ui = ui;
+  rq->ui.want_width = rw;
+  rq->ui.want_height = rh;
+  rq->scaled_for_motion = moving;
   {
     std::lock_guard<std::mutex> lock(mu_);
     pending_ = std::move(rq);  // an older, not yet started request is simply replaced

@@ -5,6 +5,7 @@
 // a window texture the Viewport panel shows.
 #pragma once
 
+#include <chrono>
 #include <condition_variable>
 #include <memory>
 #include <mutex>
@@ -42,6 +43,9 @@ class ViewportRenderer {
   unsigned read_fbo_ = 0;  // tex_ as a read framebuffer, for blit()
   std::string last_key_;
   uint64_t uploaded_ = 0;
+  uint64_t seen_version_ = 0;
+  std::chrono::steady_clock::time_point last_motion_{};
+  float motion_scale_ = 1.0f;  // internal resolution while moving (adapted to the render time)
 
   std::mutex mu_;
   std::condition_variable cv_;

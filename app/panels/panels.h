@@ -97,6 +97,7 @@ struct ScoringUi {
   uint64_t uploaded_version = 0;
   bool details = false;       // the missing scorer's full message, unfolded
   std::string install_hint;   // after "install": the command, copied to the clipboard
+  TracePlotUi score_plot;
 };
 void ScoringPanel(const studio::ScoringView& view, ScoringUi& ui, Commands* cmds);
 

@@ -4,6 +4,7 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include <algorithm>
 #include <map>
 
 #include "app/panels/panels.h"
@@ -29,10 +30,12 @@ void RewardPanel(const studio::RewardView& v, RewardUi& ui, Commands* cmds) {
     if (!c.values.empty()) traces.push_back({studio::short_component_name(c.name), &c.values, c.name});
   if (!traces.empty() || !v.total.empty()) {
     ImGui::TextUnformatted("components (executed state)");
-    TracePlot("components", "sim s", &v.time, traces, ui.components_plot, 120.0f);
+    // Taller plots in taller windows (the bottom edge still drags each one).
+    const float wh = ImGui::GetWindowHeight();
+    TracePlot("components", "sim s", &v.time, traces, ui.components_plot, std::max(120.0f, wh * 0.25f));
     ImGui::TextUnformatted("total reward");
     TracePlot("total", "sim s", &v.time, {{"total", &v.total, "weighted total of the executed state"}},
-              ui.total_plot, 70.0f);
+              ui.total_plot, std::max(70.0f, wh * 0.12f));
   }
   // ---- weights: a drag field each (no grabber over the digits), the full name beside it ----
   const bool show_weights =
@@ -50,7 +53,11 @@ void RewardPanel(const studio::RewardView& v, RewardUi& ui, Commands* cmds) {
     ImGui::PopID();
   }
   if (v.components.empty() && v.unavailable.empty() && v.source.empty())
-    Unavailable("No reward yet: type an instruction and press \"Author reward\".");
+  {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("No reward yet: type an instruction and press \"Author reward\".");
+    ImGui::PopStyleColor();
+  }
   // ---- program editor ----
   if (!v.source.empty() || ui.edited) {
     ImGui::Separator();

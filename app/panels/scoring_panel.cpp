@@ -50,7 +50,9 @@ void ScoringPanel(const studio::ScoringView& v, ScoringUi& ui, Commands* cmds) {
     }
     if (!ui.install_hint.empty()) ImGui::TextWrapped("%s", ui.install_hint.c_str());
   }
-  if (!v.score.empty()) PlotRing("score", v.score, 40.0f);
+  if (!v.score.empty())
+    TracePlot("score", "sample", nullptr, {{"score", &v.score, "the scorer's score of the viewport pose, every 2 s"}},
+              ui.score_plot, 60.0f);
   if (ImGui::Button("Compare styles")) cmds->push(studio::CompareStyles{});
   ImGui::SameLine();
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));

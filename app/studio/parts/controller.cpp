@@ -41,13 +41,16 @@ struct Controller::Impl {
 
   double now() const { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+  void echo(const LogLine& l) const {
+    if (!opt.echo_log) return;
+    static const char* const names[] = {"info", "warning", "error", "llm"};
+    std::printf("[%8.2f s] %s: %s\n", l.time, names[static_cast<int>(l.level)], l.text.c_str());
+    std::fflush(stdout);
+  }
+
   void add_log(Level level, const std::string& text) {
     st.log.push_back({level, now(), text});
-    if (opt.echo_log) {
-      static const char* const names[] = {"info", "warning", "error", "llm"};
-      std::printf("[%8.2f s] %s: %s\n", st.log.back().time, names[static_cast<int>(level)], text.c_str());
-      std::fflush(stdout);
-    }
+    echo(st.log.back());
     if (st.log.size() > 2000) st.log.erase(st.log.begin(), st.log.begin() + 500);
     ++st.log_version;
   }
@@ -55,6 +58,7 @@ struct Controller::Impl {
   void publish() {
     std::lock_guard<std::mutex> lock(s_mu);
     for (auto& l : pending_ui_logs) {
+      echo(l);  // the UI thread's lines (screenshots, script notes) go to stdout too
       st.log.push_back(l);
       ++st.log_version;
     }

@@ -69,7 +69,7 @@ void Parts::author(const project::Project& p, StudioState& st) {
     iv.history.push_back(h);
     std::string msg = r.message;
     if (!r.suggestions.empty()) {
-      msg += " — try: ";
+      msg += "; try: ";  // ASCII: the studio font has no dash glyph
       for (size_t i = 0; i < r.suggestions.size(); ++i) msg += (i ? "; " : "") + r.suggestions[i];
     }
     iv.status = r.message;

@@ -98,7 +98,7 @@ void Parts::train_start(const project::Project& p, int iterations, StudioState& 
   // A run of N iterations leaves the project's [solver] iterations as they are.
   if (sp.scorer.enabled)
     log_(Level::Warning, "training in the studio has no vision term R_V (the scorer needs the render thread); "
-                         "`grove run` of the saved project adds it — the rewards differ by w_vision R_V");
+                         "`grove run` of the saved project adds it; the rewards differ by w_vision R_V");
   project::Training* t = nullptr;
   try {
     t = &session_->start_training(iterations > 0 ? iterations : -1);

@@ -37,7 +37,8 @@ if(IMGUI_FOUND AND GLFW3_FOUND AND n_backends EQUAL 2)
   file(GLOB studio_core_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/studio/core/*.cpp)
   add_library(grove_studio_core STATIC ${studio_core_srcs})
   target_include_directories(grove_studio_core PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(grove_studio_core PUBLIC grove::model PkgConfig::TOMLPP
+  # grove::eval: the live no-fall rule and joint angles (core/live_inspector.cpp), as the report has them.
+  target_link_libraries(grove_studio_core PUBLIC grove::model grove::eval PkgConfig::TOMLPP
                         nlohmann_json::nlohmann_json Threads::Threads)
   file(GLOB studio_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/studio/parts/*.cpp
        ${CMAKE_CURRENT_SOURCE_DIR}/studio/ui/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/panels/*.cpp)

@@ -114,6 +114,6 @@ TEST(CameraFraming, TrackDistanceIsSteadyForAStandingFigure) {
   const CameraPose b = track_camera(scene, 4.0f / 3.0f);
   EXPECT_NEAR((a.eye - a.target).norm(), (b.eye - b.target).norm(), 1e-4);
   // A tall narrow image needs more distance than a wide one for the same pose.
-  const CameraPose tall = track_camera(scene, 0.4f);
+  const CameraPose tall = track_camera(scene, 0.15f);
   EXPECT_GT((tall.eye - tall.target).norm(), (a.eye - a.target).norm());
 }

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "app/studio/parts/live_inspector.h"
+#include "app/studio/core/live_inspector.h"
 #include "app/studio/parts/parts.h"
 #include "engine/plan/preview.h"
 #include "engine/project/run_folder.h"

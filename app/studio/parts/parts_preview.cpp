@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "app/studio/core/commands.h"
-#include "app/studio/parts/live_inspector.h"
+#include "app/studio/core/live_inspector.h"
 #include "app/studio/parts/parts.h"
 #include "engine/model/kinematics.h"
 #include "engine/plan/preview.h"

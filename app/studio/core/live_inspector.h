@@ -2,7 +2,7 @@
 // preview's executed frames. "Fallen" is the report's no-fall rule (engine/eval/no_fall.h,
 // the same posture mode from the instruction), applied to each frame and, as the check
 // itself, to everything since the preview started — one piece of code for the report and
-// the studio. Runs on the Controller's worker thread.
+// the studio. UI-free (core/); the Controller's worker thread feeds it the preview's frames.
 #pragma once
 
 #include <memory>

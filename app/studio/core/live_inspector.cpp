@@ -1,4 +1,4 @@
-#include "app/studio/parts/live_inspector.h"
+#include "app/studio/core/live_inspector.h"
 
 #include <algorithm>
 #include <cmath>

@@ -22,11 +22,12 @@ void PreviewPanel(const studio::PreviewView& v, PreviewUi& ui, Commands* cmds) {
   float realtime = static_cast<float>(v.realtime_target);
   const float field = ImGui::GetContentRegionAvail().x * 0.5f;
   ImGui::SetNextItemWidth(field);
-  bool edit = ImGui::SliderInt("rollouts", &rollouts, 1, 128);
+  // Drag fields: a slider's grabber would sit on the digits at these widths.
+  bool edit = ImGui::DragInt("rollouts", &rollouts, 0.25f, 1, 128, "%d", ImGuiSliderFlags_AlwaysClamp);
   ImGui::SetNextItemWidth(field);
-  edit |= ImGui::SliderFloat("horizon (s)", &horizon, 0.1f, 2.0f, "%.2f");
+  edit |= ImGui::DragFloat("horizon (s)", &horizon, 0.01f, 0.1f, 2.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
   ImGui::SetNextItemWidth(field);
-  edit |= ImGui::SliderFloat("real-time factor", &realtime, 0.1f, 2.0f, "%.2f");
+  edit |= ImGui::DragFloat("real-time factor", &realtime, 0.01f, 0.1f, 2.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
   if (edit) cmds->push(studio::PreviewSettings{rollouts, horizon, realtime});
   if (v.assist_on)
     ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), "upright assist ON: mean %.1f%%, max %.1f%% of m g h",

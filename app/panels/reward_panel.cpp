@@ -5,6 +5,7 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "app/panels/panels.h"
@@ -46,8 +47,10 @@ void RewardPanel(const studio::RewardView& v, RewardUi& ui, Commands* cmds) {
     ImGui::PushID(static_cast<int>(i));
     float w = static_cast<float>(c.weight);
     ImGui::SetNextItemWidth(64);
+    // Sent rounded to 0.001: a float from the widget (0.7f = 0.699999988...) would be saved
+    // as that noise.
     if (ImGui::DragFloat("##w", &w, 0.01f, 0.0f, 4.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp))
-      cmds->push(studio::SetWeight{c.name, w});
+      cmds->push(studio::SetWeight{c.name, std::round(static_cast<double>(w) * 1000.0) / 1000.0});
     ImGui::SameLine();
     ImGui::TextWrapped("%s", c.name.c_str());
     ImGui::PopID();

@@ -29,7 +29,6 @@ bool is_hidden(const TracePlotUi& ui, const std::string& name) {
 // The legend: one chip per trace, wrapped to the width; a click toggles the trace.
 void Legend(const std::vector<Trace>& traces, TracePlotUi& ui) {
   const float sq = ImGui::GetTextLineHeight() * 0.7f;
-  const float sp = ImGui::GetStyle().ItemSpacing.x;
   if (ImGui::SmallButton(ui.paused ? "resume" : "pause")) ui.paused = !ui.paused;
   for (size_t i = 0; i < traces.size(); ++i) {
     const Trace& t = traces[i];
@@ -54,7 +53,6 @@ void Legend(const std::vector<Trace>& traces, TracePlotUi& ui) {
     dl->AddText(ImVec2(p.x + sq + 4, p.y), hidden ? IM_COL32(130, 130, 130, 255) : IM_COL32(220, 220, 220, 255),
                 t.name.c_str());
     ImGui::PopID();
-    (void)sp;
   }
 }
 

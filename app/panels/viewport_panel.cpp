@@ -111,7 +111,7 @@ void ViewportPanel(const studio::ViewportView& view, const studio::PreviewView& 
   float speed = static_cast<float>(sim.sim_speed);
   Next(110 + CheckW("speed"));
   ImGui::SetNextItemWidth(110);
-  if (ImGui::SliderFloat("speed", &speed, 0.1f, 4.0f, "%.2fx", ImGuiSliderFlags_Logarithmic))
+  if (ImGui::DragFloat("speed", &speed, 0.01f, 0.1f, 4.0f, "%.2fx", ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_Logarithmic))
     cmds->push(studio::SimSpeed{speed});
   char src[64];
   std::snprintf(src, sizeof src, "showing: %s", view.source.c_str());

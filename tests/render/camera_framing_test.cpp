@@ -91,8 +91,15 @@ TEST(CameraFraming, TrackKeepsRaisedArmsAndAKickInFrame) {
   // The poses are extreme: the hand well above the head, the foot well in front of the hip.
   EXPECT_GT(model::body_poses(spec, arms_up)[hand].pos[2], model::body_poses(spec, rest)[hand].pos[2] + 0.5);
   EXPECT_GT(model::body_poses(spec, kick)[foot].pos[0], model::body_poses(spec, rest)[foot].pos[0] + 0.4);
-  for (const auto* q : {&arms_up, &kick, &rest}) {
-    const Scene scene = build_scene(spec, model::forward_kinematics(spec, *q));
+  // Lying on the floor (a preview that fell): low and long, which the old fixed distance from the
+  // figure's height framed too tightly in square and tall images (|NDC| 0.98 at 1:1, 1.3 at 3:4).
+  const double s = std::sqrt(0.5);
+  const std::vector<float> lying =
+      model::forward_kinematics(spec, rest, model::Vec3{0, 0, 0.12}, model::Quat{s, 0, s, 0});
+  std::vector<std::vector<float>> poses{model::forward_kinematics(spec, arms_up), model::forward_kinematics(spec, kick),
+                                        model::forward_kinematics(spec, rest), lying};
+  for (const auto& states : poses) {
+    const Scene scene = build_scene(spec, states);
     for (float aspect : {16.0f / 9.0f, 4.0f / 3.0f, 1.0f, 0.75f}) {
       const CameraPose track = resolve_camera("track", 0, spec, scene, aspect);
       EXPECT_LE(worst_ndc(scene, track, aspect), 1.0f) << "track, aspect " << aspect;

@@ -54,6 +54,10 @@ void JointsPanel(const studio::InspectView& v, JointsUi& ui) {
   ImGui::TextWrapped("angle / PD target in degrees; bar: angle from 0, white tick: target, ends: limits, "
                      "orange: within 5 deg of a limit");
   ImGui::PopStyleColor();
+  // One name and number width for every limb's table, so the bars line up from group to group.
+  float name_w = 0;
+  for (const auto& r : v.joints) name_w = std::max(name_w, ImGui::CalcTextSize(r.name.c_str()).x);
+  const float num_w = ImGui::CalcTextSize("-000 / -000").x;
   for (const auto& g : groups) {
     ImGui::PushID(g.c_str());
     const bool open = ImGui::TreeNodeEx(g.c_str(), ImGuiTreeNodeFlags_DefaultOpen);
@@ -62,8 +66,8 @@ void JointsPanel(const studio::InspectView& v, JointsUi& ui) {
     if (open) {
       // Name and numbers size to their text (never clipped); the bar takes the rest.
       if (ImGui::BeginTable("##joints", 3, ImGuiTableFlags_SizingFixedFit)) {
-        ImGui::TableSetupColumn("joint", ImGuiTableColumnFlags_WidthFixed);
-        ImGui::TableSetupColumn("deg", ImGuiTableColumnFlags_WidthFixed);
+        ImGui::TableSetupColumn("joint", ImGuiTableColumnFlags_WidthFixed, name_w);
+        ImGui::TableSetupColumn("deg", ImGuiTableColumnFlags_WidthFixed, num_w);
         ImGui::TableSetupColumn("range", ImGuiTableColumnFlags_WidthStretch);
         for (const auto& r : v.joints) {
           if (r.group != g) continue;

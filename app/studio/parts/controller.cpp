@@ -34,19 +34,23 @@ struct Controller::Impl {
   // Owned by the worker thread.
   project::Project project;
   bool have_project = false;
+  std::string described_instruction;  // the instruction project.description was written for
   std::unique_ptr<EngineParts> parts;
 
   std::thread worker;
 
   double now() const { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+  void echo(const LogLine& l) const {
+    if (!opt.echo_log) return;
+    static const char* const names[] = {"info", "warning", "error", "llm"};
+    std::printf("[%8.2f s] %s: %s\n", l.time, names[static_cast<int>(l.level)], l.text.c_str());
+    std::fflush(stdout);
+  }
+
   void add_log(Level level, const std::string& text) {
     st.log.push_back({level, now(), text});
-    if (opt.echo_log) {
-      static const char* const names[] = {"info", "warning", "error", "llm"};
-      std::printf("[%8.2f s] %s: %s\n", st.log.back().time, names[static_cast<int>(level)], text.c_str());
-      std::fflush(stdout);
-    }
+    echo(st.log.back());
     if (st.log.size() > 2000) st.log.erase(st.log.begin(), st.log.begin() + 500);
     ++st.log_version;
   }
@@ -54,6 +58,7 @@ struct Controller::Impl {
   void publish() {
     std::lock_guard<std::mutex> lock(s_mu);
     for (auto& l : pending_ui_logs) {
+      echo(l);  // the UI thread's lines (screenshots, script notes) go to stdout too
       st.log.push_back(l);
       ++st.log_version;
     }
@@ -126,6 +131,7 @@ struct Controller::Impl {
     project = project::Project{};
     project.file.clear();
     have_project = true;
+    described_instruction = project.task.instruction;
     st.project.dirty = true;
     show_project();
     parts->open_project(project, st);
@@ -144,6 +150,7 @@ struct Controller::Impl {
     parts->close_project(st);
     project = std::move(p);
     have_project = true;
+    described_instruction = project.task.instruction;
     st.project.error.clear();
     st.project.dirty = false;
     opt.settings.add_recent(project.file.empty() ? c.path : project.file);
@@ -158,6 +165,13 @@ struct Controller::Impl {
     if (path.empty()) throw std::runtime_error("this project has never been saved: give a path");
     parts->store_into(project);  // weights, program, solver settings
     project.task.instruction = st.instruction.instruction;
+    // The description was written for the instruction the file had: a new instruction gets
+    // a description of what the session now holds, not the old one's.
+    if (project.task.instruction != described_instruction) {
+      project.description = "\"" + project.task.instruction + "\" (" + project.reward.author + " author, " +
+                            project.solver.name + ")";
+      described_instruction = project.task.instruction;
+    }
     // Relative paths inside the project are relative to its file: rebase them on save-as.
     rebase_paths(path);
     std::filesystem::path parent = std::filesystem::path(path).parent_path();
@@ -271,10 +285,8 @@ struct Controller::Impl {
   }
   // ---- training ----
   void on(const TrainSettings& c) {
-    st.training.solver = c.solver;
-    st.training.num_envs = std::max(1, c.num_envs);
-    st.training.learning_rate = c.learning_rate;
-    st.training.steps_per_iteration = std::max(1, c.steps_per_iteration);
+    require_project();
+    parts->train_settings(c, st);
     st.project.dirty = true;
   }
   void on(const TrainStart& c) {
@@ -299,6 +311,8 @@ struct Controller::Impl {
   void on(const ViewCamera&) {}
   void on(const Quit&) {}
   void on(const MeasureFrames&) {}
+  void on(const LayoutCheck&) {}
+  void on(const ShowPanel&) {}
 
   void require_project() const {
     if (!have_project) throw std::runtime_error("no project open (open one or create a new one)");

@@ -26,7 +26,7 @@ namespace fs = std::filesystem;
 struct PoseArgs {
   std::string input;
   std::string detector = "movenet-lightning";
-  std::string model = "humanoid15";
+  std::string model;  // "" = humanoid15 (walker16 with --library)
   std::string out;
   std::string image;  // background for keypoint files
   std::string keypoints_out;
@@ -35,6 +35,8 @@ struct PoseArgs {
   float angle_conf = 0.2f;
   float select_conf = 0.1f;
   bool json = false;
+  std::string library;      // --library DIR: build a pose library instead (cmd_pose_library.cpp)
+  std::string library_out;
 };
 
 bool is_keypoint_file(const PoseArgs& a) {
@@ -43,11 +45,19 @@ bool is_keypoint_file(const PoseArgs& a) {
 
 void do_pose(const PoseArgs& a) {
   using namespace grove::pose;
+  if (!a.library.empty()) {
+    if (!a.input.empty()) throw CliError(kUsage, "give either an IMAGE or --library DIR, not both");
+    run_pose_library(a.library, a.library_out, a.detector, a.model.empty() ? "walker16" : a.model,
+                     a.models_dir, a.angle_conf, a.select_conf);
+    return;
+  }
+  if (a.input.empty()) throw CliError(kUsage, "pose: an IMAGE (or --library DIR) is required");
   model::ModelSpec spec;
   const model::ModelSpec* specp = nullptr;
-  if (a.model != "none") {
+  const std::string model_name = a.model.empty() ? "humanoid15" : a.model;
+  if (model_name != "none") {
     try {
-      spec = model::load_model(score_cli::model_path(a.model));
+      spec = model::load_model(score_cli::model_path(model_name));
     } catch (const model::ModelError& e) {
       throw CliError(kBadInput, e.what());
     }
@@ -110,12 +120,11 @@ void add_pose_command(CLI::App& app) {
   auto a = std::make_shared<PoseArgs>();
   CLI::App* c = app.add_subcommand(
       "pose", "Pose from an image: BODY_25 keypoints, main person, joint angles, the 16-joint retarget vector");
-  c->add_option("input", a->input, "image (PNG, JPEG, ...) or OpenPose JSON keypoint file (people[].pose_keypoints_2d)")
-      ->required();
+  c->add_option("input", a->input, "image (PNG, JPEG, ...) or OpenPose JSON keypoint file (people[].pose_keypoints_2d)");
   std::string names;
   for (const std::string& n : pose::detector_names()) names += (names.empty() ? "" : " | ") + n;
   c->add_option("--detector", a->detector, names + " (a .json input always uses openpose-json)");
-  c->add_option("--model", a->model, "model to retarget onto and clamp to (name in models/ or a file; 'none')");
+  c->add_option("--model", a->model, "model to retarget onto and clamp to (name in models/ or a file; 'none'; default humanoid15, walker16 with --library)");
   c->add_option("--out", a->out, "write the annotated debug image (PNG)");
   c->add_option("--image", a->image, "background image for the debug picture of a keypoint file");
   c->add_option("--keypoints-out", a->keypoints_out, "write every person's BODY_25 keypoints as OpenPose JSON");
@@ -125,6 +134,9 @@ void add_pose_command(CLI::App& app) {
   c->add_option("--min-conf", a->angle_conf, "confidence an angle's points need (default 0.2)");
   c->add_option("--select-conf", a->select_conf, "confidence a point needs to count in the person box (seed: 0.1)");
   c->add_flag("--json", a->json, "print the whole result as JSON");
+  c->add_option("--library", a->library,
+                "build a pose library (walk task start poses) from every image of this folder; --model defaults to walker16");
+  c->add_option("--library-out", a->library_out, "where the library JSON goes (default DIR/pose_library.json)");
   c->footer(
       "Exit codes: 3 for a missing, empty, truncated, non-image or too large file and for malformed keypoint JSON;\n"
       "1 when nobody is found; 4 when the detector's model files are missing (grove models install movenet).\n"

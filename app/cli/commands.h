@@ -42,6 +42,10 @@ void add_pose_command(CLI::App& app);
 void add_pose_check_command(CLI::App& app);
 void add_robot_command(CLI::App& app);
 void add_robot_library(CLI::App* robot);  // grove robot library (cmd_robot_library.cpp)
+void add_walk_command(CLI::App& app);     // grove walk check|eval (cmd_walk.cpp)
+// grove pose --library DIR (cmd_pose_library.cpp): images -> a walk-task pose library.
+void run_pose_library(const std::string& dir, const std::string& out, const std::string& detector,
+                      const std::string& model, const std::string& models_dir, float angle_conf, float select_conf);
 
 // Benchmarks: subcommands of `grove bench`, each printing JSON (app/bench/bench_<name>.cpp).
 void add_bench_physics(CLI::App& bench);

@@ -1,1 +1,1 @@
-grove_library(env grove::sim)
+grove_library(env grove::sim nlohmann_json::nlohmann_json)

@@ -1,9 +1,12 @@
 #include "engine/env/task_registry.h"
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <stdexcept>
 
 #include "engine/env/tasks.h"
+#include "engine/env/walk_env.h"
 #include "engine/model/model_loader.h"
 
 namespace grove::env {
@@ -22,6 +25,10 @@ const std::vector<TaskInfo>& task_list() {
       {"skill", "An instruction's skill: the reward comes from a reward program (BatchReward); "
                 "its components are reported per step.",
        "models/humanoid15.xml", 30.0, 120.0, 300, true},
+      {"walk", "Seed 001 Task 2: walk forward from image-derived start poses (task.pose_library). PD "
+               "position control, reward forward velocity - upright - energy - action + alive; ends on "
+               "a fall (base < 0.5 m, roll/pitch > 1.2 rad).",
+       "models/walker16.xml", 60.0, 240.0, 2000, false},
   };
   return tasks;
 }
@@ -43,6 +50,40 @@ std::string resolve_model_path(const std::string& path) {
   return path;
 }
 
+namespace {
+
+// The walk task (WalkEnv): rates from the config, the pose library read and checked against
+// the joint map.
+std::unique_ptr<Env> make_walk_task(const TaskConfig& config, const TaskInfo& info,
+                                    std::shared_ptr<const model::ModelSpec> spec) {
+  if (config.upright_assist)
+    throw std::invalid_argument("task 'walk' has no upright assist (set assist.upright = false)");
+  WalkConfig w;
+  const double control_hz = config.control_hz > 0 ? config.control_hz : info.control_hz;
+  w.physics_hz = config.physics_hz > 0 ? config.physics_hz : info.physics_hz;
+  w.substeps = std::max(1, (int)std::lround(w.physics_hz / control_hz));
+  w.max_steps = config.max_steps > 0 ? config.max_steps : info.max_steps;
+  if (config.solver_iterations > 0) w.world.solver_iterations = config.solver_iterations;
+  if (!config.pose_library.empty()) {
+    PoseLibrary lib;
+    try {
+      lib = read_pose_library(config.pose_library);
+    } catch (const PoseLibraryError& e) {
+      throw std::invalid_argument(e.what());
+    }
+    if (lib.joint_map != w.joint_map) {
+      std::string got;
+      for (const auto& n : lib.joint_map) got += (got.empty() ? "" : ",") + n;
+      throw std::invalid_argument(config.pose_library + ": key 'joint_map': [" + got +
+                                  "] is not the walk task's joint map (the seed's 16 joints of walker16)");
+    }
+    w.poses = std::move(lib.poses);
+  }
+  return std::make_unique<WalkEnv>(std::move(spec), std::move(w));
+}
+
+}  // namespace
+
 std::unique_ptr<Env> make_task(const TaskConfig& config) {
   const TaskInfo* info = find_task(config.task);
   if (!info) {
@@ -55,6 +96,7 @@ std::unique_ptr<Env> make_task(const TaskConfig& config) {
     std::string path = resolve_model_path(config.model.empty() ? info->default_model : config.model);
     spec = std::make_shared<const model::ModelSpec>(model::load_model(path));
   }
+  if (config.task == "walk") return make_walk_task(config, *info, std::move(spec));
   CharacterEnvConfig c;
   c.control_hz = config.control_hz > 0 ? config.control_hz : info->control_hz;
   c.physics_hz = config.physics_hz > 0 ? config.physics_hz : info->physics_hz;

@@ -27,6 +27,7 @@ struct TaskConfig {
   double assist_kp = 0.0, assist_kd = 0.0, assist_max = 0.0;  // 0 = CharacterEnvConfig defaults
   std::vector<double> target_pose;           // hold: empty = the defined pose
   std::shared_ptr<BatchReward> reward;       // skill: required
+  std::string pose_library;                  // walk: reset poses (grove pose --library), empty = neutral
 };
 
 struct TaskInfo {

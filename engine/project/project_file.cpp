@@ -133,6 +133,12 @@ std::vector<std::string> check_project(const Project& p) {
   if (p.sim.solver_iterations < 1 || p.sim.solver_iterations > 1000) bad("sim.solver_iterations", "must be in [1, 1000]");
   if (p.task.name == "skill" && p.task.instruction.empty()) bad("task.instruction", "the skill task needs an instruction");
   if (!p.task.target_pose.empty()) regular("task.target_pose", p.resolve(p.task.target_pose));
+  if (!p.task.pose_library.empty()) regular("task.pose_library", p.resolve(p.task.pose_library));
+  if (!p.task.pose_image.empty()) {
+    regular("task.pose_image", p.resolve(p.task.pose_image));
+    if (p.task.name != "skill") bad("task.pose_image", "a pose photo is a reward for the skill task");
+    if (!p.reward.program.empty()) bad("task.pose_image", "give either reward.program or task.pose_image");
+  }
   if (p.output.video_size < 16 || p.output.video_size > 4096 || p.output.video_size % 2)
     bad("output.video_size", "must be even and in [16, 4096]");
   for (const auto& s : p.output.styles)

@@ -34,12 +34,21 @@ struct TaskSection {
   std::string instruction = "raise both arms above your head";
   double episode_seconds = 10.0;
   std::string target_pose;  // pose JSON for the hold task; empty = the model's defined pose
+  std::string pose_library;  // walk task: start poses from images (grove pose --library)
+  std::string pose_image;    // skill task: the reward is "hold the pose of this photo"
+  std::string pose_detector = "movenet-lightning";
   template <class V> void visit(V& v) {
     v.field("name", Choice{&name, registry_names("task")},
             "task: skill (instruction reward), hold, ant_forward, cartpole");
     v.field("instruction", instruction, "the open-vocabulary instruction (skill task)");
     v.field("episode_seconds", episode_seconds, "episode length in simulated seconds");
     v.field("target_pose", target_pose, "pose JSON to hold (hold task), relative to the project file");
+    v.field("pose_library", pose_library,
+            "walk task: pose library JSON of image-derived start poses (grove pose --library), relative to the project file");
+    v.field("pose_image", pose_image,
+            "skill task: a photo of a person; the reward becomes 'hold this pose' (its joint angles) instead of "
+            "the instruction's, with the posture and balance terms; relative to the project file");
+    v.field("pose_detector", pose_detector, "detector for pose_image (grove pose --detector names)");
   }
 };
 

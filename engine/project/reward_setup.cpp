@@ -16,6 +16,7 @@
 #include "engine/reward/llm_author.h"
 #include "engine/reward/offline_author.h"
 #include "engine/reward/posture_reward.h"
+#include "engine/project/pose_source.h"
 #include "engine/reward/reward_program.h"
 #include "engine/reward/score/scorer.h"
 #include "engine/reward/score/scorer_reward.h"
@@ -126,6 +127,14 @@ RunReward setup_reward(const Project& project, const model::ModelSpec& spec, con
     out.provenance = "read from " + path;
     reward::ValidationResult v = reward::validate_program(out.source, info);
     if (!v.ok) throw ProjectError(path + ": reward program rejected (" + v.stage + "): " + v.error);
+  } else if (!project.task.pose_image.empty()) {
+    // The photo is the instruction: "hold this pose" (pose_source.h), with the posture terms below.
+    PoseSource ps = pose_reward_source(project, spec);
+    out.source = ps.source;
+    out.author = "pose";
+    out.provenance = ps.provenance;
+    reward::ValidationResult v = reward::validate_program(out.source, info);
+    if (!v.ok) throw ProjectError(project.file + ": task.pose_image: the pose program was rejected (" + v.stage + "): " + v.error);
   } else {
     std::unique_ptr<reward::RewardAuthor> author = make_author(project, run_dir);
     reward::AuthorResult r = author->author(project.task.instruction, info);

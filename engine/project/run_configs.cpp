@@ -33,6 +33,7 @@ env::TaskConfig task_config(const Project& p, std::shared_ptr<const model::Model
   tc.assist_kp = gains.kp;
   tc.assist_kd = gains.kd;
   tc.assist_max = gains.max;
+  if (p.task.name == "walk" && !p.task.pose_library.empty()) tc.pose_library = p.resolve(p.task.pose_library);
   if (p.task.name == "skill") {
     if (!reward) throw ProjectError(p.file + ": task 'skill' needs a reward program");
     tc.reward = std::move(reward);

@@ -318,7 +318,7 @@ StepResult WalkEnv::step(const std::vector<float>& action) {
   else if (std::fabs(pitch) > config_.max_tilt) info_.termination = "pitch";
   r.terminated = !info_.termination.empty();
 
-  const double t_vel = config_.w_vel * vf;
+  const double t_vel = config_.w_vel * (config_.speed_cap > 0 ? std::min(vf, config_.speed_cap) : vf);
   const double t_up = -config_.w_upright * std::max(0.0, 1.0 - up_z);
   const double t_energy = -config_.w_energy * energy;
   const double t_action = -config_.action_alpha * act_abs;

@@ -17,7 +17,7 @@
 //   reset_to_pose), each value clamped to its joint's limits; the root is placed so the lowest
 //   foot point is `ground_clearance` above the floor (the seed drops it from a fixed start
 //   height; a crouched pose would start in the air or in the floor).
-// Reward (Task 2.7 + Task 3.3): r = w_vel v_forward - w_upright max(0, 1 - up.z)
+// Reward (Task 2.7 + Task 3.3): r = w_vel min(v_forward, speed_cap) - w_upright max(0, 1 - up.z)
 //   - w_energy sum|tau_i qd_i| - alpha sum|a_i| + w_alive [upright] ; on termination
 //   - termination_penalty. v_forward = v_base . (cos yaw, sin yaw, 0).
 // Termination: base z < min_height or |roll| > max_tilt or |pitch| > max_tilt; divergence.
@@ -53,6 +53,9 @@ struct WalkConfig {
   // The seed names the weights, not their values: ours (forward speed counts double the alive
   // bonus per m/s, so that 0.1 m/s is worth a fifth of standing).
   double w_vel = 2.0, w_upright = 1.0, w_energy = 1e-4, action_alpha = 1e-3;
+  // Forward speed above this earns nothing more (0 = no cap). Not the seed's: without it PPO's
+  // first optimum was a dive (0.8 m/s for 1.3 s, then the fall) instead of staying up.
+  double speed_cap = 0.5;           // m/s
   double w_alive = 1.0;             // seed Task 3.3's alive bonus (0 = Task 2's reward alone)
   double termination_penalty = 10.0; // seed Task 3.3 (0 = none)
   double min_height = 0.5;        // m, base z

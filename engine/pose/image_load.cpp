@@ -7,10 +7,14 @@
 #include <fstream>
 #include <sstream>
 
+#include "engine/model/input_file.h"
+
 namespace grove::pose {
 
 namespace fs = std::filesystem;
 using Kind = ImageError::Kind;
+// The bound of every image file read (render/image_io.h read_png uses the same 64 MiB).
+constexpr std::size_t kMaxImageFileBytes = 64u << 20;
 
 namespace {
 uint32_t be32(const std::string& b, size_t o) {
@@ -67,11 +71,16 @@ cv::Mat load_image(const std::string& path, const ImageLimits& limits) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw ImageError(Kind::kMissing, "image '" + path + "' does not exist");
   if (!fs::is_regular_file(path, ec)) throw ImageError(Kind::kNotAFile, "'" + path + "' is not a regular file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ImageError(Kind::kMissing, "cannot open image '" + path + "'");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  const std::string bytes = ss.str();
+  // Bounded like render::read_png (the same 64 MiB, through the engine's one bounded reader): a
+  // huge or growing file is refused before it is read into memory.
+  std::string bytes;
+  try {
+    bytes = model::read_input_file(path, kMaxImageFileBytes, "image");
+  } catch (const model::InputFileError& e) {
+    std::error_code ec2;
+    const bool big = fs::is_regular_file(path, ec2) && fs::file_size(path, ec2) > kMaxImageFileBytes;
+    throw ImageError(big ? Kind::kTooLarge : Kind::kMissing, e.what());
+  }
   if (bytes.empty()) throw ImageError(Kind::kEmpty, "image '" + path + "' is empty (0 bytes)");
   auto [w, h] = sniff_image_size(bytes, path);
   auto check_size = [&](int64_t ww, int64_t hh) {

@@ -54,18 +54,26 @@ std::string pose_hold_program(const Retarget& rt, const reward::RewardModelInfo&
   std::vector<std::string> comps;
   auto group = [&](const std::vector<Term>& g, const std::string& name) {
     if (g.empty()) return;
-    o << "\n    # " << name << ": squared error of each joint to its angle in the photo (rad)\n";
-    o << "    " << name << "_err = (";
+    // Per joint a wide and a narrow exp-normalised closeness, averaged: the wide one (2 rad^2)
+    // still has a slope 2 rad away, where the sampling planner starts (one exp over the mean
+    // squared error of the group was flat there, and the planner never bent the elbows); the
+    // narrow one (0.2 rad^2) pays for precision at the end.
+    o << "\n    # " << name << ": per joint (exp(-e^2 / wide) + exp(-e^2 / narrow)) / 2, e = q - q_photo (rad)\n";
+    o << "    " << name << "_wide = 2.0\n";
+    o << "    " << name << "_narrow = 0.2\n";
+    for (size_t i = 0; i < g.size(); ++i)
+      o << "    " << name << "_e" << i << " = (dof_pos[:, " << g[i].dof << "] - " << num(g[i].target) << ") ** 2  # "
+        << g[i].joint << "\n";
+    o << "    " << name << " = (";
     for (size_t i = 0; i < g.size(); ++i) {
-      o << (i ? "\n        + " : "") << "(dof_pos[:, " << g[i].dof << "] - " << num(g[i].target) << ") ** 2";
-      o << "";
+      const std::string e = name + "_e" + std::to_string(i);
+      o << (i ? "\n        + " : "") << "torch.exp(-" << e << " / " << name << "_wide) + torch.exp(-" << e << " / " << name
+        << "_narrow)";
     }
-    o << ") / " << g.size() << ".0\n";
+    o << ") / " << 2 * g.size() << ".0\n";
     o << "    # joints: ";
     for (size_t i = 0; i < g.size(); ++i) o << (i ? ", " : "") << g[i].joint << " (" << g[i].logical << ")";
     o << "\n";
-    o << "    " << name << "_temp = 0.25\n";
-    o << "    " << name << " = torch.exp(-" << name << "_err / " << name << "_temp)\n";
     comps.push_back(name);
   };
   group(arms, "arms_pose");

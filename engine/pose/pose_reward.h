@@ -2,7 +2,7 @@
 // program (TorchScript, the reward interface of reward/reward_inputs.h). The program scores
 // the joints the photo shows (angles present in the retarget, mapped onto the model), grouped
 // into arms and legs:
-//   arms / legs = exp(-mean over the group's joints of (q - q_photo)^2 / 0.25)
+//   arms / legs = mean over the group's joints of (exp(-e^2 / 2) + exp(-e^2 / 0.2)) / 2, e = q - q_photo
 //   total = mean of the groups present.
 // Balance is not in the program: the skill task's combined reward adds the posture terms
 // (reward/posture_reward.h: head height, capture point, stance, upright) and gates the program

@@ -174,7 +174,7 @@ void add_walk_command(CLI::App& app) {
     auto a = std::make_shared<WalkArgs>();
     CLI::App* c = w->add_subcommand("eval", "A trained walk policy from every library pose: distance in 10 s, falls, the per-start table");
     c->add_option("project", a->project, "the walk project the policy was trained on (.toml)")->required();
-    c->add_option("policy", a->policy, "run folder (checkpoints/best.ckpt, else latest) or a .ckpt file")->required();
+    c->add_option("policy", a->policy, "run folder (checkpoints/best.ckpt, else latest), a .ckpt file, or zero (the zero-action baseline)")->required();
     c->add_option("--seconds", a->seconds, "simulated seconds per start (default 10)");
     c->add_option("--min-distance", a->min_distance, "forward metres a start must reach without falling (default 1)");
     c->add_option("--out", a->out, "write each start's states CSV and eval.json here");

@@ -28,7 +28,7 @@ struct WalkStartReport {
   int pose_index = -1;
   WalkReset reset;
   std::vector<WalkCheck> checks;
-  std::vector<float> hold_states;  // [frames x bodies x 13] of the hold (for rendering)
+  std::vector<float> hold_states;  // frames x body states (engine/model/body_state.h) of the hold, for rendering
   int hold_frames = 0;
 };
 

@@ -39,8 +39,11 @@ WalkEvalReport evaluate_walk(const std::string& project_file, const std::string&
   if (p.task.pose_library.empty())
     throw ProjectError(project_file + ": task.pose_library: the evaluation needs a pose library");
   if (!(o.seconds > 0)) throw ProjectError("walk eval: --seconds must be positive");
-  LoadedPolicy lp = load_policy(candidates_for(policy));
-  if (!lp.algorithm) {
+  // "zero": the baseline of no policy at all (a = 0 holds each start pose under PD).
+  const bool zero = policy == "zero";
+  LoadedPolicy lp;
+  if (!zero) lp = load_policy(candidates_for(policy));
+  if (!zero && !lp.algorithm) {
     std::string why;
     for (const auto& r : lp.rejected) why += "; " + r;
     throw ProjectError(policy + ": no loadable checkpoint" + why);
@@ -52,15 +55,15 @@ WalkEvalReport evaluate_walk(const std::string& project_file, const std::string&
   std::unique_ptr<env::Env> e = env::make_task(tc);
   auto* walk = dynamic_cast<env::WalkEnv*>(e.get());
   if (!walk) throw ProjectError(project_file + ": task 'walk' did not make a walk env");
-  if (lp.algorithm->obs_dim() != walk->obs_dim() || lp.algorithm->act_dim() != walk->act_dim())
+  if (!zero && (lp.algorithm->obs_dim() != walk->obs_dim() || lp.algorithm->act_dim() != walk->act_dim()))
     throw ProjectError(lp.path + ": the policy's shape (obs " + std::to_string(lp.algorithm->obs_dim()) + ", act " +
                        std::to_string(lp.algorithm->act_dim()) + ") does not fit the walk env (obs " +
                        std::to_string(walk->obs_dim()) + ", act " + std::to_string(walk->act_dim()) + ")");
 
   WalkEvalReport rep;
   rep.project = project_file;
-  rep.checkpoint = lp.path;
-  rep.algorithm = lp.algorithm->name();
+  rep.checkpoint = zero ? std::string("(none: zero actions)") : lp.path;
+  rep.algorithm = zero ? std::string("zero") : lp.algorithm->name();
   rep.seconds = o.seconds;
   rep.min_distance = o.min_distance;
   if (!o.out_dir.empty()) fs::create_directories(o.out_dir);
@@ -85,7 +88,8 @@ WalkEvalReport evaluate_walk(const std::string& project_file, const std::string&
     }
     int k = 0;
     for (; k < steps; ++k) {
-      env::StepResult r = walk->step(lp.algorithm->act(obs, 1, true));
+      env::StepResult r =
+          walk->step(zero ? std::vector<float>(walk->act_dim(), 0.0f) : lp.algorithm->act(obs, 1, true));
       obs = r.obs;
       s = walk->world().body_states();
       if (csv) csv->write(k + 1, (k + 1) * dt, s.data());

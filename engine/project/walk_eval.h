@@ -38,7 +38,7 @@ struct WalkEvalReport {
 };
 
 // Loads the project (task "walk", a pose library), the policy (a run folder: best, latest,
-// latest.prev; or a .ckpt file) and evaluates. Throws ProjectError (bad project, no library, no
+// latest.prev; a .ckpt file; or "zero": zero actions, the no-policy baseline) and evaluates. Throws ProjectError (bad project, no library, no
 // loadable checkpoint: the reasons listed).
 WalkEvalReport evaluate_walk(const std::string& project_file, const std::string& policy,
                              const WalkEvalOptions& options);

@@ -29,11 +29,28 @@ std::vector<std::string> algorithm_names() { return {"ppo", "sac", "dqn"}; }
 std::unique_ptr<Algorithm> make_algorithm(const std::string& name, const KeyValues& config, int obs_dim,
                                           int act_dim, uint64_t seed) {
   if (obs_dim <= 0 || act_dim <= 0) throw std::invalid_argument("make_algorithm: obs_dim and act_dim must be positive");
-  if (name == "ppo") {
-    auto c = parse<PpoConfig>(config, name);
+  if (name == "ppo" || name == "ppo_moe") {
+    // ppo_moe: PPO whose policy mean is a mixture of experts (seed 002 Table 6), the count in
+    // "net.experts" (the only key beyond PpoConfig's).
+    KeyValues kv = config;
+    int experts = 0;
+    if (name == "ppo_moe") {
+      auto it = kv.find("net.experts");
+      if (it == kv.end()) throw std::invalid_argument("ppo_moe config: net.experts is missing");
+      try {
+        size_t used = 0;
+        experts = std::stoi(it->second, &used);
+        if (used != it->second.size()) throw std::invalid_argument("trailing characters");
+      } catch (const std::exception&) {
+        throw std::invalid_argument("ppo_moe config: net.experts '" + it->second + "' is not an integer");
+      }
+      if (experts < 1 || experts > 64) throw std::invalid_argument("ppo_moe config: net.experts must be in 1..64");
+      kv.erase(it);
+    }
+    auto c = parse<PpoConfig>(kv, name);
     if (c.rollout_steps <= 0 || c.epochs <= 0 || c.minibatches <= 0)
       throw std::invalid_argument("ppo config: rollout_steps, epochs and minibatches must be positive");
-    return make_ppo(c, obs_dim, act_dim, seed);
+    return make_ppo(c, obs_dim, act_dim, seed, experts);
   }
   if (name == "sac") {
     auto c = parse<SacConfig>(config, name);

@@ -9,7 +9,8 @@
 
 namespace grove::learn {
 
-std::unique_ptr<Algorithm> make_ppo(const PpoConfig& config, int obs_dim, int act_dim, uint64_t seed);
+// experts > 0: the policy mean is a mixture of `experts` MLPs (algorithm name "ppo_moe").
+std::unique_ptr<Algorithm> make_ppo(const PpoConfig& config, int obs_dim, int act_dim, uint64_t seed, int experts = 0);
 std::unique_ptr<Algorithm> make_sac(const SacConfig& config, int obs_dim, int act_dim, uint64_t seed);
 std::unique_ptr<Algorithm> make_dqn(const DqnConfig& config, int obs_dim, int act_dim, uint64_t seed);
 

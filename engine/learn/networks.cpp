@@ -91,12 +91,25 @@ torch::Tensor RunningNormImpl::normalize(const torch::Tensor& x) const {
 }
 
 GaussianPolicyImpl::GaussianPolicyImpl(int obs_dim, int act_dim, const std::vector<int>& hidden,
-                                       const std::string& activation, double init_log_std) {
-  mu = register_module("mu", Mlp(obs_dim, hidden, act_dim, activation, 0.01));
+                                       const std::string& activation, double init_log_std, int experts) {
+  if (experts < 0) throw std::invalid_argument("net.experts must be >= 0");
+  if (experts == 0) {
+    mu = register_module("mu", Mlp(obs_dim, hidden, act_dim, activation, 0.01));
+  } else {
+    gate = register_module("gate", Mlp(obs_dim, hidden, experts, activation, 0.01));
+    for (int k = 0; k < experts; ++k)
+      expert.push_back(register_module("expert" + std::to_string(k), Mlp(obs_dim, hidden, act_dim, activation, 0.01)));
+  }
   log_std = register_parameter("log_std", torch::full({act_dim}, init_log_std));
 }
 
-torch::Tensor GaussianPolicyImpl::forward(torch::Tensor obs) { return mu->forward(obs); }
+torch::Tensor GaussianPolicyImpl::forward(torch::Tensor obs) {
+  if (expert.empty()) return mu->forward(obs);
+  auto w = torch::softmax(gate->forward(obs), -1);  // [B, K]
+  std::vector<torch::Tensor> outs;
+  for (auto& e : expert) outs.push_back(e->forward(obs));
+  return (torch::stack(outs, 1) * w.unsqueeze(-1)).sum(1);  // [B, A]
+}
 
 torch::Tensor GaussianPolicyImpl::log_prob(const torch::Tensor& a, const torch::Tensor& m) const {
   auto z = (a - m) * torch::exp(-log_std);

@@ -41,13 +41,17 @@ struct RunningNormImpl : torch::nn::Module {
 TORCH_MODULE(RunningNorm);
 
 // a ~ N(mu(s), exp(log_std)^2), log_std a learned vector independent of s.
+// experts > 0: mu is a mixture of experts (seed 002 Table 6, 12 experts): K expert MLPs and a
+// gating MLP of the same hidden sizes, mu(s) = sum_k softmax(gate(s))_k mu_k(s).
 struct GaussianPolicyImpl : torch::nn::Module {
   GaussianPolicyImpl(int obs_dim, int act_dim, const std::vector<int>& hidden, const std::string& activation,
-                     double init_log_std);
+                     double init_log_std, int experts = 0);
   torch::Tensor forward(torch::Tensor obs);  // the mean
   torch::Tensor log_prob(const torch::Tensor& action, const torch::Tensor& mu) const;  // [B]
   torch::Tensor entropy() const;  // scalar, per sample
-  Mlp mu{nullptr};
+  Mlp mu{nullptr};                      // experts == 0
+  Mlp gate{nullptr};                    // experts > 0
+  std::vector<Mlp> expert;
   torch::Tensor log_std;
 };
 TORCH_MODULE(GaussianPolicy);

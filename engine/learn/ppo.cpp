@@ -28,11 +28,12 @@ double seconds_since(Clock::time_point t) { return std::chrono::duration<double>
 
 class Ppo final : public AlgorithmBase {
  public:
-  Ppo(const PpoConfig& c, int obs_dim, int act_dim, uint64_t seed)
-      : AlgorithmBase("ppo", obs_dim, act_dim), cfg_(c), lr_(c.learning_rate) {
+  Ppo(const PpoConfig& c, int obs_dim, int act_dim, uint64_t seed, int experts)
+      : AlgorithmBase(experts > 0 ? "ppo_moe" : "ppo", obs_dim, act_dim), cfg_(c), lr_(c.learning_rate), experts_(experts) {
     {
       nets::InitGuard guard(seed);
-      policy_ = nets::GaussianPolicy(obs_dim, act_dim, c.net.hidden, c.net.activation, c.init_log_std);
+      policy_ = nets::GaussianPolicy(obs_dim, act_dim, c.net.hidden, c.net.activation, c.init_log_std,
+                                     experts);
       value_ = nets::Mlp(obs_dim, c.net.hidden, 1, c.net.activation);
       norm_ = nets::RunningNorm(obs_dim, c.obs_clip);
       value_norm_ = nets::RunningNorm(1, 1e9);
@@ -44,8 +45,12 @@ class Ppo final : public AlgorithmBase {
     play_gen_ = at::make_generator<at::CPUGeneratorImpl>(seed * 2654435761ull + 2);
   }
 
-  std::string name() const override { return "ppo"; }
-  KeyValues config_kv() const override { return to_kv(cfg_); }
+  std::string name() const override { return experts_ > 0 ? "ppo_moe" : "ppo"; }
+  KeyValues config_kv() const override {
+    KeyValues kv = to_kv(cfg_);
+    if (experts_ > 0) kv["net.experts"] = std::to_string(experts_);
+    return kv;
+  }
 
 
   IterationStats iterate(env::VecEnv& env) override;
@@ -117,6 +122,7 @@ class Ppo final : public AlgorithmBase {
 
   PpoConfig cfg_;
   double lr_;
+  int experts_ = 0;
   nets::GaussianPolicy policy_{nullptr};
   nets::Mlp value_{nullptr};
   nets::RunningNorm norm_{nullptr};
@@ -275,8 +281,8 @@ IterationStats Ppo::iterate(env::VecEnv& env) {
 
 }  // namespace
 
-std::unique_ptr<Algorithm> make_ppo(const PpoConfig& config, int obs_dim, int act_dim, uint64_t seed) {
-  return std::make_unique<Ppo>(config, obs_dim, act_dim, seed);
+std::unique_ptr<Algorithm> make_ppo(const PpoConfig& config, int obs_dim, int act_dim, uint64_t seed, int experts) {
+  return std::make_unique<Ppo>(config, obs_dim, act_dim, seed, experts);
 }
 
 }  // namespace grove::learn

@@ -21,6 +21,7 @@ void write_clip(const MotionClip& c, const std::string& path) {
   j["joint_names"] = c.joint_names;
   j["keypoint_names"] = c.keypoint_names;
   j["descriptions"] = c.descriptions;
+  if (!c.paraphrases.empty()) j["paraphrases"] = c.paraphrases;
   j["root_pos"] = c.root_pos;
   j["root_quat"] = c.root_quat;
   j["q"] = c.q;
@@ -97,6 +98,7 @@ MotionClip read_clip(const std::string& path, int expected_joints) {
   c.keypoint_names = r.strings(r.key(j, "keypoint_names"), "keypoint_names");
   c.descriptions = r.strings(r.key(j, "descriptions"), "descriptions");
   if (c.descriptions.empty()) r.fail("'descriptions' is empty: a clip needs at least one text");
+  if (j.contains("paraphrases")) c.paraphrases = r.strings(j["paraphrases"], "paraphrases");
   const size_t nj = c.joint_names.size(), nk = c.keypoint_names.size();
   if (expected_joints > 0 && (int)nj != expected_joints)
     r.fail("'joint_names' has " + std::to_string(nj) + " joints, expected " + std::to_string(expected_joints));

@@ -8,6 +8,7 @@
 //     "joint_names": [29 names],                 // order of every q / qd row
 //     "keypoint_names": ["left_wrist", "right_wrist", "left_ankle", "right_ankle"],
 //     "descriptions": ["walk forward slowly", ...],   // 3-4 paraphrases
+//     "paraphrases": ["walk forward tardily", ...],   // optional: WordNet rewordings, held out for tests
 //     "root_pos":  [[x, y, z], ...],             // frames x 3, world, m (root body frame origin)
 //     "root_quat": [[w, x, y, z], ...],          // frames x 4, world from root
 //     "q":  [[29 values], ...],                  // joint angles, rad
@@ -38,6 +39,7 @@ struct MotionClip {
   std::vector<std::string> joint_names;
   std::vector<std::string> keypoint_names;
   std::vector<std::string> descriptions;
+  std::vector<std::string> paraphrases;  // held-out WordNet rewordings (optional)
   std::vector<std::array<double, 3>> root_pos;
   std::vector<std::array<double, 4>> root_quat;
   std::vector<std::vector<double>> q, qd;

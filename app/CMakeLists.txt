@@ -2,7 +2,7 @@
 # grove-studio: app/studio/ + app/panels/.
 file(GLOB grove_cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
 add_executable(grove ${grove_cli_srcs})
-target_link_libraries(grove PRIVATE grove::project grove::render grove::pose grove::robot)
+target_link_libraries(grove PRIVATE grove::project grove::render grove::pose grove::robot grove::track)
 target_include_directories(grove PRIVATE ${PROJECT_SOURCE_DIR})
 
 # ---- grove-studio: Dear ImGui 1.86 (libimgui-dev) + GLFW 3 + the shared renderer ----

@@ -42,6 +42,8 @@ void add_pose_command(CLI::App& app);
 void add_pose_check_command(CLI::App& app);
 void add_robot_command(CLI::App& app);
 void add_robot_library(CLI::App* robot);  // grove robot library (cmd_robot_library.cpp)
+void add_track_command(CLI::App& app);
+void add_track_library(CLI::App* track);  // grove track library (cmd_track_library.cpp)
 
 // Benchmarks: subcommands of `grove bench`, each printing JSON (app/bench/bench_<name>.cpp).
 void add_bench_physics(CLI::App& bench);

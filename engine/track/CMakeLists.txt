@@ -1,0 +1,1 @@
+grove_library(track grove::robot grove::env grove::learn)

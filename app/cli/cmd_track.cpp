@@ -42,7 +42,7 @@ struct TrackArgs {
   bool resume = false;
   bool no_sheets = false;
   bool quiet = false;
-  std::string backend = "auto";
+  std::string backend;  // "" = the default headless backend
 };
 
 track::TrackSetup load_setup(const TrackArgs& a) {
@@ -148,7 +148,7 @@ void run_eval(const TrackArgs& a) {
     auto& bs = by_source[c.source];
     bs.first += c.success, bs.second += 1;
     rows.push_back({{"clip", c.name}, {"source", c.source}, {"success", c.success}, {"fell", c.fell},
-                    {"frames", c.frames}, {"clip_frames", c.clip_frames}, {"mean_keypoint_m", c.mean_keypoint_m},
+                    {"frames", c.frames}, {"clip_frames", c.clip_frames}, {"ended", c.ended}, {"mean_keypoint_m", c.mean_keypoint_m},
                     {"max_keypoint_m", c.max_keypoint_m}, {"mean_dof_rms", c.mean_dof_rms}, {"mean_root_m", c.mean_root_m}});
   }
   nlohmann::json src = nlohmann::json::object();

@@ -63,6 +63,7 @@ MotionClip mirror_clip(const MotionClip& c) {
   }
   if (m.command.size() >= 3) m.command[1] = -c.command[1], m.command[2] = -c.command[2];
   for (auto& d : m.descriptions) d = swap_left_right(d);
+  for (auto& d : m.paraphrases) d = swap_left_right(d);
   return m;
 }
 

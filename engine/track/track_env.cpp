@@ -227,11 +227,16 @@ env::StepResult TrackEnv::step(const std::vector<float>& action) {
   out.terminated = !ok || err_.fell || err_.keypoint_m > cfg_.terminate_keypoint_m || err_.root_m > cfg_.terminate_root_m;
   out.truncated = !out.terminated &&
                   (frame_ >= last || (limit_episode_ && steps_ >= (int)std::lround(cfg_.episode_seconds * (*lib_)[clip_].fps)));
+  if (out.terminated)
+    err_.ended = !ok ? "physics diverged" : err_.fell ? "fell" : err_.keypoint_m > cfg_.terminate_keypoint_m ? "keypoint error" : "root error";
+  else if (out.truncated)
+    err_.ended = frame_ >= last ? "clip end" : "episode limit";
   out.obs = observe();
   return out;
 }
 
 void TrackEnv::measure() {
+  err_.ended.clear();
   const RefFrame& r = ref(frame_);
   const robot::RootState root = rig_->root();
   const std::vector<float> st = rig_->world().body_states();

@@ -34,6 +34,7 @@ struct TrackErrors {
   double root_rot = 0;     // rad
   double dof_rms = 0;      // rad
   bool fell = false;       // lost balance: root 0.25 m below the reference or turned > 1 rad from it
+  std::string ended;       // why the last episode ended (empty while it runs)
 };
 
 class TrackEnv final : public env::Env {

@@ -38,6 +38,7 @@ ClipOutcome run_clip(TrackEnv& env, learn::Algorithm* policy, int clip, uint64_t
       }
     }
     obs = std::move(r.obs);
+    o.ended = e.ended;
     if (e.fell || r.info.diverged) {
       o.fell = true;
       break;
@@ -47,7 +48,8 @@ ClipOutcome run_clip(TrackEnv& env, learn::Algorithm* policy, int clip, uint64_t
   o.frames = n;
   o.seconds = n * env.rig().robot().policy_every / env.rig().robot().physics_hz;
   if (n > 0) o.mean_keypoint_m = sum_k / n, o.mean_dof_rms = sum_q / n, o.mean_root_m = sum_r / n;
-  o.success = !o.fell && o.mean_keypoint_m < success_keypoint_m;
+  // The whole clip: an episode ended early by a tracking error is no success.
+  o.success = !o.fell && o.ended == "clip end" && o.mean_keypoint_m < success_keypoint_m;
   return o;
 }
 

@@ -22,6 +22,7 @@ struct ClipOutcome {
   int clip_frames = 0;
   double mean_keypoint_m = 0, max_keypoint_m = 0, mean_dof_rms = 0, mean_root_m = 0;
   double seconds = 0;        // simulated
+  std::string ended;         // clip end, fell, keypoint error, root error, physics diverged
 };
 
 // Per policy step of a rollout (what the dataset stores).

@@ -46,6 +46,7 @@ MotionClip two_frame_clip() {
   c.joint_names = {"left_hip_roll_joint", "right_hip_roll_joint", "left_knee_joint", "right_knee_joint", "waist_yaw_joint"};
   c.keypoint_names = {"left_wrist", "right_wrist", "left_ankle", "right_ankle"};
   c.descriptions = {"raise the left arm", "step to the right"};
+  c.paraphrases = {"lift the left arm"};
   c.command = {0.3, 0.2, 0.5};
   for (int f = 0; f < 2; ++f) {
     c.root_pos.push_back({1.0 + f, 0.25, 0.8});
@@ -77,6 +78,7 @@ TEST(MotionLibrary, MirrorSwapsSidesFlipsRollAndYawAndIsAnInvolution) {
   EXPECT_EQ(m.command, (std::vector<double>{0.3, -0.2, -0.5}));
   EXPECT_EQ(m.descriptions[0], "raise the right arm");
   EXPECT_EQ(m.descriptions[1], "step to the left");
+  EXPECT_EQ(m.paraphrases[0], "lift the right arm");
   const MotionClip mm = mirror_clip(m);
   EXPECT_EQ(mm.q, c.q);
   EXPECT_EQ(mm.qd, c.qd);

@@ -68,8 +68,8 @@ void write_track_sheets(const track::TrackSetup& s, const std::vector<int>& clip
       rq.video_path = out + "/track_" + o.source + ".mp4";
       rq.sheet_path = out + "/track_" + o.source + "_sheet.png";
       char title[256];
-      std::snprintf(title, sizeof title, "%s  tracked (front) | reference (blue)  %s  key err %.3f m", o.name.c_str(),
-                    o.success ? "SUCCESS" : (o.fell ? "FELL" : "error over limit"), o.mean_keypoint_m);
+      std::snprintf(title, sizeof title, "%s  tracked (front) | reference (blue)  %s  mean key err %.3f m", o.name.c_str(),
+                    o.success ? "SUCCESS" : o.ended.c_str(), o.mean_keypoint_m);
       rq.sheet_title = title;
       for (int fr : traces[i].frames) rq.times.push_back(fr / 50.0);
       ProgressBar vb(!quiet);

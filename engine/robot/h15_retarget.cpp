@@ -288,6 +288,13 @@ std::vector<std::vector<double>> retarget_h15(const H15Trajectory& t, const Reso
       q[jp] = std::max(lo[jp], std::min(hi[jp], a));
       q[jr] = std::max(lo[jr], std::min(hi[jr], b));
     }
+    // The IK's error, before the lower-body rule overrides the legs.
+    st = kin.states(q);
+    for (size_t li = 0; li < limbs.size(); ++li) {
+      const double e = model::norm(model::sub(local_end(st, limbs[li]), target[li]));
+      sum_ik += e;
+      R.max_ik_keypoint_m = std::max(R.max_ik_keypoint_m, e);
+    }
     // 4. Lower body: the humanoid15 balances with its own feet and pelvis, which the G1 standing
     // under PD cannot copy (with the full leg mapping every clip fell, even "lower the arms").
     // Keep its knee flexion only, shared by hip and ankle pitch so the feet stay flat under the
@@ -302,12 +309,6 @@ std::vector<std::vector<double>> retarget_h15(const H15Trajectory& t, const Reso
       q[gj(l.side + "_ankle_roll_joint")] = 0.0;
     }
     for (size_t i = 0; i < q.size(); ++i) R.clamped += (q[i] <= lo[i] + 1e-9 || q[i] >= hi[i] - 1e-9) && lo[i] > -1e8;
-    st = kin.states(q);
-    for (size_t li = 0; li < limbs.size(); ++li) {
-      const double e = model::norm(model::sub(local_end(st, limbs[li]), target[li]));
-      sum_ik += e;
-      R.max_ik_keypoint_m = std::max(R.max_ik_keypoint_m, e);
-    }
     cnt += (int)limbs.size();
     prev = q;
     out.push_back(q);

@@ -98,12 +98,24 @@ TEST(Track, RolloutOutcomeIsConsistentAndTheResidualBaseTracksBetterThanEq10) {
   EXPECT_EQ((int)t.rows[0].size(), kDatasetRowWidth);
   if (o.success) EXPECT_EQ(o.ended, "clip end");
   if (o.ended == "clip end") EXPECT_EQ(o.frames, o.clip_frames - 1);
-  // Under action_base = default (eq. 10) zero actions hold q_bar: the raised arm is not followed.
+  // Zero actions: eq. 10 ("default") targets q_bar, the residual base the next reference frame,
+  // both up to Table 7's default-joint offset (0.01 rad).
   TrackConfig c2 = cfg;
   c2.action_base = "default";
   TrackEnv env2(s.spec, s.robot, s.solver_iterations, s.library, c2, 0);
-  ClipOutcome o2 = run_clip(env2, nullptr, 0, 3, cfg.success_keypoint_m);
-  EXPECT_GT(o2.max_keypoint_m, o.max_keypoint_m + 0.02);
+  for (TrackEnv* e : {&env, &env2}) {
+    e->start_clip(0, 20, 5);
+    e->step(std::vector<float>(29, 0.0f));
+    const auto& target = e->last_q_target();
+    const auto& ref = (*s.library)[0].frames[21].q;
+    for (int i = 0; i < 29; ++i) {
+      const double base = e == &env ? ref[i] : s.robot.q_bar[i];
+      EXPECT_NEAR(target[i], base, 0.0101) << i;
+    }
+  }
+  // The arm joint differs between the two (the clip raises it by up to 1 rad).
+  const int arm = (int)(std::find(s.robot.joints.begin(), s.robot.joints.end(), "left_shoulder_roll_joint") - s.robot.joints.begin());
+  EXPECT_GT(env.last_q_target()[arm] - env2.last_q_target()[arm], 0.2);
 }
 
 TEST(Track, DatasetKeepsSuccessesInTheDocumentedLayout) {

@@ -46,6 +46,8 @@ void add_walk_command(CLI::App& app);     // grove walk check|eval (cmd_walk.cpp
 // grove pose --library DIR (cmd_pose_library.cpp): images -> a walk-task pose library.
 void run_pose_library(const std::string& dir, const std::string& out, const std::string& detector,
                       const std::string& model, const std::string& models_dir, float angle_conf, float select_conf);
+void add_track_command(CLI::App& app);
+void add_track_library(CLI::App* track);  // grove track library (cmd_track_library.cpp)
 
 // Benchmarks: subcommands of `grove bench`, each printing JSON (app/bench/bench_<name>.cpp).
 void add_bench_physics(CLI::App& bench);

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The front ends keep only presentation: the trainer, the authors, the play loop and the
 # render batch are assembled in engine/project (session.h, training.h, policy_player.h,
-# reward_setup.h) and render/. In app/ (benchmarks in app/bench/ excepted: they measure engine
-# pieces directly) this flags building an algorithm, a Trainer or a VecEnv, constructing an
+# reward_setup.h, throughput.h for the benchmarks) and render/. In app/ (benchmarks included)
+# this flags building an algorithm, a Trainer or a VecEnv, constructing an
 # author, loading a policy checkpoint, making HTTP calls, and, in the studio, running an
 # external program. Also the layering below them: render/ includes nothing from engine/project,
 # engine/learn or engine/plan (the renderer sits below the project layer; a run's media are
@@ -12,7 +12,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 assembly='make_algorithm|learn::Trainer[^A-Za-z_]|env::VecEnv[^A-Za-z_]|OfflineAuthor|LlmAuthor|load_algorithm_from_checkpoint|httplib|set_env_state_hooks|RegenerationDriver'
-bad=$(grep -rnE --include='*.cpp' --include='*.h' "$assembly" app | grep -v '^app/bench/' || true)
+bad=$(grep -rnE --include='*.cpp' --include='*.h' "$assembly" app || true)
 external=$(grep -rnE --include='*.cpp' --include='*.h' 'std::system|popen|execv|execl|fork\(' app/studio app/panels || true)
 layering=$(grep -rnE --include='*.cpp' --include='*.h' '#include "engine/(project|learn|plan)/' render || true)
 if [ -n "$bad$external$layering" ]; then

@@ -11,8 +11,6 @@
 //   Then the MPC numbers of `grove bench mpc` (rollouts/s, real-time factor).
 #include <CLI/CLI.hpp>
 
-#include <chrono>
-#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -24,21 +22,13 @@
 #include "app/cli/commands.h"
 #include "app/cli/process_info.h"
 #include "engine/env/task_registry.h"
-#include "engine/env/vec_env.h"
-#include "engine/learn/algorithm.h"
+#include "engine/project/throughput.h"
 
 namespace grove::cli {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
 using nlohmann::ordered_json;
-
-double process_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 std::string loadavg() {
   std::ifstream in("/proc/loadavg");
@@ -57,37 +47,20 @@ struct LearnArgs {
   std::string task = "hold";
 };
 
+// The engine measures (project::measure_ppo_throughput assembles the VecEnv and PPO);
+// this front end only turns the counts into rates.
 ordered_json bench_ppo(const LearnArgs& a, int workers, int torch_threads) {
-  env::TaskConfig tc;
-  tc.task = a.task;
-  tc.model = a.model;
-  tc.upright_assist = true;
-  env::VecEnvOptions vo;
-  vo.num_envs = a.envs;
-  vo.workers = workers;
-  vo.deterministic = workers == 1;
-  auto vec = std::make_unique<env::VecEnv>([tc](int) { return env::make_task(tc); }, vo);
-  if (workers == 1) learn::set_torch_deterministic(1);
-  else learn::set_torch_threads(torch_threads);
-  learn::KeyValues kv = {{"net.hidden", "400,200,100"},
-                         {"learning_rate", "5e-4"},
-                         {"rollout_steps", std::to_string(a.rollout_steps)}};
-  auto algo = learn::make_algorithm("ppo", kv, vec->obs_dim(), vec->act_dim(), 1);
-  algo->start(*vec, 1);
-  algo->iterate(*vec);  // warm-up: allocations, first-touch, LibTorch kernels
-
-  double collect = 0, update = 0;
-  int64_t steps = 0;
-  auto t0 = Clock::now();
-  double c0 = process_cpu_seconds();
-  for (int i = 0; i < a.iterations; ++i) {
-    learn::IterationStats s = algo->iterate(*vec);
-    collect += s.collect_seconds;
-    update += s.update_seconds;
-    steps += s.steps_this_iteration;
-  }
-  double wall = std::chrono::duration<double>(Clock::now() - t0).count();
-  double cpu = process_cpu_seconds() - c0;
+  project::PpoThroughputConfig c;
+  c.model = a.model;
+  c.task = a.task;
+  c.envs = a.envs;
+  c.workers = workers;
+  c.torch_threads = torch_threads;
+  c.rollout_steps = a.rollout_steps;
+  c.iterations = a.iterations;
+  const project::PpoThroughput r = project::measure_ppo_throughput(c);
+  const double steps = (double)r.env_steps, collect = r.collect_seconds, update = r.update_seconds;
+  const double wall = r.wall_seconds, cpu = r.cpu_seconds;
   ordered_json j;
   j["workers"] = workers;
   j["mode"] = workers == 1 ? "deterministic" : "parallel";
@@ -95,7 +68,7 @@ ordered_json bench_ppo(const LearnArgs& a, int workers, int torch_threads) {
   j["num_envs"] = a.envs;
   j["rollout_steps"] = a.rollout_steps;
   j["iterations"] = a.iterations;
-  j["env_steps"] = steps;
+  j["env_steps"] = r.env_steps;
   j["collect_seconds"] = collect;
   j["update_seconds"] = update;
   j["collect_steps_per_s"] = collect > 0 ? steps / collect : 0.0;

@@ -31,8 +31,8 @@
 
 #include "app/cli/commands.h"
 #include "engine/env/task_registry.h"
-#include "engine/env/vec_env.h"
 #include "engine/model/model_loader.h"
+#include "engine/project/throughput.h"
 #include "engine/sim/ode_runtime.h"
 #include "engine/sim/world.h"
 
@@ -126,12 +126,6 @@ ordered_json bench_env(long long physics_steps) {
           {"final_root_height", e->world().body_states()[2]}};
 }
 
-double process_cpu_seconds() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return u.ru_utime.tv_sec + 1e-6 * u.ru_utime.tv_usec + u.ru_stime.tv_sec + 1e-6 * u.ru_stime.tv_usec;
-}
-
 // 1-, 5- and 15-minute load averages (empty when /proc/loadavg is unreadable).
 std::vector<double> load_average() {
   std::ifstream f("/proc/loadavg");
@@ -140,28 +134,14 @@ std::vector<double> load_average() {
   return {a, b, c};
 }
 
+// The engine steps the VecEnv (project::measure_vecenv_throughput); this only reports rates.
 ordered_json bench_vec(int envs, int workers, long long physics_steps) {
-  auto factory = [](int) {
-    env::TaskConfig c;
-    c.task = "hold";
-    c.max_steps = 1 << 30;
-    return env::make_task(c);
-  };
-  env::VecEnvOptions o;
-  o.num_envs = envs;
-  o.workers = workers;
-  o.deterministic = false;
-  env::VecEnv vec(factory, o);
-  vec.reset(1);
-  const int sub = dynamic_cast<env::CharacterEnv&>(vec.env(0)).substeps();
-  const long long rounds = std::max(1LL, physics_steps / sub / envs);
-  std::vector<float> act((size_t)envs * vec.act_dim(), 0.0f);
-  vec.step(act);  // warm-up: workers started, first-step allocations done
-  const auto t0 = Clock::now();
-  const double c0 = process_cpu_seconds();
-  for (long long i = 0; i < rounds; ++i) vec.step(act);
-  const double t = seconds_since(t0), cpu = process_cpu_seconds() - c0;
-  const double steps = (double)rounds * envs * sub;
+  project::VecEnvThroughputConfig c;
+  c.envs = envs;
+  c.workers = workers;
+  c.physics_steps = physics_steps;
+  const project::VecEnvThroughput r = project::measure_vecenv_throughput(c);
+  const double t = r.wall_seconds, cpu = r.cpu_seconds, steps = (double)r.physics_steps;
   return {{"envs", envs},
           {"workers", workers},
           {"seconds", t},

@@ -12,7 +12,8 @@
 
 #include "app/cli/commands.h"
 #include "engine/model/model_loader.h"
-#include "engine/reward/offline_author.h"
+#include "engine/project/reward_setup.h"
+#include "engine/reward/reward_author.h"
 #include "engine/reward/reward_program.h"
 #include "engine/reward/state_batches.h"
 #include "engine/sim/world.h"
@@ -66,8 +67,9 @@ void add_bench_reward(CLI::App& bench) {
       spec = std::make_shared<model::ModelSpec>(model::load_model(path));
       info = reward::reward_model_info(*spec);
     }
-    reward::OfflineAuthor author({}, false);
-    auto authored = author.author("bow at a right angle", info);
+    // The engine's one author factory (engine/project/reward_setup.h), as a run uses it.
+    auto author = project::make_author("offline", {});
+    auto authored = author->author("bow at a right angle", info);
     if (!authored.ok) throw CliError(kFailure, authored.message);
     auto offline = reward::RewardProgram::create(authored.source, info);
     std::unique_ptr<reward::RewardProgram> llm, offline_sb, llm_sb;

@@ -1,4 +1,5 @@
 #include "engine/env/tasks.h"
+#include "engine/model/body_state.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -50,7 +51,7 @@ AntForwardTask::AntForwardTask(std::shared_ptr<const model::ModelSpec> spec, Cha
 float AntForwardTask::task_reward(const std::vector<float>& action, Info* info) {
   std::vector<float> s(world_->body_count() * sim::kBodyStateWidth);
   world_->body_states(s.data());
-  const float forward = s[7];
+  const float forward = s[model::body_state::kLinVel];  // root body's x velocity
   double a2 = 0.0;
   for (float a : action) a2 += std::isfinite(a) ? (double)a * a : 0.0;
   const float ctrl = (float)(-0.005 * a2);

@@ -15,6 +15,7 @@
 // and the offsets from being spelled anywhere else in engine/, render/ and app/.
 #pragma once
 
+#include <array>
 #include <cstddef>
 
 namespace grove::model {
@@ -37,6 +38,25 @@ constexpr size_t body_index(size_t b, int field = 0) { return b * body_state::kW
 constexpr size_t frame_offset(size_t f, size_t bodies) { return f * bodies * body_state::kWidth; }
 constexpr size_t state_floats(size_t bodies, size_t frames = 1) { return frames * bodies * body_state::kWidth; }
 
+// One body's row (kWidth values, float or double): the quaternion in model::Quat order
+// (w, x, y, z: the order of model/kinematics and ODE) and the velocities, read and written by
+// field name, so no caller spells the xyzw storage order or an offset.
+template <class T>
+std::array<double, 4> row_quat_wxyz(const T* row) {
+  const T* q = row + body_state::kQuat;
+  return {double(row[body_state::kQuatW]), double(q[0]), double(q[1]), double(q[2])};
+}
+template <class T>
+void set_row_quat_wxyz(T* row, const std::array<double, 4>& wxyz) {
+  T* q = row + body_state::kQuat;
+  q[0] = T(wxyz[1]), q[1] = T(wxyz[2]), q[2] = T(wxyz[3]);
+  row[body_state::kQuatW] = T(wxyz[0]);
+}
+template <class T>
+std::array<double, 3> row_vec3(const T* row, int field) {
+  return {double(row[field]), double(row[field + 1]), double(row[field + 2])};
+}
+
 // A read-only view over one frame (bodies x kBodyStateWidth floats).
 class BodyStateView {
  public:
@@ -47,6 +67,7 @@ class BodyStateView {
   float quat(int b, int k) const { return body(b)[body_state::kQuat + k]; }  // k: 0..3 = x y z w
   float lin_vel(int b, int axis) const { return body(b)[body_state::kLinVel + axis]; }
   float ang_vel(int b, int axis) const { return body(b)[body_state::kAngVel + axis]; }
+  std::array<double, 4> quat_wxyz(int b) const { return row_quat_wxyz(body(b)); }
 
  private:
   const float* data_;

@@ -139,7 +139,7 @@ void body_extents(const ModelSpec& spec, const std::vector<BodyPose>& poses, siz
       compose(poses[b].pos, poses[b].quat, g.pos, g.quat, &c, &r);
       Mat3 R = qtomat(r);
       // Row 2 of R: the world z component of each local axis.
-      double a0 = std::fabs(R[6]), a1 = std::fabs(R[7]), a2 = std::fabs(R[8]);
+      double a0 = std::fabs(R[6]), a1 = std::fabs(R[7]), a2 = std::fabs(R[8]);  // lint: not a body state
       double lo, hi;
       const Vec3& s = g.size;
       switch (g.type) {
@@ -164,7 +164,7 @@ void body_extents(const ModelSpec& spec, const std::vector<BodyPose>& poses, siz
           if (g.mesh >= 0 && g.mesh < static_cast<int>(spec.meshes.size())) {
             const auto& v = spec.meshes[g.mesh].vertices;
             for (size_t i = 0; i + 2 < v.size(); i += 3) {
-              double zz = c[2] + R[6] * v[i] + R[7] * v[i + 1] + R[8] * v[i + 2];
+              double zz = c[2] + R[6] * v[i] + R[7] * v[i + 1] + R[8] * v[i + 2];  // lint: not a body state
               lo = std::fmin(lo, zz);
               hi = std::fmax(hi, zz);
             }

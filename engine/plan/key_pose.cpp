@@ -13,7 +13,6 @@
 namespace grove::plan {
 
 namespace {
-constexpr int W = model::kBodyStateWidth;
 constexpr double kFloorGap = 0.002;      // the lowest point rests this far above z = 0
 constexpr double kContactBand = 0.01;    // a body this close to the floor touches it
 }  // namespace
@@ -38,15 +37,13 @@ void pose_batch(const model::ModelSpec& spec, const std::vector<int>& actuator_d
     const double lift = all.empty ? 0.0 : kFloorGap - all.lo;
     for (auto& p : poses) p.pos[2] += lift;
     const std::vector<model::ZExtent> ext = model::body_z_extents(spec, poses);
-    float* s = out->body_states.data() + static_cast<size_t>(k) * bodies * W;
+    float* s = out->body_states.data() + model::frame_offset(static_cast<size_t>(k), static_cast<size_t>(bodies));
     for (int b = 0; b < bodies; ++b) {
       const auto& p = poses[static_cast<size_t>(b)];
-      float* r = s + b * W;
-      r[0] = static_cast<float>(p.pos[0]), r[1] = static_cast<float>(p.pos[1]), r[2] = static_cast<float>(p.pos[2]);
-      // GROVE body states hold quaternions as x y z w.
-      r[3] = static_cast<float>(p.quat[1]), r[4] = static_cast<float>(p.quat[2]);
-      r[5] = static_cast<float>(p.quat[3]), r[6] = static_cast<float>(p.quat[0]);
-      for (int i = model::body_state::kLinVel; i < W; ++i) r[i] = 0.0f;
+      float* r = s + model::body_index(static_cast<size_t>(b));
+      for (int i = 0; i < 3; ++i) r[model::body_state::kPos + i] = static_cast<float>(p.pos[static_cast<size_t>(i)]);
+      model::set_row_quat_wxyz(r, p.quat);
+      for (int i = model::body_state::kLinVel; i < model::kBodyStateWidth; ++i) r[i] = 0.0f;
       const bool touch = b < static_cast<int>(ext.size()) && !ext[static_cast<size_t>(b)].empty &&
                          ext[static_cast<size_t>(b)].lo < kFloorGap + kContactBand;
       out->contacts[static_cast<size_t>(k) * bodies + b] = touch ? 1.0f : 0.0f;
@@ -100,7 +97,7 @@ KeyPose search_key_pose(const model::ModelSpec& spec, env::BatchReward& reward, 
       if (batch.contacts[static_cast<size_t>(b)] > 0.5f) {
         const float* r = batch.body_states.data() + model::body_index(static_cast<size_t>(b));
         soles.push_back(b);
-        sole_rest.push_back({r[6], r[3], r[4], r[5]});
+        sole_rest.push_back(model::row_quat_wxyz(r));
       }
   }
   auto unflat = [&](int k) {
@@ -110,7 +107,7 @@ KeyPose search_key_pose(const model::ModelSpec& spec, env::BatchReward& reward, 
       if (batch.contacts[static_cast<size_t>(k) * batch.bodies + b] < 0.5f) continue;
       const float* r = batch.body_states.data() + model::frame_offset(static_cast<size_t>(k), static_cast<size_t>(batch.bodies)) + model::body_index(static_cast<size_t>(b));
       // Tilt of the body's rest-frame z axis from vertical.
-      const model::Quat rel = model::qmul({r[6], r[3], r[4], r[5]}, model::qconj(sole_rest[i]));
+      const model::Quat rel = model::qmul(model::row_quat_wxyz(r), model::qconj(sole_rest[i]));
       const model::Vec3 z = model::qrotate(rel, {0, 0, 1});
       const double tilt = std::acos(std::clamp(z[2], -1.0, 1.0));
       c += tilt * tilt;

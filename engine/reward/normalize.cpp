@@ -474,7 +474,7 @@ void Normalizer::fix_returns(size_t begin, size_t end) {
     std::string code, comment;
     split_comment(lines_[i].text, &code, &comment);
     std::string t = trim(code);
-    if (t.rfind("return", 0) != 0 || (t.size() > 6 && std::isalnum(static_cast<unsigned char>(t[6])))) continue;
+    if (t.rfind("return", 0) != 0 || (t.size() > 6 && std::isalnum(static_cast<unsigned char>(t[6])))) continue;  // lint: not a body state
     std::string expr = trim(t.substr(6));
     if (expr.empty() || !balanced(expr)) continue;  // multi-line returns are left to the compiler
     std::string inner = expr;

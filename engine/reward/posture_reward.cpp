@@ -13,7 +13,6 @@ namespace grove::reward {
 
 namespace {
 
-constexpr int W = model::kBodyStateWidth;            // body state width: pos 3, quat xyzw 4, linvel 3, angvel 3
 constexpr double kFallTime = 0.2;  // capture-point look-ahead (MJPC Humanoid Stand)
 // A capture point this far from the feet's centre is still over the feet (humanoid-sized
 // feet: ~12 cm from the centre to the toe, ~13 cm to the outer edge).  // lint: not a body state
@@ -21,10 +20,9 @@ constexpr double kSupportRadius = 0.08;
 constexpr double kLeanAllowance = 0.26;  // rad
 constexpr double kStanceAllowance = 0.08;  // m of stance error (feet ~8 cm wider, narrower or staggered)
 
-// Rotates v by the xyzw quaternion at s[3..6].
+// Rotates v by the orientation of the body-state row s.
 std::array<double, 3> rotate_xyzw(const float* s, const std::array<double, 3>& v) {
-  const model::Quat q{s[6], s[3], s[4], s[5]};
-  return model::qrotate(q, v);
+  return model::qrotate(model::row_quat_wxyz(s), v);
 }
 
 double cauchy(double x) { return 1.0 / (1.0 + x * x); }
@@ -76,20 +74,21 @@ PostureModelResult posture_model(const model::ModelSpec& spec) {
 
 PostureFigures posture_figures(const PostureModel& m, const env::StepBatch& b, int env, int support_foot) {
   PostureFigures f;
-  const float* s = b.body_states.data() + static_cast<size_t>(env) * b.bodies * W;
-  const float* lf = s + m.left_foot * W;
-  const float* rf = s + m.right_foot * W;
-  f.head_height = s[m.head * W + 2] - 0.5 * (lf[2] + rf[2]);
+  const model::BodyStateView view(b.body_states.data() + model::frame_offset(static_cast<size_t>(env), b.bodies),
+                                  b.bodies);
+  const float* lf = view.body(m.left_foot);
+  const float* rf = view.body(m.right_foot);
+  f.head_height = view.pos(m.head, 2) - 0.5 * (lf[2] + rf[2]);
   f.head_fraction = f.head_height / m.standing_head_height;
   double cx = 0, cy = 0, vx = 0, vy = 0;
   const int n = std::min<int>(b.bodies, static_cast<int>(m.mass.size()));
   for (int i = 0; i < n; ++i) {
-    const float* bi = s + i * W;
+    const float* bi = view.body(i);
     const auto off = rotate_xyzw(bi, m.com[static_cast<size_t>(i)]);
     cx += m.mass[i] * (bi[0] + off[0]);
     cy += m.mass[i] * (bi[1] + off[1]);
-    vx += m.mass[i] * bi[7];
-    vy += m.mass[i] * bi[8];
+    vx += m.mass[i] * bi[model::body_state::kLinVel];
+    vy += m.mass[i] * bi[model::body_state::kLinVel + 1];
   }
   cx /= m.total_mass, cy /= m.total_mass, vx /= m.total_mass, vy /= m.total_mass;
   const auto ls = rotate_xyzw(lf, m.left_sole), rs = rotate_xyzw(rf, m.right_sole);
@@ -110,9 +109,12 @@ PostureFigures posture_figures(const PostureModel& m, const env::StepBatch& b, i
   f.capture_distance = std::hypot(cx + kFallTime * vx - fx, cy + kFallTime * vy - fy);
   f.stance_width = std::hypot(lf[0] + ls[0] - rf[0] - rs[0], lf[1] + ls[1] - rf[1] - rs[1]);
   // z of a body's local z axis in the world, from its xyzw quaternion.
-  auto up_z = [](const float* q) { return 1.0 - 2.0 * (q[3] * q[3] + q[4] * q[4]); };
-  f.pelvis_tilt = std::acos(std::clamp(up_z(s + m.pelvis * W), -1.0, 1.0));
-  f.trunk_tilt = m.torso >= 0 ? std::max(f.pelvis_tilt, std::acos(std::clamp(up_z(s + m.torso * W), -1.0, 1.0)))
+  auto up_z = [](const float* row) {
+    const float* q = row + model::body_state::kQuat;  // x y z w
+    return 1.0 - 2.0 * (q[0] * q[0] + q[1] * q[1]);
+  };
+  f.pelvis_tilt = std::acos(std::clamp(up_z(view.body(m.pelvis)), -1.0, 1.0));
+  f.trunk_tilt = m.torso >= 0 ? std::max(f.pelvis_tilt, std::acos(std::clamp(up_z(view.body(m.torso)), -1.0, 1.0)))
                               : f.pelvis_tilt;
   // Width counts while both feet are down; flatness for each foot that is down.
   f.stance_error = (l_down && r_down ? std::abs(f.stance_width - m.rest_stance_width) : 0.0) +

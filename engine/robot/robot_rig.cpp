@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/model/body_state.h"
 #include "engine/model/spatial.h"
 
 namespace grove::robot {
@@ -60,7 +61,7 @@ double lowest_point(const model::ModelSpec& s, const std::vector<float>& st) {
   for (size_t b = 0; b < s.bodies.size(); ++b) {
     const float* x = &st[b * sim::kBodyStateWidth];
     Vec3 p{x[0], x[1], x[2]};
-    Quat q{x[6], x[3], x[4], x[5]};
+    Quat q = model::row_quat_wxyz(x);
     for (int gi : s.bodies[b].geoms) {
       const model::GeomSpec& g = s.geoms[gi];
       if (g.visual_only || (g.contype == 0 && g.conaffinity == 0)) continue;
@@ -91,7 +92,7 @@ void RobotRig::reset() {
   double lo = lowest_point(world_->spec(), st);
   if (lo < 1e299) {
     Vec3 p{st[0], st[1], st[2] - lo + 0.001};
-    world_->set_root_pose(p, {st[6], st[3], st[4], st[5]});
+    world_->set_root_pose(p, model::row_quat_wxyz(st.data()));
   }
   target_ = robot_.q_bar;
   max_tau_ = 0.0;
@@ -131,8 +132,8 @@ RootState RobotRig::root() const {
   std::vector<float> st = world_->body_states();
   RootState r;
   r.pos = {st[0], st[1], st[2]};
-  r.quat = model::qnormalized({st[6], st[3], st[4], st[5]});
-  r.angvel_world = {st[10], st[11], st[12]};
+  r.quat = model::qnormalized(model::row_quat_wxyz(st.data()));
+  r.angvel_world = model::row_vec3(st.data(), model::body_state::kAngVel);
   const Quat inv = model::qconj(r.quat);
   r.angvel_body = model::qrotate(inv, r.angvel_world);
   r.gravity_body = model::qrotate(inv, {0, 0, -1});

@@ -114,10 +114,11 @@ void World::Impl::canonicalize() {
 
 void World::Impl::write_raw(const double* in) {
   for (dBodyID b : bodies) {
+    // The raw snapshot row (kRawPerBody, ODE's quaternion order w x y z), not a body state.
     dBodySetPosition(b, in[0], in[1], in[2]);
     set_body_quaternion_exact(b, in + 3);
-    dBodySetLinearVel(b, in[7], in[8], in[9]);
-    dBodySetAngularVel(b, in[10], in[11], in[12]);
+    dBodySetLinearVel(b, in[7], in[8], in[9]);     // lint: not a body state
+    dBodySetAngularVel(b, in[10], in[11], in[12]);  // lint: not a body state
     in += kRawPerBody;
   }
 }

@@ -55,7 +55,7 @@ TEST(CliPose, KeypointFileGivesAnglesAndJson) {
   auto set = [&](int i, float x, float y) { k[3 * i] = x, k[3 * i + 1] = y, k[3 * i + 2] = 0.9f; };
   set(1, 200, 100), set(8, 200, 250), set(0, 200, 70);
   set(2, 170, 100), set(3, 110, 100), set(4, 50, 100), set(5, 230, 100), set(6, 290, 100), set(7, 350, 100);
-  set(9, 185, 250), set(10, 185, 330), set(11, 185, 410), set(12, 215, 250), set(13, 215, 330), set(14, 215, 410);
+  set(9, 185, 250), set(10, 185, 330), set(11, 185, 410), set(12, 215, 250), set(13, 215, 330), set(14, 215, 410);  // lint: not a body state
   nlohmann::json j = {{"people", {{{"pose_keypoints_2d", k}}}}};
   write(d / "tpose.json", j.dump());
   CliResult r = run_grove("pose '" + (d / "tpose.json").string() + "' --json --out '" + (d / "debug.png").string() + "'");

@@ -17,6 +17,7 @@
 #include "engine/reward/reward_inputs.h"
 #include "engine/sim/state_csv.h"
 #include "tests/app/cli_test_util.h"
+#include "engine/model/body_state.h"
 
 using namespace grove::clitest;
 using Clock = std::chrono::steady_clock;
@@ -47,10 +48,10 @@ TEST(CliSandbox, CheckRefusesFileWritesAndPrintsNamingOpAndLine) {
   fs::path states = dir / "states.csv";
   {
     grove::sim::StateCsvWriter w(states.string(), info.body_names);
-    std::vector<float> row(info.body_names.size() * 13, 0.0f);
+    std::vector<float> row(info.body_names.size() * grove::model::kBodyStateWidth, 0.0f);
     for (size_t b = 0; b < info.body_names.size(); ++b) {
-      for (int k = 0; k < 3; ++k) row[b * 13 + k] = static_cast<float>(info.rest_pos[b][k]);
-      row[b * 13 + 6] = 1.0f;
+      for (int k = 0; k < 3; ++k) row[grove::model::body_index(b, grove::model::body_state::kPos + k)] = static_cast<float>(info.rest_pos[b][k]);
+      row[grove::model::body_index(b, grove::model::body_state::kQuatW)] = 1.0f;
     }
     for (int i = 0; i < 3; ++i) w.write(i, i / 30.0, row.data());
     w.close();

@@ -47,8 +47,8 @@ TEST(StudioScript, ParsesEveryCommandKind) {
   EXPECT_EQ(std::get<SetWeight>(*steps[7].command).component, "upright");
   EXPECT_EQ(steps[8].train_iterations, 3);
   EXPECT_EQ(std::get<Screenshot>(*steps[11].command).path, "out dir/shot.png");
-  EXPECT_TRUE(std::holds_alternative<Quit>(*steps[13].command));
-  EXPECT_EQ(steps[13].line, 15);
+  EXPECT_TRUE(std::holds_alternative<Quit>(*steps[13].command));  // lint: not a body state
+  EXPECT_EQ(steps[13].line, 15);  // lint: not a body state
 }
 
 TEST(StudioScript, ErrorsNameTheLine) {

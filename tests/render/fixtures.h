@@ -8,6 +8,7 @@
 
 #include "engine/model/model_spec.h"
 #include "render/scene.h"
+#include "engine/model/body_state.h"
 
 namespace grove::render::fixtures {
 
@@ -42,7 +43,7 @@ inline model::ModelSpec humanoid15_fixture() {
       {"left_hand", 7, {0, 0.06, -0.24}},    {"right_thigh", 0, {0, -0.09, -0.05}},
       {"right_shin", 9, {0, 0, -0.42}},      {"right_foot", 10, {0, 0, -0.40}},
       {"left_thigh", 0, {0, 0.09, -0.05}},   {"left_shin", 12, {0, 0, -0.42}},
-      {"left_foot", 13, {0, 0, -0.40}}};
+      {"left_foot", 13, {0, 0, -0.40}}};  // lint: not a body state
   for (const auto& b : bodies) {
     model::BodySpec bs;
     bs.name = b.name;
@@ -114,13 +115,13 @@ inline std::vector<float> posed_states(const model::ModelSpec& s) {
   rot("left_thigh", {0, 1, 0}, -35);        // step forward with the left leg
   rot("left_shin", {0, 1, 0}, 45);
   rot("torso", {0, 1, 0}, 10);
-  std::vector<float> out(size_t(n) * 13, 0.0f);
+  std::vector<float> out(size_t(n) * model::kBodyStateWidth, 0.0f);
   for (int i = 0; i < n; ++i) {
     world[i] = s.bodies[i].parent >= 0 ? world[s.bodies[i].parent] * local[i] : local[i];
     Eigen::Quaterniond q(world[i].rotation());
-    float* st = &out[size_t(i) * 13];
+    float* st = &out[size_t(i) * model::kBodyStateWidth];
     for (int k = 0; k < 3; ++k) st[k] = float(world[i].translation()[k]);
-    st[3] = float(q.x()), st[4] = float(q.y()), st[5] = float(q.z()), st[6] = float(q.w());
+    model::set_row_quat_wxyz(st, {q.w(), q.x(), q.y(), q.z()});
   }
   return out;
 }

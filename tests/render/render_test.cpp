@@ -206,7 +206,7 @@ TEST(FrameSource, StudioStyleUsesTheMannequinForHumanoid15Only) {
 TEST(Video, Mp4WrittenAndReadBack) {
   const auto spec = humanoid();
   const fs::path dir = scratch("video");
-  // A trajectory CSV in the states layout (time + bodies x 13), rendered to MP4.
+  // A trajectory CSV in the states layout (time + bodies x kBodyStateWidth), rendered to MP4.
   const fs::path csv = dir / "states.csv";
   {
     // Written the way `grove sim --out` writes it (engine/sim/state_csv.h).
@@ -374,7 +374,7 @@ TEST(BadInput, UnknownStyleAndCamera) {
 
 TEST(BadInput, BodyStatesOfTheWrongShapeOrNotFinite) {
   const auto spec = humanoid();
-  EXPECT_THROW(build_scene(spec, std::vector<float>(13, 0.0f)), std::invalid_argument);
+  EXPECT_THROW(build_scene(spec, std::vector<float>(model::kBodyStateWidth, 0.0f)), std::invalid_argument);
   auto st = defined_pose_states(spec);
   st[0] = std::nanf("");
   EXPECT_THROW(build_scene(spec, st), std::invalid_argument);
@@ -422,7 +422,7 @@ TEST(Overlays, SkeletonComAndLabelsDraw) {
   o.skeleton = true;
   o.com = true;
   o.contacts.assign(spec.bodies.size(), 0);
-  o.contacts[11] = 1;
+  o.contacts[11] = 1;  // lint: not a body state
   Label l;
   l.text = "hello";
   l.screen = true;

@@ -32,7 +32,10 @@ Quat qnorm(Quat q) {
   for (double& v : q) v /= n;
   return q;
 }
-Quat state_quat(const float* s) { return qnorm({s[3], s[4], s[5], s[6]}); }
+Quat state_quat(const float* s) {
+  const float* q = s + model::body_state::kQuat;  // stored x y z w, the order of Quat here
+  return qnorm({q[0], q[1], q[2], q[3]});
+}
 
 std::string lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));

@@ -12,6 +12,7 @@
 #include "engine/sim/ode_runtime.h"
 #include "tests/engine/sim/sim_test_util.h"
 #include "engine/sim/world.h"
+#include "engine/model/body_state.h"
 
 namespace grove::env {
 namespace {
@@ -26,7 +27,7 @@ class HeightReward : public BatchReward {
     t.names = {"height"};
     t.values.resize(1);
     for (int i = 0; i < b.n; ++i) {
-      float z = b.body_states[(size_t)i * b.bodies * 13 + 2];
+      float z = b.body_states[model::body_index((size_t)i * b.bodies, model::body_state::kPos + 2)];
       t.total.push_back(z);
       t.values[0].push_back(z);
     }
@@ -155,7 +156,7 @@ TEST(AntForward, ExpertRewardIsForwardVelocity) {
   StepResult r = env->step(std::vector<float>(env->act_dim(), 0.5f));
   EXPECT_TRUE(r.info.has_expert);
   std::vector<float> s = env->world().body_states();
-  EXPECT_FLOAT_EQ(r.info.expert_reward, s[7]);
+  EXPECT_FLOAT_EQ(r.info.expert_reward, s[model::body_state::kLinVel]);  // the root's x velocity
 }
 
 TEST(Cartpole, HasNoExpertReward) {
@@ -180,7 +181,7 @@ TEST(SkillTask, ForwardsRewardTermsIntoInfo) {
 TEST(StepBatch, ResizeShapes) {
   StepBatch b;
   b.resize(3, 15, 28);
-  EXPECT_EQ(b.body_states.size(), 3u * 15 * 13);
+  EXPECT_EQ(b.body_states.size(), 3u * 15 * model::kBodyStateWidth);
   EXPECT_EQ(b.dof_pos.size(), 3u * 28);
   EXPECT_EQ(b.dof_vel.size(), 3u * 28);
   EXPECT_EQ(b.contacts.size(), 3u * 15);

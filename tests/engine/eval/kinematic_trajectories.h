@@ -16,6 +16,7 @@
 #include "engine/model/kinematics.h"
 #include "engine/model/model_loader.h"
 #include "engine/model/spatial.h"
+#include "engine/model/body_state.h"
 
 namespace grove::evaltest {
 
@@ -56,7 +57,7 @@ struct Humanoid {
     eval::FrameReader r(m, one);
     double lo = 1e9;
     for (int b = 0; b < one.bodies; ++b) lo = std::min(lo, r.lowest(0, b));
-    for (int b = 0; b < one.bodies; ++b) s[size_t(b) * 13 + 2] += static_cast<float>(fr.lift - lo);
+    for (int b = 0; b < one.bodies; ++b) s[model::body_index(size_t(b), model::body_state::kPos + 2)] += static_cast<float>(fr.lift - lo);
     return s;
   }
 
@@ -73,7 +74,7 @@ struct Humanoid {
 
   eval::TrajectoryView view(const std::vector<float>& states, double dt = 1.0 / 30.0) const {
     int bodies = static_cast<int>(spec.bodies.size());
-    return {states.data(), static_cast<int>(states.size() / (size_t(bodies) * 13)), bodies, dt};
+    return {states.data(), static_cast<int>(states.size() / (size_t(bodies) * model::kBodyStateWidth)), bodies, dt};
   }
 };
 

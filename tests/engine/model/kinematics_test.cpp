@@ -4,6 +4,7 @@
 
 #include "engine/model/kinematics.h"
 #include "engine/model/model_loader.h"
+#include "engine/model/body_state.h"
 
 using namespace grove::model;
 
@@ -38,24 +39,24 @@ TEST(Kinematics, TwoLinkChain) {
   // Shoulder +90 degrees about +y turns -z into -x; elbow another +90 turns it into +z.
   std::vector<double> q{M_PI / 2, M_PI / 2, 0, 0, 0};
   auto st = forward_kinematics(s, q);
-  ASSERT_EQ(st.size(), s.bodies.size() * 13);
+  ASSERT_EQ(st.size(), s.bodies.size() * kBodyStateWidth);
   int lower = s.body_index("lower"), tip = s.body_index("tip");
-  EXPECT_NEAR(st[lower * 13 + 0], -1.0, 1e-6);
-  EXPECT_NEAR(st[lower * 13 + 2], 0.0, 1e-6);
-  EXPECT_NEAR(st[tip * 13 + 0], -1.0, 1e-6);
-  EXPECT_NEAR(st[tip * 13 + 2], 1.0, 1e-6);
+  EXPECT_NEAR(st[body_index(lower, body_state::kPos)], -1.0, 1e-6);
+  EXPECT_NEAR(st[body_index(lower, body_state::kPos + 2)], 0.0, 1e-6);
+  EXPECT_NEAR(st[body_index(tip, body_state::kPos)], -1.0, 1e-6);
+  EXPECT_NEAR(st[body_index(tip, body_state::kPos + 2)], 1.0, 1e-6);
   // tip quaternion (xyzw): 180 degrees about y.
-  EXPECT_NEAR(std::fabs(st[tip * 13 + 4]), 1.0, 1e-6);
-  for (int k = 7; k < 13; ++k) EXPECT_EQ(st[tip * 13 + k], 0.0f);
+  EXPECT_NEAR(std::fabs(st[body_index(tip, body_state::kQuat + 1)]), 1.0, 1e-6);
+  for (int k = body_state::kLinVel; k < kBodyStateWidth; ++k) EXPECT_EQ(st[body_index(tip, k)], 0.0f);
   // General angles: tip = R(a) (0,0,-1) + R(a+b) (0,0,-1).
   double a = 0.3, b = -0.7;
   st = forward_kinematics(s, {a, b, 0, 0, 0});
-  EXPECT_NEAR(st[tip * 13 + 0], -std::sin(a) - std::sin(a + b), 1e-6);
-  EXPECT_NEAR(st[tip * 13 + 2], -std::cos(a) - std::cos(a + b), 1e-6);
+  EXPECT_NEAR(st[body_index(tip, body_state::kPos)], -std::sin(a) - std::sin(a + b), 1e-6);
+  EXPECT_NEAR(st[body_index(tip, body_state::kPos + 2)], -std::cos(a) - std::cos(a + b), 1e-6);
   // Root placement moves everything rigidly.
   st = forward_kinematics(s, {0, 0, 0, 0, 0}, {1, 2, 3}, {1, 0, 0, 0});
-  EXPECT_NEAR(st[tip * 13 + 0], 1.0, 1e-6);
-  EXPECT_NEAR(st[tip * 13 + 2], 1.0, 1e-6);
+  EXPECT_NEAR(st[body_index(tip, body_state::kPos)], 1.0, 1e-6);
+  EXPECT_NEAR(st[body_index(tip, body_state::kPos + 2)], 1.0, 1e-6);
 }
 
 TEST(Kinematics, StandingHeight) {
@@ -78,7 +79,7 @@ TEST(Kinematics, HingeRefIsTheDefinedPose) {
   ASSERT_EQ(q.size(), 1u);
   EXPECT_NEAR(q[0], M_PI / 6, 1e-12);
   auto st = forward_kinematics(s, q);
-  EXPECT_NEAR(st[13 + 0], 1.0, 1e-6);
+  EXPECT_NEAR(st[body_index(1, body_state::kPos)], 1.0, 1e-6);
   st = forward_kinematics(s, {M_PI / 6 + M_PI / 2});
-  EXPECT_NEAR(st[13 + 1], 1.0, 1e-6);
+  EXPECT_NEAR(st[body_index(1, body_state::kPos + 1)], 1.0, 1e-6);
 }

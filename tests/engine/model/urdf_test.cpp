@@ -166,7 +166,7 @@ TEST(Urdf, ArmWithStlMesh) {
   EXPECT_EQ(dof_names(s).size(), 3u);
   // FK: shoulder +90 deg about local y (which after yaw 90 is world -x)...
   auto st = forward_kinematics(s, {0, 0, 0});
-  EXPECT_NEAR(st[2 * 13 + 2], 0.6, 1e-6);
+  EXPECT_NEAR(st[body_index(2, body_state::kPos + 2)], 0.6, 1e-6);
 }
 
 TEST(Urdf, FloatingBaseOptionAndWorldLink) {

@@ -10,11 +10,11 @@
 #include "engine/reward/combined_reward.h"
 #include "engine/reward/posture_reward.h"
 #include "tests/engine/plan/plan_test_support.h"
+#include "engine/model/body_state.h"
 
 namespace grove::plan {
 namespace {
 
-constexpr int W = 13;
 
 // The right foot's height above its resting height, as a share of 0.2 m (at most 1).
 class RightFootUp : public env::BatchReward {
@@ -26,7 +26,7 @@ class RightFootUp : public env::BatchReward {
     t.values.assign(1, std::vector<float>(static_cast<size_t>(b.n)));
     t.total.resize(static_cast<size_t>(b.n));
     for (int k = 0; k < b.n; ++k) {
-      const double z = b.body_states[(static_cast<size_t>(k) * b.bodies + foot_) * W + 2];
+      const double z = b.body_states[model::body_index((static_cast<size_t>(k) * b.bodies + foot_), model::body_state::kPos + 2)];
       const float v = static_cast<float>(std::clamp((z - rest_) / 0.2, 0.0, 1.0));
       t.values[0][static_cast<size_t>(k)] = t.total[static_cast<size_t>(k)] = v;
     }
@@ -55,8 +55,8 @@ TEST(KeyPose, TheDefinedPoseRestsOnTheFloorOnItsFeet) {
   EXPECT_EQ(b.contacts[static_cast<size_t>(head)], 0.0f);
   EXPECT_FLOAT_EQ(b.progress[1], 0.5f);
   // Pitched forward by 0.5 rad the same body rests on its toes and the head comes lower.
-  const float head_up = b.body_states[static_cast<size_t>(head) * W + 2];
-  const float head_pitched = b.body_states[(static_cast<size_t>(b.bodies) + head) * W + 2];
+  const float head_up = b.body_states[model::body_index(static_cast<size_t>(head), model::body_state::kPos + 2)];
+  const float head_pitched = b.body_states[model::body_index((static_cast<size_t>(b.bodies) + head), model::body_state::kPos + 2)];
   EXPECT_GT(head_up, 1.4f);
   EXPECT_LT(head_pitched, head_up - 0.1f);
 }
@@ -65,7 +65,7 @@ TEST(KeyPose, StandOnTheLeftLegLiftsTheRightFootWithTheWeightOverTheLeft) {
   auto spec = testing::humanoid15();
   const int rf = spec->body_index("right_foot"), lf = spec->body_index("left_foot");
   const auto rest = model::forward_kinematics(*spec, {});
-  auto lift = std::make_shared<RightFootUp>(rf, rest[static_cast<size_t>(rf) * W + 2]);
+  auto lift = std::make_shared<RightFootUp>(rf, rest[model::body_index(static_cast<size_t>(rf), model::body_state::kPos + 2)]);
   reward::CombinedReward combined(lift);
   auto posture = reward::make_posture_reward(*spec, "stand on one leg");
   ASSERT_NE(posture, nullptr);
@@ -82,7 +82,7 @@ TEST(KeyPose, StandOnTheLeftLegLiftsTheRightFootWithTheWeightOverTheLeft) {
   EXPECT_GT(kp.score, kp.home_score + 0.3) << "lifting the foot while balanced beats standing";
   env::StepBatch b;
   pose_batch(*spec, dofs, {kp.targets}, {{kp.roll, kp.pitch}}, 0.0, &b);
-  EXPECT_GT(b.body_states[static_cast<size_t>(rf) * W + 2] - rest[static_cast<size_t>(rf) * W + 2], 0.1);
+  EXPECT_GT(b.body_states[model::body_index(static_cast<size_t>(rf), model::body_state::kPos + 2)] - rest[model::body_index(static_cast<size_t>(rf), model::body_state::kPos + 2)], 0.1);
   EXPECT_EQ(b.contacts[static_cast<size_t>(lf)], 1.0f) << "the left foot carries the body";
   EXPECT_EQ(b.contacts[static_cast<size_t>(rf)], 0.0f);
   const env::RewardTerms t = combined.evaluate(b);

@@ -11,6 +11,7 @@
 #include "engine/env/step_batch.h"
 #include "engine/model/model_loader.h"
 #include "engine/sim/world.h"
+#include "engine/model/body_state.h"
 
 namespace grove::plan::testing {
 
@@ -70,15 +71,15 @@ class HeightReward : public env::BatchReward {
     t.values.assign(2, std::vector<float>(static_cast<size_t>(b.n), 0.0f));
     t.total.assign(static_cast<size_t>(b.n), 0.0f);
     for (int i = 0; i < b.n; ++i) {
-      const float* s = b.body_states.data() + static_cast<size_t>(i) * b.bodies * 13;
+      const float* s = b.body_states.data() + static_cast<size_t>(i) * b.bodies * model::kBodyStateWidth;
       float h = 0;
-      for (int body : bodies_) h += s[body * 13 + 2];
+      for (int body : bodies_) h += s[model::body_index(body, model::body_state::kPos + 2)];
       h /= static_cast<float>(bodies_.size());
-      if (minus_ >= 0) h -= s[minus_ * 13 + 2];
+      if (minus_ >= 0) h -= s[model::body_index(minus_, model::body_state::kPos + 2)];
       float up = 0;
       if (upright_ >= 0) {
         // z component of the body's local z axis from quat xyzw: 1 - 2(x^2 + y^2).
-        const float* q = s + upright_ * 13 + 3;
+        const float* q = s + model::body_index(upright_, model::body_state::kQuat);
         up = 1.0f - 2.0f * (q[0] * q[0] + q[1] * q[1]);
       }
       t.values[0][i] = h;

@@ -10,6 +10,7 @@
 
 #include "engine/plan/preview.h"
 #include "tests/engine/plan/plan_test_support.h"
+#include "engine/model/body_state.h"
 
 namespace grove::plan {
 namespace {
@@ -31,7 +32,7 @@ PreviewConfig arm_config(bool deterministic, int64_t seed = 3) {
   return c;
 }
 
-double hand_z(const PreviewFrame& f, int hand) { return f.body_states[static_cast<size_t>(hand) * 13 + 2]; }
+double hand_z(const PreviewFrame& f, int hand) { return f.body_states[model::body_index(static_cast<size_t>(hand), model::body_state::kPos + 2)]; }
 
 TEST(PredictiveSampler, ArmRaisesItsHandWhileHoldingDoesNot) {
   auto spec = arm_model();
@@ -237,7 +238,7 @@ TEST(Preview, ThreadPublishesFramesPausesResumesAndTakesCommands) {
   EXPECT_LE(f.sim_time, wall * 1.0 + 0.15);
   EXPECT_GT(f.sim_time, 0.0);
   EXPECT_EQ(f.bodies, static_cast<int>(spec->bodies.size()));
-  EXPECT_EQ(f.body_states.size(), spec->bodies.size() * 13);
+  EXPECT_EQ(f.body_states.size(), spec->bodies.size() * model::kBodyStateWidth);
   p.stop();
   EXPECT_EQ(p.state(), PreviewState::Stopped);
   EXPECT_GT(other->calls, 0);

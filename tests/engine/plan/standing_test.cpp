@@ -7,6 +7,7 @@
 #include "engine/reward/combined_reward.h"
 #include "engine/reward/posture_reward.h"
 #include "tests/engine/plan/plan_test_support.h"
+#include "engine/model/body_state.h"
 
 namespace grove::plan {
 namespace {
@@ -21,10 +22,10 @@ TEST(PlannerHumanoid15, PostureTermsAloneKeepItStandingForSixtySecondsWithoutThe
   ASSERT_FALSE(c.assist.enabled) << "the assist is off by default";
   Preview p(spec, c, combined);
   const int head = spec->body_index("head");
-  const double head0 = p.world().body_states()[static_cast<size_t>(head) * 13 + 2];
+  const double head0 = p.world().body_states()[model::body_index(static_cast<size_t>(head), model::body_state::kPos + 2)];
   double lowest = head0;
   ASSERT_TRUE(p.run_for(60.0, [&](const PreviewFrame& f) {
-    lowest = std::min<double>(lowest, f.body_states[static_cast<size_t>(head) * 13 + 2]);
+    lowest = std::min<double>(lowest, f.body_states[model::body_index(static_cast<size_t>(head), model::body_state::kPos + 2)]);
     return true;
   })) << p.frame().error;
   EXPECT_GE(p.frame().sim_time, 59.9);

@@ -203,8 +203,8 @@ TEST(Retarget, Humanoid15SignsAndClamping) {
   EXPECT_NEAR(hip.raw, 80 * kDeg, 1e-4);
   EXPECT_TRUE(hip.was_clamped);
   EXPECT_NEAR(hip.model_value, 45 * kDeg, 1e-4);  // humanoid15 left_hip_x range -30..45
-  EXPECT_NEAR(r.theta_raw[13], 80 * kDeg, 1e-4);  // seed order: index 13 = left_hip_abd
-  EXPECT_NEAR(r.theta[13], 45 * kDeg, 1e-4);
+  EXPECT_NEAR(r.theta_raw[13], 80 * kDeg, 1e-4);  // seed order: index 13 = left_hip_abd; lint: not a body state
+  EXPECT_NEAR(r.theta[13], 45 * kDeg, 1e-4);  // lint: not a body state
   EXPECT_TRUE(get("right_wrist_pitch").model_joint.empty());  // humanoid15 welds the hands
   EXPECT_EQ(r.mapped, 14);
   Retarget side = retarget(compute_joint_angles(side_person(0, 40, 65, true)), &spec);

@@ -36,7 +36,7 @@ uint16_t to_half(float f) {  // normal numbers only (the test's values are)
   std::memcpy(&x, &f, 4);
   const uint32_t sign = (x >> 16) & 0x8000;
   const int exp = int((x >> 23) & 0xFF) - 127 + 15;
-  const uint32_t mant = (x >> 13) & 0x3FF;
+  const uint32_t mant = (x >> 13) & 0x3FF;  // lint: not a body state
   return uint16_t(sign | (uint32_t(exp) << 10) | mant);
 }
 

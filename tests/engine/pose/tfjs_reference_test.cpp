@@ -46,7 +46,7 @@ float sigmoid(float x) { return 1.0f / (1.0f + std::exp(-x)); }
 // box and keypoint offsets over 224.
 float normalised(const std::string& model, const std::string& output, size_t k, float v) {
   if (model.rfind("movenet", 0) == 0) return v;
-  if (model == "blazepose-detector") return k % 13 == 0 ? sigmoid(v) : v / 224.0f;
+  if (model == "blazepose-detector") return k % 13 == 0 ? sigmoid(v) : v / 224.0f;  // lint: not a body state
   if (output == "Identity_2:0") return k % 5 < 3 ? v / 256.0f : sigmoid(v);
   return sigmoid(v);  // pose flag
 }

@@ -14,6 +14,7 @@
 #include "engine/project/project_file.h"
 #include "engine/project/run_pipeline.h"
 #include "tests/temp_cleanup.h"
+#include "engine/model/body_state.h"
 
 namespace grove::project {
 namespace {
@@ -32,18 +33,16 @@ std::vector<float> laid_on_its_back(const std::vector<float>& traj, int bodies) 
   const model::Quat r{std::cos(-M_PI / 4), 0, std::sin(-M_PI / 4), 0};  // w x y z
   const model::Vec3 pivot{traj[0], traj[1], traj[2]};
   std::vector<float> out(traj.size(), 0.0f);
-  const size_t frames = traj.size() / (static_cast<size_t>(bodies) * 13);
+  const size_t frames = traj.size() / (static_cast<size_t>(bodies) * model::kBodyStateWidth);
   for (size_t f = 0; f < frames; ++f) {
     for (int b = 0; b < bodies; ++b) {
-      const float* s = &traj[(f * bodies + b) * 13];
-      float* o = &out[(f * bodies + b) * 13];
+      const float* s = &traj[(f * bodies + b) * model::kBodyStateWidth];
+      float* o = &out[(f * bodies + b) * model::kBodyStateWidth];
       const model::Vec3 p = model::qrotate(r, {s[0] - pivot[0], s[1] - pivot[1], s[2] - pivot[2]});
       o[0] = static_cast<float>(p[0] + pivot[0]);
       o[1] = static_cast<float>(p[1] + pivot[1]);
       o[2] = static_cast<float>(p[2] + 0.15);  // the pelvis axis just above the floor
-      const model::Quat q = model::qmul(r, model::Quat{s[6], s[3], s[4], s[5]});
-      o[3] = static_cast<float>(q[1]), o[4] = static_cast<float>(q[2]), o[5] = static_cast<float>(q[3]);
-      o[6] = static_cast<float>(q[0]);
+      model::set_row_quat_wxyz(o, model::qmul(r, model::row_quat_wxyz(s)));
     }
   }
   return out;

@@ -10,6 +10,7 @@
 #include "engine/reward/combined_reward.h"
 #include "engine/reward/reward_program.h"
 #include "engine/reward/score/scorer.h"
+#include "engine/model/body_state.h"
 
 using namespace grove;
 namespace fs = std::filesystem;
@@ -46,7 +47,7 @@ struct Fixture {
     fs::create_directories(run_dir);
     batch.resize(2, static_cast<int>(spec->bodies.size()), 28);
     for (int i = 0; i < 2; ++i)
-      for (size_t b = 0; b < spec->bodies.size(); ++b) batch.body_states[(i * spec->bodies.size() + b) * 13 + 6] = 1.0f;
+      for (size_t b = 0; b < spec->bodies.size(); ++b) batch.body_states[model::body_index((i * spec->bodies.size() + b), model::body_state::kQuatW)] = 1.0f;
   }
   ~Fixture() { fs::remove_all(run_dir); }
 };

@@ -11,6 +11,7 @@
 #include "engine/model/model_loader.h"
 #include "engine/reward/combined_reward.h"
 #include "engine/reward/reward_program.h"
+#include "engine/model/body_state.h"
 
 using namespace grove;
 
@@ -37,9 +38,9 @@ struct Fixture {
     // Three different poses: bodies at rising heights, upright quaternions.
     for (int i = 0; i < n; ++i)
       for (int b = 0; b < bodies; ++b) {
-        float* s = &batch.body_states[(static_cast<size_t>(i) * bodies + b) * 13];
+        float* s = &batch.body_states[(static_cast<size_t>(i) * bodies + b) * model::kBodyStateWidth];
         s[2] = 0.1f * b + 0.3f * i;
-        s[6] = 1.0f;
+        s[model::body_state::kQuatW] = 1.0f;
       }
   }
 };

@@ -20,6 +20,7 @@
 #include "engine/project/session.h"
 #include "engine/project/training.h"
 #include "tests/temp_cleanup.h"
+#include "engine/model/body_state.h"
 
 namespace grove::project {
 namespace {
@@ -133,7 +134,7 @@ TEST(Session, StudioSessionAndRunProjectTrainIdentically) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   s.stop_play();
   EXPECT_TRUE(error.empty()) << error;
-  EXPECT_EQ(states.size(), s.spec()->bodies.size() * 13);
+  EXPECT_EQ(states.size(), s.spec()->bodies.size() * model::kBodyStateWidth);
 }
 
 TEST(Session, RejectsWhatItCannotDo) {

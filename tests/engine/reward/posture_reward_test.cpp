@@ -10,6 +10,7 @@
 #include "engine/model/pose_file.h"
 #include "engine/reward/combined_reward.h"
 #include "engine/reward/posture_reward.h"
+#include "engine/model/body_state.h"
 
 namespace grove::reward {
 namespace {
@@ -29,7 +30,7 @@ env::StepBatch batch_of(const model::ModelSpec& spec, const std::vector<std::vec
   b.n = static_cast<int>(states.size());
   b.bodies = static_cast<int>(spec.bodies.size());
   b.dofs = spec.dof_count() - 6;
-  b.body_states.assign(static_cast<size_t>(b.n) * b.bodies * 13, 0.0f);
+  b.body_states.assign(static_cast<size_t>(b.n) * b.bodies * model::kBodyStateWidth, 0.0f);
   b.dof_pos.assign(static_cast<size_t>(b.n) * b.dofs, 0.0f);
   b.dof_vel.assign(static_cast<size_t>(b.n) * b.dofs, 0.0f);
   b.contacts.assign(static_cast<size_t>(b.n) * b.bodies, 0.0f);
@@ -127,7 +128,7 @@ TEST(PostureReward, SingleSupportSkillsBalanceOverTheStanceFoot) {
   // the stance foot's skill.
   env::StepBatch lifted = b;
   const int rf = one->model().right_foot;
-  lifted.body_states[static_cast<size_t>(rf) * 13 + 2] += 0.10f;
+  lifted.body_states[model::body_index(static_cast<size_t>(rf), model::body_state::kPos + 2)] += 0.10f;
   const PostureFigures s2 = posture_figures(both->model(), lifted, 0, both->support_foot());
   const PostureFigures s1 = posture_figures(one->model(), lifted, 0, one->support_foot());
   EXPECT_NEAR(s2.stance_error - f2.stance_error, 2.0 * (0.10 - 0.02), 0.01);

@@ -8,6 +8,7 @@
 #include "engine/reward/prompt_builder.h"
 #include "engine/reward/regeneration.h"
 #include "engine/reward/state_batches.h"
+#include "engine/model/body_state.h"
 
 using namespace grove::reward;
 
@@ -135,6 +136,6 @@ TEST(ExpertRewards, BowAngleAndAntForward) {
   auto t = e->evaluate(b);
   EXPECT_GT(t.total[1], t.total[0]);
   auto ant = make_expert_reward("ant_forward", info);
-  b.body_states[7] = 1.5f;
+  b.body_states[grove::model::body_index(0, grove::model::body_state::kLinVel)] = 1.5f;  // the root's x velocity
   EXPECT_FLOAT_EQ(ant->evaluate(b).total[0], 1.5f);
 }

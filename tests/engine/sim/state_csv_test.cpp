@@ -5,6 +5,7 @@
 #include "engine/sim/state_csv.h"
 #include "engine/sim/world.h"
 #include "tests/engine/sim/sim_test_util.h"
+#include "engine/model/body_state.h"
 
 namespace grove::sim {
 namespace {
@@ -31,7 +32,7 @@ TEST(StateCsv, RoundTripsAWorldTrajectory) {
   EXPECT_EQ(t.body_names[0], "pelvis");
   EXPECT_EQ(t.steps[4], 5);
   for (int f = 0; f < 5; ++f)
-    for (int k = 0; k < 15 * 13; ++k) EXPECT_EQ(t.states[f * 15 * 13 + k], rows[f][k]);
+    for (int k = 0; k < 15 * model::kBodyStateWidth; ++k) EXPECT_EQ(t.states[f * 15 * model::kBodyStateWidth + k], rows[f][k]);
   std::remove(path.c_str());
 }
 

@@ -9,6 +9,7 @@
 #include "engine/sim/world.h"
 #include "tests/engine/sim/sim_test_util.h"
 #include "tests/engine/sim/spec_builders.h"
+#include "engine/model/body_state.h"
 
 namespace grove::sim {
 namespace {
@@ -191,7 +192,7 @@ TEST(WorldState, MujocoHumanoidStandsOnTheFloor) {
   for (int i = 0; i < 400; ++i) {
     ASSERT_EQ(w.step(), Status::Ok) << w.last_warning();
     auto s = w.body_states();
-    for (int b = 0; b < w.body_count(); ++b) min_z = std::min(min_z, (double)s[b * 13 + 2]);
+    for (int b = 0; b < w.body_count(); ++b) min_z = std::min(min_z, (double)s[model::body_index(b, model::body_state::kPos + 2)]);
   }
   EXPECT_GT(min_z, -0.02);
   auto c = w.body_contacts();

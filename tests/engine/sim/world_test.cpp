@@ -186,7 +186,7 @@ TEST(World, FeetTouchTheFloor) {
   w.set_controls(std::vector<double>(w.actuator_count(), 0.0), ControlMode::Position);
   for (int i = 0; i < 30; ++i) w.step();
   auto c = w.body_contacts();
-  EXPECT_TRUE(c[11]);  // right_foot
+  EXPECT_TRUE(c[11]);  // right_foot; lint: not a body state
   EXPECT_TRUE(c[14]);  // left_foot
   EXPECT_FALSE(c[2]);  // head
 }

@@ -240,8 +240,8 @@ TEST(PoseAngles, EulerXyzRoundTripAndLocalRotations) {
   ASSERT_EQ(a.size(), 9u);
   EXPECT_NEAR(a[2], 0.9, 1e-5);   // root: global yaw
   EXPECT_NEAR(a[3], 0.4, 1e-5);   // torso relative to pelvis
-  EXPECT_NEAR(a[6], -0.7, 1e-5);  // head relative to torso
-  EXPECT_NEAR(a[7], 0.0, 1e-5);
+  EXPECT_NEAR(a[6], -0.7, 1e-5);  // head relative to torso; lint: not a body state
+  EXPECT_NEAR(a[7], 0.0, 1e-5);  // lint: not a body state
   std::vector<float> m = smpl_pose_input(spec, s.data());
   ASSERT_EQ(m.size(), 73u);
   EXPECT_NEAR(m[3 * 3 + 0], 0.4, 1e-5);   // torso -> spine1

@@ -14,6 +14,7 @@
 #include "engine/reward/score/clip_tokenizer.h"
 #include "engine/reward/score/pose_angles.h"
 #include "tests/temp_cleanup.h"
+#include "engine/model/body_state.h"
 
 namespace grove::test {
 
@@ -54,7 +55,7 @@ inline std::array<double, 3> qrot(const Q& q, const std::array<double, 3>& v) {
 
 // Chain of 3 bodies, each hinge about x, 0.3 m segments; root at z = 1 turned by yaw.
 inline std::vector<float> toy_forward(const std::vector<double>& q, double yaw = 0.0) {
-  std::vector<float> s(3 * 13, 0.0f);
+  std::vector<float> s(3 * model::kBodyStateWidth, 0.0f);
   Q rot = reward::score::euler_xyz_to_quat(0, 0, yaw);
   std::array<double, 3> pos{0, 0, 1};
   for (int b = 0; b < 3; ++b) {
@@ -63,8 +64,8 @@ inline std::vector<float> toy_forward(const std::vector<double>& q, double yaw =
       auto off = qrot(rot, {0, 0, 0.3});
       for (int k = 0; k < 3; ++k) pos[k] += off[k];
     }
-    for (int k = 0; k < 3; ++k) s[b * 13 + k] = static_cast<float>(pos[k]);
-    for (int k = 0; k < 4; ++k) s[b * 13 + 3 + k] = static_cast<float>(rot[k]);
+    for (int k = 0; k < 3; ++k) s[model::body_index(b, model::body_state::kPos + k)] = static_cast<float>(pos[k]);
+    for (int k = 0; k < 4; ++k) s[model::body_index(b, model::body_state::kQuat + k)] = static_cast<float>(rot[k]);
   }
   return s;
 }
@@ -82,7 +83,7 @@ class BlobFrames : public reward::FrameSource {
     img.rgb.assign(static_cast<size_t>(img.width) * img.height * 3, 20);
     const double ang = 2 * M_PI * req.view / 5.0;
     for (size_t b = 0; b < spec.bodies.size(); ++b) {
-      double x = st[b * 13 + 0], y = st[b * 13 + 1], z = st[b * 13 + 2];
+      double x = st[model::body_index(b, model::body_state::kPos)], y = st[model::body_index(b, model::body_state::kPos + 1)], z = st[model::body_index(b, model::body_state::kPos + 2)];
       double u = (std::cos(ang) * x + std::sin(ang) * y) * 0.35 + 0.5;
       double v = 1.0 - (z - 0.5) / 1.2;
       int cx = static_cast<int>(u * img.width), cy = static_cast<int>(v * img.height);

@@ -193,7 +193,7 @@ nlohmann::json bench_mpc(const std::string& model_path, double seconds, const pl
       {"control_hz", base.control_hz},
       {"physics_hz", base.physics_hz},
       {"planner", planner_json(base.planner)},
-      {"assist", base.assist.enabled ? nlohmann::json{{"kp", base.assist.kp}, {"kd", base.assist.kd}}
+      {"assist", base.assist.enabled ? nlohmann::json{{"kp", base.assist.gains.kp}, {"kd", base.assist.gains.kd}}
                                      : nlohmann::json(false)},
       {"hardware_threads", std::thread::hardware_concurrency()},
       {"load_average_1min", load_average()},

@@ -20,6 +20,7 @@
 #include "engine/env/task_registry.h"
 #include "engine/model/model_loader.h"
 #include "engine/project/project_file.h"
+#include "engine/project/run_configs.h"
 #include "engine/sim/state_csv.h"
 #include "engine/sim/world.h"
 
@@ -56,8 +57,8 @@ void run_sim(const SimArgs& a) {
     cfg.control_hz = p.sim.control_hz;
     cfg.physics_hz = p.sim.physics_hz;
     cfg.upright_assist = p.assist.upright;
-    cfg.assist_kp = p.assist.kp;
-    cfg.assist_kd = p.assist.kd;
+    cfg.assist = project::assist_gains(p);  // the project's resolution, as grove run has it
+    cfg.world = project::world_options(p);
   }
   if (a.seed >= 0) seed = (uint64_t)a.seed;
   std::shared_ptr<const model::ModelSpec> spec;

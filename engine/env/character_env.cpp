@@ -135,7 +135,7 @@ std::vector<float> CharacterEnv::reset(uint64_t seed, const ResetOptions& option
 model::Vec3 CharacterEnv::assist_torque() const {
   std::vector<float> s(world_->body_count() * sim::kBodyStateWidth);
   world_->body_states(s.data());
-  return sim::upright_assist_torque(s.data(), {config_.assist_kp, config_.assist_kd, config_.assist_max});
+  return sim::upright_assist_torque(s.data(), config_.assist);
 }
 
 StepResult CharacterEnv::step(const std::vector<float>& action) {

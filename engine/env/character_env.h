@@ -24,7 +24,7 @@
 //
 // Upright assist (optional): a virtual torque on the root toward upright, a PD on the root
 // tilt (kp * tilt about the tilt axis - kd * the non-yaw angular velocity), clamped to
-// assist_max; info.assist_magnitude reports its mean |torque| over the control step.
+// assist.max; info.assist_magnitude reports its mean |torque| over the control step.
 //
 // Episodes end by the task's termination rule, by divergence of the World (terminated,
 // info.diverged) or by reaching max_steps (truncated).
@@ -51,9 +51,7 @@ struct CharacterEnvConfig {
   int max_steps = 300;         // control steps per episode (truncation)
   ActionMode action_mode = ActionMode::PdTargets;
   bool upright_assist = false;
-  double assist_kp = sim::UprightAssistGains{}.kp;    // N m / rad (defaults: sim/upright_assist.h)
-  double assist_kd = sim::UprightAssistGains{}.kd;    // N m s / rad
-  double assist_max = sim::UprightAssistGains{}.max;  // N m
+  sim::UprightAssistGains assist;  // defaults: sim/upright_assist.h
   double init_noise = 0.02;    // rad (or m): uniform perturbation of the dofs at reset (randomize)
   sim::WorldOptions world;
 };

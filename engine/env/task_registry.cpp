@@ -60,11 +60,14 @@ std::unique_ptr<Env> make_task(const TaskConfig& config) {
   c.physics_hz = config.physics_hz > 0 ? config.physics_hz : info->physics_hz;
   c.max_steps = config.max_steps > 0 ? config.max_steps : info->max_steps;
   c.action_mode = config.action_mode;
-  if (config.solver_iterations > 0) c.world.solver_iterations = config.solver_iterations;
+  // The structs travel whole; their owners say what is valid (checked once, here at the door).
+  if (const std::string why = sim::check_world_options(config.world); !why.empty())
+    throw std::invalid_argument("task world: " + why);
+  if (const std::string why = sim::check_assist_gains(config.assist); !why.empty())
+    throw std::invalid_argument("task assist: " + why);
+  c.world = config.world;
   c.upright_assist = config.upright_assist;
-  if (config.assist_kp > 0) c.assist_kp = config.assist_kp;
-  if (config.assist_kd > 0) c.assist_kd = config.assist_kd;
-  if (config.assist_max > 0) c.assist_max = config.assist_max;
+  c.assist = config.assist;
   // Motor-only models (no PD gains) are driven by torques.
   bool any_pd = false;
   for (const auto& a : spec->actuators) any_pd = any_pd || a.kp > 0;

@@ -21,10 +21,10 @@ struct TaskConfig {
   double control_hz = 0.0;   // 0 = the task's default
   double physics_hz = 0.0;   // 0 = the task's default
   int max_steps = 0;         // 0 = the task's default
-  int solver_iterations = 0; // QuickStep iterations per physics step; 0 = the World's default
+  sim::WorldOptions world;   // whole, as its owner (sim/world.h) defines and checks it
   ActionMode action_mode = ActionMode::PdTargets;  // tasks on motor models use Torques anyway
   bool upright_assist = false;
-  double assist_kp = 0.0, assist_kd = 0.0, assist_max = 0.0;  // 0 = CharacterEnvConfig defaults
+  sim::UprightAssistGains assist;  // whole, defaults and check in sim/upright_assist.h
   std::vector<double> target_pose;           // hold: empty = the defined pose
   std::shared_ptr<BatchReward> reward;       // skill: required
 };

@@ -43,18 +43,13 @@ void validate(const PreviewConfig& c) {
                                 ": must be >= control_hz (" + num(c.control_hz) + ")");
   if (!std::isfinite(c.speed) || c.speed <= 0.0)
     throw std::invalid_argument("preview.speed = " + num(c.speed) + ": must be a finite number > 0");
-  if (c.solver_iterations < 1 || c.solver_iterations > 1000)
-    throw std::invalid_argument("preview.solver_iterations = " + std::to_string(c.solver_iterations) +
-                                ": must be in [1, 1000]");
+  if (const std::string why = sim::check_world_options(c.world); !why.empty())
+    throw std::invalid_argument("preview." + why);
   if (!std::isfinite(c.episode_seconds) || c.episode_seconds < 0.0)
     throw std::invalid_argument("preview.episode_seconds = " + num(c.episode_seconds) +
                                 ": must be a finite number >= 0");
-  if (!std::isfinite(c.assist.kp) || c.assist.kp < 0.0)
-    throw std::invalid_argument("preview.assist.kp = " + num(c.assist.kp) + ": must be a finite number >= 0");
-  if (!std::isfinite(c.assist.kd) || c.assist.kd < 0.0)
-    throw std::invalid_argument("preview.assist.kd = " + num(c.assist.kd) + ": must be a finite number >= 0");
-  if (!std::isfinite(c.assist.max) || c.assist.max < 0.0)
-    throw std::invalid_argument("preview.assist.max = " + num(c.assist.max) + ": must be a finite number >= 0");
+  if (const std::string why = sim::check_assist_gains(c.assist.gains); !why.empty())
+    throw std::invalid_argument("preview.assist." + why);
   if (c.assist.body < 0)
     throw std::invalid_argument("preview.assist.body = " + std::to_string(c.assist.body) + ": must be >= 0");
   validate(c.planner);
@@ -355,10 +350,8 @@ Preview::Preview(std::shared_ptr<const model::ModelSpec> spec, PreviewConfig con
   spec_ = copy;
   Impl& m = *impl_;
   m.control_dt = 1.0 / config_.control_hz;
-  sim::WorldOptions world_options;
-  world_options.solver_iterations = config_.solver_iterations;
-  m.world = std::make_unique<sim::World>(spec_, world_options);
-  m.planner = std::make_unique<PredictiveSampler>(spec_, config_.planner, m.control_dt, world_options);
+  m.world = std::make_unique<sim::World>(spec_, config_.world);
+  m.planner = std::make_unique<PredictiveSampler>(spec_, config_.planner, m.control_dt, config_.world);
   m.planner->set_episode_seconds(config_.episode_seconds);
   m.planner_episode_seconds = config_.episode_seconds;
   m.reward = std::move(reward);

@@ -41,7 +41,7 @@ struct PreviewConfig {
   bool realtime = false;        // background thread paced to the wall clock
   double speed = 1.0;           // pacing multiplier in realtime mode (2 = twice real time)
   double episode_seconds = 10.0;  // for StepBatch::progress; 0 = progress stays 0
-  int solver_iterations = sim::WorldOptions{}.solver_iterations;  // QuickStep, real world and rollouts
+  sim::WorldOptions world;      // whole (sim/world.h): the real world and every rollout
   PlannerConfig planner;
   UprightAssistConfig assist;   // off by default; applied to the real world and every rollout
 
@@ -51,7 +51,7 @@ struct PreviewConfig {
     v.field("realtime", realtime, "pace the preview thread to the wall clock");
     v.field("speed", speed, "wall-clock pacing multiplier in realtime mode");
     v.field("episode_seconds", episode_seconds, "episode length for the reward's progress input (0 = none)");
-    v.field("solver_iterations", solver_iterations, "ODE QuickStep iterations per physics step");
+    v.field("solver_iterations", world.solver_iterations, "ODE QuickStep iterations per physics step");
     v.section("planner", planner);
     v.section("assist", assist);
   }

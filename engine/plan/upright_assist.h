@@ -16,16 +16,14 @@ namespace grove::plan {
 
 struct UprightAssistConfig {
   bool enabled = false;
-  double kp = sim::UprightAssistGains{}.kp;    // N m / rad (defaults: sim/upright_assist.h)
-  double kd = sim::UprightAssistGains{}.kd;    // N m s / rad
-  double max = sim::UprightAssistGains{}.max;  // N m, bound on |tau|
+  sim::UprightAssistGains gains;  // whole: defaults and check in sim/upright_assist.h
   int body = 0;        // the body pushed upright (0 = the root)
 
   template <class V> void visit(V& v) {
     v.field("enabled", enabled, "virtual torque on the root toward upright (reported)");
-    v.field("kp", kp, "assist stiffness, N m / rad");
-    v.field("kd", kd, "assist damping, N m s / rad");
-    v.field("max", max, "bound on the assist torque, N m");
+    v.field("kp", gains.kp, "assist stiffness, N m / rad");
+    v.field("kd", gains.kd, "assist damping, N m s / rad");
+    v.field("max", gains.max, "bound on the assist torque, N m");
     v.field("body", body, "index of the body pushed upright (0 = root)");
   }
 };

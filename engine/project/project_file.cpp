@@ -13,6 +13,8 @@
 #include "engine/project/run_folder.h"
 #include "engine/project/settings_check.h"
 #include "engine/project/toml_binding.h"
+#include "engine/sim/upright_assist.h"
+#include "engine/sim/world.h"
 
 namespace grove::project {
 
@@ -130,14 +132,24 @@ std::vector<std::string> check_project(const Project& p) {
   }
   if (p.sim.workers < 1 || p.sim.workers > 256) bad("sim.workers", "must be in [1, 256]");
   if (p.sim.num_envs < 1 || p.sim.num_envs > 65536) bad("sim.num_envs", "must be in [1, 65536]");
-  if (p.sim.solver_iterations < 1 || p.sim.solver_iterations > 1000) bad("sim.solver_iterations", "must be in [1, 1000]");
+  {
+    // The owner's check (sim/world.h) on the struct every stage will receive.
+    sim::WorldOptions w;
+    w.solver_iterations = p.sim.solver_iterations;
+    if (const std::string why = sim::check_world_options(w); !why.empty()) bad("sim.solver_iterations", why);
+  }
   if (p.task.name == "skill" && p.task.instruction.empty()) bad("task.instruction", "the skill task needs an instruction");
   if (!p.task.target_pose.empty()) regular("task.target_pose", p.resolve(p.task.target_pose));
   if (p.output.video_size < 16 || p.output.video_size > 4096 || p.output.video_size % 2)
     bad("output.video_size", "must be even and in [16, 4096]");
   for (const auto& s : p.output.styles)
     if (s != "sim" && s != "studio") bad("output.styles", "unknown style '" + s + "' (sim, studio)");
-  if (p.assist.kp < 0 || p.assist.kd < 0) bad("assist", "kp and kd must be >= 0");
+  {
+    sim::UprightAssistGains g;  // the file's 0 means the default (project::assist_gains)
+    if (p.assist.kp != 0) g.kp = p.assist.kp;
+    if (p.assist.kd != 0) g.kd = p.assist.kd;
+    if (const std::string why = sim::check_assist_gains(g); !why.empty()) bad("assist." + why.substr(0, why.find(' ')), why);
+  }
   if (!(p.assist.max_share >= 0 && p.assist.max_share <= 1)) bad("assist", "max_share must be in [0, 1]");
   if (!p.reward.program.empty()) regular("reward.program", p.resolve(p.reward.program));
   for (const auto& [name, w] : p.reward.component_weights)

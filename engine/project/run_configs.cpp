@@ -26,13 +26,9 @@ env::TaskConfig task_config(const Project& p, std::shared_ptr<const model::Model
   tc.control_hz = p.sim.control_hz;
   tc.physics_hz = p.sim.physics_hz;
   tc.max_steps = std::max(1, static_cast<int>(std::lround(p.task.episode_seconds * p.sim.control_hz)));
-  const sim::WorldOptions world = world_options(p);
-  const sim::UprightAssistGains gains = assist_gains(p);
-  tc.solver_iterations = world.solver_iterations;
+  tc.world = world_options(p);
   tc.upright_assist = p.assist.upright;
-  tc.assist_kp = gains.kp;
-  tc.assist_kd = gains.kd;
-  tc.assist_max = gains.max;
+  tc.assist = assist_gains(p);
   if (p.task.name == "skill") {
     if (!reward) throw ProjectError(p.file + ": task 'skill' needs a reward program");
     tc.reward = std::move(reward);
@@ -44,16 +40,13 @@ plan::PreviewConfig preview_config(const Project& p) {
   plan::PreviewConfig cfg;
   cfg.control_hz = p.sim.control_hz;
   cfg.physics_hz = p.sim.physics_hz;
-  cfg.solver_iterations = world_options(p).solver_iterations;
+  cfg.world = world_options(p);
   cfg.episode_seconds = p.task.episode_seconds;
   cfg.planner = p.solver.mpc;
   if (p.sim.deterministic) cfg.planner.deterministic = true;
   cfg.planner.seed = p.sim.seed;
   cfg.assist.enabled = p.assist.upright;
-  const sim::UprightAssistGains gains = assist_gains(p);
-  cfg.assist.kp = gains.kp;
-  cfg.assist.kd = gains.kd;
-  cfg.assist.max = gains.max;
+  cfg.assist.gains = assist_gains(p);
   return cfg;
 }
 

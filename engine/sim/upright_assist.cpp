@@ -1,14 +1,16 @@
 #include "engine/sim/upright_assist.h"
 
 #include <cmath>
+#include <sstream>
 #include <vector>
 
+#include "engine/model/body_state.h"
 #include "engine/sim/world.h"
 
 namespace grove::sim {
 
 model::Vec3 upright_assist_torque(const float* s, const UprightAssistGains& g) {
-  const double x = s[3], y = s[4], z = s[5], w = s[6];
+  const auto [w, x, y, z] = model::row_quat_wxyz(s);
   // The body's z axis in the world: third column of R(q).
   const double ux = 2 * (x * z + w * y), uy = 2 * (y * z - w * x), uz = 1 - 2 * (x * x + y * y);
   // Tilt axis = z_body x z_world, |axis| = sin(tilt).
@@ -21,14 +23,25 @@ model::Vec3 upright_assist_torque(const float* s, const UprightAssistGains& g) {
     ty = g.kp * tilt * ay / sn;
   }
   // Damp roll/pitch rates only (yaw is the character's business).
-  tx -= g.kd * s[10];
-  ty -= g.kd * s[11];
+  tx -= g.kd * s[model::body_state::kAngVel];
+  ty -= g.kd * s[model::body_state::kAngVel + 1];
   const double n = std::sqrt(tx * tx + ty * ty);
   if (n > g.max && n > 0) {
     tx *= g.max / n;
     ty *= g.max / n;
   }
   return {tx, ty, 0.0};
+}
+
+std::string check_assist_gains(const UprightAssistGains& g) {
+  const std::pair<const char*, double> fields[] = {{"kp", g.kp}, {"kd", g.kd}, {"max", g.max}};
+  for (const auto& [name, v] : fields)
+    if (!std::isfinite(v) || v < 0.0) {
+      std::ostringstream s;
+      s << name << " = " << v << ": must be a finite number >= 0";
+      return s.str();
+    }
+  return {};
 }
 
 double apply_upright_assist(World& world, int body, const UprightAssistGains& g) {

@@ -7,6 +7,8 @@
 // kp 300-600 with kd = kp / 10-20 is stable; kp 2000 / kd 100 diverges).
 #pragma once
 
+#include <string>
+
 #include "engine/model/body_state.h"
 #include "engine/model/model_spec.h"
 
@@ -19,6 +21,10 @@ struct UprightAssistGains {
   double kd = 30.0;   // N m s / rad
   double max = 150.0; // N m, bound on |tau|
 };
+
+// The owner's check of the gains: the first invalid one as "kp = -1: must be a finite number
+// >= 0", empty when valid. Callers prefix their section ("assist.", "preview.assist.").
+std::string check_assist_gains(const UprightAssistGains& gains);
 
 // The torque (world frame) for one body state [kBodyStateWidth] (pos, quat xyzw, linvel, angvel).
 model::Vec3 upright_assist_torque(const float* body_state, const UprightAssistGains& gains);

@@ -49,6 +49,11 @@ struct WorldOptions {
   bool exact_solver = false;
 };
 
+// The owner's check of WorldOptions (every stage that takes the struct relies on it): the
+// first invalid field as "solver_iterations = 0: must be in [1, 1000]", empty when valid.
+// Callers prefix their section ("sim.", "preview.").
+std::string check_world_options(const WorldOptions& options);
+
 // Everything needed to continue a simulation exactly: opaque outside sim/.
 struct Snapshot {
   std::vector<double> data;

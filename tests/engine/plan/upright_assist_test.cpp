@@ -6,6 +6,7 @@
 
 #include "engine/plan/preview.h"
 #include "tests/engine/plan/plan_test_support.h"
+#include "engine/model/body_state.h"
 
 namespace grove::plan {
 namespace {
@@ -20,13 +21,13 @@ TEST(UprightAssist, PushesATiltedRootBackUpAndIsOffByDefault) {
   UprightAssistConfig c;
   EXPECT_EQ(apply_upright_assist(w, c), 0.0);  // disabled
   c.enabled = true;
-  c.kp = 100.0;
-  c.kd = 0.0;
-  EXPECT_NEAR(apply_upright_assist(w, c), c.kp * a, 1e-3);
+  c.gains.kp = 100.0;
+  c.gains.kd = 0.0;
+  EXPECT_NEAR(apply_upright_assist(w, c), c.gains.kp * a, 1e-3);
   // The torque rotates back about -x: one step later the tilt rate is negative.
   w.step();
   const auto s = w.body_states();
-  EXPECT_LT(s[10], 0.0f);  // angular velocity x of the root
+  EXPECT_LT(s[model::body_state::kAngVel], 0.0f);  // angular velocity x of the root
   c.body = 99;
   EXPECT_EQ(apply_upright_assist(w, c), 0.0);  // out of range: ignored
 }
@@ -42,7 +43,7 @@ TEST(UprightAssist, PreviewReportsItAndValidatesGains) {
   Preview p(spec, c, reward);
   EXPECT_TRUE(p.advance(3));
   EXPECT_GE(p.frame().assist_magnitude, 0.0);  // the arm's fixed base stays upright
-  c.assist.kp = -1;
+  c.assist.gains.kp = -1;
   EXPECT_THROW(Preview(spec, c, reward), std::invalid_argument);
 }
 

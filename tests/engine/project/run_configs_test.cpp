@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/env/character_env.h"
 #include "engine/env/env.h"
 #include "engine/model/model_loader.h"
 #include "engine/project/reward_setup.h"
@@ -36,7 +37,7 @@ TEST(RunConfigs, SolverIterationsReachTheEnvsAndThePlannersWorld) {
   EXPECT_EQ(e->world().options().solver_iterations, 7);
 
   plan::PreviewConfig pc = project::preview_config(p);
-  EXPECT_EQ(pc.solver_iterations, 7);
+  EXPECT_EQ(pc.world.solver_iterations, 7);
   EXPECT_EQ(pc.planner.rollouts, p.solver.mpc.rollouts);
   EXPECT_EQ(pc.planner.seed, p.sim.seed);
   plan::Preview preview(spec, pc, reward.combined);
@@ -44,7 +45,7 @@ TEST(RunConfigs, SolverIterationsReachTheEnvsAndThePlannersWorld) {
 
   // The default stays the World's own.
   project::Project d;
-  EXPECT_EQ(project::preview_config(d).solver_iterations, sim::WorldOptions{}.solver_iterations);
+  EXPECT_EQ(project::preview_config(d).world.solver_iterations, sim::WorldOptions{}.solver_iterations);
 }
 
 TEST(RunConfigs, SkillTaskWithoutRewardNamesTheProject) {
@@ -83,9 +84,53 @@ TEST(RunConfigs, AssistGainsResolvedOnceForTaskAndPlanner) {
   auto reward = std::make_shared<reward::CombinedReward>(nullptr, project::reward_weights(p));
   const env::TaskConfig tc = project::task_config(p, humanoid(), reward);
   const plan::PreviewConfig pc = project::preview_config(p);
-  EXPECT_EQ(tc.assist_kp, pc.assist.kp);
-  EXPECT_EQ(tc.assist_kd, pc.assist.kd);
-  EXPECT_EQ(tc.assist_max, pc.assist.max);
-  EXPECT_EQ(tc.solver_iterations, project::world_options(p).solver_iterations);
-  EXPECT_EQ(pc.solver_iterations, project::world_options(p).solver_iterations);
+  EXPECT_EQ(tc.assist.kp, pc.assist.gains.kp);
+  EXPECT_EQ(tc.assist.kd, pc.assist.gains.kd);
+  EXPECT_EQ(tc.assist.max, pc.assist.gains.max);
+  EXPECT_EQ(tc.world.solver_iterations, project::world_options(p).solver_iterations);
+  EXPECT_EQ(pc.world.solver_iterations, project::world_options(p).solver_iterations);
+  // The env gets the struct whole: the gains it pushes with are the project's.
+  auto e = env::make_task(tc);
+  const auto* ce = dynamic_cast<const env::CharacterEnv*>(e.get());
+  ASSERT_NE(ce, nullptr);
+  EXPECT_EQ(ce->config().assist.kp, 123.0);
+  EXPECT_EQ(ce->config().assist.kd, 4.5);
+  EXPECT_EQ(ce->config().world.solver_iterations, 7);
+}
+
+// The owners check their structs once, for every stage that takes them: an invalid struct
+// is refused by the task factory, the preview and grove check with the same field named.
+TEST(RunConfigs, OwnersRefuseInvalidStructsEverywhere) {
+  sim::WorldOptions bad_world;
+  bad_world.solver_iterations = 0;
+  EXPECT_NE(sim::check_world_options(bad_world).find("solver_iterations"), std::string::npos);
+  EXPECT_EQ(sim::check_world_options(sim::WorldOptions{}), "");
+  sim::UprightAssistGains bad_gains;
+  bad_gains.kd = -2;
+  EXPECT_NE(sim::check_assist_gains(bad_gains).find("kd = -2"), std::string::npos);
+  EXPECT_EQ(sim::check_assist_gains(sim::UprightAssistGains{}), "");
+
+  env::TaskConfig tc;
+  tc.task = "hold";
+  tc.spec = humanoid();
+  tc.world = bad_world;
+  EXPECT_THROW(env::make_task(tc), std::invalid_argument);
+  tc.world = {};
+  tc.assist = bad_gains;
+  EXPECT_THROW(env::make_task(tc), std::invalid_argument);
+
+  plan::PreviewConfig pc;
+  pc.assist.gains = bad_gains;
+  try {
+    plan::Preview preview(humanoid(), pc, nullptr);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("preview.assist.kd"), std::string::npos) << e.what();
+  }
+
+  project::Project p = quickstart();
+  p.assist.kd = -2;
+  bool named = false;
+  for (const auto& s : project::check_project(p)) named = named || s.find("assist.kd") != std::string::npos;
+  EXPECT_TRUE(named);
 }

@@ -63,7 +63,7 @@ std::unique_ptr<Env> make_walk_task(const TaskConfig& config, const TaskInfo& in
   w.physics_hz = config.physics_hz > 0 ? config.physics_hz : info.physics_hz;
   w.substeps = std::max(1, (int)std::lround(w.physics_hz / control_hz));
   w.max_steps = config.max_steps > 0 ? config.max_steps : info.max_steps;
-  if (config.solver_iterations > 0) w.world.solver_iterations = config.solver_iterations;
+  w.world = config.world;
   if (!config.pose_library.empty()) {
     PoseLibrary lib;
     try {

@@ -70,14 +70,14 @@ Mat3 rel(const Quat& parent, const Quat& child) { return model::qtomat(model::qm
 // R = Ry(a) Rx(b) Rz(c): pitch, roll, yaw.
 void yxz(const Mat3& m, double* a, double* b, double* c) {
   *b = std::asin(std::max(-1.0, std::min(1.0, -m[5])));
-  *a = std::atan2(m[2], m[8]);
+  *a = std::atan2(m[2], m[8]);  // lint: not a body state (rotation matrix)
   *c = std::atan2(m[3], m[4]);
 }
 // R = Rz(a) Rx(b) Ry(c): yaw, roll, pitch.
 void zxy(const Mat3& m, double* a, double* b, double* c) {
-  *b = std::asin(std::max(-1.0, std::min(1.0, m[7])));
+  *b = std::asin(std::max(-1.0, std::min(1.0, m[7])));  // lint: not a body state
   *a = std::atan2(-m[1], m[4]);
-  *c = std::atan2(-m[6], m[8]);
+  *c = std::atan2(-m[6], m[8]);  // lint: not a body state
 }
 
 Quat nlerp(Quat a, Quat b, double s) {

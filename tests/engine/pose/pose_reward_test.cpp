@@ -80,7 +80,7 @@ TEST(PoseLibraryBuilder, RealPhotosAndAGreyFrame) {
   ASSERT_GE(b.library.poses.size(), 1u);
   EXPECT_EQ(b.library.joint_map.size(), 16u);
   EXPECT_EQ(b.library.joint_map[0], "right_knee");
-  EXPECT_EQ(b.library.joint_map[12], "right_hip_roll");
+  EXPECT_EQ(b.library.joint_map[12], "right_hip_roll");  // lint: not a body state (joint index)
   for (const auto& p : b.library.poses) EXPECT_EQ(p.theta.size(), 16u);
   EXPECT_THROW(build_pose_library((dir / "notes.txt").string(), *det, walker), std::invalid_argument);
   fs::remove_all(dir);

@@ -20,6 +20,7 @@
 #include "engine/reward/combined_reward.h"
 #include "engine/reward/posture_reward.h"
 #include "engine/project/run_pipeline.h"
+#include "tests/engine/project/find_check.h"
 #include "tests/temp_cleanup.h"
 
 namespace grove::project {
@@ -27,11 +28,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const eval::SkillCheck* find(const std::vector<eval::SkillCheck>& checks, const std::string& name) {
-  for (const auto& c : checks)
-    if (c.name == name) return &c;
-  return nullptr;
-}
+using testing::find_check;
 
 // The key pose the planner plans toward: searched kinematically from the project's own
 // reward (the offline author's bow plus the posture layer), it is a bow with the hips back
@@ -77,8 +74,8 @@ TEST(BowMotion, BowsAtARightAngleOnBothFeetWithoutTheAssist) {
   grove::test::TempCleanup::remove_at_exit(root);
   o.runs_root = root.string();
   const RunResult r = run_project(p, o);
-  const eval::SkillCheck* no_fall = find(r.checks, "no_fall");
-  const eval::SkillCheck* bend = find(r.checks, "bend_forward");
+  const eval::SkillCheck* no_fall = find_check(r.checks, "no_fall");
+  const eval::SkillCheck* bend = find_check(r.checks, "bend_forward");
   ASSERT_NE(no_fall, nullptr);
   ASSERT_NE(bend, nullptr);
   EXPECT_TRUE(no_fall->passed) << no_fall->detail;

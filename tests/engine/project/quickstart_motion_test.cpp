@@ -13,6 +13,7 @@
 #include "engine/model/spatial.h"
 #include "engine/project/project_file.h"
 #include "engine/project/run_pipeline.h"
+#include "tests/engine/project/find_check.h"
 #include "tests/temp_cleanup.h"
 #include "engine/model/body_state.h"
 
@@ -21,11 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const eval::SkillCheck* find(const std::vector<eval::SkillCheck>& checks, const std::string& name) {
-  for (const auto& c : checks)
-    if (c.name == name) return &c;
-  return nullptr;
-}
+using testing::find_check;
 
 // The trajectory rotated -90 degrees about y around the start's pelvis and lowered to the
 // floor: every joint angle as it was, the body on its back.
@@ -56,8 +53,8 @@ TEST(QuickstartMotion, RaisesBothHandsWhileStandingAndTheFallenTrajectoryFails) 
   grove::test::TempCleanup::remove_at_exit(root);
   o.runs_root = root.string();
   const RunResult r = run_project(p, o);
-  const eval::SkillCheck* no_fall = find(r.checks, "no_fall");
-  const eval::SkillCheck* hands = find(r.checks, "hands_above_head");
+  const eval::SkillCheck* no_fall = find_check(r.checks, "no_fall");
+  const eval::SkillCheck* hands = find_check(r.checks, "hands_above_head");
   ASSERT_NE(no_fall, nullptr);
   ASSERT_NE(hands, nullptr);
   EXPECT_TRUE(no_fall->passed) << no_fall->detail;
@@ -69,8 +66,8 @@ TEST(QuickstartMotion, RaisesBothHandsWhileStandingAndTheFallenTrajectoryFails) 
   const std::vector<float> lying = laid_on_its_back(r.trajectory, bodies);
   const eval::TrajectoryView view{lying.data(), r.frames, bodies, r.frame_dt};
   const auto fallen = eval::run_skill_checks(p.task.instruction, p.task.name, skill_check_model(spec), view);
-  const eval::SkillCheck* nf = find(fallen, "no_fall");
-  const eval::SkillCheck* fh = find(fallen, "hands_above_head");
+  const eval::SkillCheck* nf = find_check(fallen, "no_fall");
+  const eval::SkillCheck* fh = find_check(fallen, "hands_above_head");
   ASSERT_NE(nf, nullptr);
   ASSERT_NE(fh, nullptr);
   EXPECT_FALSE(nf->passed) << nf->detail;

@@ -339,6 +339,10 @@ struct Separator {
   bool sequence;  // "then": a new step
 };
 
+// One-word clause breaks: a new step, or the same step.
+const char* const kSequenceWords[] = {"then", "afterwards", "afterward", "next", "finally", "before"};
+const char* const kTogetherWords[] = {",", "and", "but", "while", "whilst", "meanwhile", "simultaneously", "plus", "as", "when"};
+
 // A clause break at token i, or length 0.
 Separator separator_at(const std::vector<Token>& t, size_t i) {
   auto at = [&](size_t k, const char* w) { return k < t.size() && t[k].text == w; };
@@ -346,9 +350,9 @@ Separator separator_at(const std::vector<Token>& t, size_t i) {
   if (at(i, "after") && at(i + 1, "that")) return {2, true};
   if (at(i, "followed") && at(i + 1, "by")) return {2, true};
   if (at(i, "at") && at(i + 1, "the") && at(i + 2, "same") && at(i + 3, "time")) return {4, false};
-  for (const char* w : {"then", "afterwards", "afterward", "next", "finally", "before"})
+  for (const char* w : kSequenceWords)
     if (at(i, w)) return {1, true};
-  for (const char* w : {",", "and", "but", "while", "whilst", "meanwhile", "simultaneously", "plus", "as", "when"})
+  for (const char* w : kTogetherWords)
     if (at(i, w)) return {1, false};
   return {0, false};
 }
@@ -369,6 +373,14 @@ std::string keep_number(const std::string& written, const std::string& canon) {
 }
 
 }  // namespace
+
+bool is_clause_word(const std::string& w) {
+  for (const char* c : kSequenceWords)
+    if (w == c) return true;
+  for (const char* c : kTogetherWords)
+    if (w == c) return true;
+  return false;
+}
 
 ParsedInstruction parse_instruction(const std::string& instruction) {
   ParsedInstruction p;

@@ -50,5 +50,7 @@ struct ParsedInstruction {
 };
 
 ParsedInstruction parse_instruction(const std::string& instruction);
+// A one-word clause break ("and", "then", "while", ...): a suggestion must not end in one.
+bool is_clause_word(const std::string& w);
 
 }  // namespace grove::reward::offline

@@ -8,6 +8,7 @@
 #include "engine/reward/instruction_rules.h"
 #include "engine/reward/lexicon.h"
 #include "engine/reward/offline_vocabulary.h"
+#include "engine/reward/posture_mode.h"
 #include "engine/reward/term_templates.h"
 
 namespace grove::reward {
@@ -82,10 +83,10 @@ AuthorResult OfflineAuthor::author(const std::string& instruction, const RewardM
       std::string rest;
       for (size_t i = 0; i < w.size(); ++i)
         if (!gone[i]) rest += (rest.empty() ? "" : " ") + w[i];
-      while (!rest.empty()) {  // no filler left dangling at the end
+      while (!rest.empty()) {  // no filler or "and" left dangling at the end
         size_t sp = rest.find_last_of(' ');
         std::string last = sp == std::string::npos ? rest : rest.substr(sp + 1);
-        if (!offline::is_filler_word(last)) break;
+        if (!offline::is_filler_word(last) && !offline::is_clause_word(last)) break;
         rest = sp == std::string::npos ? "" : rest.substr(0, sp);
       }
       auto again = offline::parse_instruction(rest);
@@ -131,6 +132,19 @@ AuthorResult OfflineAuthor::author(const std::string& instruction, const RewardM
     if (!ts.error.empty()) return refuse(ts.error, {});
   }
   if (parsed.steps > 1) prov << " a sequence of " << parsed.steps << " steps switched by progress;";
+  {
+    // The program holds the skill's own terms; balance and posture come from the posture
+    // layer at run time (posture_reward.h), one place for every author. Say so, so that a
+    // program without a balance term does not read as a skill done while falling.
+    std::vector<std::string> names;
+    for (const auto& c : parsed.skills) names.push_back(c.skill);
+    const PostureMode mode = posture_for_skills(names);
+    prov << " posture: " << to_string(mode);
+    const std::string support = support_side_for_instruction(instruction);
+    if (!support.empty()) prov << " on the " << support << " foot";
+    prov << (keeps_feet(mode) ? " (balance and posture terms added by the posture layer at run time);"
+                              : " (the program's own terms only: the posture layer adds none for going down);");
+  }
   if (parsed.speed_factor != 1.0) prov << " speed x" << parsed.speed_factor << ";";
   if (!parsed.synonyms.empty()) {
     prov << " synonyms:";

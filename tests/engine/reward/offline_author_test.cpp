@@ -261,3 +261,21 @@ TEST(OfflineAuthor, SaysWhichPartsAModelLacks) {
   EXPECT_FALSE(bad.ok);
   EXPECT_NE(bad.message.find("left_hand"), std::string::npos) << bad.message;
 }
+
+// Issue #13: "kick forward with the right leg" and "raise your right hand" read as programs
+// without a balance term. Balance lives in the posture layer; the provenance says which
+// posture it adds, so the report is true about what the character is rewarded for.
+TEST(OfflineAuthor, ProvenanceNamesThePostureTheLayerAdds) {
+  OfflineAuthor author({}, false);
+  const auto info = humanoid15_info();
+  auto hand = author.author("raise your right hand", info);
+  ASSERT_TRUE(hand.ok) << hand.message;
+  EXPECT_NE(hand.provenance.find("posture: stand (balance"), std::string::npos) << hand.provenance;
+  auto kick = author.author("kick forward with the right leg", info);
+  ASSERT_TRUE(kick.ok) << kick.message;
+  EXPECT_NE(kick.provenance.find("on the left foot"), std::string::npos) << kick.provenance;
+  auto lie = author.author("lie down on your back", info);
+  ASSERT_TRUE(lie.ok) << lie.message;
+  EXPECT_NE(lie.provenance.find("posture: down"), std::string::npos) << lie.provenance;
+  EXPECT_EQ(lie.provenance.find("posture: stand"), std::string::npos) << lie.provenance;
+}

@@ -88,6 +88,11 @@ TEST(OfflineParser, RefusalsSuggestByMeaning) {
   ASSERT_FALSE(r.ok);
   ASSERT_FALSE(r.suggestions.empty());
   EXPECT_EQ(r.suggestions[0], "wave the left hand");
+  // A compound whose second clause was all unknown: no "and" left dangling.
+  auto c = author.author("put your left hand on your head and wiggle", humanoid15_info());
+  ASSERT_FALSE(c.ok);
+  ASSERT_FALSE(c.suggestions.empty());
+  EXPECT_EQ(c.suggestions[0], "put your left hand on your head");
   // Then phrasings that share its skills or body parts, not its letters.
   auto t = author.author("raise your tail", humanoid15_info());
   ASSERT_FALSE(t.ok);

@@ -121,7 +121,17 @@ KeyPose search_key_pose(const model::ModelSpec& spec, env::BatchReward& reward, 
     for (size_t i = 0; i < dim; ++i) d += std::pow((v[i] - rest[i]) / half[i], 2);
     return o.home_weight * d / static_cast<double>(dim);
   };
-  for (int it = 0; it < std::max(1, o.iterations); ++it) {
+  const int per_round = std::max(1, o.iterations);
+  for (int it = 0; it < per_round * (1 + std::max(0, o.restarts)); ++it) {
+    if (it > 0 && it % per_round == 0 && !best.targets.empty()) {
+      // A restart from the best pose so far with the spread widened again: cross-entropy
+      // search narrows on whichever limb improved first (one hand on the hip, one arm up for
+      // the letter I) and freezes the others; a second round around that pose moves them.
+      for (size_t i = 0; i < dim; ++i) {
+        mean[i] = i < na ? best.targets[i] : (i == na ? best.roll : best.pitch);
+        sigma[i] = o.restart_spread * half[i];
+      }
+    }
     for (int k = 0; k < N; ++k) {
       auto& v = x[static_cast<size_t>(k)];
       // Row 0 is the current mean; on the first iteration row 1 is the defined pose.
@@ -190,6 +200,18 @@ SkillKeyPoses search_skill_key_poses(const model::ModelSpec& spec, env::BatchRew
   if (!(out.balance.score > out.balance.home_score + 1e-3)) out.balance.targets.clear();
   const std::vector<double>& start = out.balance.targets.empty() ? home : out.balance.targets;
   for (double p : points) {
+    if (!out.skill.empty() && !out.skill.back().second.targets.empty()) {
+      // A reward that does not read progress (anything but a sequence) scores the previous
+      // key the same here: reuse it instead of searching again (each search is ~10^4 poses).
+      const KeyPose& prev = out.skill.back().second;
+      env::StepBatch then, now;
+      pose_batch(spec, dofs, {prev.targets, start}, {{prev.roll, prev.pitch}, {0.0, 0.0}}, out.skill.back().first, &then);
+      pose_batch(spec, dofs, {prev.targets, start}, {{prev.roll, prev.pitch}, {0.0, 0.0}}, p, &now);
+      if (full(reward.evaluate(then)) == full(reward.evaluate(now))) {
+        out.skill.emplace_back(p, prev);
+        continue;
+      }
+    }
     KeyPose kp = search_key_pose(spec, reward, full, dofs, ranges, start, p, o);
     if (!(kp.score > kp.home_score + 1e-3)) kp.targets.clear();
     out.skill.emplace_back(p, std::move(kp));

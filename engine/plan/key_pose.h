@@ -30,6 +30,13 @@ struct KeyPoseOptions {
   int samples = 128;         // poses per search iteration (one reward call)
   int iterations = 80;
   int elites = 8;
+  // Further rounds of `iterations`, each from the best pose so far with the spread reset.
+  // Measured on hands on the hips / letter I / play the flute, 3 seeds each (score, of ~1.29
+  // at most): without restarts 1.12 / 1.06 / 0.74 (seed 1), with 2 restarts 1.29 for 3 of 3,
+  // 2 of 3 and 1 of 3 seeds. (Mirror-copy candidates, one side reflected onto the other, were
+  // tried too and did worse: 0.82-0.97 on the hips; the copies crowded the elites.)
+  int restarts = 2;
+  double restart_spread = 0.2;  // their initial spread, as a share of each target's half-range
   double home_weight = 0.05;  // score lost per unit of mean squared (offset / half-range) from home
   double root_tilt = 0.6;     // rad: bound of the root's roll and pitch
   // Score lost per rad^2 of tilt of a body that stands on the floor in the defined pose (the

@@ -376,9 +376,13 @@ void terms_for(const SkillCall& c, const RewardModelInfo& info, TermSet* out) {
         break;
       case 'I':
         b.hand_height("both", "head");
-        b.term("hands_close_reward", {"left_hand", "right_hand"}, {},
-               "torch.abs(left_hand_pos[:, 1] - right_hand_pos[:, 1])", "hands_close_temp", 0.15,
-               "the hands close together overhead");
+        // Close together *overhead*: without the height in the same term, hands brought
+        // together in front of the chest were a nearer optimum than raising them (the planner
+        // settled there and never made the I).
+        b.term("hands_close_reward", {"left_hand", "right_hand", "head"}, {},
+               "torch.abs(left_hand_pos[:, 1] - right_hand_pos[:, 1]) + torch.relu(head_pos[:, 2] + 0.3 - "
+               "torch.minimum(left_hand_pos[:, 2], right_hand_pos[:, 2]))",
+               "hands_close_temp", 0.3, "the hands close together overhead");
         break;
       case 'T':
         b.hands_wide(0.6, "side", true);

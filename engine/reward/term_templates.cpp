@@ -322,9 +322,18 @@ void terms_for(const SkillCall& c, const RewardModelInfo& info, TermSet* out) {
     b.velocity(c.direction.empty() ? "forward" : c.direction, v);
     b.upright();
   } else if (s == "turn") {
-    b.constant(std::string("target_turn_rate = ") + (c.direction == "right" ? "-2.0" : "2.0"));
-    b.term("turn_rate_reward", {"pelvis"}, {}, "torch.abs(body_ang_vel[:, " + std::to_string(std::max(0, resolve_part(info, "pelvis"))) + ", 2] - target_turn_rate)",
-           "turn_temp", 1.0, "turning about the vertical axis (rad/s)");
+    // A turn is a change of heading that ends (its check: the heading turned by the target,
+    // 90 deg or "around" 180 or the degrees given), not a spin: a constant 2 rad/s target kept
+    // the planner spinning until it fell (1.3 s in the gallery). The pelvis heading (yaw of
+    // its forward axis; the defined pose faces +x) toward the target, wrapped to (-pi, pi].
+    const bool around = c.phrase.find("around") != std::string::npos;
+    const double deg = c.degrees > 0 ? c.degrees : around ? 180.0 : 90.0;
+    b.constant("target_heading = " + num((c.direction == "right" ? -1.0 : 1.0) * deg * 3.14159265358979 / 180.0));
+    b.term("turn_heading_reward", {"pelvis"},
+           {"pelvis_heading = torch.atan2(2.0 * (pelvis_rot[:, 3] * pelvis_rot[:, 2] + pelvis_rot[:, 0] * pelvis_rot[:, 1]), "
+            "1.0 - 2.0 * (pelvis_rot[:, 1] * pelvis_rot[:, 1] + pelvis_rot[:, 2] * pelvis_rot[:, 2]))"},
+           "torch.abs(torch.atan2(torch.sin(pelvis_heading - target_heading), torch.cos(pelvis_heading - target_heading)))",
+           "turn_temp", 1.0, "the pelvis heading turned to the target (rad)");
     b.upright();
   } else if (s == "wave") {
     for (const auto& h : hands(c.side)) {

@@ -45,7 +45,10 @@ bool parse_posture_mode(const std::string& s, PostureMode* out) {
 PostureMode posture_for_skill(const std::string& s) {
   if (s == "lie" || s == "sit" || s == "kneel" || s == "crawl" || s == "fall") return PostureMode::Down;
   if (s == "jump" || s == "hop" || s == "jump_rope" || s == "hurdle") return PostureMode::Airborne;
-  if (s == "locomotion" || s == "turn" || s == "model_walk" || s == "swim") return PostureMode::Move;
+  // Swimming strokes are done standing (there is no water): on its feet, the body balances
+  // while the arms stroke. As a moving skill (no balance term) the arms whirled at 3.5 m/s
+  // and threw the body down within 3.6 s.
+  if (s == "locomotion" || s == "turn" || s == "model_walk") return PostureMode::Move;
   // part_target_low: the body-part family with a target at the knees, feet or floor ("touch your toes").
   if (s == "bend" || s == "squat" || s == "touch_toes" || s == "part_target_low") return PostureMode::Lower;
   // Explicitly standing: stand_still, bend_knee, bend_elbow, part_target ("hands on the hips"), and the rest.

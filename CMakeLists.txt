@@ -76,6 +76,9 @@ add_compile_definitions(GROVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_subdirectory(engine)
 add_subdirectory(render)
+# app/media (render batch, trajectory videos) is a library of the app layer; built even
+# without the executables because the render tests link it.
+add_subdirectory(app/media)
 if(GROVE_BUILD_APP)
   add_subdirectory(app)
 endif()

@@ -1,8 +1,8 @@
 # grove (CLI): one file per subcommand in app/cli/, the `grove bench` benchmarks in app/bench/.
-# grove-studio: app/studio/ + app/panels/.
+# grove-studio: app/studio/ + app/panels/. Both link app/media/ (added from the top level).
 file(GLOB grove_cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
 add_executable(grove ${grove_cli_srcs})
-target_link_libraries(grove PRIVATE grove::project grove::render grove::pose grove::robot grove::track)
+target_link_libraries(grove PRIVATE grove::project grove::render grove::media grove::pose grove::robot grove::track)
 target_include_directories(grove PRIVATE ${PROJECT_SOURCE_DIR})
 
 # ---- grove-studio: Dear ImGui 1.86 (libimgui-dev) + GLFW 3 + the shared renderer ----
@@ -49,7 +49,7 @@ if(IMGUI_FOUND AND GLFW3_FOUND AND n_backends EQUAL 2)
   add_executable(grove-studio ${studio_srcs})
   target_include_directories(grove-studio PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(grove-studio PRIVATE grove_studio_core grove_studio_backends grove::project
-                        grove::render grove::plan grove::learn grove::reward Threads::Threads)
+                        grove::render grove::media grove::plan grove::learn grove::reward Threads::Threads)
 else()
   message(WARNING "grove-studio not built: needs libimgui-dev (pkg-config imgui), "
                   "libglfw3-dev (pkg-config glfw3) and the ImGui backends in ${GROVE_IMGUI_BACKENDS_DIR}")

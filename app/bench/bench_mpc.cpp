@@ -24,7 +24,7 @@
 #include "engine/project/project_error.h"
 #include "engine/project/reward_setup.h"
 #include "engine/reward/combined_reward.h"
-#include "engine/reward/program_bodies.h"
+#include "engine/reward/program/program_bodies.h"
 
 namespace grove::cli {
 

@@ -13,9 +13,9 @@
 #include "app/cli/commands.h"
 #include "engine/model/model_loader.h"
 #include "engine/project/reward_setup.h"
-#include "engine/reward/reward_author.h"
-#include "engine/reward/reward_program.h"
-#include "engine/reward/state_batches.h"
+#include "engine/reward/author/reward_author.h"
+#include "engine/reward/program/reward_program.h"
+#include "engine/reward/program/state_batches.h"
 #include "engine/sim/world.h"
 
 namespace grove::cli {

@@ -17,8 +17,8 @@
 #include "render/frame_source_gl.h"
 #include "render/image_io.h"
 #include "render/mannequin_builder.h"
-#include "render/render_job.h"
-#include "render/trajectory_video.h"
+#include "app/media/render_job.h"
+#include "app/media/trajectory_video.h"
 #include "render/video_writer.h"
 
 namespace grove::cli {

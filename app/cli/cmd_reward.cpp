@@ -18,11 +18,11 @@
 #include "engine/model/input_file.h"
 #include "engine/model/model_loader.h"
 #include "engine/project/reward_setup.h"
-#include "engine/reward/reward_author.h"
+#include "engine/reward/author/reward_author.h"
 #include "engine/reward/http_chat_client.h"
-#include "engine/reward/reward_program.h"
-#include "engine/reward/state_batches.h"
-#include "engine/reward/validate_program.h"
+#include "engine/reward/program/reward_program.h"
+#include "engine/reward/program/state_batches.h"
+#include "engine/reward/program/validate_program.h"
 #include "engine/sim/state_csv.h"
 
 namespace grove::cli {

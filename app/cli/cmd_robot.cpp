@@ -27,7 +27,7 @@
 #include "engine/robot/robot_rig.h"
 #include "engine/robot/torch_policy.h"
 #include "render/frame_source_gl.h"
-#include "render/trajectory_video.h"
+#include "app/media/trajectory_video.h"
 
 namespace grove::cli {
 

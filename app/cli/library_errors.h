@@ -15,7 +15,7 @@
 #include "engine/reward/score/scorer.h"
 #include "render/gl_context.h"
 #include "render/mannequin.h"
-#include "render/render_job.h"
+#include "app/media/render_job.h"
 
 namespace grove::cli {
 

@@ -8,7 +8,7 @@
 #include "render/gl_context.h"
 #include "render/image_io.h"
 #include "render/line_plot.h"
-#include "render/trajectory_video.h"
+#include "app/media/trajectory_video.h"
 
 namespace grove::cli {
 

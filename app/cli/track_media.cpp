@@ -6,7 +6,7 @@
 #include "app/cli/library_errors.h"
 #include "app/cli/progress.h"
 #include "engine/model/body_state.h"
-#include "render/trajectory_video.h"
+#include "app/media/trajectory_video.h"
 
 namespace grove::cli {
 

@@ -1,4 +1,4 @@
-#include "render/render_job.h"
+#include "app/media/render_job.h"
 
 #include <nlohmann/json.hpp>
 #include <toml++/toml.h>

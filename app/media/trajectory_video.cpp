@@ -1,4 +1,4 @@
-#include "render/trajectory_video.h"
+#include "app/media/trajectory_video.h"
 
 #include <algorithm>
 #include <cstdio>

@@ -7,7 +7,7 @@
 #include "engine/model/body_state.h"
 #include "engine/model/kinematics.h"
 #include "engine/model/spatial.h"
-#include "engine/reward/offline_vocabulary.h"
+#include "engine/reward/author/offline_vocabulary.h"
 
 namespace grove::eval {
 

@@ -14,7 +14,7 @@
 
 #include "engine/model/body_state.h"
 #include "engine/model/model_spec.h"
-#include "engine/reward/reward_inputs.h"
+#include "engine/reward/program/reward_inputs.h"
 
 namespace grove::eval {
 

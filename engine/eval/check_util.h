@@ -10,7 +10,7 @@
 
 #include "engine/eval/check_model.h"
 #include "engine/eval/skill_checks.h"
-#include "engine/reward/instruction_parser.h"
+#include "engine/reward/author/instruction_parser.h"
 
 namespace grove::eval::detail {
 

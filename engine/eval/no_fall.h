@@ -16,7 +16,7 @@
 
 #include "engine/eval/check_model.h"
 #include "engine/eval/skill_checks.h"
-#include "engine/reward/posture_mode.h"
+#include "engine/reward/author/posture_mode.h"
 
 namespace grove::eval {
 

@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "engine/eval/check_util.h"
-#include "engine/reward/body_targets.h"
-#include "engine/reward/offline_vocabulary.h"
+#include "engine/reward/author/body_targets.h"
+#include "engine/reward/author/offline_vocabulary.h"
 
 namespace grove::eval {
 

@@ -19,8 +19,8 @@
 #include <vector>
 
 #include "engine/eval/check_model.h"
-#include "engine/reward/instruction_parser.h"
-#include "engine/reward/posture_mode.h"
+#include "engine/reward/author/instruction_parser.h"
+#include "engine/reward/author/posture_mode.h"
 
 namespace grove::eval {
 

@@ -1,5 +1,5 @@
 // Exploration focus: which actuators the planner explores at full noise. A skill's reward
-// reads some bodies (reward/program_bodies.h); the joints on the chain from the root to
+// reads some bodies (reward/program/program_bodies.h); the joints on the chain from the root to
 // those bodies are the ones that can change them. The other joints (the legs, for raising
 // the arms) only need to keep the character standing, and full noise on them makes a
 // sampling planner over PD targets wander off balance: they get `background` x the noise.

@@ -108,7 +108,7 @@ class Preview {
   void set_reward(std::shared_ptr<env::BatchReward> reward);  // also clears a failure
   void set_weights(ComponentWeights weights);
   void set_realtime(bool realtime, double speed = 1.0);
-  // The bodies the skill's reward reads (reward/program_bodies.h): the planner explores
+  // The bodies the skill's reward reads (reward/program/program_bodies.h): the planner explores
   // the joints that move them at full noise, the others at planner.background_noise
   // (plan/exploration_focus.h). all = every joint at full noise (the default).
   void set_exploration_focus(std::vector<int> bodies, bool all);

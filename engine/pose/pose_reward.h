@@ -12,7 +12,7 @@
 #include <string>
 
 #include "engine/pose/retarget.h"
-#include "engine/reward/reward_inputs.h"
+#include "engine/reward/program/reward_inputs.h"
 
 namespace grove::pose {
 

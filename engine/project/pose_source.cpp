@@ -7,7 +7,7 @@
 #include "engine/pose/pose_pipeline.h"
 #include "engine/pose/pose_reward.h"
 #include "engine/pose/tfjs_graph.h"
-#include "engine/reward/reward_inputs.h"
+#include "engine/reward/program/reward_inputs.h"
 
 namespace grove::project {
 

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "engine/reward/combined_reward.h"
-#include "engine/reward/reward_program.h"
+#include "engine/reward/program/reward_program.h"
 
 namespace grove::project {
 

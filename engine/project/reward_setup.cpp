@@ -13,14 +13,14 @@
 #include "engine/model/model_spec.h"
 #include "engine/project/run_folder.h"
 #include "engine/reward/combined_reward.h"
-#include "engine/reward/llm_author.h"
-#include "engine/reward/offline_author.h"
+#include "engine/reward/author/llm_author.h"
+#include "engine/reward/author/offline_author.h"
 #include "engine/reward/posture_reward.h"
 #include "engine/project/pose_source.h"
-#include "engine/reward/reward_program.h"
+#include "engine/reward/program/reward_program.h"
 #include "engine/reward/score/scorer.h"
 #include "engine/reward/score/scorer_reward.h"
-#include "engine/reward/validate_program.h"
+#include "engine/reward/program/validate_program.h"
 
 namespace grove::project {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "engine/reward/posture_mode.h"
+#include "engine/reward/author/posture_mode.h"
 
 namespace grove::project {
 

@@ -17,8 +17,8 @@
 #include "engine/project/solvers.h"
 #include "engine/reward/combined_reward.h"
 #include "engine/reward/expert_rewards.h"
-#include "engine/reward/reward_inputs.h"
-#include "engine/reward/reward_program.h"
+#include "engine/reward/program/reward_inputs.h"
+#include "engine/reward/program/reward_program.h"
 #include "engine/sim/state_csv.h"
 
 namespace grove::project {

@@ -13,7 +13,7 @@
 #include "engine/project/run_pipeline.h"
 #include "engine/project/training.h"
 #include "engine/reward/combined_reward.h"
-#include "engine/reward/program_bodies.h"
+#include "engine/reward/program/program_bodies.h"
 
 namespace grove::project {
 

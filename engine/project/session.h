@@ -26,9 +26,9 @@
 #include "engine/project/project_file.h"
 #include "engine/project/reward_setup.h"
 #include "engine/project/run_observer.h"
-#include "engine/reward/reward_author.h"
-#include "engine/reward/reward_inputs.h"
-#include "engine/reward/validate_program.h"
+#include "engine/reward/author/reward_author.h"
+#include "engine/reward/program/reward_inputs.h"
+#include "engine/reward/program/validate_program.h"
 
 namespace grove::model { struct ModelSpec; }
 

@@ -7,7 +7,7 @@
 #include "engine/project/run_configs.h"
 #include "engine/project/solvers.h"
 #include "engine/reward/combined_reward.h"
-#include "engine/reward/program_bodies.h"
+#include "engine/reward/program/program_bodies.h"
 
 namespace grove::project {
 

@@ -16,7 +16,7 @@
 #include "engine/project/training.h"
 #include "engine/project/policy_player.h"
 #include "engine/reward/combined_reward.h"
-#include "engine/reward/reward_inputs.h"
+#include "engine/reward/program/reward_inputs.h"
 #include "engine/sim/world.h"
 
 namespace grove::project {

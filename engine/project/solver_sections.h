@@ -13,7 +13,7 @@
 #include "engine/plan/planner_config.h"
 #include "engine/project/config_fields.h"
 #include "engine/project/registry.h"
-#include "engine/reward/llm_config.h"
+#include "engine/reward/author/llm_config.h"
 #include "engine/reward/score/scorer.h"
 
 namespace grove::project {

@@ -15,8 +15,8 @@
 #include "engine/project/run_lock.h"
 #include "engine/project/settings_diff.h"
 #include "engine/reward/combined_reward.h"
-#include "engine/reward/reward_inputs.h"
-#include "engine/reward/reward_program.h"
+#include "engine/reward/program/reward_inputs.h"
+#include "engine/reward/program/reward_program.h"
 
 namespace grove::project {
 

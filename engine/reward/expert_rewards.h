@@ -10,7 +10,7 @@
 #include <string>
 
 #include "engine/env/step_batch.h"
-#include "engine/reward/reward_inputs.h"
+#include "engine/reward/program/reward_inputs.h"
 
 namespace grove::reward {
 

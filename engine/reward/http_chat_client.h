@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/reward/llm_config.h"
+#include "engine/reward/author/llm_config.h"
 
 namespace grove::reward {
 

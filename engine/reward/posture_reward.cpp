@@ -6,8 +6,8 @@
 #include "engine/model/body_state.h"
 #include "engine/model/model_spec.h"
 #include "engine/model/spatial.h"
-#include "engine/reward/offline_vocabulary.h"
-#include "engine/reward/reward_inputs.h"
+#include "engine/reward/author/offline_vocabulary.h"
+#include "engine/reward/program/reward_inputs.h"
 
 namespace grove::reward {
 

@@ -42,7 +42,7 @@
 #include <vector>
 
 #include "engine/env/step_batch.h"
-#include "engine/reward/posture_mode.h"
+#include "engine/reward/author/posture_mode.h"
 
 namespace grove::model { struct ModelSpec; }
 

@@ -14,7 +14,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "engine/reward/reward_inputs.h"
+#include "engine/reward/program/reward_inputs.h"
 #include "engine/sim/state_csv.h"
 #include "tests/app/cli_test_util.h"
 #include "engine/model/body_state.h"

@@ -26,6 +26,6 @@ target_link_libraries(fuzz_toml PRIVATE grove::model PkgConfig::TOMLPP)
 grove_fuzz(fuzz_checkpoint fuzz_checkpoint.cpp ${root}/engine/learn/checkpoint.cpp ${root}/engine/learn/sha256.cpp)
 target_link_libraries(fuzz_checkpoint PRIVATE nlohmann_json::nlohmann_json OpenSSL::Crypto)
 # The reward normaliser: its sources live in grove_reward_core (Torch-linking), compiled here alone.
-grove_fuzz(fuzz_reward_source fuzz_reward_source.cpp ${root}/engine/reward/normalize.cpp
-  ${root}/engine/reward/python_text.cpp ${root}/engine/reward/source_limits.cpp ${root}/engine/reward/reward_inputs.cpp)
+grove_fuzz(fuzz_reward_source fuzz_reward_source.cpp ${root}/engine/reward/program/normalize.cpp
+  ${root}/engine/reward/program/python_text.cpp ${root}/engine/reward/program/source_limits.cpp ${root}/engine/reward/program/reward_inputs.cpp)
 target_link_libraries(fuzz_reward_source PRIVATE grove::model)

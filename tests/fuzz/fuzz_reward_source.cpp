@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <string>
 
-#include "engine/reward/normalize.h"
-#include "engine/reward/reward_inputs.h"
-#include "engine/reward/source_limits.h"
+#include "engine/reward/program/normalize.h"
+#include "engine/reward/program/reward_inputs.h"
+#include "engine/reward/program/source_limits.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace grove::reward;

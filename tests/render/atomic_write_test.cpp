@@ -8,7 +8,7 @@
 #include <sstream>
 #include <string>
 
-#include "render/render_job.h"
+#include "app/media/render_job.h"
 
 namespace fs = std::filesystem;
 using namespace grove::render;

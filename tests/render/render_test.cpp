@@ -20,7 +20,7 @@
 #include "render/image_io.h"
 #include "render/mannequin.h"
 #include "render/mannequin_builder.h"
-#include "render/render_job.h"
+#include "app/media/render_job.h"
 #include "render/video_writer.h"
 #include "tests/render/fixtures.h"
 

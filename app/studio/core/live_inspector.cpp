@@ -6,7 +6,7 @@
 
 #include "engine/eval/joint_angles.h"
 #include "engine/model/body_state.h"
-#include "engine/reward/posture_mode.h"
+#include "engine/reward/author/posture_mode.h"
 
 namespace grove::studio {
 namespace {

@@ -19,7 +19,7 @@
 #include "render/contact_sheet.h"
 #include "render/frame_source_gl.h"
 #include "render/image_io.h"
-#include "render/render_job.h"
+#include "app/media/render_job.h"
 #include "render/video_writer.h"
 
 namespace grove::studio {

@@ -5,7 +5,7 @@
 
 #include "app/studio/parts/parts.h"
 #include "engine/project/session.h"
-#include "engine/reward/llm_connection.h"
+#include "engine/reward/author/llm_connection.h"
 
 namespace grove::studio {
 namespace {
@@ -26,7 +26,7 @@ std::vector<std::string> transcript_lines(const std::string& path, size_t* seen)
 
 }  // namespace
 
-// The endpoint's connection test (engine/reward/llm_connection.h); the key stays in its
+// The endpoint's connection test (engine/reward/author/llm_connection.h); the key stays in its
 // environment variable.
 void Parts::test_connection(StudioState& st) {
   auto& v = st.instruction;

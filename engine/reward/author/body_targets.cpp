@@ -1,4 +1,4 @@
-#include "engine/reward/body_targets.h"
+#include "engine/reward/author/body_targets.h"
 
 namespace grove::reward::offline {
 

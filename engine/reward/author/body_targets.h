@@ -11,8 +11,8 @@
 #include <utility>
 #include <vector>
 
-#include "engine/reward/instruction_parser.h"
-#include "engine/reward/instruction_rules.h"
+#include "engine/reward/author/instruction_parser.h"
+#include "engine/reward/author/instruction_rules.h"
 
 namespace grove::reward::offline {
 

@@ -1,4 +1,4 @@
-#include "engine/reward/code_writer.h"
+#include "engine/reward/author/code_writer.h"
 
 #include <cctype>
 #include <cstdio>
@@ -6,7 +6,7 @@
 #include <set>
 #include <sstream>
 
-#include "engine/reward/offline_vocabulary.h"
+#include "engine/reward/author/offline_vocabulary.h"
 
 namespace grove::reward::offline {
 

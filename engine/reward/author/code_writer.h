@@ -5,8 +5,8 @@
 
 #include <string>
 
-#include "engine/reward/reward_inputs.h"
-#include "engine/reward/term_templates.h"
+#include "engine/reward/program/reward_inputs.h"
+#include "engine/reward/author/term_templates.h"
 
 namespace grove::reward::offline {
 

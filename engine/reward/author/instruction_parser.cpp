@@ -1,4 +1,4 @@
-#include "engine/reward/instruction_parser.h"
+#include "engine/reward/author/instruction_parser.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,9 +7,9 @@
 #include <set>
 #include <sstream>
 
-#include "engine/reward/instruction_rules.h"
-#include "engine/reward/lexicon.h"
-#include "engine/reward/offline_vocabulary.h"
+#include "engine/reward/author/instruction_rules.h"
+#include "engine/reward/author/lexicon.h"
+#include "engine/reward/author/offline_vocabulary.h"
 
 namespace grove::reward::offline {
 

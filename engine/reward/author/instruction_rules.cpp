@@ -1,6 +1,6 @@
-#include "engine/reward/instruction_rules.h"
+#include "engine/reward/author/instruction_rules.h"
 
-#include "engine/reward/body_targets.h"
+#include "engine/reward/author/body_targets.h"
 
 namespace grove::reward::offline {
 

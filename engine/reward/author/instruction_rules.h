@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/reward/instruction_parser.h"
+#include "engine/reward/author/instruction_parser.h"
 
 namespace grove::reward::offline {
 

@@ -1,4 +1,4 @@
-#include "engine/reward/lexicon.h"
+#include "engine/reward/author/lexicon.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -7,7 +7,7 @@
 #include <set>
 #include <sstream>
 
-#include "engine/reward/offline_vocabulary.h"
+#include "engine/reward/author/offline_vocabulary.h"
 
 namespace grove::reward::offline {
 

@@ -1,4 +1,4 @@
-#include "engine/reward/llm_author.h"
+#include "engine/reward/author/llm_author.h"
 
 #include <chrono>
 #include <cstdlib>
@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "engine/reward/http_chat_client.h"
-#include "engine/reward/prompt_builder.h"
+#include "engine/reward/author/prompt_builder.h"
 
 namespace grove::reward {
 

@@ -18,8 +18,8 @@
 // reply that was refused — hostile, crashing, looping — is never replayed.
 #pragma once
 
-#include "engine/reward/llm_config.h"
-#include "engine/reward/reward_author.h"
+#include "engine/reward/author/llm_config.h"
+#include "engine/reward/author/reward_author.h"
 
 namespace grove::reward {
 

@@ -1,4 +1,4 @@
-#include "engine/reward/llm_connection.h"
+#include "engine/reward/author/llm_connection.h"
 
 #include <httplib.h>
 #include <nlohmann/json.hpp>

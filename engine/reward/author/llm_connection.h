@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "engine/reward/llm_config.h"
+#include "engine/reward/author/llm_config.h"
 
 namespace grove::reward {
 

@@ -1,14 +1,14 @@
-#include "engine/reward/offline_author.h"
+#include "engine/reward/author/offline_author.h"
 
 #include <algorithm>
 #include <sstream>
 
-#include "engine/reward/code_writer.h"
-#include "engine/reward/instruction_parser.h"
-#include "engine/reward/instruction_rules.h"
-#include "engine/reward/lexicon.h"
-#include "engine/reward/offline_vocabulary.h"
-#include "engine/reward/term_templates.h"
+#include "engine/reward/author/code_writer.h"
+#include "engine/reward/author/instruction_parser.h"
+#include "engine/reward/author/instruction_rules.h"
+#include "engine/reward/author/lexicon.h"
+#include "engine/reward/author/offline_vocabulary.h"
+#include "engine/reward/author/term_templates.h"
 
 namespace grove::reward {
 
@@ -98,7 +98,7 @@ AuthorResult OfflineAuthor::author(const std::string& instruction, const RewardM
           r.suggestions.push_back(s);
     std::ostringstream m;
     m << "The offline author cannot write a reward for \"" << instruction << "\": " << why
-      << ". It covers a fixed vocabulary (engine/reward/OFFLINE_VOCABULARY.md); use the LLM author for open-ended "
+      << ". It covers a fixed vocabulary (engine/reward/author/OFFLINE_VOCABULARY.md); use the LLM author for open-ended "
          "instructions.";
     // The phrasings themselves travel in r.suggestions (the CLI lists them, the studio
     // makes them clickable); the message says when there are none.

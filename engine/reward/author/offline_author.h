@@ -7,7 +7,7 @@
 
 #include <memory>
 
-#include "engine/reward/reward_author.h"
+#include "engine/reward/author/reward_author.h"
 
 namespace grove::reward {
 

@@ -1,11 +1,11 @@
-#include "engine/reward/offline_vocabulary.h"
+#include "engine/reward/author/offline_vocabulary.h"
 
 #include <algorithm>
 #include <set>
 #include <sstream>
 
-#include "engine/reward/instruction_parser.h"
-#include "engine/reward/lexicon.h"
+#include "engine/reward/author/instruction_parser.h"
+#include "engine/reward/author/lexicon.h"
 
 namespace grove::reward::offline {
 

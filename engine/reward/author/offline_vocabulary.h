@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/reward/reward_inputs.h"
+#include "engine/reward/program/reward_inputs.h"
 
 namespace grove::reward::offline {
 

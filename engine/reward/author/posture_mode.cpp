@@ -1,10 +1,10 @@
-#include "engine/reward/posture_mode.h"
+#include "engine/reward/author/posture_mode.h"
 
 #include <algorithm>
 #include <cctype>
 #include <sstream>
 
-#include "engine/reward/instruction_parser.h"
+#include "engine/reward/author/instruction_parser.h"
 
 namespace grove::reward {
 

@@ -1,8 +1,8 @@
-#include "engine/reward/prompt_builder.h"
+#include "engine/reward/author/prompt_builder.h"
 
 #include <sstream>
 
-#include "engine/reward/posture_mode.h"
+#include "engine/reward/author/posture_mode.h"
 
 namespace grove::reward {
 

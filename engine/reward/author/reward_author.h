@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/reward/reward_inputs.h"
-#include "engine/reward/validate_program.h"
+#include "engine/reward/program/reward_inputs.h"
+#include "engine/reward/program/validate_program.h"
 
 namespace grove::reward {
 

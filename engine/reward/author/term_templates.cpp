@@ -1,13 +1,13 @@
-#include "engine/reward/term_templates.h"
+#include "engine/reward/author/term_templates.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include "engine/reward/body_targets.h"
+#include "engine/reward/author/body_targets.h"
 
-#include "engine/reward/offline_vocabulary.h"
-#include "engine/reward/posture_mode.h"
+#include "engine/reward/author/offline_vocabulary.h"
+#include "engine/reward/author/posture_mode.h"
 
 namespace grove::reward::offline {
 

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/reward/instruction_parser.h"
-#include "engine/reward/reward_inputs.h"
+#include "engine/reward/author/instruction_parser.h"
+#include "engine/reward/program/reward_inputs.h"
 
 namespace grove::reward::offline {
 

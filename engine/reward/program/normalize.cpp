@@ -1,8 +1,8 @@
-#include "engine/reward/normalize.h"
+#include "engine/reward/program/normalize.h"
 
 #include "engine/model/body_state.h"
-#include "engine/reward/python_text.h"
-#include "engine/reward/source_limits.h"
+#include "engine/reward/program/python_text.h"
+#include "engine/reward/program/source_limits.h"
 
 #include <algorithm>
 #include <cctype>

@@ -1,4 +1,4 @@
-#include "engine/reward/op_allowlist.h"
+#include "engine/reward/program/op_allowlist.h"
 
 #include <torch/csrc/jit/api/compilation_unit.h>
 #include <torch/csrc/jit/api/function_impl.h>

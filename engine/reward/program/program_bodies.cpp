@@ -1,4 +1,4 @@
-#include "engine/reward/program_bodies.h"
+#include "engine/reward/program/program_bodies.h"
 
 #include <algorithm>
 #include <cctype>

@@ -1,4 +1,4 @@
-#include "engine/reward/python_text.h"
+#include "engine/reward/program/python_text.h"
 
 #include <algorithm>
 

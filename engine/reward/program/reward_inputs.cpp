@@ -1,4 +1,4 @@
-#include "engine/reward/reward_inputs.h"
+#include "engine/reward/program/reward_inputs.h"
 
 #include "engine/model/body_state.h"
 #include "engine/model/kinematics.h"

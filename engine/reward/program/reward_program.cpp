@@ -1,5 +1,5 @@
 // The only LibTorch translation unit of grove_reward (each costs ~20 s to compile).
-#include "engine/reward/reward_program.h"
+#include "engine/reward/program/reward_program.h"
 
 #include <torch/jit.h>
 #include <torch/script.h>
@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "engine/model/body_state.h"
-#include "engine/reward/op_allowlist.h"
+#include "engine/reward/program/op_allowlist.h"
 
 namespace grove::reward {
 

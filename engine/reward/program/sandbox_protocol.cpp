@@ -1,4 +1,4 @@
-#include "engine/reward/sandbox_protocol.h"
+#include "engine/reward/program/sandbox_protocol.h"
 
 #include <nlohmann/json.hpp>
 

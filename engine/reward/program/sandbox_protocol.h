@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "engine/env/step_batch.h"
-#include "engine/reward/validate_program.h"
+#include "engine/reward/program/validate_program.h"
 
 namespace grove::reward {
 

@@ -1,4 +1,4 @@
-#include "engine/reward/sandbox_session.h"
+#include "engine/reward/program/sandbox_session.h"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -12,10 +12,10 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/model/body_state.h"
-#include "engine/reward/sandbox_protocol.h"
-#include "engine/reward/source_limits.h"
-#include "engine/reward/subprocess.h"
-#include "engine/reward/validate_program.h"
+#include "engine/reward/program/sandbox_protocol.h"
+#include "engine/reward/program/source_limits.h"
+#include "engine/reward/program/subprocess.h"
+#include "engine/reward/program/validate_program.h"
 
 namespace grove::reward {
 

@@ -25,9 +25,9 @@
 
 #include "engine/model/body_state.h"
 #include "engine/env/step_batch.h"
-#include "engine/reward/normalize.h"
-#include "engine/reward/program_error.h"
-#include "engine/reward/reward_inputs.h"
+#include "engine/reward/program/normalize.h"
+#include "engine/reward/program/program_error.h"
+#include "engine/reward/program/reward_inputs.h"
 
 namespace grove::reward {
 

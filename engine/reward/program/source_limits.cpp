@@ -1,4 +1,4 @@
-#include "engine/reward/source_limits.h"
+#include "engine/reward/program/source_limits.h"
 
 namespace grove::reward {
 

@@ -1,4 +1,4 @@
-#include "engine/reward/state_batches.h"
+#include "engine/reward/program/state_batches.h"
 
 #include "engine/model/body_state.h"
 #include "engine/model/spatial.h"

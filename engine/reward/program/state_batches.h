@@ -13,7 +13,7 @@
 
 #include "engine/model/body_state.h"
 #include "engine/env/step_batch.h"
-#include "engine/reward/reward_inputs.h"
+#include "engine/reward/program/reward_inputs.h"
 
 namespace grove::reward {
 

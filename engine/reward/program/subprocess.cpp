@@ -1,4 +1,4 @@
-#include "engine/reward/subprocess.h"
+#include "engine/reward/program/subprocess.h"
 
 #include <fcntl.h>
 #include <poll.h>

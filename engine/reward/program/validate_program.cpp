@@ -1,4 +1,4 @@
-#include "engine/reward/validate_program.h"
+#include "engine/reward/program/validate_program.h"
 
 #include <signal.h>
 #include <unistd.h>
@@ -11,11 +11,11 @@
 #include <cstdlib>
 #include <sstream>
 
-#include "engine/reward/reward_program.h"
-#include "engine/reward/sandbox_protocol.h"
-#include "engine/reward/source_limits.h"
-#include "engine/reward/state_batches.h"
-#include "engine/reward/subprocess.h"
+#include "engine/reward/program/reward_program.h"
+#include "engine/reward/program/sandbox_protocol.h"
+#include "engine/reward/program/source_limits.h"
+#include "engine/reward/program/state_batches.h"
+#include "engine/reward/program/subprocess.h"
 
 #ifndef GROVE_REWARD_SANDBOX_PATH
 #define GROVE_REWARD_SANDBOX_PATH ""

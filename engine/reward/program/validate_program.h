@@ -21,9 +21,9 @@
 #include <vector>
 
 #include "engine/env/step_batch.h"
-#include "engine/reward/normalize.h"
-#include "engine/reward/reward_inputs.h"
-#include "engine/reward/sandbox_session.h"
+#include "engine/reward/program/normalize.h"
+#include "engine/reward/program/reward_inputs.h"
+#include "engine/reward/program/sandbox_session.h"
 
 namespace grove::reward {
 

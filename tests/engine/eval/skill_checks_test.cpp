@@ -11,8 +11,8 @@
 
 #include "engine/eval/no_fall.h"
 #include "engine/eval/skill_checks.h"
-#include "engine/reward/offline_vocabulary.h"
-#include "engine/reward/term_templates.h"
+#include "engine/reward/author/offline_vocabulary.h"
+#include "engine/reward/author/term_templates.h"
 #include "tests/engine/eval/motions.h"
 
 using namespace grove;

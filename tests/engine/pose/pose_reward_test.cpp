@@ -12,8 +12,8 @@
 #include "engine/pose/image_load.h"
 #include "engine/pose/pose_library_builder.h"
 #include "engine/pose/pose_reward.h"
-#include "engine/reward/reward_program.h"
-#include "engine/reward/validate_program.h"
+#include "engine/reward/program/reward_program.h"
+#include "engine/reward/program/validate_program.h"
 #include "tests/engine/pose/pose_test_util.h"
 
 namespace grove::pose {

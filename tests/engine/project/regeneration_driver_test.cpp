@@ -8,7 +8,7 @@
 
 #include "engine/model/model_loader.h"
 #include "engine/reward/combined_reward.h"
-#include "engine/reward/reward_program.h"
+#include "engine/reward/program/reward_program.h"
 #include "engine/reward/score/scorer.h"
 #include "engine/model/body_state.h"
 

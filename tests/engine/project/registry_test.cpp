@@ -10,9 +10,9 @@
 #include "engine/learn/algorithm.h"
 #include "engine/model/model_loader.h"
 #include "engine/project/project_file.h"
-#include "engine/reward/offline_author.h"
-#include "engine/reward/reward_inputs.h"
-#include "engine/reward/reward_program.h"
+#include "engine/reward/author/offline_author.h"
+#include "engine/reward/program/reward_inputs.h"
+#include "engine/reward/program/reward_program.h"
 #include <cmath>
 #include "engine/reward/score/scorer.h"
 

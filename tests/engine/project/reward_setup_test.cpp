@@ -10,7 +10,7 @@
 #include "engine/env/weighted_reward.h"
 #include "engine/model/model_loader.h"
 #include "engine/reward/combined_reward.h"
-#include "engine/reward/reward_program.h"
+#include "engine/reward/program/reward_program.h"
 #include "engine/model/body_state.h"
 
 using namespace grove;

@@ -5,9 +5,9 @@
 
 #include "engine/reward/combined_reward.h"
 #include "engine/reward/expert_rewards.h"
-#include "engine/reward/prompt_builder.h"
+#include "engine/reward/author/prompt_builder.h"
 #include "engine/reward/regeneration.h"
-#include "engine/reward/state_batches.h"
+#include "engine/reward/program/state_batches.h"
 #include "engine/model/body_state.h"
 
 using namespace grove::reward;

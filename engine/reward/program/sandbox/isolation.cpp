@@ -1,4 +1,4 @@
-#include "engine/reward/sandbox/isolation.h"
+#include "engine/reward/program/sandbox/isolation.h"
 
 #include <dirent.h>
 #include <fcntl.h>

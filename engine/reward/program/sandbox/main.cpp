@@ -18,10 +18,10 @@
 #include <memory>
 #include <string>
 
-#include "engine/reward/reward_program.h"
-#include "engine/reward/sandbox/isolation.h"
-#include "engine/reward/sandbox/probe.h"
-#include "engine/reward/sandbox_protocol.h"
+#include "engine/reward/program/reward_program.h"
+#include "engine/reward/program/sandbox/isolation.h"
+#include "engine/reward/program/sandbox/probe.h"
+#include "engine/reward/program/sandbox_protocol.h"
 
 // In a sanitizer build (scripts/test.sh --sanitize) RLIMIT_AS cannot hold (isolation.cpp), so
 // ASan itself refuses a single allocation above the default 4096 MB limit as out of memory (the

@@ -1,4 +1,4 @@
-#include "engine/reward/sandbox/probe.h"
+#include "engine/reward/program/sandbox/probe.h"
 
 #include <arpa/inet.h>
 #include <fcntl.h>

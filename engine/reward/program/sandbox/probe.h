@@ -8,7 +8,7 @@
 
 #include <string>
 
-#include "engine/reward/sandbox/isolation.h"
+#include "engine/reward/program/sandbox/isolation.h"
 
 namespace grove::reward::sandbox {
 

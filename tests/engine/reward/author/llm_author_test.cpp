@@ -15,7 +15,7 @@
 #include <sstream>
 #include <thread>
 
-#include "engine/reward/llm_author.h"
+#include "engine/reward/author/llm_author.h"
 
 using namespace grove::reward;
 namespace fs = std::filesystem;

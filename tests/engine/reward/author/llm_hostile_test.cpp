@@ -19,7 +19,7 @@
 #include <thread>
 
 #include "engine/reward/http_chat_client.h"
-#include "engine/reward/llm_author.h"
+#include "engine/reward/author/llm_author.h"
 
 using namespace grove::reward;
 namespace fs = std::filesystem;

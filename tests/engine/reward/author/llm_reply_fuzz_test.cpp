@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/reward/llm_author.h"
-#include "engine/reward/normalize.h"
+#include "engine/reward/author/llm_author.h"
+#include "engine/reward/program/normalize.h"
 
 using namespace grove::reward;
 

@@ -8,10 +8,10 @@
 #include <functional>
 #include <map>
 
-#include "engine/reward/instruction_parser.h"
-#include "engine/reward/offline_author.h"
-#include "engine/reward/reward_program.h"
-#include "engine/reward/state_batches.h"
+#include "engine/reward/author/instruction_parser.h"
+#include "engine/reward/author/offline_author.h"
+#include "engine/reward/program/reward_program.h"
+#include "engine/reward/program/state_batches.h"
 
 using namespace grove::reward;
 

@@ -1,4 +1,4 @@
-// Issue #13 acceptance: the held-out phrasing set (engine/reward/OFFLINE_HELDOUT.txt).
+// Issue #13 acceptance: the held-out phrasing set (engine/reward/author/OFFLINE_HELDOUT.txt).
 // Every line's instruction is parsed and authored; the produced skill calls, rendered as
 // the file renders them, must equal the expected ones exactly (>= 90% of the lines), or
 // the author must refuse, naming the expected words as not understood or as a negation.
@@ -14,11 +14,11 @@
 #include <set>
 #include <sstream>
 
-#include "engine/reward/instruction_parser.h"
-#include "engine/reward/instruction_rules.h"
-#include "engine/reward/normalize.h"
-#include "engine/reward/offline_author.h"
-#include "engine/reward/reward_program.h"
+#include "engine/reward/author/instruction_parser.h"
+#include "engine/reward/author/instruction_rules.h"
+#include "engine/reward/program/normalize.h"
+#include "engine/reward/author/offline_author.h"
+#include "engine/reward/program/reward_program.h"
 
 using namespace grove::reward;
 using grove::reward::offline::SkillCall;
@@ -73,7 +73,7 @@ struct Line {
 };
 
 std::vector<Line> load() {
-  std::ifstream f(GROVE_TESTDATA_DIR "/../../engine/reward/OFFLINE_HELDOUT.txt");
+  std::ifstream f(GROVE_TESTDATA_DIR "/../../engine/reward/author/OFFLINE_HELDOUT.txt");
   std::vector<Line> out;
   int n = 0;
   for (std::string line; std::getline(f, line);) {

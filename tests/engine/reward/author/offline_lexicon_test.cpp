@@ -4,10 +4,10 @@
 
 #include <filesystem>
 
-#include "engine/reward/instruction_parser.h"
-#include "engine/reward/lexicon.h"
-#include "engine/reward/offline_author.h"
-#include "engine/reward/offline_vocabulary.h"
+#include "engine/reward/author/instruction_parser.h"
+#include "engine/reward/author/lexicon.h"
+#include "engine/reward/author/offline_author.h"
+#include "engine/reward/author/offline_vocabulary.h"
 
 using namespace grove::reward;
 using namespace grove::reward::offline;

@@ -3,7 +3,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "engine/reward/normalize.h"
+#include "engine/reward/program/normalize.h"
 
 using namespace grove::reward;
 

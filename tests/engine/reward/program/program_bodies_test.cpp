@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "engine/reward/program_bodies.h"
+#include "engine/reward/program/program_bodies.h"
 
 namespace grove::reward {
 namespace {

@@ -4,9 +4,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "engine/reward/reward_program.h"
-#include "engine/reward/state_batches.h"
-#include "engine/reward/validate_program.h"
+#include "engine/reward/program/reward_program.h"
+#include "engine/reward/program/state_batches.h"
+#include "engine/reward/program/validate_program.h"
 
 using namespace grove::reward;
 

@@ -16,12 +16,12 @@
 #include <sstream>
 #include <string>
 
-#include "engine/reward/normalize.h"
-#include "engine/reward/op_allowlist.h"
-#include "engine/reward/reward_program.h"
-#include "engine/reward/source_limits.h"
-#include "engine/reward/state_batches.h"
-#include "engine/reward/validate_program.h"
+#include "engine/reward/program/normalize.h"
+#include "engine/reward/program/op_allowlist.h"
+#include "engine/reward/program/reward_program.h"
+#include "engine/reward/program/source_limits.h"
+#include "engine/reward/program/state_batches.h"
+#include "engine/reward/program/validate_program.h"
 
 using namespace grove::reward;
 namespace fs = std::filesystem;

@@ -1,5 +1,5 @@
 // The no-fall check: is the character still on its feet? Applied to every skill run
-// whose posture mode (reward/posture_mode.h) is not Down.
+// whose posture mode (reward/author/posture_mode.h) is not Down.
 //
 // A frame is "up" when
 //   - the head body's origin is at least min_head_ratio x its standing height above the

@@ -1,5 +1,5 @@
 // Checks of the body-part family ("hands on the hips", "touch your toes", "knee to the
-// chest": reward/body_targets.h), bent knees and elbows, and standing still.
+// chest": reward/author/body_targets.h), bent knees and elbows, and standing still.
 #include <algorithm>
 #include <cmath>
 

@@ -1,5 +1,5 @@
 // Pose to motion (issue 15 item 4): a pose from a photo becomes a "hold this pose" reward
-// program (TorchScript, the reward interface of reward/reward_inputs.h). The program scores
+// program (TorchScript, the reward interface of reward/program/reward_inputs.h). The program scores
 // the joints the photo shows (angles present in the retarget, mapped onto the model), grouped
 // into arms and legs:
 //   arms / legs = mean over the group's joints of (exp(-e^2 / 2) + exp(-e^2 / 0.2)) / 2, e = q - q_photo

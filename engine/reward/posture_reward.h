@@ -29,7 +29,7 @@
 // The last two are not MJPC's: its humanoid is torque-driven, ours holds PD targets, and a
 // sampling planner over PD targets lets the legs wander (a step out, a lean back that
 // brings the hands above a lower head) unless the stance and the trunk are asked for.
-// Which terms apply depends on the skill's PostureMode (reward/posture_mode.h): Stand all;
+// Which terms apply depends on the skill's PostureMode (reward/author/posture_mode.h): Stand all;
 // Lower balance, com_velocity, joint_velocity, stance (head low on purpose); Move
 // head_height, upright, joint_velocity (the skill moves the CoM and the feet); Airborne
 // head_height and upright; Down none (no

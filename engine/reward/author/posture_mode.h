@@ -24,7 +24,7 @@ const char* to_string(PostureMode m);
 // Parses "stand", "lower", ...; false on an unknown name.
 bool parse_posture_mode(const std::string& s, PostureMode* out);
 
-// The mode of one offline-vocabulary skill (reward/term_templates.h names). An unknown
+// The mode of one offline-vocabulary skill (reward/author/term_templates.h names). An unknown
 // skill is Stand: a humanoid that is not asked to go down should stay up.
 PostureMode posture_for_skill(const std::string& skill);
 // Several skills in one instruction: the one furthest from standing wins

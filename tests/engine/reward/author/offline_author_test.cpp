@@ -1,7 +1,7 @@
 // Acceptance 2: the offline author on >= 40 instructions (every one quoted in seed 000).
 // Each program compiles, validates in the sandbox, and scores a scripted trajectory that
 // does the thing above one that stands still. Trajectories are built kinematically
-// (reward/state_batches.h pose_states) from joint-rotation sequences of humanoid15.
+// (reward/program/state_batches.h pose_states) from joint-rotation sequences of humanoid15.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -5,7 +5,7 @@
 // (terms not switched by progress would not see the order), standing, lying. For every
 // component: the doing trajectory scores at least as high as every not-doing one and
 // clearly higher than at least one; the total beats every not-doing one. Trajectories are
-// kinematic humanoid15 poses (reward/state_batches.h), as in offline_author_test.cpp.
+// kinematic humanoid15 poses (reward/program/state_batches.h), as in offline_author_test.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,11 +1,11 @@
 // Checks of the body-part family ("hands on the hips", "touch your toes", "knee to the
-// chest": reward/body_targets.h), bent knees and elbows, and standing still.
+// chest": reward/author/body_targets.h), bent knees and elbows, and standing still.
 #include <algorithm>
 #include <cmath>
 
 #include "engine/eval/check_util.h"
-#include "engine/reward/body_targets.h"
-#include "engine/reward/offline_vocabulary.h"
+#include "engine/reward/author/body_targets.h"
+#include "engine/reward/author/offline_vocabulary.h"
 
 namespace grove::eval {
 

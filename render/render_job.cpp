@@ -192,7 +192,7 @@ BatchSpec load_batch(const std::string& path) {
   return b;
 }
 
-BatchResult run_batch(const BatchSpec& b, const std::function<void(int, int)>& progress) {
+BatchResult run_batch(const BatchSpec& b, const std::function<void(int, int)>& progress, const Shard& shard) {
   const model::ModelSpec spec = model::load_model(b.model_path);
   const std::vector<CameraView> views = expand_cameras(b.cameras, spec);
   // The item list, in a fixed order: sources, then frames, then styles, then cameras.
@@ -219,6 +219,12 @@ BatchResult run_batch(const BatchSpec& b, const std::function<void(int, int)>& p
       add_states("trajectory:" + t.name, t.name + "@" + frame, traj.frames[f]);
     }
   }
+  if (shard.count > 1) {  // this shard's items, in the same order
+    std::vector<BatchItem> mine;
+    for (size_t i = 0; i < items.size(); ++i)
+      if (in_shard(i, shard)) mine.push_back(std::move(items[i]));
+    items = std::move(mine);
+  }
   fs::create_directories(b.out_dir);
   BatchResult r;
   std::unique_ptr<GlFrameSource> gl;  // created only when something is left to draw
@@ -239,7 +245,7 @@ BatchResult run_batch(const BatchSpec& b, const std::function<void(int, int)>& p
     }
     if (progress) progress(++done, int(items.size()));
   }
-  r.manifest = (fs::path(b.out_dir) / "manifest.jsonl").string();
+  r.manifest = (fs::path(b.out_dir) / shard_manifest_name(shard)).string();
   const std::string tmp = r.manifest + ".tmp";
   {
     std::ofstream m(tmp);

@@ -10,6 +10,7 @@
 
 #include "engine/model/body_state.h"
 #include "engine/model/model_spec.h"
+#include "render/batch_shard.h"
 #include "render/gl_renderer.h"
 
 namespace grove::render {
@@ -82,7 +83,9 @@ struct BatchResult {
 // Renders every item not yet on disk (images are written atomically, so an interrupted run
 // resumes where it stopped), then writes out_dir/manifest.jsonl with one line per image in
 // a fixed order: {"source","pose","style","camera","path"}. progress(done, total) is
-// called after each item.
-BatchResult run_batch(const BatchSpec& spec, const std::function<void(int, int)>& progress = {});
+// called after each item. A shard (batch_shard.h) renders only its items and writes
+// its own manifest (shard_manifest_name).
+BatchResult run_batch(const BatchSpec& spec, const std::function<void(int, int)>& progress = {},
+                      const Shard& shard = {});
 
 }  // namespace grove::render

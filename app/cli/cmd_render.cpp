@@ -37,6 +37,8 @@ struct RenderArgs {
   std::string size = "224";
   std::string out = "renders";
   std::string batch;
+  std::string shard;
+  int merge_shards = 0;
   std::string overlay;
   std::string backend;
   int every = 1;
@@ -70,8 +72,24 @@ void run_render(const RenderArgs& a) {
   if (!a.batch.empty()) {
     BatchSpec b = load_batch(a.batch);
     if (!a.out.empty() && a.out != "renders") b.out_dir = a.out;
+    if (a.merge_shards > 0) {
+      try {
+        std::cout << merge_batch_shards(b.out_dir, a.merge_shards) << "\n";
+      } catch (const std::runtime_error& e) {
+        throw CliError(kFailure, e.what());
+      }
+      return;
+    }
+    Shard shard;
+    if (!a.shard.empty()) {
+      try {
+        shard = parse_shard(a.shard);
+      } catch (const std::invalid_argument& e) {
+        throw CliError(kUsage, e.what());
+      }
+    }
     ProgressBar bar;
-    BatchResult r = run_batch(b, [&](int done, int total) { bar.update("render", done, total); });
+    BatchResult r = run_batch(b, [&](int done, int total) { bar.update("render", done, total); }, shard);
     bar.finish();
     std::cout << r.manifest << "\n";
     std::cerr << "rendered " << r.rendered << ", already done " << r.skipped << "\n";
@@ -188,6 +206,11 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--overlay", args->overlay, "comma list: skeleton, com");
   cmd->add_option("--backend", args->backend, "headless GL backend (default: $GROVE_GL_BACKEND or osmesa)");
   cmd->add_option("--batch", args->batch, "batch TOML: poses/trajectories x styles x cameras -> images + manifest.jsonl");
+  cmd->add_option("--shard", args->shard,
+                  "--batch: render shard I/N only (items I, I+N, ...; manifest.shard-I-of-N.jsonl; resumable)");
+  cmd->add_option("--merge-shards", args->merge_shards,
+                  "--batch: join the N shard manifests into manifest.jsonl (checks every image is there)")
+      ->check(CLI::Range(1, 100000));
   cmd->add_flag("--build-mannequin", args->build_mannequin,
                 "rebuild assets/mannequin/mannequin.gltf from the humanoid15 model (or TARGET)");
   cmd->callback([args] { guarded([&] { run_render(*args); }); });

@@ -437,3 +437,42 @@ TEST(Overlays, SkeletonComAndLabelsDraw) {
   const auto b = r.render_image(without, track_camera(without), Style::Sim, 96, 96);
   EXPECT_GT(compare_images(a, b).differing_fraction, 0.005);
 }
+
+// Two shards rendered separately and merged give the unsharded batch, file by file; a
+// missing shard is named by the merge.
+TEST(Batch, TwoShardsEqualTheWholeBatch) {
+  const fs::path dir = scratch("batch_shards");
+  auto batch = [&](const std::string& out) {
+    const fs::path toml = dir / (out + ".toml");
+    std::ofstream(toml) << "model = \"" << kHumanoid << "\"\nout = \"" << out << "\"\nsize = 48\n"
+                        << "styles = [\"sim\"]\ncameras = [\"ring:3\", \"track\"]\n[[pose]]\nname = \"zero\"\nfile = \"zero\"\n";
+    return load_batch(toml.string());
+  };
+  const BatchSpec whole = batch("whole"), sharded = batch("sharded");
+  const BatchResult w = run_batch(whole);
+  EXPECT_EQ(w.rendered, 4);
+  const BatchResult s0 = run_batch(sharded, {}, parse_shard("0/2"));
+  EXPECT_THROW(merge_batch_shards(sharded.out_dir, 2), std::runtime_error);  // shard 1 not run yet
+  const BatchResult s1 = run_batch(sharded, {}, parse_shard("1/2"));
+  EXPECT_EQ(s0.rendered, 2);
+  EXPECT_EQ(s1.rendered, 2);
+  const BatchResult again = run_batch(sharded, {}, parse_shard("1/2"));  // resumable: nothing left
+  EXPECT_EQ(again.skipped, 2);
+  merge_batch_shards(sharded.out_dir, 2);
+  auto read = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+  };
+  const std::string manifest = read(fs::path(whole.out_dir) / "manifest.jsonl");
+  EXPECT_EQ(manifest, read(fs::path(sharded.out_dir) / "manifest.jsonl"));
+  int files = 0;
+  for (const auto& e : fs::recursive_directory_iterator(whole.out_dir)) {
+    if (!e.is_regular_file() || e.path().extension() != ".png") continue;
+    const fs::path other = fs::path(sharded.out_dir) / fs::relative(e.path(), whole.out_dir);
+    EXPECT_EQ(read(e.path()), read(other)) << other;
+    ++files;
+  }
+  EXPECT_EQ(files, 4);
+  EXPECT_THROW(parse_shard("2/2"), std::invalid_argument);
+  EXPECT_THROW(parse_shard("1"), std::invalid_argument);
+}

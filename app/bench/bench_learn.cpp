@@ -9,6 +9,8 @@
 //   to wall time (CPU/wall near 1 per worker means the machine gave us the cores),
 //   and /proc/loadavg before and after, because other work competes for the CPU.
 //   Then the MPC numbers of `grove bench mpc` (rollouts/s, real-time factor).
+//   --ranks N instead: distributed PPO of a project (bow by default), N ranks against one
+//   process in the same run (bench_learn_ranks.h).
 #include <CLI/CLI.hpp>
 
 #include <fstream>
@@ -18,6 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/bench/bench_learn_ranks.h"
 #include "app/bench/bench_mpc.h"
 #include "app/cli/commands.h"
 #include "app/cli/process_info.h"
@@ -45,6 +48,8 @@ struct LearnArgs {
   bool no_mpc = false;
   std::string model = "models/humanoid15.xml";
   std::string task = "hold";
+  int ranks = 1;
+  std::string project = "projects/bow.toml";
 };
 
 // The engine measures (project::measure_ppo_throughput assembles the VecEnv and PPO);
@@ -132,8 +137,21 @@ void add_bench_learn(CLI::App& bench) {
   cmd->add_option("--task", a->task, "humanoid15 task: hold (default) or skill-free tasks of the registry");
   cmd->add_option("--mpc-seconds", a->mpc_seconds, "simulated seconds of the MPC measurement (default 2)");
   cmd->add_flag("--no-mpc", a->no_mpc, "skip the MPC measurement");
+  cmd->add_option("--ranks", a->ranks,
+                  "distributed instead: `grove train --project` with N ranks on 127.0.0.1 (Gloo) against 1 process, "
+                  "env steps/s of each from rank 0's metrics, the speedup (target >= 1.7 for 2 ranks)")
+      ->check(CLI::Range(2, 64));
+  cmd->add_option("--project", a->project, "--ranks: the project to train (default projects/bow.toml)");
   cmd->callback([a] {
     try {
+      if (a->ranks > 1) {
+        RanksBenchArgs r;
+        r.project = a->project;
+        r.ranks = a->ranks;
+        r.iterations = a->iterations;
+        std::cout << bench_learn_ranks(r).dump(2) << std::endl;
+        return;
+      }
       run(*a);
     } catch (const std::invalid_argument& e) {
       throw CliError(kBadInput, e.what());

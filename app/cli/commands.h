@@ -48,6 +48,7 @@ void run_pose_library(const std::string& dir, const std::string& out, const std:
                       const std::string& model, const std::string& models_dir, float angle_conf, float select_conf);
 void add_track_command(CLI::App& app);
 void add_track_library(CLI::App* track);  // grove track library (cmd_track_library.cpp)
+void add_sweep_command(CLI::App& app);     // grove sweep: instructions x seeds x settings (cmd_sweep.cpp)
 
 // Benchmarks: subcommands of `grove bench`, each printing JSON (app/bench/bench_<name>.cpp).
 void add_bench_physics(CLI::App& bench);

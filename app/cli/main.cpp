@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
   for (auto add : {add_info_command, add_sim_command, add_check_command, add_run_command, add_gallery_command,
                    add_bench_command, add_render_command, add_score_command, add_models_command,
                    add_eval_command, add_pose_command, add_pose_check_command, add_rate_command, add_reward_command, add_list_command,
-                   add_play_command, add_robot_command, add_walk_command, add_track_command})
+                   add_play_command, add_robot_command, add_walk_command, add_track_command, add_sweep_command})
     add(app);
   try {
     app.parse(argc, argv);

@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,6 +21,8 @@
 namespace grove::env { class VecEnv; }
 
 namespace grove::learn {
+
+class Communicator;
 
 // What one iteration did. Means are over the env steps of this iteration unless
 // said otherwise.
@@ -72,6 +75,14 @@ class Algorithm {
   // Counters (also restored by load_state).
   virtual int64_t iterations() const = 0;
   virtual int64_t env_steps() const = 0;
+
+  // Distributed training (distributed/communicator.h): from the next iterate() on, the
+  // update averages over every rank of `comm` (null = back to one process) and
+  // env_steps() counts the steps of all ranks. Ranks > 0 reseed their samplers from the
+  // rank. Throws std::invalid_argument for an algorithm without a distributed update.
+  virtual void set_communicator(Communicator* comm) {
+    if (comm) throw std::invalid_argument(name() + ": distributed training is implemented for ppo only");
+  }
 };
 
 // An env that can save and restore its complete state (simulation, episode

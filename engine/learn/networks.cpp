@@ -73,8 +73,12 @@ void RunningNormImpl::update(const torch::Tensor& x) {
   auto xd = x.to(torch::kFloat64);
   const double nb = static_cast<double>(xd.size(0));
   if (nb == 0) return;
-  auto mb = xd.mean(0);
-  auto vb = xd.var(0, /*unbiased=*/false);
+  update_moments(xd.mean(0), xd.var(0, /*unbiased=*/false), nb);
+}
+
+void RunningNormImpl::update_moments(const torch::Tensor& mb, const torch::Tensor& vb, double nb) {
+  torch::NoGradGuard ng;
+  if (nb <= 0) return;
   const double n = count.item<double>();
   const double tot = n + nb;
   auto delta = mb - mean;

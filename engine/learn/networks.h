@@ -34,6 +34,9 @@ TORCH_MODULE(Mlp);
 struct RunningNormImpl : torch::nn::Module {
   RunningNormImpl(int dim, double clip);
   void update(const torch::Tensor& x);  // x [B, dim]
+  // The same merge from a batch's moments (mean_b, biased var_b [dim], float64; n_b rows):
+  // how distributed PPO applies the moments summed over every rank.
+  void update_moments(const torch::Tensor& mean_b, const torch::Tensor& var_b, double n_b);
   torch::Tensor normalize(const torch::Tensor& x) const;
   torch::Tensor mean, var, count;  // buffers (float64 for the moments)
   double clip;

@@ -7,6 +7,15 @@
 // stats updated at collection time, and the normalised inputs are stored, so the
 // update sees exactly what produced the stored log-probabilities. A truncated
 // step bootstraps from V(final_obs); a terminated one does not.
+//
+// Distributed (set_communicator, DD-PPO): every rank collects its own rollout, then all
+// meet (Communicator::arrive); one all-reduce per iteration merges the observation and
+// return moments of every rank into the normalisers (identical on all ranks), and one
+// all-reduce per minibatch averages the gradients, flattened into one buffer together
+// with the minibatch's loss terms and the per-dimension mean (old_mu - mu)^2 the KL needs,
+// so the adaptive learning rate moves identically everywhere. With preempt_fraction set,
+// a rank stops collecting once that fraction of ranks has arrived (not before
+// preempt_min_fraction of its rollout).
 #include <ATen/CPUGeneratorImpl.h>
 
 #include <chrono>
@@ -16,6 +25,7 @@
 #include "engine/env/vec_env.h"
 #include "engine/learn/algorithm_base.h"
 #include "engine/learn/algorithms_internal.h"
+#include "engine/learn/distributed/communicator.h"
 #include "engine/learn/episode_stats.h"
 #include "engine/learn/gae.h"
 #include "engine/learn/networks.h"
@@ -29,7 +39,8 @@ double seconds_since(Clock::time_point t) { return std::chrono::duration<double>
 class Ppo final : public AlgorithmBase {
  public:
   Ppo(const PpoConfig& c, int obs_dim, int act_dim, uint64_t seed, int experts)
-      : AlgorithmBase(experts > 0 ? "ppo_moe" : "ppo", obs_dim, act_dim), cfg_(c), lr_(c.learning_rate), experts_(experts) {
+      : AlgorithmBase(experts > 0 ? "ppo_moe" : "ppo", obs_dim, act_dim), cfg_(c), lr_(c.learning_rate), experts_(experts),
+        seed_(seed) {
     {
       nets::InitGuard guard(seed);
       policy_ = nets::GaussianPolicy(obs_dim, act_dim, c.net.hidden, c.net.activation, c.init_log_std,
@@ -54,6 +65,12 @@ class Ppo final : public AlgorithmBase {
 
 
   IterationStats iterate(env::VecEnv& env) override;
+
+  void set_communicator(Communicator* comm) override {
+    comm_ = comm;
+    if (comm_ && comm_->rank() > 0)
+      gen_ = at::make_generator<at::CPUGeneratorImpl>(rank_sampler_seed(seed_, comm_->rank(), iter_) * 2654435761ull + 1);
+  }
 
   std::vector<float> act(const std::vector<float>& obs, int n, bool deterministic) override {
     torch::NoGradGuard ng;
@@ -120,9 +137,16 @@ class Ppo final : public AlgorithmBase {
     return cfg_.normalize_value ? value_norm_->normalize(raw.unsqueeze(-1)).squeeze(-1) : raw;
   }
 
+  // Distributed: averages the minibatch gradients of every rank in place and returns the
+  // rank-averaged `extras` (sent in the same buffer).
+  std::vector<float> average_gradients(const std::vector<torch::Tensor>& params, const std::vector<float>& extras);
+
   PpoConfig cfg_;
   double lr_;
   int experts_ = 0;
+  uint64_t seed_;
+  Communicator* comm_ = nullptr;
+  double comm_seconds_ = 0;  // time in all-reduces this iteration
   nets::GaussianPolicy policy_{nullptr};
   nets::Mlp value_{nullptr};
   nets::RunningNorm norm_{nullptr};
@@ -134,7 +158,8 @@ class Ppo final : public AlgorithmBase {
 IterationStats Ppo::iterate(env::VecEnv& env) {
   if (obs_.empty()) throw std::logic_error("ppo: iterate() before start()");
   check_env(env);
-  const int T = cfg_.rollout_steps, N = num_envs_;
+  int T = cfg_.rollout_steps;
+  const int N = num_envs_;
   const auto t0 = Clock::now();
   stats_.begin_iteration();
 
@@ -143,14 +168,34 @@ IterationStats Ppo::iterate(env::VecEnv& env) {
       next_values(static_cast<size_t>(T) * N);
   std::vector<uint8_t> term(static_cast<size_t>(T) * N), ended(static_cast<size_t>(T) * N);
   torch::Tensor old_log_std;
+  // Distributed: the normaliser before this rollout and the raw moments of this rank's
+  // observations, merged over all ranks after collection.
+  torch::Tensor norm_mean0, norm_var0, norm_count0, obs_sum, obs_sq;
+  const bool preempt = comm_ && comm_->options().preempt_fraction > 0;
+  const int preempt_ranks =
+      preempt ? static_cast<int>(std::ceil(comm_->options().preempt_fraction * comm_->world_size())) : 0;
+  const int preempt_min_steps =
+      preempt ? std::max(1, static_cast<int>(std::ceil(comm_->options().preempt_min_fraction * T))) : T;
   {
     torch::NoGradGuard ng;
     CollectionThreads one_thread;
+    if (comm_) {
+      norm_mean0 = norm_->mean.clone();
+      norm_var0 = norm_->var.clone();
+      norm_count0 = norm_->count.clone();
+      obs_sum = torch::zeros({obs_dim_}, torch::kFloat64);
+      obs_sq = torch::zeros({obs_dim_}, torch::kFloat64);
+    }
     old_log_std = policy_->log_std.detach().clone();
     const auto std_dev = torch::exp(old_log_std);
     for (int t = 0; t < T; ++t) {
       auto raw = nets::to_tensor(obs_, N, obs_dim_);
       if (cfg_.normalize_obs) norm_->update(raw);
+      if (comm_) {
+        auto rd = raw.to(torch::kFloat64);
+        obs_sum += rd.sum(0);
+        obs_sq += rd.pow(2).sum(0);
+      }
       auto o = input(raw);
       auto mu = policy_->forward(o);
       auto a = mu + std_dev * torch::randn({N, act_dim_}, gen_);
@@ -181,6 +226,16 @@ IterationStats Ppo::iterate(env::VecEnv& env) {
           next_values[static_cast<size_t>(t) * N + trunc_rows[j]] = fv.data_ptr<float>()[j];
       }
       obs_ = std::move(s.obs);
+      // DD-PPO preemption: enough ranks are done, this straggler stops here.
+      if (preempt && t + 1 >= preempt_min_steps && t + 1 < T && comm_->arrived(iter_ + 1) >= preempt_ranks) {
+        T = t + 1;
+        break;
+      }
+    }
+    if (T < cfg_.rollout_steps) {
+      const size_t k = static_cast<size_t>(T) * N;
+      obs_in.resize(T), actions.resize(T), logps.resize(T), mus.resize(T);
+      rewards.resize(k), values.resize(k), next_values.resize(k), term.resize(k), ended.resize(k);
     }
     auto last_v = value_raw(input(nets::to_tensor(obs_, N, obs_dim_))).contiguous();
     for (int t = 0; t < T; ++t)
@@ -190,11 +245,49 @@ IterationStats Ppo::iterate(env::VecEnv& env) {
         next_values[k] = (t + 1 < T) ? values[k + N] : last_v.data_ptr<float>()[i];
       }
   }
-  steps_ += static_cast<int64_t>(T) * N;
   const double collect_s = seconds_since(t0);
+  double wait_s = 0;
+  comm_seconds_ = 0;
+  if (comm_) {
+    const auto tw = Clock::now();
+    comm_->arrive(iter_ + 1);
+    wait_s = seconds_since(tw);
+  }
 
   std::vector<float> adv, ret;
   compute_gae(T, N, rewards, values, next_values, term, ended, cfg_.gamma, cfg_.gae_lambda, &adv, &ret);
+  if (!comm_) {
+    steps_ += static_cast<int64_t>(T) * N;
+  } else {
+    // One all-reduce: [obs sum (D), obs sum of squares (D), return sum, return sum of squares, rows].
+    torch::NoGradGuard ng;
+    std::vector<double> m(static_cast<size_t>(2 * obs_dim_ + 3), 0.0);
+    auto os = obs_sum.contiguous(), oq = obs_sq.contiguous();
+    std::copy(os.data_ptr<double>(), os.data_ptr<double>() + obs_dim_, m.begin());
+    std::copy(oq.data_ptr<double>(), oq.data_ptr<double>() + obs_dim_, m.begin() + obs_dim_);
+    for (float r : ret) {
+      m[2 * obs_dim_] += r;
+      m[2 * obs_dim_ + 1] += static_cast<double>(r) * r;
+    }
+    m[2 * obs_dim_ + 2] = static_cast<double>(T) * N;
+    const auto tc = Clock::now();
+    comm_->allreduce_sum(m.data(), m.size(), "observation and return moments");
+    comm_seconds_ += seconds_since(tc);
+    const double rows = m[2 * obs_dim_ + 2];
+    steps_ += static_cast<int64_t>(rows);
+    auto mean = torch::from_blob(m.data(), {obs_dim_}, torch::kFloat64) / rows;
+    auto var = (torch::from_blob(m.data() + obs_dim_, {obs_dim_}, torch::kFloat64) / rows - mean.pow(2)).clamp_min(0.0);
+    if (cfg_.normalize_obs) {
+      norm_->mean.copy_(norm_mean0);
+      norm_->var.copy_(norm_var0);
+      norm_->count.copy_(norm_count0);
+      norm_->update_moments(mean, var, rows);
+    }
+    if (cfg_.normalize_value) {
+      const double rm = m[2 * obs_dim_] / rows, rv = std::max(0.0, m[2 * obs_dim_ + 1] / rows - rm * rm);
+      value_norm_->update_moments(torch::full({1}, rm, torch::kFloat64), torch::full({1}, rv, torch::kFloat64), rows);
+    }
+  }
 
   // ---- update ----
   const auto t1 = Clock::now();
@@ -206,7 +299,7 @@ IterationStats Ppo::iterate(env::VecEnv& env) {
     // Old values and targets in the units the value head learns in (stats updated with these returns).
     torch::NoGradGuard ng;
     auto ret_raw = nets::to_tensor(ret, B, 1);
-    if (cfg_.normalize_value) value_norm_->update(ret_raw);
+    if (cfg_.normalize_value && !comm_) value_norm_->update(ret_raw);
     V = to_value_units(nets::to_tensor(values, B, 1).squeeze(-1));
     RET = to_value_units(ret_raw.squeeze(-1));
   }
@@ -217,7 +310,10 @@ IterationStats Ppo::iterate(env::VecEnv& env) {
   for (int e = 0; e < cfg_.epochs; ++e) {
     auto perm = torch::randperm(B, gen_, torch::TensorOptions().dtype(torch::kInt64));
     for (int m = 0; m < cfg_.minibatches; ++m) {
-      const int64_t lo = m * mb, hi = (m + 1 == cfg_.minibatches) ? B : std::min(B, lo + mb);
+      int64_t lo = m * mb, hi = (m + 1 == cfg_.minibatches) ? B : std::min(B, lo + mb);
+      // Every rank runs the same number of all-reduces: a (preempted) short rollout reuses
+      // its last sample rather than skipping a minibatch.
+      if (hi <= lo && comm_) lo = B - 1, hi = B;
       if (hi <= lo) continue;
       auto idx = perm.slice(0, lo, hi);
       auto o = O.index_select(0, idx), a = A.index_select(0, idx), old_lp = LP.index_select(0, idx),
@@ -242,11 +338,28 @@ IterationStats Ppo::iterate(env::VecEnv& env) {
       auto loss = pg_loss + cfg_.value_coef * v_loss - cfg_.entropy_coef * ent;
       opt_->zero_grad();
       loss.backward();
+      std::vector<float> avg;  // distributed: [mean (old_mu - mu)^2 per dim, pg, vl, clip fraction] over ranks
+      if (comm_) {
+        torch::NoGradGuard ng;
+        std::vector<float> extras = nets::to_vector((old_mu - mu.detach()).pow(2).mean(0).contiguous());
+        extras.push_back(pg_loss.item<float>());
+        extras.push_back(v_loss.item<float>());
+        extras.push_back(((ratio - 1.0).abs() > cfg_.clip).to(torch::kFloat32).mean().item<float>());
+        avg = average_gradients(all_params, extras);
+      }
       if (cfg_.max_grad_norm > 0) torch::nn::utils::clip_grad_norm_(all_params, cfg_.max_grad_norm);
       opt_->step();
 
       double kl;
-      {
+      if (comm_) {
+        // The same KL as below with the batch mean taken over every rank's minibatch.
+        torch::NoGradGuard ng;
+        auto ls_new = policy_->log_std;
+        auto msq = torch::tensor(std::vector<float>(avg.begin(), avg.begin() + act_dim_));
+        auto kl_t = (ls_new - old_log_std) + (torch::exp(2.0 * old_log_std) + msq) / (2.0 * torch::exp(2.0 * ls_new)) - 0.5;
+        kl = kl_t.sum().item<double>();
+        sum_clipfrac += avg[act_dim_ + 2];
+      } else {
         torch::NoGradGuard ng;
         // KL(old || new) of diagonal Gaussians, summed over action dims, mean over the batch.
         auto ls_new = policy_->log_std;
@@ -259,8 +372,8 @@ IterationStats Ppo::iterate(env::VecEnv& env) {
         lr_ = adapt_learning_rate(lr_, kl, cfg_.kl_threshold, cfg_.lr_min, cfg_.lr_max);
         nets::set_learning_rate(*opt_, lr_);
       }
-      sum_pg += pg_loss.item<double>();
-      sum_vl += v_loss.item<double>();
+      sum_pg += comm_ ? avg[act_dim_] : pg_loss.item<double>();
+      sum_vl += comm_ ? avg[act_dim_ + 1] : v_loss.item<double>();
       sum_ent += ent.item<double>();
       sum_kl += kl;
       ++updates;
@@ -269,14 +382,44 @@ IterationStats Ppo::iterate(env::VecEnv& env) {
   ++iter_;
 
   const double u = updates ? updates : 1;
-  return iteration_stats({{"policy_loss", sum_pg / u},
+  std::vector<std::pair<std::string, double>> diag = {{"policy_loss", sum_pg / u},
                           {"value_loss", sum_vl / u},
                           {"entropy", sum_ent / u},
                           {"kl", sum_kl / u},
                           {"clip_fraction", sum_clipfrac / u},
                           {"lr", lr_},
-                          {"action_std", torch::exp(policy_->log_std).mean().item<double>()}},
-                         collect_s, seconds_since(t1));
+                          {"action_std", torch::exp(policy_->log_std).mean().item<double>()}};
+  if (comm_) {
+    // Where a distributed iteration's time went: waiting for the other ranks' rollouts, the
+    // all-reduces (inside the update time), and this rank's rollout length (preemption).
+    diag.emplace_back("arrive_wait_seconds", wait_s);
+    diag.emplace_back("allreduce_seconds", comm_seconds_);
+    diag.emplace_back("rollout_steps", T);
+  }
+  return iteration_stats(std::move(diag), collect_s, seconds_since(t1));
+}
+
+std::vector<float> Ppo::average_gradients(const std::vector<torch::Tensor>& params, const std::vector<float>& extras) {
+  torch::NoGradGuard ng;
+  std::vector<torch::Tensor> parts;
+  parts.reserve(params.size() + 1);
+  for (const auto& p : params) parts.push_back(p.grad().defined() ? p.grad().reshape(-1) : torch::zeros({p.numel()}));
+  parts.push_back(torch::tensor(extras));
+  auto flat = torch::cat(parts).contiguous();
+  const auto tc = Clock::now();
+  comm_->allreduce_sum(flat.data_ptr<float>(), static_cast<size_t>(flat.numel()), "gradient");
+  comm_seconds_ += seconds_since(tc);
+  flat.div_(static_cast<double>(comm_->world_size()));
+  int64_t off = 0;
+  for (auto& p : params) {
+    const int64_t n = p.numel();
+    auto g = flat.slice(0, off, off + n).view_as(p);
+    if (p.grad().defined()) p.mutable_grad().copy_(g);
+    else p.mutable_grad() = g.clone();
+    off += n;
+  }
+  const float* e = flat.data_ptr<float>() + off;
+  return std::vector<float>(e, e + extras.size());
 }
 
 }  // namespace

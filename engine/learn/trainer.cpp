@@ -16,6 +16,8 @@
 
 #include "engine/env/vec_env.h"
 #include "engine/learn/checkpoint.h"
+#include "engine/learn/distributed/communicator.h"
+#include "engine/learn/distributed/iteration_stats_reduce.h"
 #include "engine/learn/metrics_log.h"
 #include "engine/learn/tensorboard_writer.h"
 
@@ -176,6 +178,7 @@ struct Trainer::Impl {
               {"iteration", algo->iterations()},
               {"env_steps", algo->env_steps()},
               {"seed", opt.seed},
+              {"world_size", opt.comm ? opt.comm->world_size() : 1},
               {"project_hash", opt.project_hash},
               {"project_settings", opt.project_settings},
               {"smoothed_return", std::isfinite(work.smoothed_return) ? nlohmann::json(work.smoothed_return) : nlohmann::json(nullptr)},
@@ -321,6 +324,40 @@ struct Trainer::Impl {
     }
   }
 
+  // Distributed: every rank continues from rank 0's state (see TrainerOptions::comm).
+  void join_job() {
+    Communicator& c = *opt.comm;
+    std::string package;
+    if (c.rank() == 0) {
+      nlohmann::json meta = {{"iteration", algo->iterations()},
+                             {"reward_weights", opt.reward_weights},
+                             {"reward_source", opt.reward_source},
+                             {"elapsed_seconds", elapsed_before}};
+      package = pack({meta.dump(), algo->save_state()});
+    }
+    c.broadcast_bytes(&package, "initial state");
+    if (c.rank() > 0) {
+      const std::vector<std::string> parts = unpack(package);
+      if (parts.size() != 2) throw DistributedError("rank " + std::to_string(c.rank()) + ": rank 0's state is malformed");
+      const nlohmann::json meta = nlohmann::json::parse(parts[0]);
+      algo->load_state(parts[1]);
+      const int64_t it = meta.value("iteration", int64_t{0});
+      algo->start(*env, rank_env_seed(opt.seed, c.rank(), env->num_envs(), c.world_size(), it));
+      opt.reward_weights = meta.value("reward_weights", opt.reward_weights);
+      if (weights_hook && !opt.reward_weights.empty()) weights_hook(opt.reward_weights);
+      const std::string src = meta.value("reward_source", std::string());
+      if (!src.empty() && src != opt.reward_source) {
+        std::string err = swap_hook ? swap_hook(src) : std::string();
+        if (!err.empty())
+          throw DistributedError("rank " + std::to_string(c.rank()) + ": rank 0's reward program does not install: " + err);
+        opt.reward_source = src;
+      }
+      elapsed_before = meta.value("elapsed_seconds", 0.0);
+      if (it > 0) message("rank " + std::to_string(c.rank()) + ": continuing rank 0's state at iteration " + std::to_string(it) + " (episodes restart)");
+    }
+    algo->set_communicator(opt.comm.get());
+  }
+
   void loop() {
     try {
       started_at = std::chrono::steady_clock::now();
@@ -328,6 +365,7 @@ struct Trainer::Impl {
         algo->start(*env, opt.seed);
         algo_started = true;
       }
+      if (opt.comm) join_job();
       open_logs();
       work.algorithm = algo->name();
       work.state = TrainerState::Running;
@@ -340,6 +378,7 @@ struct Trainer::Impl {
           break;
         }
         IterationStats s = algo->iterate(*env);
+        if (opt.comm) reduce_iteration_stats(s, *opt.comm);
         record(s);
         if (std::isfinite(work.smoothed_return) &&
             (!std::isfinite(work.best_smoothed_return) || work.smoothed_return > work.best_smoothed_return)) {
@@ -356,6 +395,7 @@ struct Trainer::Impl {
     } catch (const std::exception& e) {
       work.state = TrainerState::Failed;
       work.error = e.what();
+      work.peer_failure = dynamic_cast<const DistributedError*>(&e) != nullptr;
       try {
         flush_best();  // keep the best policy found before the failure
       } catch (const std::exception&) {
@@ -436,6 +476,11 @@ bool Trainer::resume(std::string* report) {
                                " (checkpoint -> this project)");
     }
   }
+  const int ranks = meta.value("world_size", 1), now_ranks = I.opt.comm ? I.opt.comm->world_size() : 1;
+  if (ranks != now_ranks)
+    throw std::runtime_error("checkpoint " + loaded->path + " was written by a run of " + std::to_string(ranks) +
+                             " rank(s); this run has " + std::to_string(now_ranks) +
+                             ": resume with the same world size (--world-size " + std::to_string(ranks) + ")");
   // start() resets the envs (fixing the VecEnv size), load_state() overwrites the rest.
   I.algo->start(*I.env, I.opt.seed);
   I.algo_started = true;

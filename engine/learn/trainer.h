@@ -36,6 +36,8 @@ namespace grove::env { class VecEnv; }
 
 namespace grove::learn {
 
+class Communicator;
+
 struct TrainerOptions {
   std::string run_dir;              // "" = no files at all (tests, previews)
   int64_t max_iterations = 0;       // stop after this many iterations (0 = no limit)
@@ -53,6 +55,12 @@ struct TrainerOptions {
   std::function<std::vector<std::string>(const std::string& stored_settings)> project_differences;
   std::string reward_source;        // reward program source stored in checkpoints
   std::map<std::string, double> reward_weights;  // current weights, stored in checkpoints
+  // Distributed training (null = one process). Every rank runs a Trainer; before the first
+  // iteration rank 0 broadcasts its state (fresh or resumed: weights, optimiser, normaliser,
+  // counters, reward weights and program) and the other ranks load it and restart their
+  // episodes from rank seeds (distributed/dist_options.h). Only rank 0 should be given a
+  // run_dir. Iteration statistics are reduced over all ranks before they are recorded.
+  std::shared_ptr<Communicator> comm;
 };
 
 enum class TrainerState { Idle, Running, Paused, Finished, Stopped, Failed };
@@ -80,6 +88,7 @@ struct TrainerStats {
   std::string last_checkpoint;      // path of the newest checkpoint written
   std::vector<std::string> messages;  // notable events (resume, rejected checkpoints, swaps)
   std::string error;                // set when state == Failed
+  bool peer_failure = false;        // with Failed: a distributed collective failed (a rank stopped)
 };
 
 class Trainer {

@@ -15,6 +15,7 @@
 #include "engine/project/reward_setup.h"
 #include "engine/project/run_folder.h"
 #include "engine/project/solvers.h"
+#include "engine/project/training.h"
 #include "engine/reward/combined_reward.h"
 #include "engine/reward/expert_rewards.h"
 #include "engine/reward/reward_inputs.h"
@@ -132,6 +133,7 @@ RunResult run_project(const Project& project_in, const RunOptions& options, RunO
     for (const auto& s : problems) msg += "\n  " + s;
     throw ProjectError(msg);
   }
+  check_distributed(project, options.dist);
   std::shared_ptr<const model::ModelSpec> spec = load_spec(project);
   RunResult result;
   result.run_dir = options.run_dir.empty() ? create_run_folder(project, options.runs_root) : options.run_dir;
@@ -161,6 +163,7 @@ RunResult run_project(const Project& project_in, const RunOptions& options, RunO
   so.resume = options.resume;
   so.iterations = options.iterations;
   so.seconds = options.seconds;
+  so.dist = options.dist;
   if (project.solver.name == "mpc") solve_mpc(project, spec, has_reward ? &reward : nullptr, so, result, observer);
   else solve_rl(project, spec, has_reward ? &reward : nullptr, so, result, observer);
 
@@ -183,6 +186,38 @@ RunResult run_project(const Project& project_in, const RunOptions& options, RunO
   evaluate_naturalness(project, *spec, result);
   expert_distance(result, expert_term);
   write_trajectory(result, result.run_dir);
+  return result;
+}
+
+RunResult train_rank(const Project& project_in, const RunOptions& options, RunObserver* observer) {
+  Project project = project_in;
+  if (!options.solver.empty()) project.solver.name = options.solver;
+  std::vector<std::string> problems = check_project(project);
+  if (!problems.empty()) {
+    std::string msg = "project has problems:";
+    for (const auto& s : problems) msg += "\n  " + s;
+    throw ProjectError(msg);
+  }
+  check_distributed(project, options.dist);
+  std::shared_ptr<const model::ModelSpec> spec = load_spec(project);
+  // The same reward as rank 0 (its program arrives with rank 0's state and replaces this
+  // one if they differ), so the logged components line up.
+  RunReward reward;
+  const bool has_reward = project.task.name == "skill";
+  if (has_reward) {
+    reward = setup_reward(project, *spec, "", observer);
+    attach_expert(project, *spec, reward);
+  }
+  std::shared_ptr<RunReward> shared(&reward, [](RunReward*) {});
+  TrainingOptions to;
+  to.iterations = options.iterations;
+  to.dist = options.dist;
+  Training training(project, spec, has_reward ? shared : nullptr, to, observer);
+  training.run_blocking();
+  RunResult result;
+  result.project_name = project.name;
+  result.solver = project.solver.name;
+  training.collect(result);
   return result;
 }
 

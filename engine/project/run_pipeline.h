@@ -16,6 +16,7 @@
 namespace grove::model { struct ModelSpec; }
 
 #include "engine/eval/skill_checks.h"
+#include "engine/learn/distributed/dist_options.h"
 #include "engine/project/project_file.h"
 #include "engine/project/reward_setup.h"
 #include "engine/project/run_observer.h"
@@ -30,11 +31,18 @@ struct RunOptions {
   int64_t iterations = 0;     // overrides solver.iterations when > 0
   double seconds = 0.0;       // overrides the mpc simulated time when > 0
   std::string solver;         // overrides solver.name when non-empty
+  learn::DistOptions dist;    // rl: distributed rank (run_project is rank 0's; see train_rank)
 };
 
 // Throws ProjectError (bad project, refused instruction, failed solver) with a
 // message naming what was wrong.
 RunResult run_project(const Project& project, const RunOptions& options, RunObserver* observer = nullptr);
+
+// A rank > 0 of a distributed run (options.dist): trains in step with rank 0 and writes
+// nothing (rank 0 owns the run folder, its checkpoints, metrics and report). Returns
+// the iterations and env steps of the job in solver_stats. Throws like run_project
+// (ResourceUnavailable when a rank stopped).
+RunResult train_rank(const Project& project, const RunOptions& options, RunObserver* observer = nullptr);
 
 // Wraps reward.combined so the instruction's expert reward (bow: the torso-thigh
 // angle score) is logged as its "task" term, as run_project does. Returns false

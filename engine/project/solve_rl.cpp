@@ -107,6 +107,7 @@ void solve_rl(const Project& p, std::shared_ptr<const model::ModelSpec> spec, Ru
   to.run_dir = options.run_dir;
   to.resume = options.resume;
   to.iterations = options.iterations;
+  to.dist = options.dist;
   Training training(p, spec, reward ? shared : nullptr, to, observer);
   if (options.resume) training.resume(result);
   training.run_blocking();

@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 
+#include "engine/learn/distributed/dist_options.h"
 #include "engine/project/project_file.h"
 #include "engine/project/reward_setup.h"
 #include "engine/project/run_observer.h"
@@ -24,6 +25,7 @@ struct SolveOptions {
   bool resume = false;       // rl: continue from run_dir/checkpoints
   int64_t iterations = 0;    // rl: override solver.iterations when > 0
   double seconds = 0.0;      // mpc: override the simulated time when > 0
+  learn::DistOptions dist;   // rl: this process's rank of a distributed run (ppo)
 };
 
 void solve_mpc(const Project& project, std::shared_ptr<const model::ModelSpec> spec, RunReward* reward,

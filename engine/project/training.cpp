@@ -6,6 +6,7 @@
 #include "engine/env/task_registry.h"
 #include "engine/env/vec_env.h"
 #include "engine/env/weighted_reward.h"
+#include "engine/learn/distributed/communicator.h"
 #include "engine/learn/sha256.h"
 #include "engine/learn/trainer.h"
 #include "engine/model/model_spec.h"
@@ -48,6 +49,17 @@ const char* const kCombinedTerms[] = {"language", "vision", "task", "assist", "p
 
 }  // namespace
 
+void check_distributed(const Project& p, const learn::DistOptions& dist) {
+  if (!dist.distributed()) return;
+  if (p.solver.name != "ppo")
+    throw ProjectError(p.file + ": solver.name = \"" + p.solver.name +
+                       "\": distributed training (world size > 1) is implemented for ppo only");
+  if (p.sim.num_envs % dist.world_size != 0)
+    throw ProjectError(p.file + ": sim.num_envs = " + std::to_string(p.sim.num_envs) +
+                       " is not divisible by the world size " + std::to_string(dist.world_size) +
+                       " (distributed, sim.num_envs is the total over all ranks)");
+}
+
 std::map<std::string, double> training_weights(const Project& p) {
   std::map<std::string, double> w = {{"language", p.reward.w_language}, {"vision", p.reward.w_vision},
                                      {"task", p.reward.w_task},         {"assist", p.reward.w_assist},
@@ -60,8 +72,10 @@ Training::Training(const Project& p, std::shared_ptr<const model::ModelSpec> spe
                    const TrainingOptions& options, RunObserver* observer)
     : project_(p), spec_(std::move(spec)), reward_(std::move(reward)), options_(options), observer_(observer) {
   env::TaskConfig tc = task_config(p, spec_, reward_ ? std::shared_ptr<env::BatchReward>(reward_->combined) : nullptr);
+  const learn::DistOptions& dist = options.dist;
+  check_distributed(p, dist);
   env::VecEnvOptions vo;
-  vo.num_envs = p.sim.num_envs;
+  vo.num_envs = p.sim.num_envs / std::max(1, dist.world_size);
   vo.workers = p.sim.workers;
   vo.deterministic = p.sim.deterministic;
   auto vec = std::make_unique<env::VecEnv>([tc](int) { return env::make_task(tc); }, vo);
@@ -87,6 +101,15 @@ Training::Training(const Project& p, std::shared_ptr<const model::ModelSpec> spe
   };
   if (reward_) to.reward_source = reward_->source;
   to.reward_weights = training_weights(p);
+  if (dist.distributed()) {
+    try {
+      to.comm = learn::connect_gloo(dist);
+    } catch (const std::invalid_argument& e) {
+      throw ProjectError(std::string("distributed training: ") + e.what());
+    } catch (const learn::DistributedError& e) {
+      throw ResourceUnavailable(e.what());
+    }
+  }
   trainer_ = std::make_unique<learn::Trainer>(std::move(algo), std::move(vec), to);
   // Exact resume: the VecEnv's complete state (worlds, task RNGs, episode counters,
   // autoreset seeds) travels in every checkpoint.
@@ -164,6 +187,7 @@ void Training::run_blocking() {
   trainer_->run_blocking();
   wall_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::shared_ptr<const learn::TrainerStats> s = trainer_->stats();
+  if (s->state == learn::TrainerState::Failed && s->peer_failure) throw ResourceUnavailable("training failed: " + s->error);
   if (s->state == learn::TrainerState::Failed) throw ProjectError("training failed: " + s->error);
 }
 

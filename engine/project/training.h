@@ -15,6 +15,7 @@
 #include <memory>
 #include <string>
 
+#include "engine/learn/distributed/dist_options.h"
 #include "engine/project/project_file.h"
 #include "engine/project/reward_setup.h"
 #include "engine/project/run_observer.h"
@@ -31,6 +32,10 @@ struct TrainingOptions {
   std::string run_dir;     // "" = write nothing (tests)
   bool resume = false;     // continue from run_dir/checkpoints (call before start / run_blocking)
   int64_t iterations = 0;  // overrides solver.iterations when > 0; < 0 = no limit (the studio's "until stopped")
+  // world_size > 1: this process is one rank of a distributed PPO run (DD-PPO over Gloo);
+  // sim.num_envs is the total over all ranks, each rank steps num_envs / world_size of them.
+  // Only rank 0 should have a run_dir. The constructor waits for every rank to join.
+  learn::DistOptions dist;
 };
 
 class Training {
@@ -83,6 +88,10 @@ class Training {
   std::string swap_author_ = "untrusted";  // the author of the program being swapped in
   double wall_seconds_ = 0.0;
 };
+
+// What a distributed run needs of the project (ppo; sim.num_envs divisible by the world
+// size); throws ProjectError naming the key. Nothing to check for one process.
+void check_distributed(const Project& project, const learn::DistOptions& dist);
 
 // The weights map a trainer stores in its checkpoints and hands to set_weights: the combined
 // reward's five weights and every component weight of [reward.component_weights].

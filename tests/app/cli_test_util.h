@@ -117,4 +117,21 @@ inline std::vector<std::map<std::string, std::string>> deterministic_metrics(con
   return rows;
 }
 
+// A small cartpole PPO project in `dir`: short episodes (1.5 s = 75 steps, so many finish per
+// iteration), 4 envs, a [32, 32] net, a checkpoint every 2 iterations.
+inline fs::path cartpole_ppo_project(const fs::path& dir, int iterations) {
+  const std::string text = "schema = 1\nname = \"cartpole_ppo\"\n[model]\npath = \"" +
+                           (source_root() / "models/cartpole.xml").string() +
+                           "\"\n[task]\nname = \"cartpole\"\ninstruction = \"balance the pole\"\nepisode_seconds = 1.5\n"
+                           "[sim]\nseed = 3\ncontrol_hz = 50.0\nphysics_hz = 100.0\ndeterministic = true\nnum_envs = 4\n"
+                           "[assist]\nupright = false\n[solver]\nname = \"ppo\"\niterations = " +
+                           std::to_string(iterations) +
+                           "\ncheckpoint_every = 2\neval_episodes = 1\n[solver.ppo]\nrollout_steps = 64\nepochs = 4\n"
+                           "minibatches = 2\nlearning_rate = 1e-3\n[solver.ppo.net]\nhidden = [32, 32]\n"
+                           "[output]\nvideo = false\n";
+  fs::path p = dir / "cartpole_ppo.toml";
+  write_text(p, text);
+  return p;
+}
+
 }  // namespace grove::clitest

@@ -33,13 +33,6 @@ namespace {
 
 using nlohmann::ordered_json;
 
-std::string loadavg() {
-  std::ifstream in("/proc/loadavg");
-  std::string s;
-  std::getline(in, s);
-  return s;
-}
-
 struct LearnArgs {
   int iterations = 10;  // 3 iterations of 8 envs were too short: collection scaling read 0.9-1.06x
   int envs = 16;
@@ -96,7 +89,7 @@ void run(const LearnArgs& a) {
   out["task"] = a.task;
   out["algorithm"] = "ppo";
   out["network"] = {400, 200, 100};
-  out["loadavg_before"] = loadavg();
+  out["loadavg_before"] = loadavg_text();
   ordered_json ppo = ordered_json::array();
   // 1 worker; 2 env workers with LibTorch on 2 and on 1 intra-op thread (the update's
   // minibatches are small, so a second thread may cost more than it gives).
@@ -119,7 +112,7 @@ void run(const LearnArgs& a) {
       out["mpc"] = {{"error", e.what()}};
     }
   }
-  out["loadavg_after"] = loadavg();
+  out["loadavg_after"] = loadavg_text();
   std::cout << out.dump(2) << std::endl;
 }
 

@@ -3,8 +3,16 @@
 #include <dlfcn.h>
 
 #include <filesystem>
+#include <fstream>
 
 namespace grove::cli {
+
+std::string loadavg_text() {
+  std::ifstream in("/proc/loadavg");
+  std::string s;
+  std::getline(in, s);
+  return s;
+}
 
 BlasInfo loaded_blas() {
   // The library that provides sgemm_ to this process is the one LibTorch's matrix products use.

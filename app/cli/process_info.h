@@ -14,4 +14,7 @@ struct BlasInfo {
 };
 BlasInfo loaded_blas();
 
+// /proc/loadavg as text ("" where there is none): benchmarks print it beside their numbers.
+std::string loadavg_text();
+
 }  // namespace grove::cli

@@ -124,7 +124,10 @@ void evaluate_naturalness(const Project& project, const model::ModelSpec& spec, 
   result.has_naturalness = true;
 }
 
-RunResult run_project(const Project& project_in, const RunOptions& options, RunObserver* observer) {
+namespace {
+
+// The project as this run sees it (the --solver override), checked before anything is written.
+Project checked_project(const Project& project_in, const RunOptions& options) {
   Project project = project_in;
   if (!options.solver.empty()) project.solver.name = options.solver;
   std::vector<std::string> problems = check_project(project);
@@ -134,6 +137,13 @@ RunResult run_project(const Project& project_in, const RunOptions& options, RunO
     throw ProjectError(msg);
   }
   check_distributed(project, options.dist);
+  return project;
+}
+
+}  // namespace
+
+RunResult run_project(const Project& project_in, const RunOptions& options, RunObserver* observer) {
+  const Project project = checked_project(project_in, options);
   std::shared_ptr<const model::ModelSpec> spec = load_spec(project);
   RunResult result;
   result.run_dir = options.run_dir.empty() ? create_run_folder(project, options.runs_root) : options.run_dir;
@@ -190,15 +200,7 @@ RunResult run_project(const Project& project_in, const RunOptions& options, RunO
 }
 
 RunResult train_rank(const Project& project_in, const RunOptions& options, RunObserver* observer) {
-  Project project = project_in;
-  if (!options.solver.empty()) project.solver.name = options.solver;
-  std::vector<std::string> problems = check_project(project);
-  if (!problems.empty()) {
-    std::string msg = "project has problems:";
-    for (const auto& s : problems) msg += "\n  " + s;
-    throw ProjectError(msg);
-  }
-  check_distributed(project, options.dist);
+  const Project project = checked_project(project_in, options);
   std::shared_ptr<const model::ModelSpec> spec = load_spec(project);
   // The same reward as rank 0 (its program arrives with rank 0's state and replaces this
   // one if they differ), so the logged components line up.

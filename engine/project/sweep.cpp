@@ -233,7 +233,7 @@ std::string sweep_summary(const SweepSpec& s, const std::vector<SweepJob>& jobs)
   std::ostringstream table, csv;
   csv << "job,status,label,iterations,best_smoothed_return,eval_mean_return,checks_passed,wall_seconds\n";
   table << std::left << std::setw(5) << "job" << std::setw(9) << "status" << std::setw(11) << "iterations"
-        << std::setw(13) << "best_return" << std::setw(13) << "eval_return" << std::setw(8) << "checks" << std::setw(9)
+        << std::setw(14) << "best_return" << std::setw(14) << "eval_return" << std::setw(8) << "checks" << std::setw(9)
         << "wall_s" << "settings\n";
   auto num = [](const nlohmann::json& j, const char* k) -> std::string {
     if (!j.is_object() || !j.contains(k) || !j[k].is_number()) return "";
@@ -258,8 +258,8 @@ std::string sweep_summary(const SweepSpec& s, const std::vector<SweepJob>& jobs)
     const std::string checks = report.is_object() && report.contains("passed") ? (report["passed"].get<bool>() ? "pass" : "fail") : "";
     const std::string it = num(stats, "iterations"), best = num(stats, "best_smoothed_return"),
                       eval = num(stats, "eval_mean_return"), wall = num(cost, "wall_seconds");
-    table << std::left << std::setw(5) << job.index << std::setw(9) << status << std::setw(11) << it << std::setw(13)
-          << best << std::setw(13) << eval << std::setw(8) << checks << std::setw(9) << wall << job.label << "\n";
+    table << std::left << std::setw(5) << job.index << std::setw(9) << status << std::setw(11) << it << std::setw(14)
+          << best << std::setw(14) << eval << std::setw(8) << checks << std::setw(9) << wall << job.label << "\n";
     std::string label = job.label;
     for (auto& c : label)
       if (c == '"') c = '\'';

@@ -5,10 +5,8 @@
 // rank started again with --resume continues from rank 0's last checkpoint.
 #include <gtest/gtest.h>
 
-#include <netinet/in.h>
 #include <signal.h>
 #include <spawn.h>
-#include <sys/socket.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -17,6 +15,7 @@
 #include <cmath>
 #include <thread>
 
+#include "engine/learn/distributed/dist_options.h"
 #include "tests/app/cli_test_util.h"
 
 extern char** environ;
@@ -24,21 +23,6 @@ extern char** environ;
 using namespace grove::clitest;
 
 namespace {
-
-int free_port() {
-  int s = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  a.sin_port = 0;
-  socklen_t len = sizeof a;
-  int port = 29500;
-  if (::bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0 &&
-      ::getsockname(s, reinterpret_cast<sockaddr*>(&a), &len) == 0)
-    port = ntohs(a.sin_port);
-  ::close(s);
-  return port;
-}
 
 // `grove ARGS > log 2>&1` in the background, from the repository root.
 pid_t spawn_grove(const std::string& args, const fs::path& log) {
@@ -83,7 +67,7 @@ struct Job {
 Job run_two(const fs::path& proj, const fs::path& out, const fs::path& logs, const std::string& extra = "",
             double timeout = 400) {
   fs::create_directories(logs);
-  const int port = free_port();
+  const int port = grove::learn::free_loopback_port();
   pid_t p0 = spawn_grove(train_args(proj, out, 0, 2, port, extra), logs / "rank0.log");
   pid_t p1 = spawn_grove(train_args(proj, out, 1, 2, port, extra), logs / "rank1.log");
   Job j;
@@ -139,9 +123,11 @@ TEST(CliDistributed, TwoRanksLearnLikeOneProcess) {
   EXPECT_GT(late1, 1.5 * early1) << "the one-process run did not learn";
   EXPECT_GT(late2, 1.5 * early2) << "the two-rank run did not learn";
   EXPECT_NEAR(late2, late1, 0.3 * late1) << "late returns: 1 process " << late1 << ", 2 ranks " << late2;
-  // The distributed diagnostics are logged by rank 0.
-  EXPECT_FALSE(numbers(run2 / "metrics.csv", "train/allreduce_seconds").empty());
-  EXPECT_TRUE(std::isfinite(numbers(run2 / "metrics.csv", "train/allreduce_seconds").back()));
+  // The distributed diagnostics are logged by rank 0 (full rollouts: no preemption asked for).
+  const auto rollout = numbers(run2 / "metrics.csv", "train/rollout_steps");
+  ASSERT_EQ(rollout.size(), size_t(iters));
+  EXPECT_EQ(rollout.back(), 64.0);
+  EXPECT_NE(read_text(run2 / "metrics.csv").find("train/allreduce_seconds"), std::string::npos);
   fs::remove_all(dir);
 }
 
@@ -167,7 +153,7 @@ TEST(CliDistributed, KilledRankStopsTheOtherAndResumeContinues) {
   const int iters = 400;
   fs::path proj = cartpole_ppo_project(dir, iters);
   fs::create_directories(dir / "logs");
-  const int port = free_port();
+  const int port = grove::learn::free_loopback_port();
   pid_t p0 = spawn_grove(train_args(proj, dir / "runs", 0, 2, port, "--peer-timeout 5"), dir / "logs/r0.log");
   pid_t p1 = spawn_grove(train_args(proj, dir / "runs", 1, 2, port, "--peer-timeout 5"), dir / "logs/r1.log");
   // Wait for a checkpoint (every 2 iterations), then kill rank 1.

@@ -46,4 +46,8 @@ uint64_t rank_env_seed(uint64_t seed, int rank, int envs_per_rank, int world_siz
 // the algorithm's own (so one rank = the single-process run).
 uint64_t rank_sampler_seed(uint64_t seed, int rank, int64_t iteration);
 
+// A TCP port on 127.0.0.1 that was free a moment ago (for a job on one machine: the bench,
+// the tests); 29500 when none can be found.
+int free_loopback_port();
+
 }  // namespace grove::learn

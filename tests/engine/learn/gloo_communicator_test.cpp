@@ -3,8 +3,6 @@
 // stopped rank named by the survivor, and PPO's distributed update (ranks stay identical).
 #include <gtest/gtest.h>
 
-#include <netinet/in.h>
-#include <sys/socket.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -22,20 +20,6 @@ using namespace grove::learn;
 
 namespace {
 
-int free_port() {
-  int s = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  socklen_t len = sizeof a;
-  int port = 29400;
-  if (::bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0 &&
-      ::getsockname(s, reinterpret_cast<sockaddr*>(&a), &len) == 0)
-    port = ntohs(a.sin_port);
-  ::close(s);
-  return port;
-}
-
 DistOptions rank_options(int rank, int port) {
   DistOptions o;
   o.rank = rank;
@@ -49,7 +33,7 @@ DistOptions rank_options(int rank, int port) {
 
 // Both ranks' communicators, connected concurrently (rendezvous needs both).
 std::pair<std::unique_ptr<Communicator>, std::unique_ptr<Communicator>> connect_pair() {
-  const int port = free_port();
+  const int port = grove::learn::free_loopback_port();
   auto f1 = std::async(std::launch::async, [port] { return connect_gloo(rank_options(1, port)); });
   auto c0 = connect_gloo(rank_options(0, port));
   return {std::move(c0), f1.get()};
@@ -85,7 +69,7 @@ TEST(GlooCommunicator, SumsBroadcastsAndMeets) {
 }
 
 TEST(GlooCommunicator, RendezvousTimesOutNamingTheStore) {
-  DistOptions o = rank_options(0, free_port());
+  DistOptions o = rank_options(0, grove::learn::free_loopback_port());
   o.rendezvous_timeout_s = 1;
   try {
     connect_gloo(o);
@@ -173,4 +157,61 @@ TEST(GlooCommunicator, SacRefusesACommunicator) {
   auto sac = make_algorithm("sac", {{"net.hidden", "8"}}, 2, 1, 1);
   auto [c0, c1] = connect_pair();
   EXPECT_THROW(sac->set_communicator(c0.get()), std::invalid_argument);
+}
+
+namespace {
+// The point mass at 10 ms per step: a straggler.
+class SlowPointMass : public test::PointMassEnv {
+ public:
+  env::StepResult step(const std::vector<float>& a) override {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    return PointMassEnv::step(a);
+  }
+};
+}  // namespace
+
+// DD-PPO preemption: with preempt_fraction 0.5 of 2 ranks, the straggler stops its rollout once
+// the fast rank has arrived (not before 25 % of it); without it, it collects the full rollout.
+TEST(GlooCommunicator, PreemptionShortensTheStragglersRollout) {
+  set_torch_deterministic(1);
+  KeyValues kv = {{"net.hidden", "16"}, {"rollout_steps", "24"}, {"epochs", "2"}};
+  auto rollout = [](const IterationStats& s) {
+    for (const auto& [k, v] : s.diagnostics)
+      if (k == "rollout_steps") return v;
+    return -1.0;
+  };
+  for (double preempt : {0.0, 0.5}) {
+    const int port = free_loopback_port();
+    DistOptions o0 = rank_options(0, port), o1 = rank_options(1, port);
+    o0.preempt_fraction = o1.preempt_fraction = preempt;
+    auto f1 = std::async(std::launch::async, [&] { return connect_gloo(o1); });
+    auto c0 = connect_gloo(o0);
+    auto c1 = f1.get();
+    auto slow = std::async(std::launch::async, [&] {
+      auto venv = test::make_vec<SlowPointMass>(2);
+      auto ppo = make_algorithm("ppo", kv, 2, 1, 5);
+      ppo->start(*venv, 9);
+      ppo->set_communicator(c1.get());
+      std::vector<double> r;
+      for (int i = 0; i < 2; ++i) r.push_back(rollout(ppo->iterate(*venv)));
+      return std::make_pair(r, ppo->act({0.5f, 0.f}, 1, true));
+    });
+    auto venv = test::make_vec<test::PointMassEnv>(2);
+    auto ppo = make_algorithm("ppo", kv, 2, 1, 5);
+    ppo->start(*venv, 7);
+    ppo->set_communicator(c0.get());
+    std::vector<double> fast;
+    for (int i = 0; i < 2; ++i) fast.push_back(rollout(ppo->iterate(*venv)));
+    auto [straggler, act1] = slow.get();
+    EXPECT_EQ(fast, (std::vector<double>{24, 24}));
+    for (double t : straggler) {
+      if (preempt > 0) {
+        EXPECT_GE(t, 6);  // at least 25 % of 24
+        EXPECT_LT(t, 24);
+      } else {
+        EXPECT_EQ(t, 24);
+      }
+    }
+    EXPECT_EQ(ppo->act({0.5f, 0.f}, 1, true), act1) << "the ranks' policies differ (preempt " << preempt << ")";
+  }
 }

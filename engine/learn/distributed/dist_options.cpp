@@ -71,8 +71,9 @@ void validate(const DistOptions& o) {
 }
 
 uint64_t rank_env_seed(uint64_t seed, int rank, int envs_per_rank, int world_size, int64_t restart) {
-  const uint64_t block = static_cast<uint64_t>(envs_per_rank);
-  return seed + (static_cast<uint64_t>(restart) * static_cast<uint64_t>(world_size) + static_cast<uint64_t>(rank)) * block;
+  (void)envs_per_rank;  // the 2^32 stride outlasts any envs x episodes a run can reach
+  const uint64_t stream = static_cast<uint64_t>(restart) * static_cast<uint64_t>(world_size) + static_cast<uint64_t>(rank);
+  return seed + (stream << 32);
 }
 
 uint64_t rank_sampler_seed(uint64_t seed, int rank, int64_t iteration) {

@@ -37,10 +37,11 @@ void parse_master(const std::string& text, DistOptions* options);
 // Range checks of every field; throws std::invalid_argument naming the field.
 void validate(const DistOptions& options);
 
-// The seed of rank `rank`'s envs: rank r's env i gets the seed the single-process run
-// of the same project gives its env r * envs_per_rank + i, so the ranks together
-// reset the same episodes a single process would. `restart` > 0 (a resume, where
-// rank r > 0 restarts its episodes) moves to seeds no earlier start used.
+// The reset seed of rank `rank`'s VecEnv: rank 0 keeps the project's seed (one rank = the
+// single-process run); rank r > 0 starts 2^32 r above it, so the ranks' episode seed
+// streams (VecEnv: env i, episode k -> seed + i + envs_per_rank k) never overlap. `restart`
+// > 0 (a resume, where ranks > 0 restart their episodes) moves to streams no earlier start
+// used.
 uint64_t rank_env_seed(uint64_t seed, int rank, int envs_per_rank, int world_size, int64_t restart = 0);
 // The seed of rank `rank`'s samplers (exploration noise, minibatch order); rank 0 keeps
 // the algorithm's own (so one rank = the single-process run).

@@ -70,16 +70,21 @@ TEST(DistOptions, MasterAndRanges) {
   EXPECT_NO_THROW(validate(o));
 }
 
-// Rank r's envs take the seeds of envs r*n..r*n+n-1 of the one-process run; restarts move
-// to unused seeds; rank 0 keeps the algorithm's sampler seed, the others get distinct ones.
+// Rank 0 keeps the project's seed; the ranks' episode seed streams (seed + i + n k, as the
+// VecEnv draws them) never overlap, nor do those of restarts; rank 0 keeps the algorithm's
+// sampler seed, the others get distinct ones.
 TEST(DistOptions, RankSeeds) {
   EXPECT_EQ(rank_env_seed(5, 0, 8, 2), 5u);
-  EXPECT_EQ(rank_env_seed(5, 1, 8, 2), 13u);
-  std::set<uint64_t> starts;
+  std::set<uint64_t> seeds;
+  size_t draws = 0;
   for (int64_t restart = 0; restart < 3; ++restart)
-    for (int r = 0; r < 4; ++r) starts.insert(rank_env_seed(1, r, 8, 4, restart));
-  EXPECT_EQ(starts.size(), 12u);
-  for (uint64_t s : starts) EXPECT_EQ((s - 1) % 8, 0u);  // blocks of 8 never overlap
+    for (int r = 0; r < 4; ++r) {
+      if (restart > 0 && r == 0) continue;  // rank 0 resumes its saved envs
+      const uint64_t base = rank_env_seed(1, r, 8, 4, restart);
+      for (int i = 0; i < 8; ++i)
+        for (int k = 0; k < 1000; ++k, ++draws) seeds.insert(base + i + 8 * k);
+    }
+  EXPECT_EQ(seeds.size(), draws);  // no episode seed drawn twice
   EXPECT_EQ(rank_sampler_seed(9, 0, 100), 9u);
   EXPECT_NE(rank_sampler_seed(9, 1, 0), rank_sampler_seed(9, 2, 0));
   EXPECT_NE(rank_sampler_seed(9, 1, 0), rank_sampler_seed(9, 1, 10));

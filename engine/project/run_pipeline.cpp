@@ -15,6 +15,7 @@
 #include "engine/project/reward_setup.h"
 #include "engine/project/run_folder.h"
 #include "engine/project/solvers.h"
+#include "engine/project/training.h"
 #include "engine/reward/combined_reward.h"
 #include "engine/reward/expert_rewards.h"
 #include "engine/reward/program/reward_inputs.h"
@@ -123,7 +124,10 @@ void evaluate_naturalness(const Project& project, const model::ModelSpec& spec, 
   result.has_naturalness = true;
 }
 
-RunResult run_project(const Project& project_in, const RunOptions& options, RunObserver* observer) {
+namespace {
+
+// The project as this run sees it (the --solver override), checked before anything is written.
+Project checked_project(const Project& project_in, const RunOptions& options) {
   Project project = project_in;
   if (!options.solver.empty()) project.solver.name = options.solver;
   std::vector<std::string> problems = check_project(project);
@@ -132,6 +136,14 @@ RunResult run_project(const Project& project_in, const RunOptions& options, RunO
     for (const auto& s : problems) msg += "\n  " + s;
     throw ProjectError(msg);
   }
+  check_distributed(project, options.dist);
+  return project;
+}
+
+}  // namespace
+
+RunResult run_project(const Project& project_in, const RunOptions& options, RunObserver* observer) {
+  const Project project = checked_project(project_in, options);
   std::shared_ptr<const model::ModelSpec> spec = load_spec(project);
   RunResult result;
   result.run_dir = options.run_dir.empty() ? create_run_folder(project, options.runs_root) : options.run_dir;
@@ -161,6 +173,7 @@ RunResult run_project(const Project& project_in, const RunOptions& options, RunO
   so.resume = options.resume;
   so.iterations = options.iterations;
   so.seconds = options.seconds;
+  so.dist = options.dist;
   if (project.solver.name == "mpc") solve_mpc(project, spec, has_reward ? &reward : nullptr, so, result, observer);
   else solve_rl(project, spec, has_reward ? &reward : nullptr, so, result, observer);
 
@@ -183,6 +196,30 @@ RunResult run_project(const Project& project_in, const RunOptions& options, RunO
   evaluate_naturalness(project, *spec, result);
   expert_distance(result, expert_term);
   write_trajectory(result, result.run_dir);
+  return result;
+}
+
+RunResult train_rank(const Project& project_in, const RunOptions& options, RunObserver* observer) {
+  const Project project = checked_project(project_in, options);
+  std::shared_ptr<const model::ModelSpec> spec = load_spec(project);
+  // The same reward as rank 0 (its program arrives with rank 0's state and replaces this
+  // one if they differ), so the logged components line up.
+  RunReward reward;
+  const bool has_reward = project.task.name == "skill";
+  if (has_reward) {
+    reward = setup_reward(project, *spec, "", observer);
+    attach_expert(project, *spec, reward);
+  }
+  std::shared_ptr<RunReward> shared(&reward, [](RunReward*) {});
+  TrainingOptions to;
+  to.iterations = options.iterations;
+  to.dist = options.dist;
+  Training training(project, spec, has_reward ? shared : nullptr, to, observer);
+  training.run_blocking();
+  RunResult result;
+  result.project_name = project.name;
+  result.solver = project.solver.name;
+  training.collect(result);
   return result;
 }
 

@@ -1,6 +1,6 @@
 // Render jobs shared by `grove render` and `grove render --batch`: what to render (poses,
 // trajectories) x how (styles, cameras, size) -> PNG files, MP4s, contact sheets, and a
-// manifest.jsonl. Kept here (not in app/) so the tests drive it without the CLI binary.
+// manifest.jsonl. A library of its own (grove_media) so the tests drive it without the CLI binary.
 #pragma once
 
 #include <functional>
@@ -10,7 +10,7 @@
 
 #include "engine/model/body_state.h"
 #include "engine/model/model_spec.h"
-#include "render/batch_shard.h"
+#include "app/media/batch_shard.h"
 #include "render/gl_renderer.h"
 
 namespace grove::render {

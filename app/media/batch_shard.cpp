@@ -1,4 +1,4 @@
-#include "render/batch_shard.h"
+#include "app/media/batch_shard.h"
 
 #include <nlohmann/json.hpp>
 

@@ -2,6 +2,13 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Per-test CTest timeout. The sanitizer build runs everything 2-10x slower (the CLI tests train
+# and render through an instrumented grove): a longer limit there, the same assertions.
+set(grove_test_timeout 600)
+if(GROVE_SANITIZE)
+  set(grove_test_timeout 3000)
+endif()
+
 # grove_test(AREA DIR deps...): tests/DIR/*.cpp -> grove_test_AREA, discovered into CTest.
 function(grove_test area dir)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
@@ -30,7 +37,7 @@ function(grove_test area dir)
     target_link_libraries(grove_test_${area} PRIVATE grove_studio_core)
   endif()
   gtest_discover_tests(grove_test_${area} DISCOVERY_TIMEOUT 120
-    PROPERTIES LABELS ${area} TIMEOUT 600)
+    PROPERTIES LABELS ${area} TIMEOUT ${grove_test_timeout})
 endfunction()
 
 grove_test(model engine/model grove::model)

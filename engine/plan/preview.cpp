@@ -82,7 +82,8 @@ struct Preview::Impl {
   double step_rtf = 0.0;
   bool realtime = false;
   double speed = 1.0;
-  // Written under step_mu by the stepping thread, read under mu by state(): atomic.
+  // Written under step_mu by the stepping thread, read under mu by the thread's wait: atomic.
+  // state() does not read it: it reports the failure of the published frame (shown_failed).
   std::atomic<bool> failed{false};
   bool diverged = false;
   std::string error;
@@ -103,6 +104,9 @@ struct Preview::Impl {
   mutable std::mutex frame_mu;
   PreviewFrame frame;
   std::atomic<uint64_t> version{0};
+  // Whether the published frame is a failed one; stored with the frame under frame_mu, so
+  // state() == Failed is never seen before the frame carrying the error.
+  std::atomic<bool> shown_failed{false};
 
   double control_dt = 0.0;
 
@@ -125,12 +129,14 @@ struct Preview::Impl {
     for (auto& f : todo) f();
   }
 
-  PreviewState current_state() const {
+  // The thread state with the given failure flag (thread_alive and paused are read under mu).
+  PreviewState state_with(bool is_failed) const {
     std::lock_guard<std::mutex> lock(mu);
-    if (!thread_alive) return failed ? PreviewState::Failed : PreviewState::Stopped;
-    if (failed) return PreviewState::Failed;
+    if (!thread_alive) return is_failed ? PreviewState::Failed : PreviewState::Stopped;
+    if (is_failed) return PreviewState::Failed;
     return paused ? PreviewState::Paused : PreviewState::Running;
   }
+  PreviewState current_state() const { return state_with(shown_failed.load()); }
 
   void fill_exec() {
     const int bodies = world->body_count(), dofs = world->dof_count();
@@ -173,7 +179,8 @@ struct Preview::Impl {
 
   void publish() {
     PreviewFrame f;
-    f.state = current_state();
+    const bool is_failed = failed;
+    f.state = state_with(is_failed);
     f.sim_time = world->time();
     f.control_steps = control_steps;
     f.bodies = world->body_count();
@@ -191,6 +198,7 @@ struct Preview::Impl {
     std::lock_guard<std::mutex> lock(frame_mu);
     f.version = version.load() + 1;
     frame = std::move(f);
+    shown_failed.store(is_failed);
     version.store(frame.version);
   }
 
@@ -416,15 +424,7 @@ void Preview::stop() {
   m.publish();
 }
 
-PreviewState Preview::state() const {
-  const PreviewState s = impl_->current_state();
-  // A failure is set and its frame (with the error) published in one step_mu section: wait
-  // for that section to end, so that frame() after state() == Failed carries the error.
-  if (s == PreviewState::Failed) {
-    std::lock_guard<std::mutex> barrier(impl_->step_mu);
-  }
-  return s;
-}
+PreviewState Preview::state() const { return impl_->current_state(); }
 
 void Preview::set_reward(std::shared_ptr<env::BatchReward> reward) {
   Impl* m = impl_.get();

@@ -45,6 +45,28 @@ RunFolderLock::~RunFolderLock() {
   if (fd_ >= 0) ::close(fd_);  // releases the flock
 }
 
+std::string this_process_command(const std::string& fallback) {
+  std::string args;
+  try {
+    args = model::read_input_file("/proc/self/cmdline", 64 * 1024, "command line");
+  } catch (const std::exception&) {
+    return fallback;
+  }
+  // NUL-separated arguments; the program by its file name.
+  std::string out;
+  size_t start = 0;
+  for (int i = 0; start < args.size(); ++i) {
+    size_t end = args.find('\0', start);
+    if (end == std::string::npos) end = args.size();
+    std::string a = args.substr(start, end - start);
+    if (i == 0) a = fs::path(a).filename().string();
+    if (!out.empty()) out += ' ';
+    out += a;
+    start = end + 1;
+  }
+  return out.empty() ? fallback : out;
+}
+
 std::vector<std::string> keep_earlier_metrics(const std::string& run_dir) {
   std::vector<std::string> kept;
   for (const char* name : {"metrics.jsonl", "metrics.csv"}) {

@@ -30,6 +30,10 @@ class RunFolderLock {
   int fd_ = -1;
 };
 
+// This process's command line as the holder record names it ("grove train P.toml --resume R",
+// the program by its file name), read from /proc/self/cmdline; `fallback` when unreadable.
+std::string this_process_command(const std::string& fallback);
+
 // Starting fresh in a folder that holds an earlier run's metrics: metrics.jsonl / metrics.csv
 // are renamed to metrics.before-fresh-start-N.* (never overwritten). Returns the new names.
 std::vector<std::string> keep_earlier_metrics(const std::string& run_dir);

@@ -136,7 +136,8 @@ RunResult run_project(const Project& project_in, const RunOptions& options, RunO
   RunResult result;
   result.run_dir = options.run_dir.empty() ? create_run_folder(project, options.runs_root) : options.run_dir;
   // One writer per run folder, held until the run is written (a second writer is refused).
-  RunFolderLock lock(result.run_dir, std::string("grove ") + (options.resume ? "train --resume " : "run ") + project.file);
+  RunFolderLock lock(result.run_dir, this_process_command(std::string("grove ") +
+                                                          (options.resume ? "train --resume " : "run ") + project.file));
   result.project_name = project.name;
   result.instruction = project.task.instruction;
   result.task = project.task.name;

@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <functional>
 #include <thread>
 
 #include "tests/app/cli_test_util.h"
@@ -59,6 +60,33 @@ std::vector<std::string> column(const fs::path& csv, const std::string& name) {
   if ((r.code == 0 || r.code == 1) && r.output.find("  run:") != std::string::npos)
     return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure() << "exit " << r.code << "\n" << r.output;
+}
+
+// `grove train PROJECT --iterations 100000 --out RUNS` in the background, its output to
+// /dev/null; the caller ends it. -1 when fork failed.
+pid_t start_long_training(const fs::path& proj, const fs::path& runs) {
+  pid_t pid = fork();
+  if (pid == 0) {
+    ::chdir(source_root().c_str());
+    FILE* devnull = std::fopen("/dev/null", "w");
+    if (devnull) ::dup2(fileno(devnull), 1), ::dup2(fileno(devnull), 2);
+    ::execl(GROVE_CLI, GROVE_CLI, "train", proj.c_str(), "-q", "--no-video", "--iterations", "100000", "--out",
+            runs.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  return pid;
+}
+
+// The run folder under `runs` for which ready(folder) holds, polled every 50 ms for up to
+// five minutes (the sanitizer build starts slowly); empty when none got there.
+fs::path wait_for_run(const fs::path& runs, const std::function<bool(const fs::path&)>& ready) {
+  const auto t0 = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() - t0 < std::chrono::minutes(5)) {
+    for (const auto& e : fs::directory_iterator(runs))
+      if (ready(e.path())) return e.path();
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return {};
 }
 
 void flip_byte(const fs::path& p, size_t from_end) {
@@ -191,31 +219,16 @@ TEST(CliTrain, KillNineDuringTrainingThenResume) {
   fs::path proj = fast_dqn(dir);
   fs::path runs = dir / "runs";
   fs::create_directories(runs);
-  pid_t pid = fork();
+  const pid_t pid = start_long_training(proj, runs);
   ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    ::chdir(source_root().c_str());
-    FILE* devnull = std::fopen("/dev/null", "w");
-    if (devnull) ::dup2(fileno(devnull), 1), ::dup2(fileno(devnull), 2);
-    ::execl(GROVE_CLI, GROVE_CLI, "train", proj.c_str(), "-q", "--no-video", "--iterations", "100000", "--out",
-            runs.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
   // Wait for the first checkpoint, then a little more training, then SIGKILL.
-  fs::path run;
-  auto t0 = std::chrono::steady_clock::now();
-  bool have = false;
-  while (std::chrono::steady_clock::now() - t0 < std::chrono::seconds(90)) {
-    for (const auto& e : fs::directory_iterator(runs))
-      if (fs::exists(e.path() / "checkpoints/latest.prev.ckpt")) run = e.path(), have = true;
-    if (have) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
+  const fs::path run =
+      wait_for_run(runs, [](const fs::path& r) { return fs::exists(r / "checkpoints/latest.prev.ckpt"); });
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   ::kill(pid, SIGKILL);
   int status = 0;
   ::waitpid(pid, &status, 0);
-  ASSERT_TRUE(have) << "no checkpoint within 90 s";
+  ASSERT_FALSE(run.empty()) << "no checkpoint within 5 minutes";
   ASSERT_TRUE(WIFSIGNALED(status));
   size_t rows_at_kill = column(run / "metrics.csv", "iteration").size();
   ASSERT_GE(rows_at_kill, 2u);
@@ -260,5 +273,64 @@ TEST(CliTrain, ResumedRunEndsWithTheUninterruptedRunsMetrics) {
   auto b = deterministic_metrics(split / "metrics.csv");
   ASSERT_EQ(a.size(), 6u);
   EXPECT_EQ(a, b);
+  fs::remove_all(dir);
+}
+
+// Issue #21: when every checkpoint is corrupt, --resume starts fresh but keeps the old run's
+// metrics (metrics.before-fresh-start-1.*) instead of overwriting them.
+TEST(CliTrain, AllCheckpointsCorruptStartsFreshAndKeepsTheOldMetrics) {
+  fs::path dir = temp_dir("allcorrupt");
+  fs::path proj = fast_dqn(dir);
+  ASSERT_TRUE(finished(run_grove(train(proj, dir / "runs", 4))));
+  fs::path run = only_run(dir / "runs");
+  const std::string old_metrics = read_text(run / "metrics.csv");
+  ASSERT_EQ(column(run / "metrics.csv", "iteration").size(), 4u);
+  int corrupted = 0;
+  for (const auto& e : fs::directory_iterator(run / "checkpoints"))
+    if (e.path().extension() == ".ckpt") flip_byte(e.path(), 100), ++corrupted;
+  ASSERT_GE(corrupted, 2);
+
+  CliResult b = run_grove(train(proj, dir / "runs", 3, "--resume '" + run.string() + "'"));
+  ASSERT_TRUE(finished(b));
+  EXPECT_NE(b.output.find("starting fresh"), std::string::npos) << b.output;
+  EXPECT_NE(b.output.find("kept the earlier metrics as"), std::string::npos) << b.output;
+  EXPECT_EQ(read_text(run / "metrics.before-fresh-start-1.csv"), old_metrics);
+  EXPECT_TRUE(fs::exists(run / "metrics.before-fresh-start-1.jsonl"));
+  const auto fresh = column(run / "metrics.csv", "iteration");
+  ASSERT_EQ(fresh.size(), 3u);  // the fresh run's own iterations 1..3, not appended to the old 4
+  EXPECT_EQ(fresh.front(), "1");
+  fs::remove_all(dir);
+}
+
+// Issue #21: a second `grove train --resume RUN` while the first still trains into RUN raced it
+// on the checkpoints. Now it is refused at once: exit 4, naming the process that holds the folder.
+TEST(CliTrain, SecondWriterOfARunFolderIsRefusedNamingTheHolder) {
+  fs::path dir = temp_dir("lock");
+  fs::path proj = fast_dqn(dir);
+  fs::path runs = dir / "runs";
+  fs::create_directories(runs);
+  const pid_t pid = start_long_training(proj, runs);
+  ASSERT_GE(pid, 0);
+  // The first writer holds RUN/run.lock (its record names the process) once it trains.
+  const std::string holder = "process " + std::to_string(pid) + " (grove train";
+  const fs::path run = wait_for_run(runs, [&](const fs::path& r) {
+    return fs::exists(r / "checkpoints/latest.ckpt") && read_text(r / "run.lock").rfind(holder, 0) == 0;
+  });
+  CliResult second;
+  if (!run.empty()) second = run_grove(train(proj, runs, 3, "--resume '" + run.string() + "'"));
+  const bool first_still_running = ::waitpid(pid, nullptr, WNOHANG) == 0;
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, nullptr, 0);
+  ASSERT_FALSE(run.empty()) << "the first writer made no checkpoint within 5 minutes";
+  ASSERT_TRUE(first_still_running) << "the first writer ended before the second one started";
+  EXPECT_EQ(second.code, 4) << second.output;
+  EXPECT_NE(second.output.find(run.string() + ": the run folder is in use by " + holder), std::string::npos)
+      << second.output;
+  EXPECT_EQ(second.output.find("cannot rename"), std::string::npos) << second.output;
+
+  // The kernel dropped the killed holder's lock: the folder can be resumed again.
+  CliResult third = run_grove(train(proj, runs, 1, "--resume '" + run.string() + "'"));
+  EXPECT_NE(third.code, 4) << third.output;
+  EXPECT_EQ(third.output.find("in use by"), std::string::npos) << third.output;
   fs::remove_all(dir);
 }

@@ -61,3 +61,15 @@ TEST(RunLock, FreshStartKeepsEarlierMetrics) {
   EXPECT_EQ(line, "{\"iteration\":1}");
   EXPECT_TRUE(grove::project::keep_earlier_metrics(d.string()).empty());
 }
+
+TEST(RunLock, HolderRecordIsThisProcessCommandLine) {
+  // The record names the program by its file name and its arguments (the test binary here).
+  const std::string me = grove::project::this_process_command("fallback");
+  EXPECT_EQ(me.rfind("grove_test_project", 0), 0u) << me;
+  fs::path d = fresh_dir("record");
+  { RunFolderLock lock(d.string(), me); }
+  std::ifstream in(d / "run.lock");
+  std::string record;
+  std::getline(in, record);
+  EXPECT_EQ(record, "process " + std::to_string(::getpid()) + " (" + me + ")");
+}

@@ -41,11 +41,14 @@ const json* attr_node(const Node& n, const std::string& key) {
 std::string b64decode(const std::string& in) {
   static const std::string chars = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::string out;
-  int val = 0, bits = -8;
+  // Unsigned: only the low 14 bits are ever read, and the shift may carry the older ones out
+  // (a signed int overflowed on long attributes: UB that UBSan reported).
+  uint32_t val = 0;
+  int bits = -8;
   for (char c : in) {
     size_t p = chars.find(c);
     if (p == std::string::npos) break;
-    val = (val << 6) + static_cast<int>(p);
+    val = (val << 6) | static_cast<uint32_t>(p);
     bits += 6;
     if (bits >= 0) {
       out.push_back(static_cast<char>((val >> bits) & 0xFF));

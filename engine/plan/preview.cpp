@@ -178,6 +178,7 @@ struct Preview::Impl {
     f.control_steps = control_steps;
     f.bodies = world->body_count();
     f.body_states = world->body_states();
+    f.contact_points = world->contact_points();
     f.controls = controls;
     f.reward = reward_total;
     f.component_names = names;

@@ -72,6 +72,7 @@ struct PreviewFrame {
   int bodies = 0;
   std::vector<float> body_states;  // [bodies x kBodyStateWidth], World::body_states layout
   std::vector<double> controls;    // PD targets executed this step, per actuator
+  std::vector<sim::ContactPoint> contact_points;  // of the executed step, with their forces
   float reward = 0.0f;             // weighted total of the executed state
   std::vector<std::string> component_names;
   std::vector<float> components;   // per component, executed state

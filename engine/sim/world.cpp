@@ -168,6 +168,7 @@ std::vector<double> World::dof_velocities() const {
 }
 
 std::vector<uint8_t> World::body_contacts() const { return impl_->contacts; }
+std::vector<ContactPoint> World::contact_points() const { return impl_->contact_points; }
 std::vector<double> World::applied_torques() const { return impl_->applied; }
 
 model::Vec3 World::center_of_mass() const {

@@ -54,6 +54,15 @@ struct WorldOptions {
 // Callers prefix their section ("sim.", "preview.").
 std::string check_world_options(const WorldOptions& options);
 
+// One contact point of the last step, with the force the solver applied there (ODE contact
+// joint feedback): plain values for inspection (the studio draws them), not for control.
+struct ContactPoint {
+  model::Vec3 pos{0, 0, 0};    // world frame (m)
+  model::Vec3 force{0, 0, 0};  // N, acting on `body` (a foot on the floor: up)
+  int body = -1;               // the body the force acts on (ModelSpec order)
+  int other = -1;              // the other body, -1 for the world (floor, world geoms)
+};
+
 // Everything needed to continue a simulation exactly: opaque outside sim/.
 struct Snapshot {
   std::vector<double> data;
@@ -113,6 +122,8 @@ class World {
   std::vector<double> dof_positions() const;
   std::vector<double> dof_velocities() const;
   std::vector<uint8_t> body_contacts() const;           // per body: touched anything in the last step
+  // Every contact point of the last step and its force; empty after reset() / restore().
+  std::vector<ContactPoint> contact_points() const;
   std::vector<double> applied_torques() const;          // per actuator, last step
   model::Vec3 center_of_mass() const;
 

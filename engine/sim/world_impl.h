@@ -104,6 +104,8 @@ struct World::Impl {
 
   // Outputs of the last step.
   std::vector<uint8_t> contacts;
+  std::vector<ContactPoint> contact_points;
+  std::vector<dJointFeedback> feedback;  // one per contact joint of this step (stable during it)
   std::vector<double> applied;
 
   double time = 0.0;
@@ -145,6 +147,7 @@ struct World::Impl {
 
   // world_state.cpp
   void collide();
+  void read_contact_forces();  // after the solver: contact_points[i].force from feedback[i]
   static void near_callback(void* data, dGeomID g1, dGeomID g2);
   void read_raw(std::vector<double>& out) const;
   void write_raw(const double* in);

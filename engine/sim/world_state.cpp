@@ -58,11 +58,16 @@ void World::Impl::collide() {
   std::sort(pending.begin(), pending.end(), [](const PendingContact& x, const PendingContact& y) {
     return x.a != y.a ? x.a < y.a : x.b < y.b;
   });
+  // Every contact joint gets a feedback slot; the vector is sized first so the addresses
+  // ODE keeps stay valid through the step.
+  size_t total = 0;
+  for (const PendingContact& pc : pending) total += size_t(pc.n);
+  feedback.assign(total, dJointFeedback{});
+  contact_points.clear();
+  contact_points.reserve(total);
   for (const PendingContact& pc : pending) {
     auto* i1 = static_cast<GeomInfo*>(dGeomGetData(pc.ga));
     auto* i2 = static_cast<GeomInfo*>(dGeomGetData(pc.gb));
-    dBodyID b1 = i1->body >= 0 ? bodies[i1->body] : nullptr;
-    dBodyID b2 = i2->body >= 0 ? bodies[i2->body] : nullptr;
     // Contact softness from the geoms' solref (MuJoCo: k = 1/(tc^2 dr^2), b = 2/tc per unit
     // mass), mapped onto ODE's ERP/CFM for this timestep and the contact's effective mass.
     double tc = std::max(0.5 * (i1->timeconst + i2->timeconst), 2.0 * h);
@@ -86,11 +91,26 @@ void World::Impl::collide() {
       ct.surface.soft_cfm = cfm;
       ct.geom = pc.c[k2];
       dJointID j = dJointCreateContact(world, contact_group, &ct);
-      dJointAttach(j, dGeomGetBody(pc.ga), dGeomGetBody(pc.gb));
-      (void)b1;
-      (void)b2;
+      dBodyID first = dGeomGetBody(pc.ga);
+      dJointAttach(j, first, dGeomGetBody(pc.gb));
+      dJointSetFeedback(j, &feedback[contact_points.size()]);
+      // ODE's feedback f1 is the force on the joint's first body; attached with a null first
+      // body, ODE swaps them, so f1 is then the force on the second.
+      ContactPoint cp;
+      for (int a = 0; a < 3; ++a) cp.pos[a] = pc.c[k2].pos[a];
+      cp.body = first ? i1->body : i2->body;
+      cp.other = first ? i2->body : -1;
+      contact_points.push_back(cp);
     }
   }
+}
+
+void World::Impl::read_contact_forces() {
+  for (size_t i = 0; i < contact_points.size(); ++i)
+    for (int a = 0; a < 3; ++a) {
+      const double f = feedback[i].f1[a];
+      contact_points[i].force[a] = std::isfinite(f) ? f : 0.0;
+    }
 }
 
 void World::Impl::read_raw(std::vector<double>& out) const {
@@ -195,6 +215,7 @@ Status World::step(int substeps) {
         dWorldQuickStep(m.world, m.h);
       m.rng = dRandGetSeed();
       dRandSetSeed(saved);
+      m.read_contact_forces();
       dJointGroupEmpty(m.contact_group);
     } catch (const OdeError& e) {
       dRandSetSeed(saved);
@@ -216,6 +237,7 @@ Status World::step(int substeps) {
       }
       m.applied = m.prev_applied;
       m.contacts = m.prev_contacts;
+      m.contact_points.clear();  // forces of a rolled-back step
       for (double& a : m.applied)
         if (!std::isfinite(a)) a = 0.0;
       m.status = Status::Diverged;
@@ -348,6 +370,7 @@ void World::restore(const Snapshot& s) {
   for (size_t b = 0; b < nb; ++b, d += 3) m.ext_torque[b] = V3(d[0], d[1], d[2]);
   for (size_t b = 0; b < nb; ++b) m.contacts[b] = (uint8_t)*d++;
   for (size_t a = 0; a < na; ++a) m.applied[a] = *d++;
+  m.contact_points.clear();  // not part of the state: inspection output of a step
   m.time = s.time;
   m.steps = s.steps;
   m.status = m.faulted ? Status::Diverged : Status::Ok;  // a World out of fault budget stays down

@@ -191,6 +191,33 @@ TEST(World, FeetTouchTheFloor) {
   EXPECT_FALSE(c[2]);  // head
 }
 
+// Contact points carry the solver's forces: standing still, the floor holds the weight (the
+// forces on the feet sum to m g upward), every point is on a foot at floor height, and a
+// restore clears them (they are output of a step, not state).
+TEST(World, ContactForcesCarryTheWeight) {
+  OdeMessagesFail guard;
+  auto spec = testing::load("humanoid15.xml");
+  World w(spec);
+  w.set_controls(std::vector<double>(w.actuator_count(), 0.0), ControlMode::Position);
+  const Snapshot start = w.snapshot();
+  for (int i = 0; i < 400; ++i) ASSERT_EQ(w.step(), Status::Ok) << w.last_warning();
+  double fz = 0, fxy = 0;
+  const auto points = w.contact_points();
+  ASSERT_FALSE(points.empty());
+  for (const ContactPoint& p : points) {
+    EXPECT_TRUE(p.body == 11 || p.body == 14) << "contact on body " << spec->bodies[p.body].name;
+    EXPECT_EQ(p.other, -1);
+    EXPECT_NEAR(p.pos[2], 0.0, 0.02);
+    fz += p.force[2];
+    fxy += std::hypot(p.force[0], p.force[1]);
+  }
+  const double weight = spec->total_mass() * 9.81;
+  EXPECT_NEAR(fz, weight, 0.1 * weight);
+  EXPECT_LT(fxy, 0.2 * weight);
+  w.restore(start);
+  EXPECT_TRUE(w.contact_points().empty());
+}
+
 // The humanoid holds its defined standing pose with the PD servos alone.
 TEST(World, HumanoidStandsOnPd) {
   OdeMessagesFail guard;

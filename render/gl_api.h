@@ -80,6 +80,7 @@ using GlProcLoader = std::function<GlProc(const char*)>;
   X(PFNGLBINDTEXTUREPROC, BindTexture)                                          \
   X(PFNGLDELETETEXTURESPROC, DeleteTextures)                                    \
   X(PFNGLTEXIMAGE2DPROC, TexImage2D)                                            \
+  X(PFNGLTEXSUBIMAGE2DPROC, TexSubImage2D)                                      \
   X(PFNGLTEXPARAMETERIPROC, TexParameteri)                                      \
   X(PFNGLTEXPARAMETERFVPROC, TexParameterfv)                                    \
   X(PFNGLACTIVETEXTUREPROC, ActiveTexture)

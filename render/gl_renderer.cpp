@@ -3,6 +3,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -11,6 +12,7 @@
 #include "render/atlas.h"
 #include "render/gl_program.h"
 #include "render/mannequin.h"
+#include "render/mannequin_lod.h"
 #include "render/primitives.h"
 #include "render/shaders_common.h"
 #include "render/shaders_sim.h"
@@ -78,18 +80,23 @@ Mat4f ortho(float l, float r, float b, float t, float n, float f) {
 struct GlRenderer::Impl {
   GlContext& ctx;
   RendererOptions opt;
+  RenderQuality quality;
+  bool timed = false;
   GlApi gl;
   Program mesh_sim, mesh_studio, depth, color, text, bg_sim, bg_studio;
-  GpuMesh sphere, capsule, cylinder, box, quad;
+  GpuMesh sphere, capsule, cylinder, box, quad, cone;
   std::map<const void*, GpuMesh> model_meshes;  // per MeshData, uploaded on first use
-  std::optional<MannequinMesh> mannequin;
-  GpuMesh mannequin_gpu;
+  std::optional<MannequinMesh> mannequin, mannequin_coarse;
+  GpuMesh mannequin_gpu, mannequin_coarse_gpu;
+  const GpuMesh* mannequin_drawn = nullptr;  // the one this frame draws
   Target targets[2];
   GLuint shadow_fbo = 0, shadow_tex = 0;
   GLuint line_vao = 0, line_vbo = 0;
   GLuint text_tex = 0;
 
   Impl(GlContext& c, RendererOptions o) : ctx(c), opt(std::move(o)) {
+    quality.msaa_samples = opt.msaa_samples;
+    quality.shadow_map_size = opt.shadow_map_size;
     ctx.make_current();
     gl.load([&](const char* n) { return ctx.get_proc(n); });
     const char* version = reinterpret_cast<const char*>(gl.GetString(GL_VERSION));
@@ -108,6 +115,7 @@ struct GlRenderer::Impl {
     cylinder = upload(unit_cylinder());
     box = upload(unit_box());
     quad = upload(unit_quad());
+    cone = upload(unit_cone());
     gl.GenVertexArrays(1, &line_vao);
     gl.GenBuffers(1, &line_vbo);
     gl.BindVertexArray(line_vao);
@@ -129,7 +137,8 @@ struct GlRenderer::Impl {
       GLuint b[3] = {m.vbo, m.vbo2, m.ebo};
       gl.DeleteBuffers(3, b);
     };
-    for (GpuMesh* m : {&sphere, &capsule, &cylinder, &box, &quad, &mannequin_gpu}) del_mesh(*m);
+    for (GpuMesh* m : {&sphere, &capsule, &cylinder, &box, &quad, &cone, &mannequin_gpu, &mannequin_coarse_gpu})
+      del_mesh(*m);
     for (auto& kv : model_meshes) del_mesh(kv.second);
     for (auto& t : targets) release(t);
     if (shadow_fbo) gl.DeleteFramebuffers(1, &shadow_fbo);
@@ -243,7 +252,7 @@ struct GlRenderer::Impl {
   int shadow_size = 0;
   // Shadow map resolution follows the frame: about 2.3x its larger side, capped by the option.
   void ensure_shadow_map(int w, int h) {
-    const int want = std::min(opt.shadow_map_size, std::max(512, std::max(w, h) * 9 / 4));
+    const int want = std::min(quality.shadow_map_size, std::max(512, std::max(w, h) * 9 / 4));
     if (shadow_fbo && shadow_size == want) return;
     if (shadow_fbo) gl.DeleteFramebuffers(1, &shadow_fbo), shadow_fbo = 0;
     if (shadow_tex) gl.DeleteTextures(1, &shadow_tex), shadow_tex = 0;
@@ -278,8 +287,14 @@ struct GlRenderer::Impl {
       mannequin = load_mannequin(opt.mannequin_path.empty() ? default_mannequin_path() : opt.mannequin_path);
       mannequin_gpu = upload_mannequin(*mannequin);
     }
-    *map = bind_bones_to_bodies(*mannequin, scene.bones);
-    return map->empty() ? nullptr : &*mannequin;
+    if (quality.coarse_mannequin && !mannequin_coarse) {
+      mannequin_coarse = simplified_mannequin(*mannequin, 0.025f);
+      mannequin_coarse_gpu = upload_mannequin(*mannequin_coarse);
+    }
+    const MannequinMesh& mesh = quality.coarse_mannequin ? *mannequin_coarse : *mannequin;
+    mannequin_drawn = quality.coarse_mannequin ? &mannequin_coarse_gpu : &mannequin_gpu;
+    *map = bind_bones_to_bodies(mesh, scene.bones);
+    return map->empty() ? nullptr : &mesh;
   }
 
   GpuMesh* model_mesh(const Scene& scene, int index) {
@@ -328,7 +343,7 @@ struct GlRenderer::Impl {
       seti(p, "uSkinned", 1);
       set(p, "uModel", Mat4f(Mat4f::Identity()));
       if (colors) set(p, "uColor", Vec4f(0.74f, 0.70f, 0.66f, 1.0f));
-      draw_mesh(mannequin_gpu);
+      draw_mesh(*mannequin_drawn);
       seti(p, "uSkinned", 0);
     }
   }
@@ -350,6 +365,25 @@ struct GlRenderer::Impl {
     gl.Disable(GL_DEPTH_TEST);
     gl.UseProgram(color.id);
     set(color, "uViewProj", view_proj);
+    if (!ov.polygons.empty()) {
+      // Convex: a triangle fan written out as triangles, blended over the floor.
+      gl.Enable(GL_BLEND);
+      gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+      set(color, "uModel", Mat4f(Mat4f::Identity()));
+      for (const auto& poly : ov.polygons) {
+        std::vector<float> v;
+        for (size_t i = 1; i + 1 < poly.points.size(); ++i)
+          for (const Vec3f* q : {&poly.points[0], &poly.points[i], &poly.points[i + 1]})
+            v.insert(v.end(), {q->x(), q->y(), q->z()});
+        if (v.empty()) continue;
+        gl.BindVertexArray(line_vao);
+        gl.BindBuffer(GL_ARRAY_BUFFER, line_vbo);
+        gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(v.size() * sizeof(float)), v.data(), GL_STREAM_DRAW);
+        set(color, "uColor", poly.rgba);
+        gl.DrawArrays(GL_TRIANGLES, 0, GLsizei(v.size() / 3));
+      }
+      gl.Disable(GL_BLEND);
+    }
     if (!ov.lines.empty()) {
       set(color, "uModel", Mat4f(Mat4f::Identity()));
       for (const auto& l : ov.lines) {
@@ -361,6 +395,7 @@ struct GlRenderer::Impl {
         gl.DrawArrays(GL_LINES, 0, 2);
       }
     }
+    for (const auto& a : ov.arrows) draw_arrow(a);
     for (const auto& m : ov.markers) {
       set(color, "uModel", Mat4f(translate4(m.pos) * scale4(Vec3f::Constant(m.radius))));
       set(color, "uColor", m.rgba);
@@ -368,6 +403,27 @@ struct GlRenderer::Impl {
     }
     if (!ov.labels.empty()) draw_labels(ov.labels, view_proj, w, h);
     gl.Enable(GL_DEPTH_TEST);
+  }
+
+  // A cylinder shaft from a.from and a cone tip ending at a.to (colour program bound).
+  void draw_arrow(const Arrow& a) {
+    const Vec3f d = a.to - a.from;
+    const float len = d.norm();
+    if (len < 1e-5f || a.radius <= 0) return;
+    const Vec3f z = d / len;
+    Mat4f rot = Mat4f::Identity();
+    rot.block<3, 3>(0, 0) = Eigen::Quaternionf::FromTwoVectors(Vec3f::UnitZ(), z).toRotationMatrix();
+    const float tip = a.tip ? std::min(0.4f * len, 5.0f * a.radius) : 0.0f;
+    const float shaft = len - tip;
+    set(color, "uColor", a.rgba);
+    if (shaft > 0) {
+      set(color, "uModel", Mat4f(translate4(a.from + z * (0.5f * shaft)) * rot * scale4(Vec3f(a.radius, a.radius, 0.5f * shaft))));
+      draw_mesh(cylinder);
+    }
+    if (tip > 0) {
+      set(color, "uModel", Mat4f(translate4(a.from + z * shaft) * rot * scale4(Vec3f(2.5f * a.radius, 2.5f * a.radius, tip))));
+      draw_mesh(cone);
+    }
   }
 
   // Text is rasterised with OpenCV's Hershey font into a one-channel texture per label.
@@ -405,8 +461,24 @@ struct GlRenderer::Impl {
     gl.Disable(GL_BLEND);
   }
 
-  int samples_for(Style style) const { return style == Style::Studio ? opt.msaa_samples : 0; }
-  Target& target_for(Style style, int w, int h) { return target(style == Style::Studio ? 1 : 0, w, h, samples_for(style)); }
+  int samples_for(Style style) const { return style == Style::Studio ? quality.msaa_samples : 0; }
+
+  // Timing of the parts of a frame (set_timed): the GL work so far is finished first.
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point mark;
+  double lap() {
+    gl.Finish();
+    const auto now = Clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(now - mark).count();
+    mark = now;
+    return ms;
+  }
+  // Slot 1 holds the multisampled target, slot 0 the plain one: switching the quality between
+  // frames (the studio viewport) keeps both instead of reallocating.
+  Target& target_for(Style style, int w, int h) {
+    const int samples = samples_for(style);
+    return target(samples > 0 ? 1 : 0, w, h, samples);
+  }
 
   // Draws the whole frame into the target of its style; returns it.
   Target& draw(const Scene& scene, const CameraPose& cam, Style style, int w, int h, RenderStats* stats) {
@@ -438,9 +510,14 @@ struct GlRenderer::Impl {
     const float floor_half = 60.0f;
     const Mat4f floor_model = translate4(fl_center - Vec3f(floor_half, floor_half, 0)) *
                               scale4(Vec3f(2 * floor_half, 2 * floor_half, 1));
+    const float floor_fade = std::max(3.0f * radius, 2.5f);
+    const Mat4f studio_floor_model = translate4(fl_center - Vec3f(floor_fade, floor_fade, 0)) *
+                                     scale4(Vec3f(2 * floor_fade, 2 * floor_fade, 1));
 
     Mat4f light_vp = Mat4f::Identity();
     Vec3f key, fill, rim;
+    const bool shadows = style == Style::Studio && quality.shadow_map_size > 0;
+    if (timed) mark = Clock::now();
     if (style == Style::Studio) {
       // Lights are placed relative to the camera so every viewpoint is lit the same way.
       Vec3f f = cam.target - cam.eye;
@@ -451,6 +528,8 @@ struct GlRenderer::Impl {
       key = (-0.8f * f - 0.75f * r + 1.1f * Vec3f::UnitZ()).normalized();
       fill = (-0.8f * f + 0.9f * r + 0.35f * Vec3f::UnitZ()).normalized();
       rim = (1.0f * f + 0.35f * r + 0.7f * Vec3f::UnitZ()).normalized();
+    }
+    if (shadows) {
       ensure_shadow_map(w, h);
       const float R = radius + 0.6f;
       CameraPose lc;
@@ -468,6 +547,7 @@ struct GlRenderer::Impl {
       gl.PolygonOffset(1.5f, 2.0f);
       draw_items(depth, scene, man, map, false);
       gl.Disable(GL_POLYGON_OFFSET_FILL);
+      if (timed && stats) stats->timings.shadow_ms = lap();
     }
 
     gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo);
@@ -489,17 +569,21 @@ struct GlRenderer::Impl {
       set(p, "uCenter", center);
       gl.Uniform2f(U(p, "uOrigin"), float(x0), float(y0));
       gl.Uniform2f(U(p, "uViewport"), float(w), float(h));
-      set(p, "uFloorFade", std::max(3.0f * radius, 2.5f));
-      set(p, "uShadowTexel", 1.0f / float(shadow_size));
+      set(p, "uFloorFade", floor_fade);
+      seti(p, "uShadowOn", shadows ? 1 : 0);
+      seti(p, "uShadowTaps", quality.soft_shadows ? 3 : 1);
+      set(p, "uShadowTexel", shadows ? 1.0f / float(shadow_size) : 0.0f);
       gl.ActiveTexture(GL_TEXTURE0);
-      gl.BindTexture(GL_TEXTURE_2D, shadow_tex);
+      gl.BindTexture(GL_TEXTURE_2D, shadows ? shadow_tex : 0);
       seti(p, "uShadow", 0);
     }
     if (scene.has_floor) {
       seti(p, "uFloor", 1);
       seti(p, "uSkinned", 0);
       gl.Uniform2f(U(p, "uCapsule"), 0, 0);
-      set(p, "uModel", floor_model);
+      // The studio floor fades into the backdrop at floor_fade from the centre; beyond it the
+      // backdrop shows the same colour, so the quad ends there (fewer shaded pixels).
+      set(p, "uModel", style == Style::Studio ? studio_floor_model : floor_model);
       set(p, "uColor", Vec4f(0.5f, 0.5f, 0.5f, 1.0f));
       draw_mesh(quad);
     }
@@ -508,10 +592,12 @@ struct GlRenderer::Impl {
     draw_overlays(scene, view_proj, w, h);
     gl.Disable(GL_SCISSOR_TEST);
     gl.BindVertexArray(0);
+    if (timed && stats) stats->timings.draw_ms = lap();
   }
 
   // Reads the w x h tiles of a drawn atlas back as images, resolving MSAA.
-  void read_tiles(Target& t, int cols, int count, int w, int h, std::vector<reward::Image>& out) {
+  void read_tiles(Target& t, int cols, int count, int w, int h, std::vector<reward::Image>& out,
+                  RenderTimings* timings = nullptr) {
     const int rows = (count + cols - 1) / cols;
     const int aw = (count < cols ? count : cols) * w, ah = rows * h;
     GLuint read_fbo = t.fbo;
@@ -520,6 +606,7 @@ struct GlRenderer::Impl {
       gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, t.resolve_fbo);
       gl.BlitFramebuffer(0, 0, aw, ah, 0, 0, aw, ah, GL_COLOR_BUFFER_BIT, GL_NEAREST);
       read_fbo = t.resolve_fbo;
+      if (timings) timings->resolve_ms = lap();
     }
     gl.BindFramebuffer(GL_READ_FRAMEBUFFER, read_fbo);
     gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
@@ -528,6 +615,7 @@ struct GlRenderer::Impl {
     gl.ReadPixels(0, 0, aw, ah, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
     gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
     split_atlas(rgba, aw, cols, count, w, h, out);
+    if (timings) timings->readback_ms = lap();
   }
   std::vector<uint8_t> rgba;  // read-back scratch
 };
@@ -571,19 +659,32 @@ std::vector<reward::Image> GlRenderer::render_images(const std::vector<View>& vi
   const int n = int(views.size());
   const AtlasLayout layout = atlas_layout(n, width, height, side);
   const int cols = layout.cols;
+  const auto t0 = Impl::Clock::now();
   Target& t = I.target_for(style, cols * width, layout.rows * height);
+  RenderStats first;
   for (int start = 0; start < n; start += layout.per_atlas()) {
     const int count = std::min(layout.per_atlas(), n - start);
     for (int k = 0; k < count; ++k) {
       const View& v = views[size_t(start + k)];
       RenderStats s;
       I.draw_view(*v.scene, v.camera, style, t, (k % cols) * width, (k / cols) * height, width, height, &s);
-      if (stats && start + k == 0) *stats = s;
+      if (start + k == 0) first = s;
     }
-    I.read_tiles(t, cols, count, width, height, out);
+    if (I.timed) I.mark = Impl::Clock::now();
+    I.read_tiles(t, cols, count, width, height, out, I.timed && start == 0 ? &first.timings : nullptr);
   }
+  if (I.timed) first.timings.total_ms = std::chrono::duration<double, std::milli>(Impl::Clock::now() - t0).count();
+  if (stats) *stats = first;
   return out;
 }
+
+void GlRenderer::set_quality(const RenderQuality& q) {
+  if (q.msaa_samples < 0 || q.shadow_map_size < 0)
+    throw std::invalid_argument("render quality: msaa_samples and shadow_map_size must be >= 0");
+  impl_->quality = q;
+}
+RenderQuality GlRenderer::quality() const { return impl_->quality; }
+void GlRenderer::set_timed(bool timed) { impl_->timed = timed; }
 
 std::string GlRenderer::gl_version() const {
   const GLubyte* s = impl_->gl.GetString(GL_VERSION);

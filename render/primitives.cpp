@@ -101,6 +101,32 @@ CpuMesh unit_box() {
   return m;
 }
 
+CpuMesh unit_cone(int slices) {
+  CpuMesh m;
+  const float k = 1.0f / std::sqrt(2.0f);  // side normals of a 45-degree cone
+  for (int j = 0; j <= slices; ++j) {
+    float ph = 2 * kPi * float(j) / float(slices);
+    float x = std::cos(ph), y = std::sin(ph);
+    push(m, x, y, 0, k * x, k * y, k);
+    push(m, 0, 0, 1, k * x, k * y, k);
+  }
+  for (int j = 0; j < slices; ++j) {
+    unsigned a = unsigned(2 * j);
+    m.indices.insert(m.indices.end(), {a, a + 2, a + 1});
+  }
+  unsigned c = unsigned(m.vertices.size() / 6);
+  push(m, 0, 0, 0, 0, 0, -1);
+  for (int j = 0; j <= slices; ++j) {
+    float ph = 2 * kPi * float(j) / float(slices);
+    push(m, std::cos(ph), std::sin(ph), 0, 0, 0, -1);
+  }
+  for (int j = 0; j < slices; ++j) {
+    unsigned a = c + 1 + unsigned(j);
+    m.indices.insert(m.indices.end(), {c, a + 1, a});
+  }
+  return m;
+}
+
 CpuMesh unit_quad() {
   CpuMesh m;
   push(m, 0, 0, 0, 0, 0, 1);

@@ -1,11 +1,13 @@
 #include "render/scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
 #include "engine/model/body_state.h"
 #include "engine/sim/world.h"
+#include "render/support_polygon.h"
 
 namespace grove::render {
 
@@ -140,6 +142,17 @@ Scene build_scene(const model::ModelSpec& spec, const std::vector<float>& states
   scene.bounds_max = hi;
   if (n > 0) scene.root = scene.bones[0].world.block<3, 1>(0, 3);
   scene.com = mass > 0 ? Vec3f((com / mass).cast<float>()) : scene.center();
+  scene.mass = float(mass);
+
+  // The support polygon from the simulator's floor contacts (world contacts near floor height).
+  if (!opt.contact_points.empty()) {
+    std::vector<Eigen::Vector2f> floor_points;
+    for (const auto& c : opt.contact_points)
+      if (c.other < 0 && std::abs(float(c.pos[2]) - scene.floor_z) < 0.05f)
+        floor_points.emplace_back(float(c.pos[0]), float(c.pos[1]));
+    scene.support = convex_hull(floor_points);
+    scene.com_supported = distance_outside(scene.support, scene.com.head<2>()) <= 0.01f;
+  }
 
   // Overlays.
   if (opt.skeleton) {
@@ -161,6 +174,36 @@ Scene build_scene(const model::ModelSpec& spec, const std::vector<float>& states
     Vec3f ground(scene.com.x(), scene.com.y(), scene.floor_z);
     scene.overlays.lines.push_back({scene.com, ground, c});
     scene.overlays.markers.push_back({ground, 0.025f, c});
+  }
+  if (opt.contact_forces) {
+    // Force arrows: force_length metres per body weight, from the contact point.
+    const float weight = std::max(scene.mass * 9.81f, 1e-3f);
+    const Vec4f dot_c(0.95f, 0.2f, 0.15f, 1.0f), arrow_c(1.0f, 0.55f, 0.1f, 1.0f);
+    for (const auto& c : opt.contact_points) {
+      const Vec3f p(float(c.pos[0]), float(c.pos[1]), float(c.pos[2]));
+      const Vec3f f(float(c.force[0]), float(c.force[1]), float(c.force[2]));
+      scene.overlays.markers.push_back({p, 0.012f, dot_c});
+      const Vec3f d = f * (opt.force_length / weight);
+      if (d.norm() > 0.01f) scene.overlays.arrows.push_back({p, p + d, 0.006f, arrow_c, true});
+    }
+  }
+  if (opt.support_polygon && !opt.contact_points.empty()) {
+    const float z = scene.floor_z + 0.004f;  // just above the floor
+    const Vec4f edge = scene.com_supported ? Vec4f(0.2f, 0.85f, 0.35f, 1.0f) : Vec4f(0.95f, 0.25f, 0.2f, 1.0f);
+    Polygon poly;
+    for (const auto& q : scene.support) poly.points.emplace_back(q.x(), q.y(), z);
+    if (poly.points.size() >= 3) {
+      poly.rgba = Vec4f(edge.x(), edge.y(), edge.z(), 0.3f);
+      scene.overlays.polygons.push_back(poly);
+    }
+    for (size_t i = 0; poly.points.size() >= 2 && i < poly.points.size(); ++i) {
+      if (poly.points.size() == 2 && i == 1) break;
+      scene.overlays.arrows.push_back({poly.points[i], poly.points[(i + 1) % poly.points.size()], 0.005f, edge, false});
+    }
+    // The CoM's ground projection: a ring marker (a flat disc and a dot) in the verdict's colour.
+    const Vec3f g(scene.com.x(), scene.com.y(), z);
+    scene.overlays.arrows.push_back({g, g + Vec3f(0, 0, 0.002f), 0.045f, edge, false});
+    scene.overlays.markers.push_back({g, 0.02f, Vec4f(1, 1, 1, 1)});
   }
   scene.overlays.labels = opt.labels;
   return scene;

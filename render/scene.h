@@ -10,6 +10,7 @@
 
 #include "engine/model/body_state.h"
 #include "engine/model/model_spec.h"
+#include "engine/sim/world.h"
 
 namespace grove::render {
 
@@ -43,6 +44,18 @@ struct Marker {
   float radius;
   Vec4f rgba;
 };
+// A solid arrow (a cylinder shaft and, with `tip`, a cone at `to`); without the tip, a thick line.
+struct Arrow {
+  Vec3f from, to;
+  float radius;
+  Vec4f rgba;
+  bool tip = true;
+};
+// A convex polygon, filled (alpha blends).
+struct Polygon {
+  std::vector<Vec3f> points;
+  Vec4f rgba;
+};
 // A text label drawn on top; anchored at a world point, or at a pixel when `screen` is set
 // (x, y from the top-left corner of the image).
 struct Label {
@@ -54,10 +67,14 @@ struct Label {
 };
 
 struct Overlays {
+  std::vector<Polygon> polygons;  // drawn first (the support polygon lies on the floor)
   std::vector<Line> lines;
+  std::vector<Arrow> arrows;
   std::vector<Marker> markers;
   std::vector<Label> labels;
-  bool empty() const { return lines.empty() && markers.empty() && labels.empty(); }
+  bool empty() const {
+    return polygons.empty() && lines.empty() && arrows.empty() && markers.empty() && labels.empty();
+  }
 };
 
 struct Scene {
@@ -70,6 +87,12 @@ struct Scene {
   Vec3f bounds_max = Vec3f::Zero();
   Vec3f root = Vec3f::Zero();        // root body (pelvis) position
   Vec3f com = Vec3f::Zero();         // centre of mass
+  float mass = 0.0f;                 // of every body (kg)
+  // The support polygon: convex hull (counter-clockwise, floor plane xy) of the contact points
+  // on the floor, and whether the CoM's ground projection lies inside it (within 1 cm).
+  // Filled only when SceneOptions::contact_points is given.
+  std::vector<Eigen::Vector2f> support;
+  bool com_supported = false;
   Overlays overlays;
   Vec3f center() const { return 0.5f * (bounds_min + bounds_max); }
   float radius() const { return 0.5f * (bounds_max - bounds_min).norm(); }
@@ -79,6 +102,16 @@ struct SceneOptions {
   bool skeleton = false;            // lines between body origins, joints as dots
   bool com = false;                 // centre-of-mass marker and its floor projection
   std::vector<uint8_t> contacts;    // per body; touching bodies get a red marker
+  // The simulator's contact points of this state with their forces (sim::World::contact_points;
+  // plain values, no ODE here). They feed the two overlays below and Scene::support.
+  std::vector<sim::ContactPoint> contact_points;
+  // A dot at every contact point and an arrow of the force on the body there, force_length
+  // metres per body weight (m g): standing on eight points, each arrow is about an eighth.
+  bool contact_forces = false;
+  float force_length = 1.5f;
+  // The support polygon on the floor (green when the CoM's ground projection, marked with a
+  // ring, lies inside it; red outside).
+  bool support_polygon = false;
   std::vector<Label> labels;
 };
 

@@ -26,6 +26,8 @@ uniform vec2 uOrigin;    // the tile's lower-left corner in the target (batch at
 uniform vec2 uViewport;
 uniform float uFloorFade;
 uniform sampler2DShadow uShadow;
+uniform int uShadowOn;     // 0: no shadow pass this frame (everything lit)
+uniform int uShadowTaps;   // 3: 3x3 taps, 1: one
 uniform float uShadowTexel;
 in vec3 vWorld;
 in vec3 vNormal;
@@ -33,9 +35,12 @@ in vec4 vLight;
 out vec4 oColor;
 
 float shadow_at(vec3 n) {
+  if (uShadowOn == 0) return 1.0;
   vec3 p = vLight.xyz / vLight.w * 0.5 + 0.5;
   if (p.x <= 0.0 || p.x >= 1.0 || p.y <= 0.0 || p.y >= 1.0 || p.z >= 1.0) return 1.0;
   float bias = 0.0015 + 0.002 * (1.0 - max(dot(n, uKeyDir), 0.0));
+  // One hardware-filtered (bilinear) comparison: the interactive quality.
+  if (uShadowTaps < 3) return texture(uShadow, vec3(p.xy, p.z - bias));
   float s = 0.0;
   // 3x3 taps of the hardware-filtered (bilinear) comparison: a soft 4x4-texel penumbra.
   for (int y = -1; y <= 1; ++y)

@@ -3,7 +3,10 @@
 // FrameSource::render call each, scene building included) and batch (the same 160 frames
 // through FrameSource::render_batch, 32 per call: atlas tiles, one read-back per atlas). Peer in the same run: MuJoCo's `mujoco-record`
 // (Debian libmujoco-samples, under xvfb-run) rendering its humanoid off-screen at the same
-// size. Prints one JSON document; a measurement, not a test.
+// size. `--viewport`: the studio viewport's studio-style image at the size it has in a
+// 1280x720 window, per part (shadow pass, draw, MSAA resolve, read-back) for the full and the
+// interactive quality, the internal resolutions the viewport uses while moving, and without
+// the floor; the full quality is the peer. Prints one JSON document; a measurement, not a test.
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -18,14 +21,18 @@
 #include <regex>
 #include <sstream>
 #include <thread>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include "app/cli/commands.h"
 #include "engine/model/kinematics.h"
 #include "engine/model/model_loader.h"
+#include "render/camera.h"
 #include "render/frame_source_gl.h"
 #include "render/gl_context.h"
+#include "render/gl_renderer.h"
 #include "render/mannequin.h"
+#include "render/mannequin_lod.h"
 
 namespace grove::cli {
 
@@ -35,6 +42,13 @@ using Clock = std::chrono::steady_clock;
 namespace fs = std::filesystem;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// CPU seconds of every thread of this process so far (the rasteriser's threads included).
+double process_cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
 
 // Poses for the batch: the defined pose with every dof swung by a deterministic pattern.
 std::vector<std::vector<float>> bench_poses(const model::ModelSpec& spec, int n) {
@@ -169,17 +183,133 @@ void run_bench(double seconds, bool peer) {
   std::cout << j.dump(2) << std::endl;
 }
 
+// The studio viewport's image (see the file comment). The size is the Viewport panel's image
+// in a 1280x720 window (552x484: app/studio/ui/studio_app.cpp, 358-px side columns, the log and the toolbar).
+void run_viewport_bench(double seconds, int width, int height) {
+  const model::ModelSpec spec = model::load_model(std::string(GROVE_SOURCE_DIR) + "/models/humanoid15.xml");
+  auto ctx = render::create_offscreen_context();
+  render::GlRenderer renderer(*ctx);
+  renderer.set_timed(true);
+  const auto poses = bench_poses(spec, 32);
+  nlohmann::json j;
+  j["benchmark"] = "render-viewport";
+  j["model"] = spec.name;
+  j["gl"] = renderer.gl_renderer_name() + " / " + renderer.gl_version();
+  j["hardware_threads"] = std::thread::hardware_concurrency();
+  const char* lp = std::getenv("LP_NUM_THREADS");
+  j["LP_NUM_THREADS"] = lp ? lp : "default";
+  j["display_size"] = std::to_string(width) + "x" + std::to_string(height);
+  {
+    const render::MannequinMesh m = render::load_mannequin(render::default_mannequin_path());
+    const render::MannequinMesh c = render::simplified_mannequin(m, 0.025f);
+    j["mannequin_vertices"] = {{"full", m.vertex_count()}, {"coarse", c.vertex_count()}};
+    j["mannequin_triangles"] = {{"full", m.indices.size() / 3}, {"coarse", c.indices.size() / 3}};
+  }
+  struct Case {
+    const char* name;
+    render::RenderQuality quality;
+    float scale;
+    bool floor;
+  };
+  const render::RenderQuality full;
+  render::RenderQuality no_msaa = full, no_shadow = full, one_tap = full, coarse = full;
+  no_msaa.msaa_samples = 0;
+  no_shadow.shadow_map_size = 0;
+  one_tap.soft_shadows = false;
+  coarse.coarse_mannequin = true;
+  const auto inter = render::RenderQuality::interactive();
+  auto inter_full_mesh = inter;
+  inter_full_mesh.coarse_mannequin = false;
+  const std::vector<Case> cases{{"full", full, 1.0f, true},
+                                {"full_no_floor", full, 1.0f, false},
+                                {"no_msaa", no_msaa, 1.0f, true},
+                                {"no_shadow_pass", no_shadow, 1.0f, true},
+                                {"one_shadow_tap", one_tap, 1.0f, true},
+                                {"coarse_mannequin", coarse, 1.0f, true},
+                                {"interactive_full_mannequin", inter_full_mesh, 1.0f, true},
+                                {"interactive", inter, 1.0f, true},
+                                {"interactive_75", inter, 0.75f, true},
+                                {"interactive_50", inter, 0.5f, true}};
+  double full_ms = 0;
+  for (const Case& c : cases) {
+    renderer.set_quality(c.quality);
+    const int w = std::max(16, int(width * c.scale) & ~1), h = std::max(16, int(height * c.scale) & ~1);
+    render::RenderTimings sum;
+    double scene_ms = 0;
+    int n = 0;
+    auto frame = [&](int i) {
+      const auto t0 = Clock::now();
+      render::Scene scene = render::build_scene(spec, poses[size_t(i) % poses.size()]);
+      scene.has_floor = c.floor;
+      const render::CameraPose cam = render::track_camera(scene, float(w) / float(h));
+      scene_ms += 1e3 * seconds_since(t0);
+      render::RenderStats st;
+      renderer.render_image(scene, cam, render::Style::Studio, w, h, &st);
+      return st.timings;
+    };
+    frame(0);  // warm-up: targets, shadow map, mannequin
+    scene_ms = 0;
+    const auto t0 = Clock::now();
+    const double cpu0 = process_cpu_seconds();
+    while (seconds_since(t0) < seconds || n < 3) {
+      const render::RenderTimings t = frame(n++);
+      sum.shadow_ms += t.shadow_ms, sum.draw_ms += t.draw_ms, sum.resolve_ms += t.resolve_ms;
+      sum.readback_ms += t.readback_ms, sum.total_ms += t.total_ms;
+    }
+    const double wall = seconds_since(t0);
+    const double cpu_per = 1e3 * (process_cpu_seconds() - cpu0) / n;
+    const double per = 1e3 * wall / n;
+    if (std::string(c.name) == "full") full_ms = per;
+    j["cases"][c.name] = {{"size", std::to_string(w) + "x" + std::to_string(h)},
+                          {"msaa_samples", c.quality.msaa_samples},
+                          {"shadow_map_size", c.quality.shadow_map_size},
+                          {"soft_shadows", c.quality.soft_shadows},
+                          {"coarse_mannequin", c.quality.coarse_mannequin},
+                          {"floor", c.floor},
+                          {"frames", n},
+                          {"ms_per_image", per},
+                          {"images_per_second", n / wall},
+                          // What an image costs in CPU (every thread): on an idle machine with
+                          // this many cores the wall time is about cpu / cores.
+                          {"cpu_ms_per_image", cpu_per},
+                          {"speedup_vs_full", full_ms > 0 ? full_ms / per : 1.0},
+                          {"parts_ms",
+                           {{"scene_and_camera", scene_ms / n},
+                            {"shadow_pass", sum.shadow_ms / n},
+                            {"draw", sum.draw_ms / n},
+                            {"msaa_resolve", sum.resolve_ms / n},
+                            {"read_back", sum.readback_ms / n}}}};
+  }
+  j["note"] = "parts are timed with glFinish after each; under load the wall times include waiting for a core, "
+              "cpu_ms_per_image does not";
+  j["load_average_1min"] = [] {
+    double l[1] = {0};
+    return getloadavg(l, 1) == 1 ? l[0] : -1.0;
+  }();
+  std::cout << j.dump(2) << std::endl;
+}
+
 }  // namespace
 
 void add_bench_render(CLI::App& bench) {
   auto seconds = std::make_shared<double>(2.0);
   auto no_peer = std::make_shared<bool>(false);
+  auto viewport = std::make_shared<bool>(false);
+  auto size = std::make_shared<std::vector<int>>(std::vector<int>{552, 484});
   CLI::App* cmd = bench.add_subcommand("render", "Render frames/s per style (224x224, 640x480; single and batch) vs mujoco-record");
   cmd->add_option("--seconds", *seconds, "time per measurement")->capture_default_str();
   cmd->add_flag("--no-peer", *no_peer, "skip the mujoco-record peer");
-  cmd->callback([seconds, no_peer] {
+  cmd->add_flag("--viewport", *viewport,
+                "instead: the studio viewport's studio-style image per part, full vs interactive quality");
+  cmd->add_option("--viewport-size", *size, "W H of the viewport image (default: its size in a 1280x720 window)")
+      ->expected(2)
+      ->check(CLI::Range(16, 8192));
+  cmd->callback([seconds, no_peer, viewport, size] {
     try {
-      run_bench(*seconds, !*no_peer);
+      if (*viewport)
+        run_viewport_bench(*seconds, (*size)[0], (*size)[1]);
+      else
+        run_bench(*seconds, !*no_peer);
     } catch (const render::GlUnavailable& e) {
       throw CliError(kUnavailable, e.what());
     } catch (const render::AssetError& e) {

@@ -437,3 +437,48 @@ TEST(Overlays, SkeletonComAndLabelsDraw) {
   const auto b = r.render_image(without, track_camera(without), Style::Sim, 96, 96);
   EXPECT_GT(compare_images(a, b).differing_fraction, 0.005);
 }
+
+// The interactive quality (the studio viewport while moving) keeps the studio look: the same
+// picture up to anti-aliased edges and shadow softness, and no MSAA resolve. Timed frames
+// report each part.
+TEST(Quality, InteractiveKeepsTheLookAndTimesEachPart) {
+  const auto spec = humanoid();
+  const Scene scene = build_scene(spec, test_pose(spec, 3));
+  const CameraPose cam = track_camera(scene, 1.0f);
+  auto ctx = create_offscreen_context();
+  GlRenderer r(*ctx);
+  r.set_timed(true);
+  RenderStats full_stats, fast_stats;
+  const auto full = r.render_image(scene, cam, Style::Studio, 160, 160, &full_stats);
+  r.set_quality(RenderQuality::interactive());
+  EXPECT_EQ(r.quality().msaa_samples, 0);
+  const auto fast = r.render_image(scene, cam, Style::Studio, 160, 160, &fast_stats);
+  const ImageDiff d = compare_images(full, fast);
+  EXPECT_GT(d.mean_abs, 0.0) << "the interactive quality drew the same pixels";
+  EXPECT_LT(d.differing_fraction, 0.05);
+  EXPECT_GT(full_stats.timings.shadow_ms, 0.0);
+  EXPECT_GT(full_stats.timings.draw_ms, 0.0);
+  EXPECT_GT(full_stats.timings.resolve_ms, 0.0);
+  EXPECT_GT(full_stats.timings.readback_ms, 0.0);
+  EXPECT_GE(full_stats.timings.total_ms, full_stats.timings.draw_ms);
+  EXPECT_EQ(fast_stats.timings.resolve_ms, 0.0);  // nothing to resolve without MSAA
+  // No shadow pass: the floor under the figure is lit, so the image brightens there.
+  RenderQuality none = RenderQuality::interactive();
+  none.shadow_map_size = 0;
+  r.set_quality(none);
+  RenderStats none_stats;
+  const auto unshadowed = r.render_image(scene, cam, Style::Studio, 160, 160, &none_stats);
+  EXPECT_EQ(none_stats.timings.shadow_ms, 0.0);
+  EXPECT_GT(compare_images(fast, unshadowed).differing_fraction, 0.001);
+  // Back to full: the first picture again.
+  r.set_quality(RenderQuality{});
+  EXPECT_EQ(compare_images(full, r.render_image(scene, cam, Style::Studio, 160, 160)).differing_fraction, 0.0);
+  RenderQuality bad;
+  bad.msaa_samples = -1;
+  EXPECT_THROW(r.set_quality(bad), std::invalid_argument);
+  // Untimed frames leave the timings at zero.
+  r.set_timed(false);
+  RenderStats quiet;
+  r.render_image(scene, cam, Style::Studio, 160, 160, &quiet);
+  EXPECT_EQ(quiet.timings.total_ms, 0.0);
+}

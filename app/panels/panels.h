@@ -15,9 +15,21 @@ namespace grove::panels {
 using studio::Commands;
 
 // ---- viewport ----
+// The UI loop's own frame by part (ms, smoothed), for the viewport's timings overlay.
+struct UiFrameTimes {
+  double fps = 0;          // frames per second
+  double layout_ms = 0;    // events, panels (ImGui frame building)
+  double upload_ms = 0;    // the viewport image into its texture
+  double draw_ms = 0;      // the blit and ImGui's draw lists
+  double swap_ms = 0;      // presenting the back buffer
+  double idle_ms = 0;      // sleeping to the frame cap
+};
+
 struct ViewportUi {
   std::string style = "sim";  // sim | studio
   bool skeleton = false, contacts = false, com = false;
+  bool forces = false;        // the simulator's contact points and force arrows
+  bool support = false;       // the support polygon and the CoM's ground projection
   std::string camera = "free";  // free | track | a model camera
   // Orbit camera (free), driven by the mouse: left drag orbits, right/middle drag pans, wheel zooms.
   float yaw_deg = 35.0f, pitch_deg = 12.0f, distance = 0.0f;  // distance 0: frame the scene
@@ -35,12 +47,22 @@ struct ViewportUi {
   std::string render_status;     // "" or why the viewport cannot render
   double render_ms = 0.0;        // the last viewport image's render time (its own thread)
   int render_width = 0, render_height = 0;  // its internal resolution (lower while moving)
+  bool interactive = false;      // the last image was drawn in the interactive quality (moving)
+  // The last image by part (ms): scene building, shadow pass, draw, MSAA resolve, read-back on
+  // the viewport's thread; the texture upload on the UI thread.
+  struct Parts {
+    double scene = 0, shadow = 0, draw = 0, resolve = 0, read_back = 0, upload = 0;
+  } parts;
+  double images_per_second = 0;  // finished viewport images per second (smoothed)
   bool info = true;              // the info overlay (time, frame rates, planner)
+  bool timings = true;           // the per-part frame times in the info overlay
+  float overlay_w = 0, overlay_avail_w = 0;  // the info overlay's width and the image's (layout check)
 };
-// `inspect` feeds the info overlay and the fall banner drawn over the image; `ui_fps` is the
-// studio's own frame rate.
+// `inspect` feeds the info overlay and the fall banner drawn over the image; `frame` is the
+// studio's own frame rate and its parts.
 void ViewportPanel(const studio::ViewportView& view, const studio::PreviewView& sim,
-                   const studio::InspectView& inspect, double ui_fps, ViewportUi& ui, Commands* cmds);
+                   const studio::InspectView& inspect, const UiFrameTimes& frame, ViewportUi& ui,
+                   Commands* cmds);
 
 // ---- instruction ----
 struct InstructionUi {

@@ -30,26 +30,37 @@ float ButtonW(const char* label) { return ImGui::CalcTextSize(label).x + 2 * ImG
 
 // The info overlay (top left of the image) and the fall banner (top centre): drawn over
 // the blitted image with a dark backing so they read on the floor and the sky alike.
-void Overlay(const studio::PreviewView& sim, const studio::InspectView& in, double ui_fps, const ViewportUi& ui,
-             ImVec2 a, ImVec2 b) {
+void Overlay(const studio::PreviewView& sim, const studio::InspectView& in, const UiFrameTimes& fr,
+             ViewportUi& ui, ImVec2 a, ImVec2 b) {
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const float lh = ImGui::GetTextLineHeightWithSpacing();
   if (ui.info) {
-    char lines[6][160];
+    char lines[9][200];
     int n = 0;
-    std::snprintf(lines[n++], 160, "sim t %.2f s   %.2fx real time", sim.sim_time, sim.realtime_measured);
-    std::snprintf(lines[n++], 160, "UI %.0f fps   viewport %.0f ms/frame (%dx%d %s)", ui_fps, ui.render_ms,
-                  ui.render_width, ui.render_height, ui.style.c_str());
+    std::snprintf(lines[n++], 200, "sim t %.2f s   %.2fx real time", sim.sim_time, sim.realtime_measured);
+    std::snprintf(lines[n++], 200, "UI %.0f fps   viewport %.0f/s, %.0f ms (%dx%d%s)", fr.fps, ui.images_per_second,
+                  ui.render_ms, ui.tex_width, ui.tex_height, ui.interactive ? " interactive" : "");
+    if (ui.timings) {
+      // Each part's time: the UI frame, then the viewport image on its own thread.
+      std::snprintf(lines[n++], 200, " UI ms: layout %.1f upload %.1f draw %.1f swap %.1f idle %.1f", fr.layout_ms,
+                    fr.upload_ms, fr.draw_ms, fr.swap_ms, fr.idle_ms);
+      const auto& p = ui.parts;
+      std::snprintf(lines[n++], 200, " image ms: scene %.1f shadow %.1f draw %.1f msaa %.1f read %.1f", p.scene,
+                    p.shadow, p.draw, p.resolve, p.read_back);
+    }
     if (sim.on)
-      std::snprintf(lines[n++], 160, "planner %.0f ms/plan   %.0f rollouts/s   best cost %.3g", sim.planner_ms,
+      std::snprintf(lines[n++], 200, "planner %.0f ms/plan   %.0f rollouts/s   best cost %.3g", sim.planner_ms,
                     sim.rollouts_per_second, sim.best_cost.empty() ? 0.0 : double(sim.best_cost.last()));
     if (sim.assist_on)
-      std::snprintf(lines[n++], 160, "upright assist %.1f%% of m g h (max %.1f%%)", 100 * sim.assist_share_mean,
+      std::snprintf(lines[n++], 200, "upright assist %.1f%% of m g h (max %.1f%%)", 100 * sim.assist_share_mean,
                     100 * sim.assist_share_max);
     if (in.no_fall_checked)
-      std::snprintf(lines[n++], 160, "no_fall so far: %s", in.no_fall_pass ? "PASS" : "FAIL");
+      std::snprintf(lines[n++], 200, "no_fall so far: %s", in.no_fall_pass ? "PASS" : "FAIL");
     float w = 0;
     for (int i = 0; i < n; ++i) w = std::max(w, ImGui::CalcTextSize(lines[i]).x);
+    // For the layout check: the overlay's text against the image it is drawn on.
+    ui.overlay_w = w + 12;
+    ui.overlay_avail_w = b.x - a.x;
     const ImVec2 p(a.x + 6, a.y + 6);
     dl->AddRectFilled(ImVec2(p.x - 4, p.y - 3), ImVec2(p.x + w + 4, p.y + n * lh), IM_COL32(0, 0, 0, 150), 3.0f);
     for (int i = 0; i < n; ++i) {
@@ -77,20 +88,26 @@ void Overlay(const studio::PreviewView& sim, const studio::InspectView& in, doub
 }  // namespace
 
 void ViewportPanel(const studio::ViewportView& view, const studio::PreviewView& sim,
-                   const studio::InspectView& inspect, double ui_fps, ViewportUi& ui, Commands* cmds) {
+                   const studio::InspectView& inspect, const UiFrameTimes& frame, ViewportUi& ui, Commands* cmds) {
   // ---- toolbar (wraps to a second row when narrow) ----
   int style = ui.style == "studio" ? 1 : 0;
   if (ImGui::RadioButton("sim", &style, 0)) cmds->push(studio::ViewStyle{"sim"});
   Next(CheckW("studio"));
   if (ImGui::RadioButton("studio", &style, 1)) cmds->push(studio::ViewStyle{"studio"});
-  Next(CheckW("skeleton"));
-  Toggle("skeleton", &ui.skeleton, "skeleton", cmds);
-  Next(CheckW("contacts"));
-  Toggle("contacts", &ui.contacts, "contacts", cmds);
-  Next(CheckW("COM"));
-  Toggle("COM", &ui.com, "com", cmds);
-  Next(CheckW("info"));
-  ImGui::Checkbox("info", &ui.info);
+  // The overlays in one menu (the toolbar stays one or two rows).
+  Next(ButtonW("overlays"));
+  if (ImGui::Button("overlays")) ImGui::OpenPopup("##overlays");
+  if (ImGui::BeginPopup("##overlays")) {
+    Toggle("skeleton", &ui.skeleton, "skeleton", cmds);
+    Toggle("floor contacts (the no-fall rule's probes)", &ui.contacts, "contacts", cmds);
+    Toggle("contact points and forces", &ui.forces, "forces", cmds);
+    Toggle("centre of mass", &ui.com, "com", cmds);
+    Toggle("support polygon", &ui.support, "support", cmds);
+    ImGui::Separator();
+    Toggle("info", &ui.info, "info", cmds);
+    Toggle("frame times by part", &ui.timings, "timings", cmds);
+    ImGui::EndPopup();
+  }
   Next(90);
   ImGui::SetNextItemWidth(90);
   if (ImGui::BeginCombo("##camera", ui.camera.c_str())) {
@@ -152,7 +169,7 @@ void ViewportPanel(const studio::ViewportView& view, const studio::PreviewView& 
     ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(ui.texture)), size,
                  ImVec2(0, ui.flip_v ? 1.0f : 0.0f), ImVec2(1, ui.flip_v ? 0.0f : 1.0f));
   }
-  Overlay(sim, inspect, ui_fps, ui, ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
+  Overlay(sim, inspect, frame, ui, ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
   if (!ImGui::IsItemHovered() && !ImGui::IsItemActive()) return;
   // ---- mouse: orbit (left), pan (right / middle), zoom (wheel) ----
   ImGuiIO& io = ImGui::GetIO();

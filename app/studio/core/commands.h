@@ -58,7 +58,7 @@ struct RenderBatch {};                              // launch a headless `grove 
 // ---- window-side (handled by the UI thread) ----
 struct Screenshot { std::string path; };
 struct ViewStyle { std::string style = "sim"; };    // sim | studio
-struct ViewOverlay { std::string name; bool on = true; };  // skeleton | contacts | com
+struct ViewOverlay { std::string name; bool on = true; };  // skeleton | contacts | forces | com | support | info | timings
 struct ViewCamera { std::string name = "free"; };   // free | track | a model camera
 struct Quit {};
 struct MeasureFrames {};                            // restart the --report frame statistics here

@@ -1,5 +1,6 @@
 #include "app/studio/core/script.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <fstream>
@@ -150,9 +151,11 @@ ScriptStep parse_line(const std::string& text) {
       throw std::invalid_argument("style must be sim or studio, got '" + w[1] + "'");
     st.command = ViewStyle{w[1]};
   } else if (verb == "overlay") {
-    want(2, 2, "overlay skeleton|contacts|com on|off");
-    if (w[1] != "skeleton" && w[1] != "contacts" && w[1] != "com")
-      throw std::invalid_argument("overlay must be skeleton, contacts or com, got '" + w[1] + "'");
+    want(2, 2, "overlay skeleton|contacts|forces|com|support|info|timings on|off");
+    static const std::vector<std::string> names{"skeleton", "contacts", "forces", "com", "support", "info", "timings"};
+    if (std::find(names.begin(), names.end(), w[1]) == names.end())
+      throw std::invalid_argument("overlay must be skeleton, contacts, forces, com, support, info or timings, got '" +
+                                  w[1] + "'");
     st.command = ViewOverlay{w[1], on_off(w[2])};
   } else if (verb == "camera") {
     want(1, 1, "camera free|track|NAME");

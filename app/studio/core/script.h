@@ -11,7 +11,7 @@
 //   train-start N                  start without waiting    train pause|resume|stop
 //   play-best                      the best checkpoint's policy in the viewport
 //   wait SECONDS                   let the studio run (frames keep drawing)
-//   style sim|studio   overlay skeleton|contacts|com on|off   camera free|track|NAME
+//   style sim|studio   overlay skeleton|contacts|forces|com|support|info|timings on|off   camera free|track|NAME
 //   screenshot PATH    video PATH [SECONDS]   sheet PATH   compare-styles   render-batch
 //   measure            restart the --report frame statistics (benchmarks: after set-up)
 //   solver mpc|ppo|sac|dqn   the Training panel's solver (saved with the project)

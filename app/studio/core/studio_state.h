@@ -11,6 +11,7 @@
 
 #include "engine/model/body_state.h"
 #include "engine/model/model_spec.h"
+#include "engine/sim/world.h"
 
 namespace grove::studio {
 
@@ -211,8 +212,10 @@ struct ViewportView {
   std::shared_ptr<const model::ModelSpec> spec;  // immutable; null when no model
   std::string model_error;
   std::vector<float> body_states;                // [bodies x kBodyStateWidth]
-  std::vector<uint8_t> contacts;
+  std::vector<uint8_t> contacts;                 // per body: on the floor by the no-fall rule's probes
+  std::vector<sim::ContactPoint> contact_points; // the simulator's contacts and forces (preview only)
   std::string source = "none";                   // preview | policy | pose
+  bool live = false;                             // states keep arriving (a running preview)
   uint64_t version = 0;
 };
 

@@ -1,5 +1,11 @@
 #include "app/studio/parts/controller.h"
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cmath>
@@ -12,6 +18,9 @@
 #include "engine/project/project_file.h"
 
 namespace grove::studio {
+
+// How much lower than the UI the controller's thread and everything it starts run (nice steps).
+constexpr int kBackgroundNice = 10;
 
 using Clock = std::chrono::steady_clock;
 
@@ -28,6 +37,7 @@ struct Controller::Impl {
   // The published state (copied by the UI) and the worker's own copy it edits.
   mutable std::mutex s_mu;
   StudioState published;
+  StudioState staged;  // the next published state, filled outside the lock
   StudioState st;  // worker thread only
   std::vector<LogLine> pending_ui_logs;  // from log() on the UI thread, under s_mu
 
@@ -56,17 +66,32 @@ struct Controller::Impl {
   }
 
   void publish() {
-    std::lock_guard<std::mutex> lock(s_mu);
-    for (auto& l : pending_ui_logs) {
+    std::vector<LogLine> ui_logs;
+    {
+      std::lock_guard<std::mutex> lock(s_mu);
+      ui_logs.swap(pending_ui_logs);
+    }
+    for (auto& l : ui_logs) {
       echo(l);  // the UI thread's lines (screenshots, script notes) go to stdout too
       st.log.push_back(l);
       ++st.log_version;
     }
-    pending_ui_logs.clear();
-    grove::studio::copy_state(st, published);
+    // Copied outside the lock and swapped in under it: the UI never waits for this thread
+    // (which runs below the UI's priority) to finish a copy.
+    grove::studio::copy_state(st, staged);
+    std::lock_guard<std::mutex> lock(s_mu);
+    std::swap(published, staged);
   }
 
   void run() {
+    // Background work runs below the UI: every thread started from here (the preview and its
+    // planner, training, exports) inherits this thread's nice value, so on a loaded machine the
+    // UI and the viewport's renderer keep their frame rate and the planner takes what is left.
+    // A failure (a sandbox forbidding it) only costs that.
+    const pid_t tid = static_cast<pid_t>(::syscall(SYS_gettid));
+    errno = 0;
+    const int nice_now = ::getpriority(PRIO_PROCESS, static_cast<id_t>(tid));
+    if (errno == 0) ::setpriority(PRIO_PROCESS, static_cast<id_t>(tid), std::min(19, nice_now + kBackgroundNice));
     parts = make_engine_parts([this](Level l, const std::string& t) { add_log(l, t); });
     parts->describe(st);
     st.instruction.author = opt.settings.author;

@@ -26,6 +26,7 @@ void Parts::open_project(const project::Project& p, StudioState& st) {
   vp.spec.reset();
   vp.body_states.clear();
   vp.contacts.clear();
+  vp.contact_points.clear();
   vp.model_error.clear();
   try {
     session_ = std::make_unique<project::Session>(p);

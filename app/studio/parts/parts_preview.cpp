@@ -86,6 +86,7 @@ void Parts::sim_control(int op, StudioState& st) {
 
 void Parts::poll_preview(StudioState& st) {
   plan::Preview* preview_ = session_ ? session_->preview() : nullptr;
+  st.viewport.live = preview_ && st.preview.on && st.preview.playing;
   if (!preview_) return;
   uint64_t v = preview_->version();
   if (v == preview_seen_) return;
@@ -94,6 +95,7 @@ void Parts::poll_preview(StudioState& st) {
   auto& vp = st.viewport;
   if (!f.body_states.empty()) {
     vp.body_states = f.body_states;
+    vp.contact_points = f.contact_points;
     ++vp.version;
     vp.source = "preview";
   }

@@ -158,6 +158,7 @@ void Parts::poll_training(StudioState& st) {
     std::string error;
     if (session_->play_snapshot(&play_seen_, &states, &error)) {
       st.viewport.body_states = std::move(states);
+      st.viewport.contact_points.clear();  // the play snapshot carries states only
       st.viewport.source = "policy";
       ++st.viewport.version;
     }

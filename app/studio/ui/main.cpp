@@ -15,6 +15,9 @@ int main(int argc, char** argv) {
   app.add_option("--width", o.window.width, "window width")->check(CLI::Range(320, 8192));
   app.add_option("--height", o.window.height, "window height")->check(CLI::Range(240, 8192));
   app.add_flag("--vsync", o.window.vsync, "wait for the display between frames");
+  app.add_option("--max-fps", o.max_fps, "cap the UI's frame rate (0 = no cap; the viewport renders on its own thread)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1000.0));
   CLI11_PARSE(app, argc, argv);
   return grove::studio::run_studio(o);
 }

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -36,7 +37,7 @@ struct UiState {
   panels::ExportUi exports;
   panels::ProjectUi project;
   panels::LogUi log;
-  double fps = 0.0;          // the UI's frame rate (smoothed), for the info overlay
+  panels::UiFrameTimes frame;  // the UI's frame rate and parts (smoothed), for the info overlay
   std::string select_tab;    // a script's `panel NAME`: selected on the next frame
   float preview_h = 0.0f;    // the Preview panel's content height last frame
 };
@@ -87,7 +88,7 @@ void Layout(int w, int h, const StudioState& st, UiState& ui, Commands& cmds) {
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(4, 4));
   // No background: the viewport image is blitted under the UI (ViewportRenderer::blit).
   if (ImGui::Begin("Viewport", nullptr, fixed | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoBackground))
-    panels::ViewportPanel(st.viewport, st.preview, st.inspect, ui.fps, ui.viewport, &cmds);
+    panels::ViewportPanel(st.viewport, st.preview, st.inspect, ui.frame, ui.viewport, &cmds);
   ImGui::End();
   ImGui::PopStyleVar();
   place(left, h - logh, cw, logh);
@@ -206,7 +207,11 @@ int run_studio(const AppOptions& opt) {
   double last_cpu = thread_cpu_seconds();
   int frame = 0;
 
+  // Smoothed per-part times of the UI frame (ms) for the overlay.
+  auto smooth = [](double& avg, double v) { avg = avg > 0 ? 0.9 * avg + 0.1 * v : v; };
+  auto ms_since = [](Clock::time_point a) { return std::chrono::duration<double, std::milli>(Clock::now() - a).count(); };
   while (true) {
+    const auto frame_start = Clock::now();
     window->begin_frame();
     controller.copy_state(st);
     acks.controller_done = st.done_seq;
@@ -253,11 +258,16 @@ int run_studio(const AppOptions& opt) {
         if (v->name == "skeleton") ui.viewport.skeleton = v->on;
         if (v->name == "contacts") ui.viewport.contacts = v->on;
         if (v->name == "com") ui.viewport.com = v->on;
+        if (v->name == "forces") ui.viewport.forces = v->on;
+        if (v->name == "support") ui.viewport.support = v->on;
+        if (v->name == "info") ui.viewport.info = v->on;
+        if (v->name == "timings") ui.viewport.timings = v->on;
       }
       if (auto* v = std::get_if<ViewCamera>(&q.command)) ui.viewport.camera = v->name;
       if (auto* v = std::get_if<ShowPanel>(&q.command)) ui.select_tab = v->name;
       if (std::holds_alternative<MeasureFrames>(q.command)) {
         stats = FrameStats(0);
+        viewport.reset_stats();
         controller.log(Level::Info, "frame statistics restarted");
       }
       if (std::holds_alternative<Quit>(q.command) && !quitting) {
@@ -283,6 +293,12 @@ int run_studio(const AppOptions& opt) {
       const LayoutReport r = check_layout(window->width(), window->height());
       // With what the widgets show (tests compare them with the session).
       nlohmann::json j = nlohmann::json::parse(r.json);
+      // The viewport's info overlay is drawn over the image, not laid out by ImGui: its own
+      // line in the check, clipped when its text is wider than the image.
+      const auto& vpu = ui.viewport;
+      const bool overlay_cut = vpu.info && vpu.overlay_avail_w > 0 && vpu.overlay_w > vpu.overlay_avail_w;
+      j["viewport_overlay"] = {{"w", vpu.overlay_w}, {"avail_w", vpu.overlay_avail_w}, {"clipped", overlay_cut}};
+      if (overlay_cut) j["clipped"].push_back("Viewport overlay");
       j["widgets"] = {{"instruction_box", ui.instruction.text},
                       {"training",
                        {{"solver", st.training.solver},
@@ -296,8 +312,9 @@ int run_studio(const AppOptions& opt) {
         acks.failed_seq = pending_layout_seq;
         acks.failed_reason = "cannot write " + pending_layout->path;
       }
-      controller.log(r.clipped ? Level::Warning : Level::Info,
-                     "layout check " + pending_layout->path + ": " + std::to_string(r.clipped) +
+      const size_t clipped = j["clipped"].size();
+      controller.log(clipped ? Level::Warning : Level::Info,
+                     "layout check " + pending_layout->path + ": " + std::to_string(clipped) +
                          " window(s) with clipped content at " + std::to_string(window->width()) + "x" +
                          std::to_string(window->height()));
       acks.window_done = pending_layout_seq;
@@ -310,8 +327,12 @@ int run_studio(const AppOptions& opt) {
       ImGui::Text("Stopping training and writing a checkpoint...");
       ImGui::End();
     }
+    smooth(ui.frame.layout_ms, ms_since(frame_start));
+    auto part = Clock::now();
     viewport.render(st.viewport, ui.viewport);
     UploadCompare(window->gl(), st.scoring, ui.scoring);
+    smooth(ui.frame.upload_ms, ms_since(part));
+    part = Clock::now();
     const int fb_h = window->height();
     window->end_frame([&] { viewport.blit(ui.viewport, fb_h); });
     if (pending_shot) {
@@ -331,13 +352,22 @@ int run_studio(const AppOptions& opt) {
       acks.window_done = pending_shot_seq;
       pending_shot.reset();
     }
+    smooth(ui.frame.draw_ms, ms_since(part));
+    part = Clock::now();
     window->swap();
+    smooth(ui.frame.swap_ms, ms_since(part));
+    // The frame cap: a UI that redraws faster than the display only takes cores from the
+    // viewport's renderer and the planner.
+    part = Clock::now();
+    if (opt.max_fps > 0) std::this_thread::sleep_until(last + std::chrono::duration_cast<Clock::duration>(
+                                                                  std::chrono::duration<double>(1.0 / opt.max_fps)));
+    smooth(ui.frame.idle_ms, ms_since(part));
 
     auto t = Clock::now();
     double cpu = thread_cpu_seconds();
     const double dt = std::chrono::duration<double>(t - last).count();
     stats.add(dt, cpu - last_cpu);
-    if (dt > 0) ui.fps = ui.fps > 0 ? 0.9 * ui.fps + 0.1 / dt : 1.0 / dt;
+    if (dt > 0) ui.frame.fps = ui.frame.fps > 0 ? 0.9 * ui.frame.fps + 0.1 / dt : 1.0 / dt;
     last = t;
     last_cpu = cpu;
     ++frame;
@@ -352,9 +382,38 @@ int run_studio(const AppOptions& opt) {
     }
   }
   if (!opt.report.empty()) {
+    nlohmann::json j = nlohmann::json::parse(report_json(stats.summary(), window->width(), window->height(),
+                                                         window->gl_renderer(),
+                                                         st.training.running() || st.training.iteration > 0,
+                                                         st.training.iteration));
+    j["max_fps"] = opt.max_fps;
+    // The viewport's images over the same window, and the UI frame's parts at the end.
+    const ViewportStats vs = viewport.stats();
+    const auto& vp = vs.mean_parts;
+    j["viewport"] = {{"style", ui.viewport.style},
+                     {"images", vs.images},
+                     {"interactive_images", vs.interactive_images},
+                     {"images_per_second", vs.images_per_second},
+                     {"ms_per_image", vs.mean_ms},
+                     {"mean_pixels", vs.mean_pixels},
+                     {"display_size", std::to_string(ui.viewport.want_width) + "x" + std::to_string(ui.viewport.want_height)},
+                     {"parts_ms",
+                      {{"scene", vp.scene},
+                       {"shadow_pass", vp.shadow},
+                       {"draw", vp.draw},
+                       {"msaa_resolve", vp.resolve},
+                       {"read_back", vp.read_back},
+                       {"texture_upload", vp.upload}}}};
+    const auto& f = ui.frame;
+    j["ui_frame_parts_ms"] = {{"layout", f.layout_ms}, {"upload", f.upload_ms}, {"draw", f.draw_ms},
+                              {"swap", f.swap_ms},     {"idle", f.idle_ms}};
+    j["preview"] = {{"on", st.preview.on},
+                    {"sim_time", st.preview.sim_time},
+                    {"realtime_factor", st.preview.realtime_measured},
+                    {"planner_ms", st.preview.planner_ms},
+                    {"rollouts_per_second", st.preview.rollouts_per_second}};
     std::ofstream out(opt.report);
-    out << report_json(stats.summary(), window->width(), window->height(), window->gl_renderer(),
-                       st.training.running() || st.training.iteration > 0, st.training.iteration);
+    out << j.dump(2) << "\n";
     if (!out) {
       std::cerr << "grove-studio: cannot write " << opt.report << "\n";
       exit_code = exit_code ? exit_code : 1;

@@ -13,6 +13,7 @@ struct AppOptions {
   int frames = 0;             // --frames N: exit after N frames (0 = run until closed)
   std::string report;         // --report ui.json: frame-time statistics
   std::string settings_path;  // --settings FILE ("" = ~/.config/grove/studio.toml)
+  double max_fps = 60.0;      // --max-fps F: the UI loop's frame cap (0 = none)
   WindowOptions window;
 };
 

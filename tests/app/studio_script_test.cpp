@@ -66,6 +66,11 @@ TEST(StudioScript, ErrorsNameTheLine) {
   expect_error("wait -1\n", "s.txt:1: wait must be >= 0");
   expect_error("preview maybe\n", "s.txt:1: expected on or off");
   expect_error("style cartoon\n", "s.txt:1: style must be sim or studio");
+  expect_error("overlay ghosts on\n", "s.txt:1: overlay must be skeleton, contacts, forces, com, support, info or timings");
+  // The inspection overlays parse to their names.
+  const auto ov = parse_script("overlay forces on\noverlay support off\n", "s.txt");
+  EXPECT_EQ(std::get<ViewOverlay>(*ov[0].command).name, "forces");
+  EXPECT_FALSE(std::get<ViewOverlay>(*ov[1].command).on);
   expect_error("program /no/such/file.ts\n", "s.txt:1: cannot read program file");
 }
 

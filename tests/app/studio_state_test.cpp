@@ -146,3 +146,45 @@ TEST(StudioState, NoPanelTextIsClippedAt1280x720And1920x1080) {
     fs::remove_all(dir);
   }
 }
+
+// The viewport while the preview runs, with the inspection overlays on: images are drawn in the
+// interactive quality (no MSAA resolve), every part is timed, the report carries the viewport
+// and the UI frame's parts, and the info overlay's text fits the image.
+TEST(StudioState, ViewportReportWhilePreviewingWithOverlays) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb)";
+  const fs::path dir = fresh_dir("viewport_report");
+  const std::string project = quickstart_copy(dir);
+  Session s = run_studio_script(dir,
+                                "open " + project + "\n"
+                                "author offline\n"
+                                "style studio\n"
+                                "camera track\n"
+                                "overlay forces on\n"
+                                "overlay support on\n"
+                                "overlay com on\n"
+                                "preview on\n"
+                                "wait 1\n"
+                                "measure\n"
+                                "wait 3\n"
+                                "layout-check layout.json\n"
+                                "quit\n",
+                                1280, 720, 240, "--report ui.json");
+  ASSERT_EQ(s.rc, 0) << s.output;
+  const auto j = read_json(dir / "ui.json");
+  const auto& v = j["viewport"];
+  EXPECT_EQ(v["style"], "studio");
+  EXPECT_GT(v["images"].get<int>(), 0) << j.dump(1);
+  EXPECT_GT(v["interactive_images"].get<int>(), 0) << "a running preview draws interactive images";
+  EXPECT_GT(v["parts_ms"]["draw"].get<double>(), 0.0);
+  EXPECT_GT(v["parts_ms"]["shadow_pass"].get<double>(), 0.0);
+  EXPECT_LE(v["ms_per_image"].get<double>() * v["images_per_second"].get<double>(), 1000.0 * 1.05)
+      << "one worker cannot finish more image-time than wall time";
+  EXPECT_TRUE(j["preview"]["on"].get<bool>());
+  EXPECT_GT(j["preview"]["sim_time"].get<double>(), 0.0);
+  for (const char* part : {"layout", "upload", "draw", "swap", "idle"}) EXPECT_TRUE(j["ui_frame_parts_ms"].contains(part));
+  EXPECT_EQ(j["max_fps"], 60.0);
+  const auto layout = read_json(dir / "layout.json");
+  EXPECT_FALSE(layout["viewport_overlay"]["clipped"].get<bool>()) << layout["viewport_overlay"].dump();
+  EXPECT_GT(layout["viewport_overlay"]["w"].get<double>(), 100.0) << "the info overlay was drawn";
+  fs::remove_all(dir);
+}

@@ -40,7 +40,7 @@ inline fs::path fresh_dir(const std::string& name) {
 // Runs `script` in `dir` (session.txt) in a window of width x height; the studio's own
 // exit code is kept (xvfb-run's can differ).
 inline Session run_studio_script(const fs::path& dir, const std::string& script, int width = 1280, int height = 720,
-                                 int timeout_s = 120) {
+                                 int timeout_s = 120, const std::string& extra_args = "") {
   Session s;
   s.dir = dir;
   std::ofstream(dir / "session.txt") << script;
@@ -48,7 +48,7 @@ inline Session run_studio_script(const fs::path& dir, const std::string& script,
   std::string cmd = "cd '" + dir.string() + "' && rm -f rc.txt && timeout " + std::to_string(timeout_s) +
                     " xvfb-run -a -s '-screen 0 " + size + "x24' sh -c '\"$0\" \"$@\"; echo $? > rc.txt' '" GROVE_STUDIO
                     "' --script session.txt --width " + std::to_string(width) + " --height " + std::to_string(height) +
-                    " --settings '" + (dir / "studio.toml").string() + "' > out.txt 2>&1";
+                    " --settings '" + (dir / "studio.toml").string() + "' " + extra_args + " > out.txt 2>&1";
   int status = std::system(cmd.c_str());
   s.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   if (fs::exists(dir / "rc.txt")) s.rc = std::stoi("0" + read(dir / "rc.txt"));

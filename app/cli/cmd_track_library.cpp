@@ -211,8 +211,7 @@ void run_library(const LibArgs& a) {
       const int cut = (int)std::lround(fps);
       bool truncated = false;
       if (k.fell && k.clip.frames() >= 3 * cut + cut) {
-        auto keep = [&](auto& v) { v.resize(v.size() - cut); };
-        keep(k.clip.root_pos), keep(k.clip.root_quat), keep(k.clip.q), keep(k.clip.qd), keep(k.clip.keypoints);
+        robot::truncate_clip(k.clip, k.clip.frames() - cut);
         truncated = true;
         k.fell = false;
       }

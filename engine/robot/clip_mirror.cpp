@@ -56,11 +56,16 @@ MotionClip mirror_clip(const MotionClip& c) {
     m.root_pos[f][1] = -c.root_pos[f][1];
     m.root_quat[f] = {c.root_quat[f][0], -c.root_quat[f][1], c.root_quat[f][2], -c.root_quat[f][3]};
     for (size_t j = 0; j < nj; ++j) m.q[f][j] = sign[j] * c.q[f][from[j]], m.qd[f][j] = sign[j] * c.qd[f][from[j]];
+    if (f < (int)c.q_target.size())
+      for (size_t j = 0; j < nj; ++j) m.q_target[f][j] = sign[j] * c.q_target[f][from[j]];
     for (size_t k = 0; k < kfrom.size(); ++k) {
       m.keypoints[f][k] = c.keypoints[f][kfrom[k]];
       m.keypoints[f][k][1] = -m.keypoints[f][k][1];
     }
   }
+  // Gains belong to the joint: the mirrored left knee is driven by the right knee's gains.
+  for (size_t j = 0; j < nj && c.pd_kp.size() == nj && c.pd_kd.size() == nj; ++j)
+    m.pd_kp[j] = c.pd_kp[from[j]], m.pd_kd[j] = c.pd_kd[from[j]];
   if (m.command.size() >= 3) m.command[1] = -c.command[1], m.command[2] = -c.command[2];
   for (auto& d : m.descriptions) d = swap_left_right(d);
   for (auto& d : m.paraphrases) d = swap_left_right(d);

@@ -23,6 +23,12 @@ std::vector<std::array<double, 3>> rig_keypoints(const RobotRig& rig) {
   return pts;
 }
 
+void set_recorded_gains(MotionClip& c, const ResolvedRobot& r) {
+  c.pd_kp = r.kp, c.pd_kd = r.kd;
+  c.pd_hz = r.physics_hz / r.pd_every;
+  c.physics_hz = r.physics_hz;
+}
+
 std::vector<std::vector<double>> ramp_hold_return(const std::vector<double>& q_bar, const std::vector<double>& pose,
                                                   double ramp, double hold, double rate_hz, bool back) {
   std::vector<std::vector<double>> out;
@@ -51,6 +57,7 @@ KeyframeResult record_keyframe_clip(RobotRig& rig, const std::vector<std::vector
   c.fps = r.physics_hz / r.policy_every;
   c.joint_names = r.joints;
   c.keypoint_names.assign(kKeypointNames, kKeypointNames + 4);
+  set_recorded_gains(c, r);
   rig.reset();
   if (targets.empty()) {
     res.fell = true, res.why = "no key frames";
@@ -87,6 +94,7 @@ KeyframeResult record_keyframe_clip(RobotRig& rig, const std::vector<std::vector
     c.q.push_back(rig.q());
     c.qd.push_back(rig.qd());
     c.keypoints.push_back(rig_keypoints(rig));
+    c.q_target.push_back(rig.targets());  // the target PD held while the robot got to c.q.back()
     for (size_t i = 0; i < t.size(); ++i) res.max_target_error = std::max(res.max_target_error, std::fabs(c.q.back()[i] - t[i]));
   }
   return res;

@@ -30,6 +30,9 @@ KeyframeResult record_keyframe_clip(RobotRig& rig, const std::vector<std::vector
 std::vector<std::vector<double>> ramp_hold_return(const std::vector<double>& q_bar, const std::vector<double>& pose,
                                                   double ramp, double hold, double rate_hz, bool back = true);
 
+// The rig's PD gains and rates as the clip's "pd" (what its q_target was held with).
+void set_recorded_gains(MotionClip& clip, const ResolvedRobot& robot);
+
 // The wrist and ankle keypoints of the rig's current state (world), in keypoint_names order.
 std::vector<std::array<double, 3>> rig_keypoints(const RobotRig& rig);
 extern const char* const kKeypointBodies[4];

@@ -1,5 +1,6 @@
 #include "engine/robot/motion_clip.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -13,7 +14,10 @@ using nlohmann::json;
 void write_clip(const MotionClip& c, const std::string& path) {
   json j;
   j["format"] = "grove-motion-clip";
-  j["version"] = 1;
+  j["version"] = 2;
+  if (c.q_target.size() != c.root_pos.size())
+    throw ClipError("clip for '" + path + "' has " + std::to_string(c.q_target.size()) + " q_target rows for " +
+                    std::to_string(c.root_pos.size()) + " frames");
   j["robot"] = c.robot;
   j["source"] = c.source;
   j["fps"] = c.fps;
@@ -27,6 +31,8 @@ void write_clip(const MotionClip& c, const std::string& path) {
   j["q"] = c.q;
   j["qd"] = c.qd;
   j["keypoints"] = c.keypoints;
+  j["q_target"] = c.q_target;
+  if (!c.pd_kp.empty()) j["pd"] = {{"kp", c.pd_kp}, {"kd", c.pd_kd}, {"pd_hz", c.pd_hz}, {"physics_hz", c.physics_hz}};
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp);
@@ -35,6 +41,13 @@ void write_clip(const MotionClip& c, const std::string& path) {
     if (!out) throw ClipError("writing clip file '" + path + "' failed");
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) throw ClipError("cannot move '" + tmp + "' to '" + path + "'");
+}
+
+void truncate_clip(MotionClip& c, int frames) {
+  auto cut = [&](auto& v) {
+    if ((int)v.size() > frames) v.resize((size_t)std::max(0, frames));
+  };
+  cut(c.root_pos), cut(c.root_quat), cut(c.q), cut(c.qd), cut(c.keypoints), cut(c.q_target);
 }
 
 namespace {
@@ -87,7 +100,9 @@ MotionClip read_clip(const std::string& path, int expected_joints) {
   }
   if (!j.is_object()) r.fail("not a JSON object");
   if (!j.contains("format") || j["format"] != "grove-motion-clip") r.fail("'format' is not \"grove-motion-clip\"");
-  if (!j.contains("version") || j["version"] != 1) r.fail("unsupported 'version' (this reader knows 1)");
+  if (!j.contains("version") || !j["version"].is_number_integer() || (j["version"] != 1 && j["version"] != 2))
+    r.fail("unsupported 'version' (this reader knows 1 and 2)");
+  const int version = j["version"].get<int>();
   MotionClip c;
   c.robot = j.value("robot", "");
   c.source = j.value("source", "");
@@ -111,6 +126,21 @@ MotionClip read_clip(const std::string& path, int expected_joints) {
       r.fail(std::string("'") + k + "' has " + std::to_string(v.is_array() ? v.size() : 0) + " frames, 'root_pos' has " +
              std::to_string(n));
   }
+  if (version >= 2) {
+    const json& t = r.key(j, "q_target");
+    if (!t.is_array() || t.size() != n)
+      r.fail("'q_target' has " + std::to_string(t.is_array() ? t.size() : 0) + " frames, 'root_pos' has " + std::to_string(n));
+    if (j.contains("pd")) {
+      const json& pd = j["pd"];
+      if (!pd.is_object()) r.fail("'pd' is not an object");
+      c.pd_kp = r.row(r.key(pd, "kp"), nj, "'pd.kp' (one per joint_names)");
+      c.pd_kd = r.row(r.key(pd, "kd"), nj, "'pd.kd' (one per joint_names)");
+      c.pd_hz = r.number(r.key(pd, "pd_hz"), "'pd.pd_hz'");
+      c.physics_hz = r.number(r.key(pd, "physics_hz"), "'pd.physics_hz'");
+      for (size_t i = 0; i < nj; ++i)
+        if (!(c.pd_kp[i] > 0)) r.fail("'pd.kp'[" + std::to_string(i) + "] must be > 0");
+    }
+  }
   for (size_t f = 0; f < n; ++f) {
     const std::string fr = " of frame " + std::to_string(f);
     auto p = r.row(rp[f], 3, "'root_pos'" + fr);
@@ -121,6 +151,7 @@ MotionClip read_clip(const std::string& path, int expected_joints) {
     c.root_quat.push_back({qq[0], qq[1], qq[2], qq[3]});
     c.q.push_back(r.row(j["q"][f], nj, "'q'" + fr + " (one per joint_names)"));
     c.qd.push_back(r.row(j["qd"][f], nj, "'qd'" + fr + " (one per joint_names)"));
+    c.q_target.push_back(version >= 2 ? r.row(j["q_target"][f], nj, "'q_target'" + fr + " (one per joint_names)") : c.q.back());
     const json& kp = j["keypoints"][f];
     if (!kp.is_array() || kp.size() != nk)
       r.fail("'keypoints'" + fr + " has " + std::to_string(kp.is_array() ? kp.size() : 0) + " points, expected " +
@@ -132,6 +163,7 @@ MotionClip read_clip(const std::string& path, int expected_joints) {
     }
     c.keypoints.push_back(std::move(pts));
   }
+  c.targets_recorded = version >= 2;
   return c;
 }
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "engine/model/body_state.h"
+#include "engine/robot/keyframe_clip.h"
 
 namespace grove::robot {
 
@@ -99,11 +99,8 @@ MotionClip record_walker_clip(RobotRig& rig, PolicyAdapter& adapter, TorchPolicy
   c.fps = r.physics_hz / r.policy_every;
   c.command = {cmd.vx, cmd.vy, cmd.wz};
   c.joint_names = r.joints;
-  c.keypoint_names = {"left_wrist", "right_wrist", "left_ankle", "right_ankle"};
-  const int kb[4] = {rig.spec().body_index("left_wrist_yaw_link"), rig.spec().body_index("right_wrist_yaw_link"),
-                     rig.spec().body_index("left_ankle_roll_link"), rig.spec().body_index("right_ankle_roll_link")};
-  for (int b : kb)
-    if (b < 0) throw RobotError("the walker source needs the G1's wrist_yaw and ankle_roll links; model '" + c.robot + "' lacks one");
+  c.keypoint_names.assign(kKeypointNames, kKeypointNames + 4);
+  set_recorded_gains(c, r);
   rig.reset();
   adapter.reset();
   policy.reset();
@@ -115,6 +112,8 @@ MotionClip record_walker_clip(RobotRig& rig, PolicyAdapter& adapter, TorchPolicy
       *fell = true;
       break;
     }
+    // The state just reached came from the targets held over the period that ended now.
+    const std::vector<double> held = rig.targets();
     rig.set_targets(adapter.targets(rig, policy.act(adapter.observe(rig, command))));
     const RootState root = rig.root();
     if (root.pos[2] < r.config.fall_height || -root.gravity_body[2] < 0.5) {
@@ -126,13 +125,8 @@ MotionClip record_walker_clip(RobotRig& rig, PolicyAdapter& adapter, TorchPolicy
     c.root_quat.push_back({root.quat[0], root.quat[1], root.quat[2], root.quat[3]});
     c.q.push_back(rig.q());
     c.qd.push_back(rig.qd());
-    const std::vector<float> st = rig.world().body_states();
-    std::vector<std::array<double, 3>> pts;
-    for (int b : kb) {
-      const float* p = st.data() + model::body_index(static_cast<size_t>(b)) + model::body_state::kPos;
-      pts.push_back({p[0], p[1], p[2]});
-    }
-    c.keypoints.push_back(pts);
+    c.q_target.push_back(held);
+    c.keypoints.push_back(rig_keypoints(rig));
   }
   return c;
 }

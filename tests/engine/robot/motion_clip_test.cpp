@@ -6,6 +6,8 @@
 #include <fstream>
 #include <set>
 
+#include <nlohmann/json.hpp>
+
 #include "engine/robot/motion_clip.h"
 #include "engine/robot/walker_library.h"
 
@@ -27,7 +29,11 @@ MotionClip tiny_clip(int joints, int frames) {
     c.q.push_back(std::vector<double>(joints, 0.1 * f));
     c.qd.push_back(std::vector<double>(joints, -0.2));
     c.keypoints.push_back({{{0, 0.2, 0.9}}, {{0, -0.2, 0.9}}, {{0, 0.1, 0.03}}, {{0, -0.1, 0.03}}});
+    c.q_target.push_back(std::vector<double>(joints, 0.1 * f + 0.05));
   }
+  c.pd_kp.assign(joints, 100.0);
+  c.pd_kd.assign(joints, 2.0);
+  c.pd_hz = 200, c.physics_hz = 400;
   return c;
 }
 
@@ -56,6 +62,39 @@ TEST(MotionClip, RoundTrip) {
   EXPECT_DOUBLE_EQ(r.q[4][28], 0.4);
   EXPECT_DOUBLE_EQ(r.keypoints[2][3][1], -0.1);
   EXPECT_EQ(r.command, c.command);
+  // Version 2: the PD targets and the gains they were held with.
+  EXPECT_TRUE(r.targets_recorded);
+  EXPECT_DOUBLE_EQ(r.q_target[4][28], 0.45);
+  EXPECT_EQ(r.pd_kp, c.pd_kp);
+  EXPECT_EQ(r.pd_kd, c.pd_kd);
+  EXPECT_DOUBLE_EQ(r.pd_hz, 200);
+  EXPECT_DOUBLE_EQ(r.physics_hz, 400);
+  // A clip without its targets is not written (a version 2 file always has them).
+  c.q_target.pop_back();
+  EXPECT_THROW(write_clip(c, path), ClipError);
+}
+
+TEST(MotionClip, Version1FilesStillReadWithTheReachedAnglesAsTargets) {
+  const std::string path = testing::TempDir() + "grove_v1.clip.json";
+  MotionClip c = tiny_clip(29, 3);
+  write_clip(c, path);
+  // Rewrite as the version 1 format: no q_target, no pd.
+  nlohmann::json j = nlohmann::json::parse(std::ifstream(path));
+  j["version"] = 1;
+  j.erase("q_target");
+  j.erase("pd");
+  std::ofstream(path) << j.dump();
+  MotionClip r = read_clip(path, 29);
+  EXPECT_FALSE(r.targets_recorded);
+  EXPECT_EQ(r.q_target, r.q);
+  EXPECT_TRUE(r.pd_kp.empty());
+  // Version 2 without q_target, or a version this reader does not know, is refused by name.
+  j["version"] = 2;
+  std::ofstream(path) << j.dump();
+  EXPECT_NE(expect_clip_error(path, 29).find("missing key 'q_target'"), std::string::npos);
+  j["version"] = 3;
+  std::ofstream(path) << j.dump();
+  EXPECT_NE(expect_clip_error(path, 29).find("knows 1 and 2"), std::string::npos);
 }
 
 TEST(MotionClip, BadFilesNameTheProblem) {
@@ -78,6 +117,17 @@ TEST(MotionClip, BadFilesNameTheProblem) {
   w = expect_clip_error(d + "grove_short.clip.json", 29);
   EXPECT_NE(w.find("'qd' of frame 1"), std::string::npos) << w;
   EXPECT_NE(w.find("has 28 values, expected 29"), std::string::npos) << w;
+  // A NaN target and a gain row of the wrong length.
+  c = tiny_clip(29, 3);
+  c.q_target[2][5] = std::nan("");
+  write_clip(c, d + "grove_nantarget.clip.json");
+  w = expect_clip_error(d + "grove_nantarget.clip.json", 29);
+  EXPECT_NE(w.find("'q_target' of frame 2"), std::string::npos) << w;
+  c = tiny_clip(29, 3);
+  c.pd_kd.pop_back();
+  write_clip(c, d + "grove_kd.clip.json");
+  w = expect_clip_error(d + "grove_kd.clip.json", 29);
+  EXPECT_NE(w.find("'pd.kd'"), std::string::npos) << w;
   // Not JSON, missing file, no descriptions.
   std::ofstream(d + "grove_junk.clip.json") << "{ not json";
   EXPECT_NE(expect_clip_error(d + "grove_junk.clip.json", 29).find("not valid JSON"), std::string::npos);

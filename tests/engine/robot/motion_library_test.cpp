@@ -54,7 +54,10 @@ MotionClip two_frame_clip() {
     c.q.push_back({0.1, -0.05, 0.3 + f, 0.4, 0.2});
     c.qd.push_back({1.0, -2.0, 0.5, 0.6, 0.7});
     c.keypoints.push_back({{{0, 0.2, 1}}, {{0, -0.3, 1}}, {{0, 0.1, 0}}, {{0, -0.1, 0}}});
+    c.q_target.push_back({0.15, -0.07, 0.35 + f, 0.45, 0.25});
   }
+  c.pd_kp = {100, 101, 150, 151, 300};
+  c.pd_kd = {2, 3, 4, 5, 6};
   return c;
 }
 
@@ -71,6 +74,12 @@ TEST(MotionLibrary, MirrorSwapsSidesFlipsRollAndYawAndIsAnInvolution) {
   EXPECT_DOUBLE_EQ(m.q[1][3], 1.3);
   EXPECT_DOUBLE_EQ(m.q[0][4], -0.2);
   EXPECT_DOUBLE_EQ(m.qd[0][0], 2.0);
+  // The PD targets mirror like the angles; the gains go with the joint they came from.
+  EXPECT_DOUBLE_EQ(m.q_target[0][0], 0.07);
+  EXPECT_DOUBLE_EQ(m.q_target[1][3], 1.35);
+  EXPECT_DOUBLE_EQ(m.q_target[0][4], -0.25);
+  EXPECT_DOUBLE_EQ(m.pd_kp[0], 101);
+  EXPECT_DOUBLE_EQ(m.pd_kd[3], 4);
   EXPECT_DOUBLE_EQ(m.root_pos[0][1], -0.25);
   EXPECT_DOUBLE_EQ(m.root_quat[0][1], -0.1);
   EXPECT_DOUBLE_EQ(m.root_quat[0][2], 0.2);
@@ -82,6 +91,8 @@ TEST(MotionLibrary, MirrorSwapsSidesFlipsRollAndYawAndIsAnInvolution) {
   const MotionClip mm = mirror_clip(m);
   EXPECT_EQ(mm.q, c.q);
   EXPECT_EQ(mm.qd, c.qd);
+  EXPECT_EQ(mm.q_target, c.q_target);
+  EXPECT_EQ(mm.pd_kp, c.pd_kp);
   EXPECT_EQ(mm.root_pos, c.root_pos);
   EXPECT_EQ(mm.descriptions, c.descriptions);
   EXPECT_EQ(swap_left_right("leftward, not bright"), "rightward, not bright");

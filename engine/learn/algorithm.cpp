@@ -34,6 +34,13 @@ std::unique_ptr<Algorithm> make_algorithm(const std::string& name, const KeyValu
     // "net.experts" (the only key beyond PpoConfig's).
     KeyValues kv = config;
     int experts = 0;
+    bool kl_per_epoch = false;
+    if (auto it = kv.find("kl_schedule"); it != kv.end()) {
+      if (it->second != "minibatch" && it->second != "epoch")
+        throw std::invalid_argument("ppo config: kl_schedule '" + it->second + "' is not one of minibatch, epoch");
+      kl_per_epoch = it->second == "epoch";
+      kv.erase(it);
+    }
     if (name == "ppo_moe") {
       auto it = kv.find("net.experts");
       if (it == kv.end()) throw std::invalid_argument("ppo_moe config: net.experts is missing");
@@ -50,7 +57,8 @@ std::unique_ptr<Algorithm> make_algorithm(const std::string& name, const KeyValu
     auto c = parse<PpoConfig>(kv, name);
     if (c.rollout_steps <= 0 || c.epochs <= 0 || c.minibatches <= 0)
       throw std::invalid_argument("ppo config: rollout_steps, epochs and minibatches must be positive");
-    return make_ppo(c, obs_dim, act_dim, seed, experts);
+
+    return make_ppo(c, obs_dim, act_dim, seed, experts, kl_per_epoch);
   }
   if (name == "sac") {
     auto c = parse<SacConfig>(config, name);

@@ -1,7 +1,7 @@
 // PPO (clipped surrogate) with GAE, a running observation normaliser, an
 // optionally clipped value loss, entropy bonus, global gradient clipping and
-// rl_games' KL-adaptive learning rate (adjusted after every minibatch from the
-// analytic KL between the rollout policy and the current one).
+// the KL-adaptive learning rate of rsl_rl / rl_games (the analytic KL between the rollout policy
+// and the current one, after every minibatch or once per epoch on the epoch's mean: kl_schedule).
 //
 // Rollout: T steps of the VecEnv; observations are normalised with the running
 // stats updated at collection time, and the normalised inputs are stored, so the
@@ -28,8 +28,12 @@ double seconds_since(Clock::time_point t) { return std::chrono::duration<double>
 
 class Ppo final : public AlgorithmBase {
  public:
-  Ppo(const PpoConfig& c, int obs_dim, int act_dim, uint64_t seed, int experts)
-      : AlgorithmBase(experts > 0 ? "ppo_moe" : "ppo", obs_dim, act_dim), cfg_(c), lr_(c.learning_rate), experts_(experts) {
+  Ppo(const PpoConfig& c, int obs_dim, int act_dim, uint64_t seed, int experts, bool kl_per_epoch)
+      : AlgorithmBase(experts > 0 ? "ppo_moe" : "ppo", obs_dim, act_dim),
+        cfg_(c),
+        lr_(c.learning_rate),
+        experts_(experts),
+        kl_per_epoch_(kl_per_epoch) {
     {
       nets::InitGuard guard(seed);
       policy_ = nets::GaussianPolicy(obs_dim, act_dim, c.net.hidden, c.net.activation, c.init_log_std,
@@ -49,6 +53,7 @@ class Ppo final : public AlgorithmBase {
   KeyValues config_kv() const override {
     KeyValues kv = to_kv(cfg_);
     if (experts_ > 0) kv["net.experts"] = std::to_string(experts_);
+    if (kl_per_epoch_) kv["kl_schedule"] = "epoch";
     return kv;
   }
 
@@ -123,6 +128,7 @@ class Ppo final : public AlgorithmBase {
   PpoConfig cfg_;
   double lr_;
   int experts_ = 0;
+  bool kl_per_epoch_ = false;
   nets::GaussianPolicy policy_{nullptr};
   nets::Mlp value_{nullptr};
   nets::RunningNorm norm_{nullptr};
@@ -212,9 +218,17 @@ IterationStats Ppo::iterate(env::VecEnv& env) {
   }
   const int64_t mb = std::max<int64_t>(1, B / cfg_.minibatches);
   std::vector<torch::Tensor> all_params = opt_->param_groups()[0].params();
-  double sum_pg = 0, sum_vl = 0, sum_kl = 0, sum_clipfrac = 0, sum_ent = 0;
+  double sum_pg = 0, sum_vl = 0, sum_kl = 0, sum_clipfrac = 0, sum_ent = 0, sum_lr = 0;
   int updates = 0;
+  // Per minibatch (rsl_rl) the rule reads the KL from the rollout policy, which only grows through
+  // an update: early minibatches (KL ~ 0) raise the rate x1.5 each, late ones divide it down, so
+  // a narrow, wide policy (the G1 tracker: std e^-2, 12 experts of [512, 256, 128]) ends every
+  // update at lr_min while the update itself ran ~50x faster (test AdaptiveLr.*). Per epoch
+  // (rl_games' standard schedule) the rate carries over and settles where an epoch's KL is in band.
+  const bool per_epoch = kl_per_epoch_;
   for (int e = 0; e < cfg_.epochs; ++e) {
+    double epoch_kl = 0;
+    int epoch_n = 0;
     auto perm = torch::randperm(B, gen_, torch::TensorOptions().dtype(torch::kInt64));
     for (int m = 0; m < cfg_.minibatches; ++m) {
       const int64_t lo = m * mb, hi = (m + 1 == cfg_.minibatches) ? B : std::min(B, lo + mb);
@@ -243,6 +257,7 @@ IterationStats Ppo::iterate(env::VecEnv& env) {
       opt_->zero_grad();
       loss.backward();
       if (cfg_.max_grad_norm > 0) torch::nn::utils::clip_grad_norm_(all_params, cfg_.max_grad_norm);
+      sum_lr += lr_;
       opt_->step();
 
       double kl;
@@ -255,18 +270,34 @@ IterationStats Ppo::iterate(env::VecEnv& env) {
         kl = kl_t.sum(-1).mean().item<double>();
         sum_clipfrac += ((ratio - 1.0).abs() > cfg_.clip).to(torch::kFloat32).mean().item<double>();
       }
-      if (cfg_.adaptive_lr) {
+      if (cfg_.adaptive_lr && !per_epoch) {
         lr_ = adapt_learning_rate(lr_, kl, cfg_.kl_threshold, cfg_.lr_min, cfg_.lr_max);
         nets::set_learning_rate(*opt_, lr_);
       }
+      epoch_kl += kl, ++epoch_n;
       sum_pg += pg_loss.item<double>();
       sum_vl += v_loss.item<double>();
       sum_ent += ent.item<double>();
       sum_kl += kl;
       ++updates;
     }
+    if (cfg_.adaptive_lr && per_epoch && epoch_n > 0) {
+      lr_ = adapt_learning_rate(lr_, epoch_kl / epoch_n, cfg_.kl_threshold, cfg_.lr_min, cfg_.lr_max);
+      nets::set_learning_rate(*opt_, lr_);
+    }
   }
   ++iter_;
+  // The KL of the whole update (rollout policy -> the policy now), over the rollout's states.
+  double kl_update = 0;
+  {
+    torch::NoGradGuard ng;
+    auto mu = policy_->forward(O);
+    auto ls = policy_->log_std;
+    kl_update = ((ls - old_log_std) + (torch::exp(2.0 * old_log_std) + (MU - mu).pow(2)) / (2.0 * torch::exp(2.0 * ls)) - 0.5)
+                    .sum(-1)
+                    .mean()
+                    .item<double>();
+  }
 
   const double u = updates ? updates : 1;
   return iteration_stats({{"policy_loss", sum_pg / u},
@@ -274,15 +305,18 @@ IterationStats Ppo::iterate(env::VecEnv& env) {
                           {"entropy", sum_ent / u},
                           {"kl", sum_kl / u},
                           {"clip_fraction", sum_clipfrac / u},
+                          {"kl_update", kl_update},
                           {"lr", lr_},
+                          {"lr_mean", sum_lr / u},
                           {"action_std", torch::exp(policy_->log_std).mean().item<double>()}},
                          collect_s, seconds_since(t1));
 }
 
 }  // namespace
 
-std::unique_ptr<Algorithm> make_ppo(const PpoConfig& config, int obs_dim, int act_dim, uint64_t seed, int experts) {
-  return std::make_unique<Ppo>(config, obs_dim, act_dim, seed, experts);
+std::unique_ptr<Algorithm> make_ppo(const PpoConfig& config, int obs_dim, int act_dim, uint64_t seed, int experts,
+                                    bool kl_per_epoch) {
+  return std::make_unique<Ppo>(config, obs_dim, act_dim, seed, experts, kl_per_epoch);
 }
 
 }  // namespace grove::learn

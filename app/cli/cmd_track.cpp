@@ -118,7 +118,7 @@ void run_train(const TrackArgs& a) {
 
 std::unique_ptr<learn::Algorithm> policy_for(const TrackArgs& a) {
   if (a.zero) return nullptr;
-  if (a.checkpoint.empty()) throw CliError(kUsage, "--checkpoint FILE is required (or --zero for plain PD on the reference)");
+  if (a.checkpoint.empty()) throw CliError(kUsage, "--checkpoint FILE is required (or --zero for zero actions: the residual base alone)");
   try {
     return track::load_tracker(a.checkpoint);
   } catch (const std::exception& e) {
@@ -149,14 +149,15 @@ void run_eval(const TrackArgs& a) {
     bs.first += c.success, bs.second += 1;
     rows.push_back({{"clip", c.name}, {"source", c.source}, {"success", c.success}, {"fell", c.fell},
                     {"frames", c.frames}, {"clip_frames", c.clip_frames}, {"ended", c.ended}, {"mean_keypoint_m", c.mean_keypoint_m},
-                    {"max_keypoint_m", c.max_keypoint_m}, {"mean_dof_rms", c.mean_dof_rms}, {"mean_root_m", c.mean_root_m}});
+                    {"max_keypoint_m", c.max_keypoint_m}, {"mean_dof_rms", c.mean_dof_rms}, {"mean_root_m", c.mean_root_m},
+                    {"max_root_m", c.max_root_m}});
   }
   nlohmann::json src = nlohmann::json::object();
   for (const auto& kv : by_source) {
     src[kv.first] = {{"successes", kv.second.first}, {"clips", kv.second.second}};
     std::printf("  %-20s %3d / %3d clips tracked\n", kv.first.c_str(), kv.second.first, kv.second.second);
   }
-  nlohmann::json j = {{"policy", a.zero ? "zero actions (PD on the reference)" : a.checkpoint},
+  nlohmann::json j = {{"policy", a.zero ? "zero actions (PD on the action base " + s.config.action_base + " alone)" : a.checkpoint},
                       {"randomized", s.config.randomize}, {"success_keypoint_m", s.config.success_keypoint_m},
                       {"clips", ev.clips.size()}, {"successes", ev.successes}, {"success_rate", ev.success_rate},
                       {"mean_keypoint_m", ev.mean_keypoint_m}, {"by_source", src}, {"per_clip", rows}};
@@ -228,7 +229,7 @@ void add_track_command(CLI::App& app) {
   CLI::App* ev = t->add_subcommand("eval", "Track every clip once under randomisation: success per clip (no fall, keypoint error under the limit), contact sheets per source");
   common(ev, ea.get());
   ev->add_option("--checkpoint", ea->checkpoint, "tracker checkpoint (run folder checkpoints/latest.ckpt)");
-  ev->add_flag("--zero", ea->zero, "no policy: zero actions, i.e. plain PD on the reference (the baseline)");
+  ev->add_flag("--zero", ea->zero, "no policy: zero actions, i.e. PD on the action base alone (track.action_base = target: the clip's recorded PD targets replayed open-loop; the baseline)");
   ev->add_option("--clips", ea->clips, "evaluate this many clips spread over the library (0 = all)");
   ev->add_flag("--no-sheets", ea->no_sheets, "skip the reference-beside-tracked contact sheets and videos");
   ev->add_option("--backend", ea->backend, "headless GL backend for the sheets");

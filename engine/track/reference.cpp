@@ -33,7 +33,8 @@ Vec3 angvel_between(const Quat& q0, const Quat& q1, double dt) {
 
 }  // namespace
 
-Reference make_reference(const robot::MotionClip& clip, const std::string& file, const std::vector<std::string>& joints) {
+Reference make_reference(const robot::MotionClip& clip, const std::string& file, const std::vector<std::string>& joints,
+                         const std::vector<double>& rig_kp, const std::vector<double>& rig_kd) {
   Reference r;
   r.file = file;
   r.name = fs::path(file).filename().string();
@@ -41,6 +42,7 @@ Reference make_reference(const robot::MotionClip& clip, const std::string& file,
   r.source = clip.source;
   r.descriptions = clip.descriptions;
   r.fps = clip.fps;
+  r.targets_recorded = clip.targets_recorded;
   std::vector<int> col;
   for (const auto& j : joints) {
     auto it = std::find(clip.joint_names.begin(), clip.joint_names.end(), j);
@@ -57,10 +59,25 @@ Reference make_reference(const robot::MotionClip& clip, const std::string& file,
     RefFrame& o = r.frames[f];
     o.pos = {clip.root_pos[f][0], clip.root_pos[f][1], clip.root_pos[f][2]};
     o.quat = model::qnormalized({clip.root_quat[f][0], clip.root_quat[f][1], clip.root_quat[f][2], clip.root_quat[f][3]});
-    for (int c : col) o.q.push_back(clip.q[f][c]), o.qd.push_back(clip.qd[f][c]);
+    for (int c : col) o.q.push_back(clip.q[f][c]), o.qd.push_back(clip.qd[f][c]), o.q_target.push_back(clip.q_target[f][c]);
     for (int k = 0; k < 4; ++k) {
       const auto& p = clip.keypoints[f][k];
       o.key_local[k] = to_local(o.quat, o.pos, {p[0], p[1], p[2]});
+    }
+  }
+  // Recorded gains -> the rig's: the same torque at the period's mean state.
+  const size_t nj = joints.size();
+  if (clip.targets_recorded && clip.pd_kp.size() == clip.joint_names.size() && rig_kp.size() == nj && rig_kd.size() == nj) {
+    for (size_t i = 0; i < nj; ++i) {
+      const double kp = clip.pd_kp[col[i]], kd = clip.pd_kd[col[i]];
+      if (std::fabs(kp - rig_kp[i]) < 1e-9 && std::fabs(kd - rig_kd[i]) < 1e-9) continue;
+      r.targets_converted = true;
+      for (int f = n - 1; f >= 0; --f) {
+        const int a = std::max(0, f - 1);
+        const double q = 0.5 * (clip.q[a][col[i]] + clip.q[f][col[i]]), qd = 0.5 * (clip.qd[a][col[i]] + clip.qd[f][col[i]]);
+        const double tau = kp * (clip.q_target[f][col[i]] - q) - kd * qd;
+        r.frames[f].q_target[i] = q + (tau + rig_kd[i] * qd) / rig_kp[i];
+      }
     }
   }
   // Velocities by central differences (one-sided at the ends; zero for a one-frame clip).
@@ -81,7 +98,8 @@ Reference make_reference(const robot::MotionClip& clip, const std::string& file,
   return r;
 }
 
-std::vector<Reference> load_references(const std::string& dir, const std::vector<std::string>& joints, double rate_hz) {
+std::vector<Reference> load_references(const std::string& dir, const std::vector<std::string>& joints, double rate_hz,
+                                       const std::vector<double>& rig_kp, const std::vector<double>& rig_kd) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw robot::ClipError(dir + ": motion library folder not found (make it with grove track library)");
   std::vector<std::string> files;
@@ -97,7 +115,7 @@ std::vector<Reference> load_references(const std::string& dir, const std::vector
     if (std::fabs(c.fps - rate_hz) > 1e-6)
       throw robot::ClipError(f + ": 'fps' is " + std::to_string(c.fps) + ", the policy runs at " + std::to_string(rate_hz) + " Hz");
     if (c.frames() < 2) throw robot::ClipError(f + ": a clip to track needs at least 2 frames");
-    out.push_back(make_reference(c, f, joints));
+    out.push_back(make_reference(c, f, joints, rig_kp, rig_kd));
   }
   return out;
 }

@@ -21,6 +21,9 @@ struct RefFrame {
   Quat quat = model::kIdentityQuat;  // w x y z, world from root
   Vec3 linvel{0, 0, 0}, angvel{0, 0, 0};  // root, world frame (finite differences)
   std::vector<double> q, qd;          // in the rig's joint order
+  // The PD target under which the robot reached this frame (held over the period before it),
+  // re-expressed for the rig's gains (see make_reference); q itself for version 1 clips.
+  std::vector<double> q_target;
   std::array<Vec3, 4> key_local{};    // wrists and ankles in the root frame
   std::array<Vec3, 4> keyvel_local{}; // their world velocities expressed in the root frame
 };
@@ -31,16 +34,24 @@ struct Reference {
   std::string source;
   std::vector<std::string> descriptions;
   double fps = 50.0;
+  bool targets_recorded = false;      // false: a version 1 clip, q_target = q
+  bool targets_converted = false;     // the clip's gains differ from the rig's (see make_reference)
   std::vector<RefFrame> frames;
 };
 
 // Reorders the clip's joints into `joints` (by name; every joint must be in the clip) and
 // derives velocities. Throws robot::ClipError naming the file and the missing joint.
-Reference make_reference(const robot::MotionClip& clip, const std::string& file, const std::vector<std::string>& joints);
+// rig_kp / rig_kd (per `joints`, or empty): the gains of the rig that will track the clip. Where
+// a joint's recorded gains differ (the walker runs Unitree's ankle pitch 40 / 2, the tracking rig
+// 800 / 10), its target is re-expressed as the one giving the same PD torque at the recorded
+// state (the mean of the period's two frames): t' = q + (kp (t - q) - kd qd + kd' qd) / kp'.
+Reference make_reference(const robot::MotionClip& clip, const std::string& file, const std::vector<std::string>& joints,
+                         const std::vector<double>& rig_kp = {}, const std::vector<double>& rig_kd = {});
 
 // Every *.clip.json under `dir` (recursively, sorted by path). Throws robot::ClipError for a bad
 // clip or an empty folder. rate_hz: the policy rate every clip must have.
-std::vector<Reference> load_references(const std::string& dir, const std::vector<std::string>& joints, double rate_hz);
+std::vector<Reference> load_references(const std::string& dir, const std::vector<std::string>& joints, double rate_hz,
+                                       const std::vector<double>& rig_kp = {}, const std::vector<double>& rig_kd = {});
 
 // Root-frame helpers shared by the env and the evaluation.
 Vec3 to_local(const Quat& root, const Vec3& root_pos, const Vec3& p);

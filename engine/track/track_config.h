@@ -43,10 +43,12 @@ struct TrackConfig {
   // Motion library: a folder of *.clip.json files (engine/robot/motion_clip.h), searched
   // recursively, relative to the project file.
   std::string library = "../runs/motion_library";
-  // What the action is added to: "default" is eq. 10 (q_target = a alpha + q_bar); "reference"
-  // adds a alpha to the reference joint angles of the next frame (a residual tracker, so a zero
-  // action already follows the clip under PD: what makes a few hundred thousand CPU steps enough).
-  std::string action_base = "reference";
+  // What the action is added to: "default" is eq. 10 (q_target = a alpha + q_bar); "target"
+  // adds a alpha to the clip's recorded PD target of the next frame (version 2 clips: the target
+  // that got the robot there, so a zero action replays the clip open-loop under PD); "reference"
+  // adds it to the next frame's reached angles (what version 1 clips allowed: PD toward reached
+  // angles gives up the steady-state error that carried the weight, and the robot sags and falls).
+  std::string action_base = "target";
   // Table 6 runs 4096 envs on a GPU; 2 CPU cores step one ODE world each at ~3x real time, so
   // the rollout is 16 envs x 24 steps (384 transitions per PPO iteration), stepped on one worker
   // (Debian's ODE keeps one global trimesh cache: no mesh collision from two threads).
@@ -54,6 +56,10 @@ struct TrackConfig {
   int workers = 1;
   learn::PpoConfig ppo = table6_ppo();
   int experts = 12;              // Table 6: the policy is a mixture of 12 experts (0 = one MLP)
+  // When Table 6's adaptive rule runs (ppo.cpp): "epoch" (the epoch's mean KL) or "minibatch"
+  // (after every minibatch, rsl_rl's; with this narrow, wide policy it ends every update at
+  // ppo.lr_min, the collapse the first runs logged).
+  std::string kl_schedule = "epoch";
   double budget_minutes = 35.0;  // training wall-time budget (the machine's 40-minute limit)
   int64_t max_iterations = 0;    // 0 = until the budget
   int64_t seed = 1;
@@ -62,7 +68,7 @@ struct TrackConfig {
   // at the clip's end, after episode_seconds, or early when tracking is lost.
   double episode_seconds = 6.0;
   double terminate_keypoint_m = 0.25;  // mean local wrist/ankle error that ends an episode
-  double terminate_root_m = 0.6;       // root position error that ends an episode
+  double terminate_root_m = 0.6;       // root position error that ends a training episode (not an evaluation)
 
   // Table 7 domain randomisation (resampled every `rebuild_every` episodes of an env: friction,
   // restitution and centre of mass need a new ODE world; joint offsets and pushes per episode).
@@ -94,11 +100,13 @@ struct TrackConfig {
 
   template <class V> void visit(V& v) {
     v.field("library", library, "folder of *.clip.json motion clips, relative to the project file");
-    v.field("action_base", action_base, "default (eq. 10: a alpha + q_bar) or reference (a alpha + the clip's next angles)");
+    v.field("action_base", action_base,
+            "target (a alpha + the clip's recorded PD target of the next frame), reference (+ its reached angles) or default (eq. 10: + q_bar)");
     v.field("num_envs", num_envs, "parallel envs (seed Table 6: 4096 on a GPU; scaled to 2 CPU cores)");
     v.field("workers", workers, "threads stepping envs (1: Debian ODE's trimesh cache is global)");
     v.section("ppo", ppo);
     v.field("experts", experts, "experts of the mixture-of-experts policy (Table 6: 12; 0 = one MLP)");
+    v.field("kl_schedule", kl_schedule, "when the adaptive learning rate's KL rule runs: epoch (the epoch's mean KL) or minibatch (rsl_rl)");
     v.field("budget_minutes", budget_minutes, "training wall-time budget, minutes");
     v.field("max_iterations", max_iterations, "PPO iterations (0 = until the budget)");
     v.field("seed", seed, "seed of training, evaluation and dataset rollouts");

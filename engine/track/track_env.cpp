@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -25,6 +26,16 @@ double range_or(const std::vector<double>& r, int i, double d) { return (int)r.s
 Quat yaw_only(const Quat& q) {
   const double yaw = std::atan2(2 * (q[0] * q[3] + q[1] * q[2]), 1 - 2 * (q[2] * q[2] + q[3] * q[3]));
   return {std::cos(yaw / 2), 0, 0, std::sin(yaw / 2)};
+}
+
+// Which part of the fall rule fired, and whether a turn was a tilt or a heading change.
+std::string fall_reason(const robot::RootState& root, const RefFrame& r) {
+  if (r.pos[2] - root.pos[2] > 0.25) return "fell: root 0.25 m below the reference";
+  const Vec3 z = model::qrotate(root.quat, {0, 0, 1}), zr = model::qrotate(r.quat, {0, 0, 1});
+  const double tilt = std::acos(std::max(-1.0, std::min(1.0, z[0] * zr[0] + z[1] * zr[1] + z[2] * zr[2])));
+  char b[96];
+  std::snprintf(b, sizeof b, "fell: turned > 1 rad from the reference (tilt %.2f rad)", tilt);
+  return b;
 }
 
 }  // namespace
@@ -112,7 +123,7 @@ void TrackEnv::place_at_reference() {
   w.set_root_pose(r.pos, r.quat);
   // The reference's root velocity (joint velocities start at zero: World has no setter).
   sim::push_world(w, r.linvel, r.angvel);
-  rig_->set_targets(r.q);
+  rig_->set_targets(cfg_.action_base == "target" ? r.q_target : r.q);
 }
 
 std::vector<float> TrackEnv::start_clip(int clip, int frame, uint64_t seed) {
@@ -162,9 +173,10 @@ env::StepResult TrackEnv::step(const std::vector<float>& action) {
   }
   const RefFrame& next = ref(frame_ + 1);
   q_target_.assign(n, 0.0);
-  const bool residual = cfg_.action_base == "reference";
+  const std::vector<double>& base_q =
+      cfg_.action_base == "target" ? next.q_target : cfg_.action_base == "reference" ? next.q : robot_.q_bar;
   for (size_t i = 0; i < n; ++i) {
-    const double base = residual ? next.q[i] : robot_.q_bar[i];
+    const double base = base_q[i];
     q_target_[i] = base + offset_[i] + a[i] * robot_.config.action_scale;
     if (noise_ > 0) q_target_[i] += sym(rng_, noise_);
   }
@@ -224,11 +236,14 @@ env::StepResult TrackEnv::step(const std::vector<float>& action) {
 
   const int last = (int)(*lib_)[clip_].frames.size() - 1;
   out.info.diverged = !ok;
-  out.terminated = !ok || err_.fell || err_.keypoint_m > cfg_.terminate_keypoint_m || err_.root_m > cfg_.terminate_root_m;
+  // Evaluation (no episode limit) follows the success rule: a fall or lost keypoints end it, a
+  // root that drifted from the reference's world position (a walk that is turned a little) does not.
+  out.terminated = !ok || err_.fell || err_.keypoint_m > cfg_.terminate_keypoint_m ||
+                   (limit_episode_ && err_.root_m > cfg_.terminate_root_m);
   out.truncated = !out.terminated &&
                   (frame_ >= last || (limit_episode_ && steps_ >= (int)std::lround(cfg_.episode_seconds * (*lib_)[clip_].fps)));
   if (out.terminated)
-    err_.ended = !ok ? "physics diverged" : err_.fell ? "fell" : err_.keypoint_m > cfg_.terminate_keypoint_m ? "keypoint error" : "root error";
+    err_.ended = !ok ? "physics diverged" : err_.fell ? fall_reason(root, r) : err_.keypoint_m > cfg_.terminate_keypoint_m ? "keypoint error" : "root error";
   else if (out.truncated)
     err_.ended = frame_ >= last ? "clip end" : "episode limit";
   out.obs = observe();

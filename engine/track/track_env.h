@@ -5,8 +5,8 @@
 // (eq. 9: root position error in the root's heading frame, reference root height, the rotation
 // from the current to the reference root, reference gravity in the reference root frame,
 // q_ref - q_bar, qd_ref x 0.05, reference keypoints in the root frame and their error).
-// Action (29 in [-1, 1]): q_target = a alpha + base + offset, base = q_bar (eq. 10, "default")
-// or the next reference frame's angles ("reference"), offset = Table 7's default joint offset;
+// Action (29 in [-1, 1]): q_target = a alpha + base + offset, base = the next frame's recorded PD
+// target ("target"), its angles ("reference") or q_bar (eq. 10, "default"), offset = Table 7's default joint offset;
 // PD at the rig's rate (robot.pd_hz) over robot.physics_hz steps, one action per policy period.
 // Reward: the six Table 8 task terms exp(-||e||^2 / sigma) and its three penalties, by name in
 // Info.terms. Episodes start at a random frame of a random clip at the reference pose and root
@@ -55,6 +55,8 @@ class TrackEnv final : public env::Env {
   // when config.randomize), and run to its end. noise > 0 adds U(-noise, noise) to q_target.
   std::vector<float> start_clip(int clip, int frame, uint64_t seed);
   void set_action_noise(double noise) { noise_ = noise; }
+  // Training (on): episodes end after episode_seconds and when the root drifts terminate_root_m
+  // from the reference. Evaluation (off): to the clip's end unless it falls or loses the keypoints.
   void set_episode_limit(bool on) { limit_episode_ = on; }
   const TrackErrors& errors() const { return err_; }
   int clip() const { return clip_; }

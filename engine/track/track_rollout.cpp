@@ -30,6 +30,7 @@ ClipOutcome run_clip(TrackEnv& env, learn::Algorithm* policy, int clip, uint64_t
     const TrackErrors& e = env.errors();
     sum_k += e.keypoint_m, sum_q += e.dof_rms, sum_r += e.root_m, ++n;
     o.max_keypoint_m = std::max(o.max_keypoint_m, e.keypoint_m);
+    o.max_root_m = std::max(o.max_root_m, e.root_m);
     if (trace) {
       trace->rows.push_back(dataset_row(env, a));
       if (n % std::max(1, record_every) == 0) {

@@ -1,7 +1,8 @@
-// One tracking rollout of a whole clip: the tracker (or none: zero actions, i.e. plain PD on the
-// reference under action_base = reference) follows clip `clip` from its first frame to its last
-// under Table 7 randomisation drawn from `seed`, optionally with action noise. Success = no fall
-// and the mean wrist/ankle keypoint error (root frame) over the clip below success_keypoint_m.
+// One tracking rollout of a whole clip: the tracker (or none: zero actions, i.e. the clip's
+// recorded PD targets replayed open-loop under action_base = target) follows clip `clip` from
+// its first frame to its last under Table 7 randomisation drawn from `seed`, optionally with
+// action noise. Success = no fall and the mean wrist/ankle keypoint error (root frame) over the
+// clip below success_keypoint_m.
 #pragma once
 
 #include <cstdint>
@@ -20,7 +21,7 @@ struct ClipOutcome {
   bool fell = false;
   int frames = 0;            // frames tracked (the clip's length unless it fell)
   int clip_frames = 0;
-  double mean_keypoint_m = 0, max_keypoint_m = 0, mean_dof_rms = 0, mean_root_m = 0;
+  double mean_keypoint_m = 0, max_keypoint_m = 0, mean_dof_rms = 0, mean_root_m = 0, max_root_m = 0;
   double seconds = 0;        // simulated
   std::string ended;         // clip end, fell, keypoint error, root error, physics diverged
 };

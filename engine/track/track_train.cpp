@@ -20,11 +20,11 @@ TrackSetup make_setup(std::shared_ptr<const model::ModelSpec> spec, robot::Resol
   s.robot = std::move(robot);
   s.solver_iterations = solver_iterations;
   s.config = std::move(config);
-  if (s.config.action_base != "reference" && s.config.action_base != "default")
-    throw std::invalid_argument("track.action_base is '" + s.config.action_base + "' (default, reference)");
+  if (s.config.action_base != "target" && s.config.action_base != "reference" && s.config.action_base != "default")
+    throw std::invalid_argument("track.action_base is '" + s.config.action_base + "' (target, reference, default)");
   if (s.config.num_envs < 1) throw std::invalid_argument("track.num_envs must be >= 1");
   const double rate = s.robot.physics_hz / s.robot.policy_every;
-  s.library = std::make_shared<const std::vector<Reference>>(load_references(library_dir, s.robot.joints, rate));
+  s.library = std::make_shared<const std::vector<Reference>>(load_references(library_dir, s.robot.joints, rate, s.robot.kp, s.robot.kd));
   return s;
 }
 
@@ -46,6 +46,7 @@ TrainSummary train_tracker(const TrackSetup& s, const std::string& run_dir, bool
   learn::set_torch_threads(1);
   learn::KeyValues kv = learn::to_kv(s.config.ppo);
   if (s.config.experts > 0) kv["net.experts"] = std::to_string(s.config.experts);
+  kv["kl_schedule"] = s.config.kl_schedule;
   auto algo = learn::make_algorithm(s.config.experts > 0 ? "ppo_moe" : "ppo", kv, TrackEnv::kObsDim,
                                     (int)s.robot.joints.size(), (uint64_t)s.config.seed);
   learn::TrainerOptions to;

@@ -47,7 +47,7 @@ TrainSummary train_tracker(const TrackSetup& setup, const std::string& run_dir, 
 std::unique_ptr<learn::Algorithm> load_tracker(const std::string& checkpoint);
 
 // Every clip once, from its first frame, under randomisation seeded by config.seed + clip.
-// policy null = zero actions (plain PD on the reference: the baseline).
+// policy null = zero actions (PD on the action base alone, the recorded targets: the baseline).
 EvalSummary evaluate(const TrackSetup& setup, learn::Algorithm* policy, const std::vector<int>& clips,
                      const std::function<void(int done, int total)>& progress = {},
                      std::vector<RolloutTrace>* traces = nullptr);

@@ -85,7 +85,7 @@ TEST(Track, EnvObservesStepsAndRewardsTheTable8Terms) {
   EXPECT_EQ(env.step(bad).info.sanitized_actions, 1);
 }
 
-TEST(Track, RolloutOutcomeIsConsistentAndTheResidualBaseTracksBetterThanEq10) {
+TEST(Track, RolloutOutcomeIsConsistentAndTheResidualBaseIsTheRecordedTarget) {
   Fixture f = make_fixture("rollout");
   TrackConfig cfg = f.track;
   TrackSetup s = make_setup(f.spec, f.rr, f.p.sim.solver_iterations, cfg, f.dir);
@@ -98,8 +98,9 @@ TEST(Track, RolloutOutcomeIsConsistentAndTheResidualBaseTracksBetterThanEq10) {
   EXPECT_EQ((int)t.rows[0].size(), kDatasetRowWidth);
   if (o.success) EXPECT_EQ(o.ended, "clip end");
   if (o.ended == "clip end") EXPECT_EQ(o.frames, o.clip_frames - 1);
-  // Zero actions: eq. 10 ("default") targets q_bar, the residual base the next reference frame,
-  // both up to Table 7's default-joint offset (0.01 rad).
+  // Zero actions: eq. 10 ("default") targets q_bar, the residual base the next frame's recorded
+  // PD target, both up to Table 7's default-joint offset (0.01 rad).
+  ASSERT_EQ(cfg.action_base, "target");
   TrackConfig c2 = cfg;
   c2.action_base = "default";
   TrackEnv env2(s.spec, s.robot, s.solver_iterations, s.library, c2, 0);
@@ -107,7 +108,7 @@ TEST(Track, RolloutOutcomeIsConsistentAndTheResidualBaseTracksBetterThanEq10) {
     e->start_clip(0, 20, 5);
     e->step(std::vector<float>(29, 0.0f));
     const auto& target = e->last_q_target();
-    const auto& ref = (*s.library)[0].frames[21].q;
+    const auto& ref = (*s.library)[0].frames[21].q_target;
     for (int i = 0; i < 29; ++i) {
       const double base = e == &env ? ref[i] : s.robot.q_bar[i];
       EXPECT_NEAR(target[i], base, 0.0101) << i;
@@ -116,6 +117,52 @@ TEST(Track, RolloutOutcomeIsConsistentAndTheResidualBaseTracksBetterThanEq10) {
   // The arm joint differs between the two (the clip raises it by up to 1 rad).
   const int arm = (int)(std::find(s.robot.joints.begin(), s.robot.joints.end(), "left_shoulder_roll_joint") - s.robot.joints.begin());
   EXPECT_GT(env.last_q_target()[arm] - env2.last_q_target()[arm], 0.2);
+}
+
+// The recorded targets are what held the pose: replaying them open-loop (zero residual, no
+// randomisation) follows the clip closely; PD toward the reached angles sags under the arm's
+// weight (the shoulder's steady-state error is what carried it).
+TEST(Track, ZeroResidualOnTheRecordedTargetsReplaysTheClipAndTheReachedAnglesSag) {
+  Fixture f = make_fixture("replay");
+  TrackConfig cfg = f.track;
+  cfg.randomize = false;
+  TrackSetup s = make_setup(f.spec, f.rr, f.p.sim.solver_iterations, cfg, f.dir);
+  ASSERT_TRUE((*s.library)[0].targets_recorded);
+  ASSERT_FALSE((*s.library)[0].targets_converted);  // recorded on this very rig
+  TrackEnv env(s.spec, s.robot, s.solver_iterations, s.library, cfg, 0);
+  const ClipOutcome on_target = run_clip(env, nullptr, 0, 1, cfg.success_keypoint_m);
+  cfg.action_base = "reference";
+  TrackEnv env_ref(s.spec, s.robot, s.solver_iterations, s.library, cfg, 0);
+  const ClipOutcome on_reached = run_clip(env_ref, nullptr, 0, 1, cfg.success_keypoint_m);
+  EXPECT_TRUE(on_target.success) << on_target.ended;
+  EXPECT_LT(on_target.mean_dof_rms, 0.01);
+  EXPECT_LT(on_target.mean_keypoint_m, 0.01);
+  EXPECT_GT(on_reached.mean_dof_rms, 2 * on_target.mean_dof_rms);
+}
+
+// A clip recorded with other gains (the walker's ankle pitch 40 / 2 against the tracking rig's
+// 800 / 10): its targets are re-expressed to give the same PD torque at the recorded state.
+TEST(Track, TargetsRecordedWithOtherGainsKeepTheirTorqueOnTheRig) {
+  Fixture f = make_fixture("gains");
+  robot::MotionClip c = robot::read_clip(f.dir + "/arm.clip.json", 29);
+  const int ank = (int)(std::find(c.joint_names.begin(), c.joint_names.end(), "left_ankle_pitch_joint") - c.joint_names.begin());
+  ASSERT_EQ(c.pd_kp, f.rr.kp);
+  c.pd_kp[ank] = 40, c.pd_kd[ank] = 2;
+  for (int fr = 0; fr < c.frames(); ++fr) c.q_target[fr][ank] = c.q[fr][ank] - 0.3, c.qd[fr][ank] = 0.5;
+  const Reference r = make_reference(c, "x.clip.json", f.rr.joints, f.rr.kp, f.rr.kd);
+  EXPECT_TRUE(r.targets_converted);
+  const int i = (int)(std::find(f.rr.joints.begin(), f.rr.joints.end(), "left_ankle_pitch_joint") - f.rr.joints.begin());
+  for (int fr : {0, 10, c.frames() - 1}) {
+    const double q = 0.5 * (c.q[std::max(0, fr - 1)][ank] + c.q[fr][ank]), qd = 0.5;
+    const double tau_recorded = 40 * (c.q_target[fr][ank] - q) - 2 * qd;
+    const double tau_rig = f.rr.kp[i] * (r.frames[fr].q_target[i] - q) - f.rr.kd[i] * qd;
+    EXPECT_NEAR(tau_rig, tau_recorded, 1e-9) << fr;
+  }
+  // Joints with the rig's gains keep their targets as recorded.
+  const int arm = (int)(std::find(f.rr.joints.begin(), f.rr.joints.end(), "left_shoulder_roll_joint") - f.rr.joints.begin());
+  EXPECT_DOUBLE_EQ(r.frames[10].q_target[arm], c.q_target[10][arm]);
+  // Without the rig's gains nothing is converted.
+  EXPECT_FALSE(make_reference(c, "x.clip.json", f.rr.joints).targets_converted);
 }
 
 TEST(Track, DatasetKeepsSuccessesInTheDocumentedLayout) {

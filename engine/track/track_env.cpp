@@ -117,12 +117,18 @@ void TrackEnv::place_at_reference() {
   rig_->reset();
   const RefFrame& r = ref(frame_);
   sim::World& w = rig_->world();
-  std::vector<double> q = w.dof_positions();
-  for (size_t i = 0; i < robot_.dof.size(); ++i) q[robot_.dof[i]] = r.q[i];
-  w.set_dof_positions(q);
-  w.set_root_pose(r.pos, r.quat);
-  // The reference's root velocity (joint velocities start at zero: World has no setter).
-  sim::push_world(w, r.linvel, r.angvel);
+  auto pose = [&](const RefFrame& f) {
+    std::vector<double> q = w.dof_positions();
+    for (size_t i = 0; i < robot_.dof.size(); ++i) q[robot_.dof[i]] = f.q[i];
+    w.set_dof_positions(q);
+    w.set_root_pose(f.pos, f.quat);
+  };
+  // The reference's velocities, joints included: every body moves from this frame's pose toward
+  // the next one's (a walker clip starts mid-stride; zero joint velocities there trip it).
+  pose(ref(frame_ + 1));
+  const sim::Snapshot next = w.snapshot();
+  pose(r);
+  sim::set_velocities_toward(w, next, 1.0 / (*lib_)[clip_].fps);
   rig_->set_targets(cfg_.action_base == "target" ? r.q_target : r.q);
 }
 

@@ -160,7 +160,8 @@ TEST(Track, TargetsRecordedWithOtherGainsKeepTheirTorqueOnTheRig) {
   }
   // Joints with the rig's gains keep their targets as recorded.
   const int arm = (int)(std::find(f.rr.joints.begin(), f.rr.joints.end(), "left_shoulder_roll_joint") - f.rr.joints.begin());
-  EXPECT_DOUBLE_EQ(r.frames[10].q_target[arm], c.q_target[10][arm]);
+  const int mid = c.frames() / 2;
+  EXPECT_DOUBLE_EQ(r.frames[mid].q_target[arm], c.q_target[mid][arm]);
   // Without the rig's gains nothing is converted.
   EXPECT_FALSE(make_reference(c, "x.clip.json", f.rr.joints).targets_converted);
 }
@@ -210,6 +211,25 @@ TEST(Track, LibraryErrorsNameTheFile) {
   c.action_base = "sideways";
   fs::remove(f.dir + "/bad.clip.json");
   EXPECT_THROW(make_setup(f.spec, f.rr, 20, c, f.dir), std::invalid_argument);
+}
+
+// Reference state initialisation moves: the joints start with the clip's velocities (a walker
+// clip starts mid-stride), from the poses of the start frame and the next one.
+TEST(Track, StartStateCarriesTheReferenceJointVelocities) {
+  Fixture f = make_fixture("start_velocity");
+  TrackConfig cfg = f.track;
+  cfg.randomize = false;
+  TrackSetup s = make_setup(f.spec, f.rr, f.p.sim.solver_iterations, cfg, f.dir);
+  TrackEnv env(s.spec, s.robot, s.solver_iterations, s.library, cfg, 0);
+  const int arm = (int)(std::find(s.robot.joints.begin(), s.robot.joints.end(), "left_shoulder_roll_joint") - s.robot.joints.begin());
+  const auto& frames = (*s.library)[0].frames;
+  int fr = 0;  // the frame where the arm rises fastest
+  for (int k = 0; k + 1 < (int)frames.size(); ++k)
+    if (std::fabs(frames[k].qd[arm]) > std::fabs(frames[fr].qd[arm])) fr = k;
+  ASSERT_GT(std::fabs(frames[fr].qd[arm]), 0.5);
+  env.start_clip(0, fr, 1);
+  const double expect = (frames[fr + 1].q[arm] - frames[fr].q[arm]) * (*s.library)[0].fps;
+  EXPECT_NEAR(env.rig().qd()[arm], expect, 0.05 * std::fabs(expect));
 }
 
 TEST(Track, PushChangesEveryBodysVelocityRigidly) {

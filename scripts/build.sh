@@ -8,5 +8,14 @@ launcher=(); command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUN
 if [ ! -f "$build/CMakeCache.txt" ]; then
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" "$@" >/dev/null
 fi
-cmake --build "$build" -j "$(nproc)" -- --no-print-directory 2>&1 | grep -vE '^\[ *[0-9]+%\] (Building|Linking|Built)|^Consolidate|^-- ' || true
-test "${PIPESTATUS[0]}" -eq 0
+# The build's own status, read before anything else runs: grep exits 1 when it prints nothing,
+# and an `|| true` after the pipeline would replace PIPESTATUS with true's (a failed build
+# then passed as built).
+set +e
+cmake --build "$build" -j "$(nproc)" -- --no-print-directory 2>&1 | grep -vE '^\[ *[0-9]+%\] (Building|Linking|Built)|^Consolidate|^-- '
+status=("${PIPESTATUS[@]}")
+set -e
+if [ "${status[0]}" -ne 0 ]; then
+  echo "build failed (cmake --build exit ${status[0]}); see the errors above" >&2
+  exit 1
+fi

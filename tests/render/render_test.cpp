@@ -475,6 +475,7 @@ TEST(Batch, TwoShardsEqualTheWholeBatch) {
   EXPECT_EQ(files, 4);
   EXPECT_THROW(parse_shard("2/2"), std::invalid_argument);
   EXPECT_THROW(parse_shard("1"), std::invalid_argument);
+}
 
 // The interactive quality (the studio viewport while moving) keeps the studio look: the same
 // picture up to anti-aliased edges and shadow softness, and no MSAA resolve. Timed frames

@@ -120,21 +120,21 @@ int run_sweep(const SweepArgs& a) {
   // Local: every job not done yet, `parallel` at a time (a job killed mid-run is "running"
   // without a process: it runs again, and grove's own resume is per run folder).
   const int parallel = a.jobs > 0 ? a.jobs : free_cores();
-  std::vector<const project::SweepJob*> todo;
+  std::vector<const project::SweepJob*> pending;
   for (const auto& j : jobs)
-    if (project::job_status(j) != "done") todo.push_back(&j);
-  std::cout << "sweep " << spec.name << ": " << jobs.size() << " jobs, " << todo.size() << " to run, " << parallel
+    if (project::job_status(j) != "done") pending.push_back(&j);
+  std::cout << "sweep " << spec.name << ": " << jobs.size() << " jobs, " << pending.size() << " to run, " << parallel
             << " at a time, in " << spec.out_dir << "\n";
   if (a.dry_run) {
-    for (const auto* j : todo) std::cout << "  job " << j->index << ": " << job_command(spec, *j, a.video) << "\n";
+    for (const auto* j : pending) std::cout << "  job " << j->index << ": " << job_command(spec, *j, a.video) << "\n";
     return kOk;
   }
   std::map<pid_t, const project::SweepJob*> running;
   size_t next = 0;
   int failed = 0;
-  while (next < todo.size() || !running.empty()) {
-    while (next < todo.size() && static_cast<int>(running.size()) < parallel) {
-      const project::SweepJob* j = todo[next++];
+  while (next < pending.size() || !running.empty()) {
+    while (next < pending.size() && static_cast<int>(running.size()) < parallel) {
+      const project::SweepJob* j = pending[next++];
       running[start_job(spec, *j, a.video)] = j;
     }
     int st = 0;

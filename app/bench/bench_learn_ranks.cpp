@@ -81,9 +81,11 @@ ordered_json measure(const fs::path& out, int ranks, double wall) {
   const auto& b = rows.back();
   const double steps = b["env_steps"].get<double>() - a["env_steps"].get<double>();
   const double secs = b["wall_time"].get<double>() - a["wall_time"].get<double>();
-  double allreduce = 0, wait = 0;
+  double allreduce = 0, wait = 0, collect = 0, update = 0;
   int n = 0;
   for (size_t i = 1; i < rows.size(); ++i) {
+    collect += rows[i].value("time/collect_seconds", 0.0);
+    update += rows[i].value("time/update_seconds", 0.0);
     if (rows[i].contains("train/allreduce_seconds") && rows[i]["train/allreduce_seconds"].is_number()) {
       allreduce += rows[i]["train/allreduce_seconds"].get<double>();
       wait += rows[i]["train/arrive_wait_seconds"].get<double>();
@@ -97,6 +99,8 @@ ordered_json measure(const fs::path& out, int ranks, double wall) {
   j["seconds_timed"] = secs;
   j["steps_per_s"] = secs > 0 ? steps / secs : 0.0;
   j["steps_per_iteration"] = steps / double(rows.size() - 1);
+  j["collect_seconds_per_iteration"] = collect / double(rows.size() - 1);
+  j["update_seconds_per_iteration"] = update / double(rows.size() - 1);
   if (n > 0) {
     j["allreduce_seconds_per_iteration"] = allreduce / n;
     j["arrive_wait_seconds_per_iteration"] = wait / n;

@@ -87,7 +87,9 @@ MetricsRow make_row(const IterationStats& s, const TrainerStats& t) {
               {"smoothed_return", t.smoothed_return},
               {"steps_per_second", t.steps_per_second},
               {"assist", s.mean_assist},
-              {"diverged_fraction", s.diverged_fraction}};
+              {"diverged_fraction", s.diverged_fraction},
+              {"time/collect_seconds", s.collect_seconds},
+              {"time/update_seconds", s.update_seconds}};
   if (s.has_expert) r.values.emplace_back("expert_reward", s.mean_expert_reward);
   for (const auto& [k, v] : s.components) r.values.emplace_back("reward/" + k, v);
   for (const auto& [k, v] : s.diagnostics) r.values.emplace_back("train/" + k, v);

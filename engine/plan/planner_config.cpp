@@ -46,6 +46,10 @@ void validate(const PlannerConfig& c) {
     bad("background_noise", num(c.background_noise), "must be in [0, 1]");
   if (!std::isfinite(c.home_relax) || c.home_relax < 0.0 || c.home_relax > 1000.0)
     bad("home_relax", num(c.home_relax), "must be in [0, 1000] (per second)");
+  if (!std::isfinite(c.max_target_speed) || c.max_target_speed < 0.0 || c.max_target_speed > 1000.0)
+    bad("max_target_speed", num(c.max_target_speed), "must be in [0, 1000] (rad/s; 0 = no bound)");
+  if (!std::isfinite(c.held_pose_target_speed) || c.held_pose_target_speed < 0.0 || c.held_pose_target_speed > 1000.0)
+    bad("held_pose_target_speed", num(c.held_pose_target_speed), "must be in [0, 1000] (rad/s; 0 = off)");
   if (!std::isfinite(c.key_relax) || c.key_relax < 0.0 || c.key_relax > 1000.0)
     bad("key_relax", num(c.key_relax), "must be in [0, 1000] (per second)");
   if (c.iterations < 1 || c.iterations > 100)

@@ -32,6 +32,11 @@ struct PlannerConfig {
   bool key_poses = false;             // candidates that move toward the reward's best still poses (plan/key_pose.h)
   bool key_poses_when_lowering = true;  // key_poses for skills that lower the body on purpose (posture mode lower)
   double key_relax = 1.0;             // 1/s: with key_poses, the nominal targets relax toward the key pose
+  double max_target_speed = 0.0;      // rad/s: bound on how fast the upper body's PD targets move (0 = none)
+  // rad/s: max_target_speed (and key_poses) for held body-part poses; off by default (hands on
+  // the hips, 7 runs over seeds 1-3 and bounds 2-8 rad/s: 3 passes, 2 falls; unbounded without
+  // key poses the character stands and never reaches the hips, but never falls)
+  double held_pose_target_speed = 0.0;
   int threads = 2;                    // rollout threads (parallel mode)
   bool deterministic = false;         // one rollout thread, fixed seed: same numbers every run
   int64_t seed = 1;                   // noise generator seed
@@ -71,6 +76,13 @@ struct PlannerConfig {
     v.field("key_relax", key_relax,
             "with key_poses: rate (1/s) at which every nominal target relaxes toward the current key pose, "
             "so the pose is held once reached (0 = only the key candidates pull)");
+    v.field("max_target_speed", max_target_speed,
+            "bound (rad/s) on how fast every candidate's PD targets of the upper body move (the legs down to "
+            "the feet keep quick balance steps): slow, deliberate motions that do not throw the body off "
+            "balance (0 = none)");
+    v.field("held_pose_target_speed", held_pose_target_speed,
+            "for skills that hold a body part at a target (\"put your hands on your hips\"): key_poses on and "
+            "this max_target_speed, unless max_target_speed is set (0 = neither; reward/author/plan_hints.h)");
     v.field("threads", threads, "rollout worker threads in parallel mode (each owns a World)");
     v.field("deterministic", deterministic,
             "one rollout thread and a fixed seed: the same executed controls every run");

@@ -104,6 +104,26 @@ PredictiveSampler::PredictiveSampler(std::shared_ptr<const model::ModelSpec> spe
     const double ref = j >= 0 && j < static_cast<int>(spec_->joints.size()) ? spec_->joints[j].ref : 0.0;
     home_[a] = std::clamp(ref, ranges_[a].first, ranges_[a].second);
   }
+  // Support joints: those on the chain from the root to a body that rests on the floor in the
+  // defined pose (the legs of a standing humanoid).
+  {
+    env::StepBatch b;
+    pose_batch(*spec_, actuator_dof_indices(*spec_), {home_}, {{0.0, 0.0}}, 0.0, &b);
+    std::vector<char> carries(spec_->bodies.size(), 0);
+    for (int i = static_cast<int>(spec_->bodies.size()) - 1; i >= 0; --i) {
+      if (b.contacts[static_cast<size_t>(i)] > 0.5f) carries[static_cast<size_t>(i)] = 1;
+      const int parent = spec_->bodies[static_cast<size_t>(i)].parent;
+      if (carries[static_cast<size_t>(i)] && parent >= 0) carries[static_cast<size_t>(parent)] = 1;
+    }
+    support_.assign(ranges_.size(), 0);
+    for (size_t a = 0; a < ranges_.size(); ++a) {
+      const int j = spec_->actuators[a].joint;
+      if (j < 0 || j >= static_cast<int>(spec_->joints.size())) continue;
+      for (size_t i = 0; i < spec_->bodies.size(); ++i)
+        for (int bj : spec_->bodies[i].joints)
+          if (bj == j) support_[a] = carries[i];
+    }
+  }
   rng_.seed(static_cast<uint64_t>(config_.seed));
 }
 
@@ -153,6 +173,22 @@ void PredictiveSampler::fill_toward(ControlSpline& c, const std::vector<double>&
     double* x = c.knot(i);
     for (size_t a = 0; a < key.size(); ++a)
       x[a] = std::clamp(x[a] + f * (key[a] - x[a]), ranges_[a].first, ranges_[a].second);
+  }
+}
+
+void PredictiveSampler::limit_speed(ControlSpline& c, const std::vector<double>& now) const {
+  const double v = config_.max_target_speed;
+  for (int i = 0; i < c.knots(); ++i) {
+    // Knot 0 is executed one control step after `now`; knot i one spacing after knot i-1.
+    const double step = v * (i == 0 ? control_dt_ : c.spacing());
+    const double* prev = i == 0 ? now.data() : c.knot(i - 1);
+    double* x = c.knot(i);
+    for (int a = 0; a < c.dim(); ++a) {
+      // The support joints (the legs) keep their quick balance corrections: a bounded step is
+      // too slow to catch the body.
+      if (support_[static_cast<size_t>(a)]) continue;
+      x[a] = std::clamp(x[a], prev[a] - step, prev[a] + step);
+    }
   }
 }
 
@@ -268,6 +304,8 @@ const PlanStats& PredictiveSampler::plan(const sim::World& world, env::BatchRewa
   const int key_slot = key && K >= 4 ? K - 2 : -1;
   const int balance_slot = !balance_key_.empty() && K >= 6 ? K - 3 : -1;
 
+  // The targets executed since the last plan (its nominal's first knot, relaxation included).
+  const std::vector<double> executed(nominal_.knot(0), nominal_.knot(0) + na);
   // 1-2. Shift the nominal to now; candidates = nominal (+ noise for k >= 1).
   nominal_.shift_to(world.time());
   std::normal_distribution<double> normal(0.0, 1.0);
@@ -293,6 +331,13 @@ const PlanStats& PredictiveSampler::plan(const sim::World& world, env::BatchRewa
       for (int a = 0; a < na; ++a)
         x[a] = std::clamp(x[a] + sigma_[a] * normal(rng_), ranges_[a].first, ranges_[a].second);
     }
+  }
+
+  if (config_.max_target_speed > 0.0) {
+    // Every candidate (nominal, noise, key, home) moves its targets at most max_target_speed
+    // from the targets executed until now to each knot: a far destination is approached over
+    // several plans, as a deliberate motion, not in one jump.
+    for (int k = 0; k < K; ++k) limit_speed(candidates_[static_cast<size_t>(k)], executed);
   }
 
   // 3. Roll every candidate out from the same snapshot.
@@ -387,6 +432,8 @@ const PlanStats& PredictiveSampler::plan(const sim::World& world, env::BatchRewa
       }
     }
     relaxed_until_ = world.time();
+    // The relaxation moves the plan too: it obeys the same bound.
+    if (config_.max_target_speed > 0.0) limit_speed(nominal_, executed);
   }
 
   stats_.iteration += 1;

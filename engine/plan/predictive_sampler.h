@@ -130,6 +130,8 @@ class PredictiveSampler {
   // Candidate k heads from the nominal toward `key` over the horizon.
   void fill_toward(ControlSpline& c, const std::vector<double>& key) const;
   void fill_row(const sim::World& world, int h, int k);
+  // Bounds c's knots to config_.max_target_speed from `now` (the executed targets) onward.
+  void limit_speed(ControlSpline& c, const std::vector<double>& now) const;
 
   std::shared_ptr<const model::ModelSpec> spec_;
   PlannerConfig config_;
@@ -138,6 +140,7 @@ class PredictiveSampler {
   int horizon_steps_ = 1;
   std::vector<std::pair<double, double>> ranges_;
   std::vector<double> sigma_;  // noise std per actuator
+  std::vector<char> support_;  // per actuator: on the chain from the root to a body on the floor (the legs)
   std::vector<double> home_;   // PD targets of the defined pose (the home candidate)
   std::vector<double> scale_;  // noise multipliers; < 1 marks a background joint
   double relaxed_until_ = -1.0;  // world time up to which the home relaxation was applied

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/reward/author/plan_hints.h"
 #include "engine/reward/author/posture_mode.h"
 
 namespace grove::project {
@@ -46,9 +47,12 @@ plan::PreviewConfig preview_config(const Project& p) {
   cfg.world = world_options(p);
   cfg.episode_seconds = p.task.episode_seconds;
   cfg.planner = p.solver.mpc;
-  if (cfg.planner.key_poses_when_lowering && p.task.name == "skill" &&
-      reward::posture_for_instruction(p.task.instruction) == reward::PostureMode::Lower)
-    cfg.planner.key_poses = true;
+  if (p.task.name == "skill") {
+    const reward::PlanHints h = reward::plan_hints_for_instruction(p.task.instruction, cfg.planner.held_pose_target_speed);
+    const bool lower = reward::posture_for_instruction(p.task.instruction) == reward::PostureMode::Lower;
+    if (h.key_poses && (!lower || cfg.planner.key_poses_when_lowering)) cfg.planner.key_poses = true;
+    if (h.max_target_speed > 0.0 && cfg.planner.max_target_speed == 0.0) cfg.planner.max_target_speed = h.max_target_speed;
+  }
   if (p.sim.deterministic) cfg.planner.deterministic = true;
   cfg.planner.seed = p.sim.seed;
   cfg.assist.enabled = p.assist.upright;

@@ -1,6 +1,11 @@
 // The planner on the real humanoid15 with a torch-free "hands up" reward.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <utility>
+
 #include "engine/plan/preview.h"
 #include "tests/engine/plan/plan_test_support.h"
 
@@ -73,6 +78,49 @@ TEST(PlannerHumanoid15, DeterministicModeRepeatsWithContacts) {
   const auto b = run();
   EXPECT_EQ(a.first, b.first);
   EXPECT_EQ(a.second, b.second);
+}
+
+// max_target_speed bounds how fast the executed targets of the arms, neck and waist move; the
+// legs (the support joints, down to the feet on the floor) keep their quick balance steps.
+TEST(PlannerHumanoid15, TargetSpeedBoundHoldsForTheUpperBodyNotTheLegs) {
+  if (!testing::have_humanoid15()) GTEST_SKIP() << "models/humanoid15.xml not present";
+  auto spec = testing::humanoid15();
+  auto reward = std::make_shared<HeightReward>(
+      std::vector<int>{spec->body_index("left_hand"), spec->body_index("right_hand")});
+  auto steps = [&](double bound) {
+    PreviewConfig c;
+    c.planner.rollouts = 8;
+    c.planner.horizon = 0.3;
+    c.planner.noise = 0.3;
+    c.planner.home_candidate = false;
+    c.planner.deterministic = true;
+    c.planner.max_target_speed = bound;
+    Preview p(spec, c, reward);
+    std::vector<double> prev = p.frame().controls;
+    // The largest per-step change of any upper-body and of any leg target.
+    double upper = 0, legs = 0;
+    for (int i = 0; i < 30; ++i) {
+      EXPECT_TRUE(p.advance(1)) << p.frame().error;
+      const std::vector<double>& u = p.frame().controls;
+      if (prev.size() == u.size())
+        for (size_t a = 0; a < u.size(); ++a) {
+          const std::string& name = spec->joints[static_cast<size_t>(spec->actuators[a].joint)].name;
+          const bool leg = name.find("hip") != std::string::npos || name.find("knee") != std::string::npos ||
+                           name.find("ankle") != std::string::npos;
+          (leg ? legs : upper) = std::max(leg ? legs : upper, std::abs(u[a] - prev[a]));
+        }
+      prev = u;
+    }
+    return std::make_pair(upper, legs);
+  };
+  const double dt = 1.0 / 30.0, bound = 1.0;
+  const auto [free_upper, free_legs] = steps(0.0);
+  const auto [upper, legs] = steps(bound);
+  EXPECT_GT(free_upper, 2 * bound * dt) << "without the bound the arms jump";
+  // Cubic interpolation between bounded knots may overshoot a little.
+  EXPECT_LE(upper, 1.5 * bound * dt);
+  EXPECT_GT(legs, 2 * bound * dt) << "the legs are not bounded";
+  (void)free_legs;
 }
 
 }  // namespace

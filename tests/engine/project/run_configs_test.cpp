@@ -134,3 +134,36 @@ TEST(RunConfigs, OwnersRefuseInvalidStructsEverywhere) {
   for (const auto& s : project::check_project(p)) named = named || s.find("assist.kd") != std::string::npos;
   EXPECT_TRUE(named);
 }
+
+// The skill's planning hints (reward/author/plan_hints.h) reach the planner: a held body-part
+// pose gets key poses and the bounded target speed, a motion (a throw) neither, a lowering
+// skill key poses at full speed; a project's own max_target_speed or held_pose_target_speed = 0 wins.
+TEST(RunConfigs, PlanHintsOfTheInstructionReachThePlanner) {
+  project::Project p = quickstart();
+  EXPECT_EQ(p.solver.mpc.held_pose_target_speed, 0.0) << "off by default (planner_config.h says why)";
+  EXPECT_FALSE(project::preview_config(p).planner.key_poses);
+  p.solver.mpc.held_pose_target_speed = 3.0;
+  auto cfg = [&](const std::string& instruction) {
+    p.task.instruction = instruction;
+    return project::preview_config(p).planner;
+  };
+  plan::PlannerConfig hips = cfg("put your hands on your hips");
+  EXPECT_TRUE(hips.key_poses);
+  EXPECT_DOUBLE_EQ(hips.max_target_speed, 3.0);
+  plan::PlannerConfig throw_ball = cfg("throw a ball");
+  EXPECT_FALSE(throw_ball.key_poses);
+  EXPECT_EQ(throw_ball.max_target_speed, 0.0);
+  plan::PlannerConfig bow = cfg("bow at a right angle");
+  EXPECT_TRUE(bow.key_poses);
+  EXPECT_EQ(bow.max_target_speed, 0.0);
+  // "raise both arms" moves far from standing too, but key poses made it fail (README, 'Key poses').
+  EXPECT_FALSE(cfg("raise both arms above the head").key_poses);
+
+  p.solver.mpc.max_target_speed = 1.25;
+  EXPECT_DOUBLE_EQ(cfg("put your hands on your hips").max_target_speed, 1.25);
+  p.solver.mpc.max_target_speed = 0.0;
+  p.solver.mpc.held_pose_target_speed = 0.0;
+  hips = cfg("put your hands on your hips");
+  EXPECT_FALSE(hips.key_poses);
+  EXPECT_EQ(hips.max_target_speed, 0.0);
+}

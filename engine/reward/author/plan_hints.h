@@ -1,0 +1,32 @@
+// Planning hints: how a sampling planner should approach a skill, one table beside the
+// posture modes (posture_mode.h), read when a project builds its planner (project/run_configs).
+//
+//   key poses      a kinematic search for the still pose the reward scores best
+//                  (plan/key_pose.h): skills far from standing, which no small perturbation
+//                  of standing finds. Lowering skills (bow, squat, touch the toes) and the
+//                  held body-part poses ("put your hands on your hips").
+//   target speed   a bound (rad/s) on how fast the upper body's PD targets move
+//                  (PlannerConfig::max_target_speed): the held body-part poses, where a fast
+//                  approach threw the body off balance and the planner let the pose go
+//                  (hands on the hips, seed 1: unbounded the hands reached the hips in 0.7 s
+//                  and left them at 1.4 s; bounded to 3 rad/s they stayed, 5.1 s in all). Not
+//                  robust over seeds yet (7 runs, seeds 1-3, bounds 2-8 rad/s: 3 passes, 2
+//                  falls), so PlannerConfig::held_pose_target_speed is 0 (off) by default.
+//                  Not for skills that are motions (throw, wave, clap, box): a throw bounded
+//                  to 3 rad/s released at 0.8 m/s instead of 1.5.
+#pragma once
+
+#include <string>
+
+namespace grove::reward {
+
+struct PlanHints {
+  bool key_poses = false;
+  double max_target_speed = 0.0;  // rad/s, 0 = no bound
+};
+
+// held_pose_speed: the bound for held poses (PlannerConfig::held_pose_target_speed); 0 turns
+// the held-pose hints off (key poses and bound), the lowering skills keep their key poses.
+PlanHints plan_hints_for_instruction(const std::string& instruction, double held_pose_speed);
+
+}  // namespace grove::reward

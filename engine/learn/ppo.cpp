@@ -27,6 +27,7 @@
 #include "engine/learn/algorithms_internal.h"
 #include "engine/learn/distributed/communicator.h"
 #include "engine/learn/episode_stats.h"
+#include "engine/learn/flat_adam.h"
 #include "engine/learn/gae.h"
 #include "engine/learn/networks.h"
 
@@ -54,8 +55,10 @@ class Ppo final : public AlgorithmBase {
       value_norm_ = nets::RunningNorm(1, 1e9);
     }
     std::vector<torch::Tensor> params = policy_->parameters();
+    policy_params_ = params.size();
     for (auto& p : value_->parameters()) params.push_back(p);
-    opt_ = std::make_unique<torch::optim::Adam>(params, torch::optim::AdamOptions(lr_).eps(1e-8));
+    // The gradient buffer carries distributed PPO's per-minibatch extras after the gradients.
+    adam_ = std::make_unique<nets::FlatAdam>(params, torch::optim::AdamOptions(lr_).eps(1e-8), act_dim + 3);
     gen_ = at::make_generator<at::CPUGeneratorImpl>(seed * 2654435761ull + 1);
     play_gen_ = at::make_generator<at::CPUGeneratorImpl>(seed * 2654435761ull + 2);
   }
@@ -93,7 +96,7 @@ class Ppo final : public AlgorithmBase {
     nets::write_module(a, "value", *value_);
     nets::write_module(a, "norm", *norm_);
     nets::write_module(a, "value_norm", *value_norm_);
-    nets::write_optimizer(a, "optimizer", *opt_);
+    nets::write_optimizer(a, "optimizer", adam_->optimizer());
     nets::write_generator(a, "gen", const_cast<at::Generator&>(gen_));
     nets::write_generator(a, "play_gen", const_cast<at::Generator&>(play_gen_));
     nets::write_f64(a, "lr", lr_);
@@ -115,11 +118,12 @@ class Ppo final : public AlgorithmBase {
     nets::read_module(a, "value", *value_);
     nets::read_module(a, "norm", *norm_);
     nets::read_module(a, "value_norm", *value_norm_);
-    nets::read_optimizer(a, "optimizer", *opt_);
+    nets::read_optimizer(a, "optimizer", adam_->optimizer());
+    adam_->rebind();  // the reads above re-pointed the parameters and moments at the loaded tensors
     nets::read_generator(a, "gen", gen_);
     nets::read_generator(a, "play_gen", play_gen_);
     lr_ = nets::read_f64(a, "lr");
-    nets::set_learning_rate(*opt_, lr_);
+    nets::set_learning_rate(adam_->optimizer(), lr_);
     iter_ = nets::read_i64(a, "iterations");
     steps_ = nets::read_i64(a, "env_steps");
     num_envs_ = n;
@@ -142,9 +146,13 @@ class Ppo final : public AlgorithmBase {
     return cfg_.normalize_value ? value_norm_->normalize(raw.unsqueeze(-1)).squeeze(-1) : raw;
   }
 
-  // Distributed: averages the minibatch gradients of every rank in place and returns the
-  // rank-averaged `extras` (sent in the same buffer).
-  std::vector<float> average_gradients(const std::vector<torch::Tensor>& params, const std::vector<float>& extras);
+  // Distributed: the backward pass of the minibatch loss (given as its policy and value
+  // parts, which share no parameters), with the policy gradients' all-reduce travelling
+  // while the value part runs backward; then the value gradients and `extras` (the same
+  // buffer, after the gradients). Leaves every rank's average in the gradients and
+  // returns the rank-averaged extras.
+  std::vector<float> backward_and_average(const torch::Tensor& policy_loss, const torch::Tensor& value_loss,
+                                          const std::vector<float>& extras);
 
   PpoConfig cfg_;
   double lr_;
@@ -157,7 +165,8 @@ class Ppo final : public AlgorithmBase {
   nets::Mlp value_{nullptr};
   nets::RunningNorm norm_{nullptr};
   nets::RunningNorm value_norm_{nullptr};  // running mean/var of returns (normalize_value)
-  std::unique_ptr<torch::optim::Adam> opt_;
+  std::unique_ptr<nets::FlatAdam> adam_;  // policy then value parameters, flat
+  size_t policy_params_ = 0;               // how many of adam_'s parameters are the policy's
   at::Generator gen_, play_gen_;
 };
 
@@ -310,7 +319,6 @@ IterationStats Ppo::iterate(env::VecEnv& env) {
     RET = to_value_units(ret_raw.squeeze(-1));
   }
   const int64_t mb = std::max<int64_t>(1, B / cfg_.minibatches);
-  std::vector<torch::Tensor> all_params = opt_->param_groups()[0].params();
   double sum_pg = 0, sum_vl = 0, sum_kl = 0, sum_clipfrac = 0, sum_ent = 0, sum_lr = 0;
   int updates = 0;
   // Per minibatch (rsl_rl) the rule reads the KL from the rollout policy, which only grows through
@@ -349,21 +357,24 @@ IterationStats Ppo::iterate(env::VecEnv& env) {
         v_loss = (v - rt).pow(2).mean();
       }
       auto ent = policy_->entropy();
-      auto loss = pg_loss + cfg_.value_coef * v_loss - cfg_.entropy_coef * ent;
-      opt_->zero_grad();
-      loss.backward();
+      adam_->zero_grad();
       std::vector<float> avg;  // distributed: [mean (old_mu - mu)^2 per dim, pg, vl, clip fraction] over ranks
       if (comm_) {
-        torch::NoGradGuard ng;
-        std::vector<float> extras = nets::to_vector((old_mu - mu.detach()).pow(2).mean(0).contiguous());
-        extras.push_back(pg_loss.item<float>());
-        extras.push_back(v_loss.item<float>());
-        extras.push_back(((ratio - 1.0).abs() > cfg_.clip).to(torch::kFloat32).mean().item<float>());
-        avg = average_gradients(all_params, extras);
+        std::vector<float> extras;
+        {
+          torch::NoGradGuard ng;
+          extras = nets::to_vector((old_mu - mu.detach()).pow(2).mean(0).contiguous());
+          extras.push_back(pg_loss.item<float>());
+          extras.push_back(v_loss.item<float>());
+          extras.push_back(((ratio - 1.0).abs() > cfg_.clip).to(torch::kFloat32).mean().item<float>());
+        }
+        avg = backward_and_average(pg_loss - cfg_.entropy_coef * ent, cfg_.value_coef * v_loss, extras);
+      } else {
+        (pg_loss + cfg_.value_coef * v_loss - cfg_.entropy_coef * ent).backward();
       }
-      if (cfg_.max_grad_norm > 0) torch::nn::utils::clip_grad_norm_(all_params, cfg_.max_grad_norm);
+      if (cfg_.max_grad_norm > 0) adam_->clip_grad_norm(cfg_.max_grad_norm);
       sum_lr += lr_;
-      opt_->step();
+      adam_->step();
 
       double kl;
       if (comm_) {
@@ -385,7 +396,7 @@ IterationStats Ppo::iterate(env::VecEnv& env) {
       }
       if (cfg_.adaptive_lr && !per_epoch) {
         lr_ = adapt_learning_rate(lr_, kl, cfg_.kl_threshold, cfg_.lr_min, cfg_.lr_max);
-        nets::set_learning_rate(*opt_, lr_);
+        nets::set_learning_rate(adam_->optimizer(), lr_);
       }
       epoch_kl += kl, ++epoch_n;
       sum_pg += comm_ ? avg[act_dim_] : pg_loss.item<double>();
@@ -396,7 +407,7 @@ IterationStats Ppo::iterate(env::VecEnv& env) {
     }
     if (cfg_.adaptive_lr && per_epoch && epoch_n > 0) {
       lr_ = adapt_learning_rate(lr_, epoch_kl / epoch_n, cfg_.kl_threshold, cfg_.lr_min, cfg_.lr_max);
-      nets::set_learning_rate(*opt_, lr_);
+      nets::set_learning_rate(adam_->optimizer(), lr_);
     }
   }
   ++iter_;
@@ -432,27 +443,23 @@ IterationStats Ppo::iterate(env::VecEnv& env) {
   return iteration_stats(std::move(diag), collect_s, seconds_since(t1));
 }
 
-std::vector<float> Ppo::average_gradients(const std::vector<torch::Tensor>& params, const std::vector<float>& extras) {
-  torch::NoGradGuard ng;
-  std::vector<torch::Tensor> parts;
-  parts.reserve(params.size() + 1);
-  for (const auto& p : params) parts.push_back(p.grad().defined() ? p.grad().reshape(-1) : torch::zeros({p.numel()}));
-  parts.push_back(torch::tensor(extras));
-  auto flat = torch::cat(parts).contiguous();
+std::vector<float> Ppo::backward_and_average(const torch::Tensor& policy_loss, const torch::Tensor& value_loss,
+                                             const std::vector<float>& extras) {
+  torch::Tensor& flat = adam_->grad_buffer();  // [policy grads | value grads | extras]
+  float* data = flat.data_ptr<float>();
+  const int64_t n = adam_->numel(), n_policy = adam_->offset(policy_params_);
+  std::copy(extras.begin(), extras.end(), data + n);
+  policy_loss.backward();
+  auto policy_part = comm_->start_allreduce_sum(data, static_cast<size_t>(n_policy), "gradient");
+  value_loss.backward();
+  // The time this rank waits for the all-reduces (what the overlap did not hide).
   const auto tc = Clock::now();
-  comm_->allreduce_sum(flat.data_ptr<float>(), static_cast<size_t>(flat.numel()), "gradient");
+  policy_part->wait();
+  comm_->allreduce_sum(data + n_policy, static_cast<size_t>(n - n_policy) + extras.size(), "gradient");
   comm_seconds_ += seconds_since(tc);
+  torch::NoGradGuard ng;
   flat.div_(static_cast<double>(comm_->world_size()));
-  int64_t off = 0;
-  for (auto& p : params) {
-    const int64_t n = p.numel();
-    auto g = flat.slice(0, off, off + n).view_as(p);
-    if (p.grad().defined()) p.mutable_grad().copy_(g);
-    else p.mutable_grad() = g.clone();
-    off += n;
-  }
-  const float* e = flat.data_ptr<float>() + off;
-  return std::vector<float>(e, e + extras.size());
+  return std::vector<float>(data + n, data + n + extras.size());
 }
 
 }  // namespace

@@ -1,0 +1,60 @@
+// INTERNAL to engine/learn (includes LibTorch).
+//
+// FlatAdam: torch::optim::Adam over parameters that live in one contiguous buffer, with
+// their gradients and Adam's two moments in contiguous buffers too. The update does the
+// same arithmetic as torch's Adam (and clip_grad_norm_) element for element, so the
+// numbers are bitwise those of the per-tensor optimizer, but as a handful of ops over
+// ~300k floats instead of ~10 ops per parameter tensor (each op costs a dispatch), and
+// distributed training all-reduces the gradient buffer in place: no torch::cat before
+// the collective and no copy back after.
+//
+// The torch::optim::Adam object stays the state's home for checkpoints (its archive
+// format is unchanged, old checkpoints load); its per-parameter moments are views into
+// the flat buffers. After loading modules or the optimizer (both re-point tensors at
+// the loaded storage) call rebind().
+#pragma once
+
+#include <torch/torch.h>
+
+#include <memory>
+#include <vector>
+
+namespace grove::learn::nets {
+
+class FlatAdam {
+ public:
+  // `params` in the order the optimizer and its checkpoints list them. The gradient
+  // buffer has `grad_extra` floats after the gradients, for values that travel with
+  // them (distributed PPO's loss terms).
+  FlatAdam(std::vector<torch::Tensor> params, const torch::optim::AdamOptions& options, int64_t grad_extra = 0);
+
+  torch::optim::Adam& optimizer() { return *opt_; }
+  const torch::optim::Adam& optimizer() const { return *opt_; }
+
+  // Copies parameter values and Adam state (missing state = a fresh moment) back into
+  // the flat buffers and points the tensors at them again.
+  void rebind();
+
+  void zero_grad() { grads_.zero_(); }
+  int64_t numel() const { return numel_; }
+  // [numel + grad_extra]: every gradient in parameter order, then the extra slots.
+  torch::Tensor& grad_buffer() { return grads_; }
+  // Elements [begin, end) of the parameters (and their gradients) that belong to params[i..j).
+  int64_t offset(size_t param_index) const { return offsets_[param_index]; }
+
+  // torch::nn::utils::clip_grad_norm_(params, max_norm) (L2): the per-tensor norms, their
+  // norm, then one scaling of the whole gradient buffer by min(1, max_norm / (norm + 1e-6)).
+  void clip_grad_norm(double max_norm);
+  // One torch::optim::Adam step (no weight decay, no amsgrad) over the flat buffers.
+  void step();
+
+ private:
+  std::vector<torch::Tensor> params_;
+  std::vector<int64_t> offsets_;  // params_.size() + 1 entries
+  int64_t numel_ = 0;
+  torch::Tensor values_, grads_, exp_avg_, exp_avg_sq_;
+  std::vector<torch::Tensor> grad_views_;
+  std::unique_ptr<torch::optim::Adam> opt_;
+};
+
+}  // namespace grove::learn::nets

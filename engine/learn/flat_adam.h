@@ -42,17 +42,19 @@ class FlatAdam {
   // Elements [begin, end) of the parameters (and their gradients) that belong to params[i..j).
   int64_t offset(size_t param_index) const { return offsets_[param_index]; }
 
-  // torch::nn::utils::clip_grad_norm_(params, max_norm) (L2): the per-tensor norms, their
-  // norm, then one scaling of the whole gradient buffer by min(1, max_norm / (norm + 1e-6)).
-  void clip_grad_norm(double max_norm);
-  // One torch::optim::Adam step (no weight decay, no amsgrad) over the flat buffers.
-  void step();
+  // torch::nn::utils::clip_grad_norm_(params, max_grad_norm) when max_grad_norm > 0 (the
+  // gradients scaled by min(1, max / (L2 norm of the per-tensor norms + 1e-6))), then one
+  // torch::optim::Adam step (no weight decay, no amsgrad), fused into one pass. The gradient
+  // buffer is left unscaled.
+  void step(double max_grad_norm);
 
  private:
+  torch::Tensor clip_coefficient(double max_norm) const;
+
   std::vector<torch::Tensor> params_;
   std::vector<int64_t> offsets_;  // params_.size() + 1 entries
   int64_t numel_ = 0;
-  torch::Tensor values_, grads_, exp_avg_, exp_avg_sq_;
+  torch::Tensor values_, grads_, exp_avg_, exp_avg_sq_, denom_;
   std::vector<torch::Tensor> grad_views_;
   std::unique_ptr<torch::optim::Adam> opt_;
 };

@@ -372,9 +372,8 @@ IterationStats Ppo::iterate(env::VecEnv& env) {
       } else {
         (pg_loss + cfg_.value_coef * v_loss - cfg_.entropy_coef * ent).backward();
       }
-      if (cfg_.max_grad_norm > 0) adam_->clip_grad_norm(cfg_.max_grad_norm);
       sum_lr += lr_;
-      adam_->step();
+      adam_->step(cfg_.max_grad_norm);
 
       double kl;
       if (comm_) {

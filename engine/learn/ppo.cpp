@@ -30,6 +30,7 @@
 #include "engine/learn/flat_adam.h"
 #include "engine/learn/gae.h"
 #include "engine/learn/networks.h"
+#include "engine/learn/ppo_loss.h"
 
 namespace grove::learn {
 namespace {
@@ -146,13 +147,13 @@ class Ppo final : public AlgorithmBase {
     return cfg_.normalize_value ? value_norm_->normalize(raw.unsqueeze(-1)).squeeze(-1) : raw;
   }
 
-  // Distributed: the backward pass of the minibatch loss (given as its policy and value
-  // parts, which share no parameters), with the policy gradients' all-reduce travelling
-  // while the value part runs backward; then the value gradients and `extras` (the same
-  // buffer, after the gradients). Leaves every rank's average in the gradients and
-  // returns the rank-averaged extras.
-  std::vector<float> backward_and_average(const torch::Tensor& policy_loss, const torch::Tensor& value_loss,
-                                          const std::vector<float>& extras);
+  // Distributed: the backward pass from the loss gradients w.r.t. the policy means and the
+  // values (the networks share no parameters), with the policy gradients' all-reduce
+  // travelling while the value network runs backward; then the value gradients and
+  // `extras` (the same buffer, after the gradients). Leaves every rank's average in the
+  // gradients and returns the rank-averaged extras.
+  std::vector<float> backward_and_average(const torch::Tensor& mu, const torch::Tensor& d_mu, const torch::Tensor& v,
+                                          const torch::Tensor& d_v, const std::vector<float>& extras);
 
   PpoConfig cfg_;
   double lr_;
@@ -319,6 +320,12 @@ IterationStats Ppo::iterate(env::VecEnv& env) {
     RET = to_value_units(ret_raw.squeeze(-1));
   }
   const int64_t mb = std::max<int64_t>(1, B / cfg_.minibatches);
+  PpoLossSettings loss_settings;
+  loss_settings.clip = cfg_.clip;
+  loss_settings.clip_value = cfg_.clip_value;
+  loss_settings.value_coef = cfg_.value_coef;
+  loss_settings.entropy_coef = cfg_.entropy_coef;
+  loss_settings.normalize_advantages = cfg_.normalize_advantages;
   double sum_pg = 0, sum_vl = 0, sum_kl = 0, sum_clipfrac = 0, sum_ent = 0, sum_lr = 0;
   int updates = 0;
   // Per minibatch (rsl_rl) the rule reads the KL from the rollout policy, which only grows through
@@ -341,66 +348,61 @@ IterationStats Ppo::iterate(env::VecEnv& env) {
       auto o = O.index_select(0, idx), a = A.index_select(0, idx), old_lp = LP.index_select(0, idx),
            old_mu = MU.index_select(0, idx), old_v = V.index_select(0, idx), ad = ADV.index_select(0, idx),
            rt = RET.index_select(0, idx);
-      if (cfg_.normalize_advantages && ad.size(0) > 1) ad = (ad - ad.mean()) / (ad.std() + 1e-8);
 
+      // The networks through autograd; the loss and its gradient w.r.t. their outputs in one
+      // pass (ppo_loss), then backward from those gradients.
       auto mu = policy_->forward(o);
-      auto lp = policy_->log_prob(a, mu);
-      auto ratio = torch::exp(lp - old_lp);
-      auto surr = torch::min(ratio * ad, ratio.clamp(1.0 - cfg_.clip, 1.0 + cfg_.clip) * ad);
-      auto pg_loss = -surr.mean();
-      auto v = value_->forward(o).squeeze(-1);
-      torch::Tensor v_loss;
-      if (cfg_.clip_value) {
-        auto v_clipped = old_v + (v - old_v).clamp(-cfg_.clip, cfg_.clip);
-        v_loss = torch::max((v - rt).pow(2), (v_clipped - rt).pow(2)).mean();
-      } else {
-        v_loss = (v - rt).pow(2).mean();
-      }
-      auto ent = policy_->entropy();
+      auto v = value_->forward(o);  // [rows, 1]
+      const int64_t rows = hi - lo;
+      auto mu_c = mu.detach().contiguous();
+      auto v_c = v.detach().contiguous();
+      auto d_mu = torch::empty({rows, act_dim_}), d_v = torch::empty({rows, 1});
+      std::vector<float> d_log_std(act_dim_);
+      PpoLossInputs in;
+      in.rows = rows;
+      in.act_dim = act_dim_;
+      in.mu = mu_c.data_ptr<float>();
+      in.log_std = policy_->log_std.data_ptr<float>();
+      in.action = a.data_ptr<float>();
+      in.old_logp = old_lp.data_ptr<float>();
+      in.old_mu = old_mu.data_ptr<float>();
+      in.advantage = ad.data_ptr<float>();
+      in.value = v_c.data_ptr<float>();
+      in.old_value = old_v.data_ptr<float>();
+      in.ret = rt.data_ptr<float>();
+      const PpoLossTerms terms = ppo_loss(in, loss_settings, d_mu.data_ptr<float>(), d_log_std.data(), d_v.data_ptr<float>());
       adam_->zero_grad();
-      std::vector<float> avg;  // distributed: [mean (old_mu - mu)^2 per dim, pg, vl, clip fraction] over ranks
+      // log_std is not in mu's graph: its gradient goes straight into its slot.
+      std::copy(d_log_std.begin(), d_log_std.end(), policy_->log_std.grad().data_ptr<float>());
+      std::vector<double> msq = terms.mean_sq_mu_change;
+      double pg = terms.policy_loss, vl = terms.value_loss, clip_fraction = terms.clip_fraction;
       if (comm_) {
-        std::vector<float> extras;
-        {
-          torch::NoGradGuard ng;
-          extras = nets::to_vector((old_mu - mu.detach()).pow(2).mean(0).contiguous());
-          extras.push_back(pg_loss.item<float>());
-          extras.push_back(v_loss.item<float>());
-          extras.push_back(((ratio - 1.0).abs() > cfg_.clip).to(torch::kFloat32).mean().item<float>());
-        }
-        avg = backward_and_average(pg_loss - cfg_.entropy_coef * ent, cfg_.value_coef * v_loss, extras);
+        // Averaged over ranks in the gradients' buffer: the KL's per-dimension mean squared
+        // change of the means and the logged loss terms.
+        std::vector<float> extras(msq.begin(), msq.end());
+        extras.push_back(static_cast<float>(pg));
+        extras.push_back(static_cast<float>(vl));
+        extras.push_back(static_cast<float>(clip_fraction));
+        const std::vector<float> avg = backward_and_average(mu, d_mu, v, d_v, extras);
+        msq.assign(avg.begin(), avg.begin() + act_dim_);
+        pg = avg[act_dim_], vl = avg[act_dim_ + 1], clip_fraction = avg[act_dim_ + 2];
       } else {
-        (pg_loss + cfg_.value_coef * v_loss - cfg_.entropy_coef * ent).backward();
+        torch::autograd::backward({mu, v}, {d_mu, d_v});
       }
       sum_lr += lr_;
       adam_->step(cfg_.max_grad_norm);
 
-      double kl;
-      if (comm_) {
-        // The same KL as below with the batch mean taken over every rank's minibatch.
-        torch::NoGradGuard ng;
-        auto ls_new = policy_->log_std;
-        auto msq = torch::tensor(std::vector<float>(avg.begin(), avg.begin() + act_dim_));
-        auto kl_t = (ls_new - old_log_std) + (torch::exp(2.0 * old_log_std) + msq) / (2.0 * torch::exp(2.0 * ls_new)) - 0.5;
-        kl = kl_t.sum().item<double>();
-        sum_clipfrac += avg[act_dim_ + 2];
-      } else {
-        torch::NoGradGuard ng;
-        // KL(old || new) of diagonal Gaussians, summed over action dims, mean over the batch.
-        auto ls_new = policy_->log_std;
-        auto kl_t = (ls_new - old_log_std) +
-                    (torch::exp(2.0 * old_log_std) + (old_mu - mu.detach()).pow(2)) / (2.0 * torch::exp(2.0 * ls_new)) - 0.5;
-        kl = kl_t.sum(-1).mean().item<double>();
-        sum_clipfrac += ((ratio - 1.0).abs() > cfg_.clip).to(torch::kFloat32).mean().item<double>();
-      }
+      // KL(old || new) of the diagonal Gaussians over this minibatch (every rank's, distributed).
+      const double kl = ppo_kl(old_log_std.data_ptr<float>(), policy_->log_std.data_ptr<float>(), msq);
+      sum_clipfrac += clip_fraction;
       if (cfg_.adaptive_lr && !per_epoch) {
         lr_ = adapt_learning_rate(lr_, kl, cfg_.kl_threshold, cfg_.lr_min, cfg_.lr_max);
         nets::set_learning_rate(adam_->optimizer(), lr_);
       }
       epoch_kl += kl, ++epoch_n;
-      sum_pg += comm_ ? avg[act_dim_] : pg_loss.item<double>();
-      sum_vl += comm_ ? avg[act_dim_ + 1] : v_loss.item<double>();
-      sum_ent += ent.item<double>();
+      sum_pg += pg;
+      sum_vl += vl;
+      sum_ent += terms.entropy;
       sum_kl += kl;
       ++updates;
     }
@@ -442,15 +444,15 @@ IterationStats Ppo::iterate(env::VecEnv& env) {
   return iteration_stats(std::move(diag), collect_s, seconds_since(t1));
 }
 
-std::vector<float> Ppo::backward_and_average(const torch::Tensor& policy_loss, const torch::Tensor& value_loss,
-                                             const std::vector<float>& extras) {
+std::vector<float> Ppo::backward_and_average(const torch::Tensor& mu, const torch::Tensor& d_mu, const torch::Tensor& v,
+                                             const torch::Tensor& d_v, const std::vector<float>& extras) {
   torch::Tensor& flat = adam_->grad_buffer();  // [policy grads | value grads | extras]
   float* data = flat.data_ptr<float>();
   const int64_t n = adam_->numel(), n_policy = adam_->offset(policy_params_);
   std::copy(extras.begin(), extras.end(), data + n);
-  policy_loss.backward();
+  torch::autograd::backward({mu}, {d_mu});
   auto policy_part = comm_->start_allreduce_sum(data, static_cast<size_t>(n_policy), "gradient");
-  value_loss.backward();
+  torch::autograd::backward({v}, {d_v});
   // The time this rank waits for the all-reduces (what the overlap did not hide).
   const auto tc = Clock::now();
   policy_part->wait();

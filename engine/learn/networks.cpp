@@ -3,6 +3,7 @@
 #include <ATen/CPUGeneratorImpl.h>
 #include <ATen/Parallel.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <mutex>
@@ -68,30 +69,70 @@ RunningNormImpl::RunningNormImpl(int dim, double clip_) : clip(clip_) {
   count = register_buffer("count", torch::zeros({1}, torch::kFloat64));
 }
 
+// update / update_moments / normalize are loops over the float64 buffers, not ATen ops: the
+// collection calls them every step on a few hundred numbers, where ~20 ops' dispatch cost
+// far more than the arithmetic.
 void RunningNormImpl::update(const torch::Tensor& x) {
   torch::NoGradGuard ng;
-  auto xd = x.to(torch::kFloat64);
-  const double nb = static_cast<double>(xd.size(0));
+  const int64_t nb = x.size(0), dim = mean.numel();
   if (nb == 0) return;
-  update_moments(xd.mean(0), xd.var(0, /*unbiased=*/false), nb);
+  auto xd = x.to(torch::kFloat64).contiguous();
+  const double* p = xd.data_ptr<double>();
+  std::vector<double> mb(dim, 0.0), vb(dim, 0.0);
+  for (int64_t i = 0; i < nb; ++i)
+    for (int64_t j = 0; j < dim; ++j) mb[j] += p[i * dim + j];
+  for (int64_t j = 0; j < dim; ++j) mb[j] /= static_cast<double>(nb);
+  for (int64_t i = 0; i < nb; ++i)
+    for (int64_t j = 0; j < dim; ++j) {
+      const double d = p[i * dim + j] - mb[j];
+      vb[j] += d * d;
+    }
+  for (int64_t j = 0; j < dim; ++j) vb[j] /= static_cast<double>(nb);  // biased, as var(0, false)
+  merge(mb.data(), vb.data(), static_cast<double>(nb));
 }
 
 void RunningNormImpl::update_moments(const torch::Tensor& mb, const torch::Tensor& vb, double nb) {
   torch::NoGradGuard ng;
+  auto m = mb.to(torch::kFloat64).contiguous(), v = vb.to(torch::kFloat64).contiguous();
+  merge(m.data_ptr<double>(), v.data_ptr<double>(), nb);
+}
+
+void RunningNormImpl::merge(const double* mb, const double* vb, double nb) {
   if (nb <= 0) return;
-  const double n = count.item<double>();
+  double* mn = mean.data_ptr<double>();
+  double* vr = var.data_ptr<double>();
+  double* cnt = count.data_ptr<double>();
+  const double n = cnt[0];
   const double tot = n + nb;
-  auto delta = mb - mean;
-  auto new_mean = mean + delta * (nb / tot);
-  auto m2 = var * n + vb * nb + delta.pow(2) * (n * nb / tot);
-  mean.copy_(new_mean);
-  var.copy_(m2 / tot);
-  count.fill_(tot);
+  for (int64_t j = 0; j < mean.numel(); ++j) {
+    const double delta = mb[j] - mn[j];
+    const double m2 = vr[j] * n + vb[j] * nb + delta * delta * (n * nb / tot);
+    mn[j] += delta * (nb / tot);
+    vr[j] = m2 / tot;
+  }
+  cnt[0] = tot;
 }
 
 torch::Tensor RunningNormImpl::normalize(const torch::Tensor& x) const {
-  auto m = mean.to(torch::kFloat32), s = (var + 1e-8).sqrt().to(torch::kFloat32);
-  return ((x - m) / s).clamp(-clip, clip);
+  // ((x - mean) / sqrt(var + 1e-8)).clamp(-clip, clip) in float32, as the ATen expression
+  // with mean and the std rounded to float32.
+  auto xf = x.to(torch::kFloat32).contiguous();
+  auto out = torch::empty_like(xf);
+  const int64_t dim = mean.numel(), n = xf.numel();
+  if (n == 0) return out;
+  if (n % dim != 0) throw std::invalid_argument("RunningNorm::normalize: input does not have the normaliser's width");
+  const double* mn = mean.data_ptr<double>();
+  const double* vr = var.data_ptr<double>();
+  std::vector<float> m(dim), sd(dim);
+  for (int64_t j = 0; j < dim; ++j) {
+    m[j] = static_cast<float>(mn[j]);
+    sd[j] = static_cast<float>(std::sqrt(vr[j] + 1e-8));
+  }
+  const float lo = static_cast<float>(-clip), hi = static_cast<float>(clip);
+  const float* src = xf.data_ptr<float>();
+  float* dst = out.data_ptr<float>();
+  for (int64_t k = 0; k < n; ++k) dst[k] = std::min(std::max((src[k] - m[k % dim]) / sd[k % dim], lo), hi);
+  return out;
 }
 
 GaussianPolicyImpl::GaussianPolicyImpl(int obs_dim, int act_dim, const std::vector<int>& hidden,

@@ -40,6 +40,9 @@ struct RunningNormImpl : torch::nn::Module {
   torch::Tensor normalize(const torch::Tensor& x) const;
   torch::Tensor mean, var, count;  // buffers (float64 for the moments)
   double clip;
+
+ private:
+  void merge(const double* mean_b, const double* var_b, double n_b);
 };
 TORCH_MODULE(RunningNorm);
 

@@ -281,7 +281,8 @@ void check_resume_equals_uninterrupted(const std::string& algo, const KeyValues&
     EXPECT_EQ(rows_b[i].iteration, i + 1);
     for (size_t k = 0; k < rows_a[i].values.size(); ++k) {
       const auto& name = rows_a[i].values[k].first;
-      if (name == "steps_per_second") continue;
+      // Timings (steps_per_second, time/collect_seconds, ...) differ from run to run.
+      if (name == "steps_per_second" || name.find("seconds") != std::string::npos) continue;
       const double va = rows_a[i].values[k].second, vb = rows_b[i].values[k].second;
       if (std::isnan(va)) EXPECT_TRUE(std::isnan(vb)) << name;
       else EXPECT_EQ(va, vb) << name << " iteration " << i + 1;

@@ -2,6 +2,7 @@
 
 #include <immintrin.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -19,8 +20,9 @@ void copy_in(torch::Tensor dst, const torch::Tensor& src) {
 // The Adam step in one pass over the buffers (instead of eight ATen ops, each a pass over
 // 1 MB+): 0.2 ms instead of 1 ms for 311k parameters. The arithmetic is ATen's, rounding for
 // rounding, on CPUs with AVX2 and FMA (ATen's vectorised kernels there: add_ with alpha and
-// addcmul_ are fused multiply-adds, mul_/div_/sqrt/addcdiv_ single IEEE operations), so the
-// numbers equal torch::optim::Adam's bit for bit; elsewhere the ATen ops run instead.
+// addcmul_ are fused multiply-adds, mul_/div_/sqrt/addcdiv_ single IEEE operations), so a
+// step equals torch::optim::Adam's bit for bit given the same (clipped) gradients; elsewhere
+// the ATen ops run instead.
 struct AdamScalars {
   float beta1, one_minus_beta1, beta2, one_minus_beta2, sqrt_bias_correction2, eps, neg_step_size, grad_scale;
 };
@@ -56,6 +58,32 @@ __attribute__((target("avx2,fma"))) void fused_adam_update(float* p, const float
     m[i] = mi;
     v[i] = vi;
   }
+}
+
+// Sum of squares in double (four lanes of two accumulators, then a fixed order): the
+// gradient norm for clipping in one pass, instead of a norm per tensor and their norm.
+__attribute__((target("avx2,fma"))) double sum_of_squares_avx2(const float* g, int64_t n) {
+  __m256d a0 = _mm256_setzero_pd(), a1 = _mm256_setzero_pd();
+  int64_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    const __m256 x = _mm256_loadu_ps(g + i);
+    const __m256d lo = _mm256_cvtps_pd(_mm256_castps256_ps128(x)), hi = _mm256_cvtps_pd(_mm256_extractf128_ps(x, 1));
+    a0 = _mm256_fmadd_pd(lo, lo, a0);
+    a1 = _mm256_fmadd_pd(hi, hi, a1);
+  }
+  double lanes[8];
+  _mm256_storeu_pd(lanes, a0);
+  _mm256_storeu_pd(lanes + 4, a1);
+  double s = 0;
+  for (double l : lanes) s += l;
+  for (; i < n; ++i) s += static_cast<double>(g[i]) * g[i];
+  return s;
+}
+
+double sum_of_squares(const float* g, int64_t n) {
+  double s = 0;
+  for (int64_t i = 0; i < n; ++i) s += static_cast<double>(g[i]) * g[i];
+  return s;
 }
 
 }  // namespace
@@ -111,12 +139,10 @@ void FlatAdam::rebind() {
   }
 }
 
-torch::Tensor FlatAdam::clip_coefficient(double max_norm) const {
-  std::vector<torch::Tensor> norms;
-  norms.reserve(grad_views_.size());
-  for (const auto& g : grad_views_) norms.push_back(g.norm(2.0));
-  auto total = norms.size() == 1 ? norms[0] : torch::stack(norms).norm(2.0);
-  return torch::clamp(max_norm / (total + 1e-6), c10::nullopt, 1.0);
+float FlatAdam::clip_coefficient(double max_norm) const {
+  const float* g = grads_.data_ptr<float>();
+  const double norm = std::sqrt(fused_update_available() ? sum_of_squares_avx2(g, numel_) : sum_of_squares(g, numel_));
+  return static_cast<float>(std::min(1.0, max_norm / (norm + 1e-6)));
 }
 
 void FlatAdam::step(double max_grad_norm) {
@@ -133,8 +159,8 @@ void FlatAdam::step(double max_grad_norm) {
   const double bias_correction1 = 1 - std::pow(beta1, step);
   const double bias_correction2 = 1 - std::pow(beta2, step);
   auto g = grads_.narrow(0, 0, numel_);
-  torch::Tensor coef;
-  if (max_grad_norm > 0) coef = clip_coefficient(max_grad_norm);
+  const bool clip = max_grad_norm > 0;
+  const float coef = clip ? clip_coefficient(max_grad_norm) : 1.0f;
   if (fused_update_available()) {
     AdamScalars k;
     k.beta1 = static_cast<float>(beta1);
@@ -144,12 +170,12 @@ void FlatAdam::step(double max_grad_norm) {
     k.sqrt_bias_correction2 = static_cast<float>(std::sqrt(bias_correction2));
     k.eps = static_cast<float>(o.eps());
     k.neg_step_size = static_cast<float>(-(o.lr() / bias_correction1));
-    k.grad_scale = coef.defined() ? coef.item<float>() : 1.0f;
+    k.grad_scale = coef;
     fused_adam_update(values_.data_ptr<float>(), g.data_ptr<float>(), exp_avg_.data_ptr<float>(),
-                      exp_avg_sq_.data_ptr<float>(), numel_, k, coef.defined());
+                      exp_avg_sq_.data_ptr<float>(), numel_, k, clip);
     return;
   }
-  if (coef.defined()) g.mul_(coef);
+  if (clip) g.mul_(coef);
   exp_avg_.mul_(beta1).add_(g, 1 - beta1);
   exp_avg_sq_.mul_(beta2).addcmul_(g, g, 1 - beta2);
   // torch: denom = (exp_avg_sq.sqrt() / sqrt(bias_correction2)).add_(eps), the same kernels

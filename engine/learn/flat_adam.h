@@ -1,12 +1,11 @@
 // INTERNAL to engine/learn (includes LibTorch).
 //
 // FlatAdam: torch::optim::Adam over parameters that live in one contiguous buffer, with
-// their gradients and Adam's two moments in contiguous buffers too. The update does the
-// same arithmetic as torch's Adam (and clip_grad_norm_) element for element, so the
-// numbers are bitwise those of the per-tensor optimizer, but as a handful of ops over
-// ~300k floats instead of ~10 ops per parameter tensor (each op costs a dispatch), and
-// distributed training all-reduces the gradient buffer in place: no torch::cat before
-// the collective and no copy back after.
+// their gradients and Adam's two moments in contiguous buffers too. The Adam step does
+// torch's arithmetic element for element (bitwise the per-tensor optimizer's, given the
+// same gradients), but in one pass over ~300k floats instead of ~10 ops per parameter
+// tensor (each op a dispatch and a pass over memory), and distributed training all-reduces
+// the gradient buffer in place: no torch::cat before the collective, no copy back after.
 //
 // The torch::optim::Adam object stays the state's home for checkpoints (its archive
 // format is unchanged, old checkpoints load); its per-parameter moments are views into
@@ -42,14 +41,15 @@ class FlatAdam {
   // Elements [begin, end) of the parameters (and their gradients) that belong to params[i..j).
   int64_t offset(size_t param_index) const { return offsets_[param_index]; }
 
-  // torch::nn::utils::clip_grad_norm_(params, max_grad_norm) when max_grad_norm > 0 (the
-  // gradients scaled by min(1, max / (L2 norm of the per-tensor norms + 1e-6))), then one
+  // Gradient clipping as torch::nn::utils::clip_grad_norm_ when max_grad_norm > 0 (the
+  // gradients scaled by min(1, max / (L2 norm + 1e-6)); the norm summed in double over the
+  // buffer, so it can differ from torch's float norm of norms in the last bits), then one
   // torch::optim::Adam step (no weight decay, no amsgrad), fused into one pass. The gradient
   // buffer is left unscaled.
   void step(double max_grad_norm);
 
  private:
-  torch::Tensor clip_coefficient(double max_norm) const;
+  float clip_coefficient(double max_norm) const;
 
   std::vector<torch::Tensor> params_;
   std::vector<int64_t> offsets_;  // params_.size() + 1 entries

@@ -124,11 +124,13 @@ class GlooCommunicator final : public Communicator {
   void arrive(int64_t iteration) override {
     const std::string key = arrive_key(iteration);
     int64_t n = store_call([&] { return store_->add(key, 1); }, "arriving at an iteration");
-    auto wait = milliseconds(1);
+    // Polls from 0.2 ms up to every 20 ms: ranks of the same work arrive within a few ms of
+    // each other, and the time from the last arrival to its noticing is lost by every rank.
+    auto wait = std::chrono::microseconds(200);
     while (n < o_.world_size) {
       check_peers("waiting for the other ranks to finish collecting iteration " + std::to_string(iteration));
       std::this_thread::sleep_for(wait);
-      wait = std::min(milliseconds(20), wait * 2);
+      wait = std::min<std::chrono::microseconds>(milliseconds(20), wait * 3 / 2);
       n = store_call([&] { return store_->add(key, 0); }, "waiting for the other ranks");
     }
     // Every rank has left iteration - 1's wait once all arrived here: its key can go.

@@ -11,9 +11,10 @@
 // Distributed (set_communicator, DD-PPO): every rank collects its own rollout, then all
 // meet (Communicator::arrive); one all-reduce per iteration merges the observation and
 // return moments of every rank into the normalisers (identical on all ranks), and one
-// all-reduce per minibatch averages the gradients, flattened into one buffer together
-// with the minibatch's loss terms and the per-dimension mean (old_mu - mu)^2 the KL needs,
-// so the adaptive learning rate moves identically everywhere. With preempt_fraction set,
+// all-reduce per minibatch averages the gradients in place (parameters and gradients live
+// in FlatAdam's flat buffers) together with the minibatch's loss terms and the
+// per-dimension mean (old_mu - mu)^2 the KL needs, so the adaptive learning rate moves
+// identically everywhere. With preempt_fraction set,
 // a rank stops collecting once that fraction of ranks has arrived (not before
 // preempt_min_fraction of its rollout).
 #include <ATen/CPUGeneratorImpl.h>
@@ -56,7 +57,6 @@ class Ppo final : public AlgorithmBase {
       value_norm_ = nets::RunningNorm(1, 1e9);
     }
     std::vector<torch::Tensor> params = policy_->parameters();
-    policy_params_ = params.size();
     for (auto& p : value_->parameters()) params.push_back(p);
     // The gradient buffer carries distributed PPO's per-minibatch extras after the gradients.
     adam_ = std::make_unique<nets::FlatAdam>(params, torch::optim::AdamOptions(lr_).eps(1e-8), act_dim + 3);
@@ -148,10 +148,11 @@ class Ppo final : public AlgorithmBase {
   }
 
   // Distributed: the backward pass from the loss gradients w.r.t. the policy means and the
-  // values (the networks share no parameters), with the policy gradients' all-reduce
-  // travelling while the value network runs backward; then the value gradients and
-  // `extras` (the same buffer, after the gradients). Leaves every rank's average in the
-  // gradients and returns the rank-averaged extras.
+  // values, then one all-reduce of the gradient buffer in place with `extras` after the
+  // gradients. (One call, not the policy half in flight while the value half runs backward:
+  // over TCP every byte costs this rank's core kernel time, ~0.65 ms per 1.2 MB, and two
+  // calls cost ~40 % more than one; with a core per rank there is nothing to overlap with.)
+  // Leaves every rank's average in the gradients and returns the rank-averaged extras.
   std::vector<float> backward_and_average(const torch::Tensor& mu, const torch::Tensor& d_mu, const torch::Tensor& v,
                                           const torch::Tensor& d_v, const std::vector<float>& extras);
 
@@ -167,7 +168,6 @@ class Ppo final : public AlgorithmBase {
   nets::RunningNorm norm_{nullptr};
   nets::RunningNorm value_norm_{nullptr};  // running mean/var of returns (normalize_value)
   std::unique_ptr<nets::FlatAdam> adam_;  // policy then value parameters, flat
-  size_t policy_params_ = 0;               // how many of adam_'s parameters are the policy's
   at::Generator gen_, play_gen_;
 };
 
@@ -446,17 +446,13 @@ IterationStats Ppo::iterate(env::VecEnv& env) {
 
 std::vector<float> Ppo::backward_and_average(const torch::Tensor& mu, const torch::Tensor& d_mu, const torch::Tensor& v,
                                              const torch::Tensor& d_v, const std::vector<float>& extras) {
+  torch::autograd::backward({mu, v}, {d_mu, d_v});
   torch::Tensor& flat = adam_->grad_buffer();  // [policy grads | value grads | extras]
   float* data = flat.data_ptr<float>();
-  const int64_t n = adam_->numel(), n_policy = adam_->offset(policy_params_);
+  const int64_t n = adam_->numel();
   std::copy(extras.begin(), extras.end(), data + n);
-  torch::autograd::backward({mu}, {d_mu});
-  auto policy_part = comm_->start_allreduce_sum(data, static_cast<size_t>(n_policy), "gradient");
-  torch::autograd::backward({v}, {d_v});
-  // The time this rank waits for the all-reduces (what the overlap did not hide).
   const auto tc = Clock::now();
-  policy_part->wait();
-  comm_->allreduce_sum(data + n_policy, static_cast<size_t>(n - n_policy) + extras.size(), "gradient");
+  comm_->allreduce_sum(data, static_cast<size_t>(n) + extras.size(), "gradient");
   comm_seconds_ += seconds_since(tc);
   torch::NoGradGuard ng;
   flat.div_(static_cast<double>(comm_->world_size()));

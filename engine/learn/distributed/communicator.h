@@ -21,14 +21,6 @@ struct DistributedError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// A collective in flight (Communicator::start_allreduce_sum). wait() finishes it and throws
-// what the blocking call would; the buffer must stay alive and untouched until then.
-class PendingCollective {
- public:
-  virtual ~PendingCollective() = default;
-  virtual void wait() = 0;
-};
-
 class Communicator {
  public:
   virtual ~Communicator() = default;
@@ -40,10 +32,6 @@ class Communicator {
   // `what` names the collective in error messages.
   virtual void allreduce_sum(float* data, size_t n, const char* what) = 0;
   virtual void allreduce_sum(double* data, size_t n, const char* what) = 0;
-  // The same sum started in the background, so this rank can compute while it travels
-  // (DDP's overlap of the gradient all-reduce with the backward pass). Collectives run in
-  // the order they are started; every rank must start the same ones in the same order.
-  virtual std::unique_ptr<PendingCollective> start_allreduce_sum(float* data, size_t n, const char* what) = 0;
   // Rank 0's bytes to every rank (any size).
   virtual void broadcast_bytes(std::string* bytes, const char* what) = 0;
 

@@ -100,17 +100,6 @@ class GlooCommunicator final : public Communicator {
     allreduce(at::from_blob(data, {static_cast<int64_t>(n)}, at::kDouble), what);
   }
 
-  std::unique_ptr<PendingCollective> start_allreduce_sum(float* data, size_t n, const char* what) override {
-    std::vector<at::Tensor> v{at::from_blob(data, {static_cast<int64_t>(n)}, at::kFloat)};
-    c10::intrusive_ptr<c10d::Work> work;
-    try {
-      work = pg_->allreduce(v);
-    } catch (const std::exception& e) {
-      throw DistributedError(failure(std::string("the ") + what + " collective failed", brief(e)));
-    }
-    return std::make_unique<Pending>(this, std::move(work), what);
-  }
-
   void broadcast_bytes(std::string* bytes, const char* what) override {
     int64_t size = o_.rank == 0 ? static_cast<int64_t>(bytes->size()) : 0;
     std::vector<at::Tensor> len{at::from_blob(&size, {1}, at::kLong)};
@@ -143,28 +132,6 @@ class GlooCommunicator final : public Communicator {
   }
 
  private:
-  struct Pending final : PendingCollective {
-    Pending(GlooCommunicator* c, c10::intrusive_ptr<c10d::Work> w, const char* what)
-        : comm(c), work(std::move(w)), what(what) {}
-    // Not waited for (an exception on the way): the transport must be done with the buffer
-    // before its owner can free it; the error has been reported already.
-    ~Pending() override {
-      if (waited) return;
-      try {
-        work->wait();
-      } catch (const std::exception&) {
-      }
-    }
-    void wait() override {
-      waited = true;
-      comm->run(work, what);
-    }
-    bool waited = false;
-    GlooCommunicator* comm;
-    c10::intrusive_ptr<c10d::Work> work;
-    const char* what;
-  };
-
   // Every rank counts itself in, then waits for the others (the store's own wait would
   // only say "timeout"): the message says how many came.
   void join(const std::string& where) {

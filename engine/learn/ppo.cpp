@@ -320,12 +320,8 @@ IterationStats Ppo::iterate(env::VecEnv& env) {
     RET = to_value_units(ret_raw.squeeze(-1));
   }
   const int64_t mb = std::max<int64_t>(1, B / cfg_.minibatches);
-  PpoLossSettings loss_settings;
-  loss_settings.clip = cfg_.clip;
-  loss_settings.clip_value = cfg_.clip_value;
-  loss_settings.value_coef = cfg_.value_coef;
-  loss_settings.entropy_coef = cfg_.entropy_coef;
-  loss_settings.normalize_advantages = cfg_.normalize_advantages;
+  const PpoLossSettings loss_settings{cfg_.clip, cfg_.clip_value, cfg_.value_coef, cfg_.entropy_coef,
+                                      cfg_.normalize_advantages};
   double sum_pg = 0, sum_vl = 0, sum_kl = 0, sum_clipfrac = 0, sum_ent = 0, sum_lr = 0;
   int updates = 0;
   // Per minibatch (rsl_rl) the rule reads the KL from the rollout policy, which only grows through

@@ -254,7 +254,8 @@ TEST(StudioSession, SavedSessionTrainsLikeGroveRun) {
       const auto& [name, a] = cli[i].values[k];
       const double b = studio[i].values[k].second;
       EXPECT_EQ(name, studio[i].values[k].first);
-      if (name == "steps_per_second") continue;
+      // Timings (steps_per_second, time/collect_seconds, ...) differ from run to run.
+      if (name == "steps_per_second" || name.find("seconds") != std::string::npos) continue;
       EXPECT_TRUE(a == b || (std::isnan(a) && std::isnan(b)))
           << name << " at iteration " << i << ": grove run " << a << ", studio " << b;
       ++compared;

@@ -57,14 +57,15 @@ Project small_training(const fs::path& dir) {
   return p;
 }
 
-// Every logged value except the throughput (wall-clock dependent).
+// Every logged value except the timings (wall-clock dependent).
 std::vector<std::vector<std::pair<std::string, double>>> metrics(const std::string& run_dir) {
   std::vector<std::vector<std::pair<std::string, double>>> out;
   for (const auto& row : learn::MetricsLog::read_jsonl(RunFolder(run_dir).metrics_jsonl())) {
     std::vector<std::pair<std::string, double>> v{{"iteration", double(row.iteration)},
                                                   {"env_steps", double(row.env_steps)}};
     for (const auto& kv : row.values)
-      if (kv.first != "steps_per_second") v.push_back(kv);
+      // Timings (steps_per_second, time/collect_seconds, ...) differ from run to run.
+      if (kv.first != "steps_per_second" && kv.first.find("seconds") == std::string::npos) v.push_back(kv);
     out.push_back(std::move(v));
   }
   return out;

@@ -161,10 +161,6 @@ torch::Tensor GaussianPolicyImpl::log_prob(const torch::Tensor& a, const torch::
   return (-0.5 * z.pow(2) - log_std - 0.5 * std::log(2.0 * M_PI)).sum(-1);
 }
 
-torch::Tensor GaussianPolicyImpl::entropy() const {
-  return (log_std + 0.5 * std::log(2.0 * M_PI * M_E)).sum();
-}
-
 void hard_update(torch::nn::Module& to, const torch::nn::Module& from) {
   torch::NoGradGuard ng;
   auto tp = to.parameters(), fp = from.parameters();

@@ -54,7 +54,6 @@ struct GaussianPolicyImpl : torch::nn::Module {
                      double init_log_std, int experts = 0);
   torch::Tensor forward(torch::Tensor obs);  // the mean
   torch::Tensor log_prob(const torch::Tensor& action, const torch::Tensor& mu) const;  // [B]
-  torch::Tensor entropy() const;  // scalar, per sample
   Mlp mu{nullptr};                      // experts == 0
   Mlp gate{nullptr};                    // experts > 0
   std::vector<Mlp> expert;

@@ -40,6 +40,9 @@ struct RunningNormImpl : torch::nn::Module {
   torch::Tensor normalize(const torch::Tensor& x) const;
   torch::Tensor mean, var, count;  // buffers (float64 for the moments)
   double clip;
+
+ private:
+  void merge(const double* mean_b, const double* var_b, double n_b);
 };
 TORCH_MODULE(RunningNorm);
 
@@ -51,7 +54,6 @@ struct GaussianPolicyImpl : torch::nn::Module {
                      double init_log_std, int experts = 0);
   torch::Tensor forward(torch::Tensor obs);  // the mean
   torch::Tensor log_prob(const torch::Tensor& action, const torch::Tensor& mu) const;  // [B]
-  torch::Tensor entropy() const;  // scalar, per sample
   Mlp mu{nullptr};                      // experts == 0
   Mlp gate{nullptr};                    // experts > 0
   std::vector<Mlp> expert;

@@ -11,9 +11,10 @@
 // Distributed (set_communicator, DD-PPO): every rank collects its own rollout, then all
 // meet (Communicator::arrive); one all-reduce per iteration merges the observation and
 // return moments of every rank into the normalisers (identical on all ranks), and one
-// all-reduce per minibatch averages the gradients, flattened into one buffer together
-// with the minibatch's loss terms and the per-dimension mean (old_mu - mu)^2 the KL needs,
-// so the adaptive learning rate moves identically everywhere. With preempt_fraction set,
+// all-reduce per minibatch averages the gradients in place (parameters and gradients live
+// in FlatAdam's flat buffers) together with the minibatch's loss terms and the
+// per-dimension mean (old_mu - mu)^2 the KL needs, so the adaptive learning rate moves
+// identically everywhere. With preempt_fraction set,
 // a rank stops collecting once that fraction of ranks has arrived (not before
 // preempt_min_fraction of its rollout).
 #include <ATen/CPUGeneratorImpl.h>
@@ -27,8 +28,10 @@
 #include "engine/learn/algorithms_internal.h"
 #include "engine/learn/distributed/communicator.h"
 #include "engine/learn/episode_stats.h"
+#include "engine/learn/flat_adam.h"
 #include "engine/learn/gae.h"
 #include "engine/learn/networks.h"
+#include "engine/learn/ppo_loss.h"
 
 namespace grove::learn {
 namespace {
@@ -55,7 +58,8 @@ class Ppo final : public AlgorithmBase {
     }
     std::vector<torch::Tensor> params = policy_->parameters();
     for (auto& p : value_->parameters()) params.push_back(p);
-    opt_ = std::make_unique<torch::optim::Adam>(params, torch::optim::AdamOptions(lr_).eps(1e-8));
+    // The gradient buffer carries distributed PPO's per-minibatch extras after the gradients.
+    adam_ = std::make_unique<nets::FlatAdam>(params, torch::optim::AdamOptions(lr_).eps(1e-8), act_dim + 3);
     gen_ = at::make_generator<at::CPUGeneratorImpl>(seed * 2654435761ull + 1);
     play_gen_ = at::make_generator<at::CPUGeneratorImpl>(seed * 2654435761ull + 2);
   }
@@ -93,7 +97,7 @@ class Ppo final : public AlgorithmBase {
     nets::write_module(a, "value", *value_);
     nets::write_module(a, "norm", *norm_);
     nets::write_module(a, "value_norm", *value_norm_);
-    nets::write_optimizer(a, "optimizer", *opt_);
+    nets::write_optimizer(a, "optimizer", adam_->optimizer());
     nets::write_generator(a, "gen", const_cast<at::Generator&>(gen_));
     nets::write_generator(a, "play_gen", const_cast<at::Generator&>(play_gen_));
     nets::write_f64(a, "lr", lr_);
@@ -115,11 +119,12 @@ class Ppo final : public AlgorithmBase {
     nets::read_module(a, "value", *value_);
     nets::read_module(a, "norm", *norm_);
     nets::read_module(a, "value_norm", *value_norm_);
-    nets::read_optimizer(a, "optimizer", *opt_);
+    nets::read_optimizer(a, "optimizer", adam_->optimizer());
+    adam_->rebind();  // the reads above re-pointed the parameters and moments at the loaded tensors
     nets::read_generator(a, "gen", gen_);
     nets::read_generator(a, "play_gen", play_gen_);
     lr_ = nets::read_f64(a, "lr");
-    nets::set_learning_rate(*opt_, lr_);
+    nets::set_learning_rate(adam_->optimizer(), lr_);
     iter_ = nets::read_i64(a, "iterations");
     steps_ = nets::read_i64(a, "env_steps");
     num_envs_ = n;
@@ -142,9 +147,14 @@ class Ppo final : public AlgorithmBase {
     return cfg_.normalize_value ? value_norm_->normalize(raw.unsqueeze(-1)).squeeze(-1) : raw;
   }
 
-  // Distributed: averages the minibatch gradients of every rank in place and returns the
-  // rank-averaged `extras` (sent in the same buffer).
-  std::vector<float> average_gradients(const std::vector<torch::Tensor>& params, const std::vector<float>& extras);
+  // Distributed: the backward pass from the loss gradients w.r.t. the policy means and the
+  // values, then one all-reduce of the gradient buffer in place with `extras` after the
+  // gradients. (One call, not the policy half in flight while the value half runs backward:
+  // over TCP every byte costs this rank's core kernel time, ~0.65 ms per 1.2 MB, and two
+  // calls cost ~40 % more than one; with a core per rank there is nothing to overlap with.)
+  // Leaves every rank's average in the gradients and returns the rank-averaged extras.
+  std::vector<float> backward_and_average(const torch::Tensor& mu, const torch::Tensor& d_mu, const torch::Tensor& v,
+                                          const torch::Tensor& d_v, const std::vector<float>& extras);
 
   PpoConfig cfg_;
   double lr_;
@@ -157,7 +167,7 @@ class Ppo final : public AlgorithmBase {
   nets::Mlp value_{nullptr};
   nets::RunningNorm norm_{nullptr};
   nets::RunningNorm value_norm_{nullptr};  // running mean/var of returns (normalize_value)
-  std::unique_ptr<torch::optim::Adam> opt_;
+  std::unique_ptr<nets::FlatAdam> adam_;  // policy then value parameters, flat
   at::Generator gen_, play_gen_;
 };
 
@@ -310,7 +320,8 @@ IterationStats Ppo::iterate(env::VecEnv& env) {
     RET = to_value_units(ret_raw.squeeze(-1));
   }
   const int64_t mb = std::max<int64_t>(1, B / cfg_.minibatches);
-  std::vector<torch::Tensor> all_params = opt_->param_groups()[0].params();
+  const PpoLossSettings loss_settings{cfg_.clip, cfg_.clip_value, cfg_.value_coef, cfg_.entropy_coef,
+                                      cfg_.normalize_advantages};
   double sum_pg = 0, sum_vl = 0, sum_kl = 0, sum_clipfrac = 0, sum_ent = 0, sum_lr = 0;
   int updates = 0;
   // Per minibatch (rsl_rl) the rule reads the KL from the rollout policy, which only grows through
@@ -333,70 +344,67 @@ IterationStats Ppo::iterate(env::VecEnv& env) {
       auto o = O.index_select(0, idx), a = A.index_select(0, idx), old_lp = LP.index_select(0, idx),
            old_mu = MU.index_select(0, idx), old_v = V.index_select(0, idx), ad = ADV.index_select(0, idx),
            rt = RET.index_select(0, idx);
-      if (cfg_.normalize_advantages && ad.size(0) > 1) ad = (ad - ad.mean()) / (ad.std() + 1e-8);
 
+      // The networks through autograd; the loss and its gradient w.r.t. their outputs in one
+      // pass (ppo_loss), then backward from those gradients.
       auto mu = policy_->forward(o);
-      auto lp = policy_->log_prob(a, mu);
-      auto ratio = torch::exp(lp - old_lp);
-      auto surr = torch::min(ratio * ad, ratio.clamp(1.0 - cfg_.clip, 1.0 + cfg_.clip) * ad);
-      auto pg_loss = -surr.mean();
-      auto v = value_->forward(o).squeeze(-1);
-      torch::Tensor v_loss;
-      if (cfg_.clip_value) {
-        auto v_clipped = old_v + (v - old_v).clamp(-cfg_.clip, cfg_.clip);
-        v_loss = torch::max((v - rt).pow(2), (v_clipped - rt).pow(2)).mean();
-      } else {
-        v_loss = (v - rt).pow(2).mean();
-      }
-      auto ent = policy_->entropy();
-      auto loss = pg_loss + cfg_.value_coef * v_loss - cfg_.entropy_coef * ent;
-      opt_->zero_grad();
-      loss.backward();
-      std::vector<float> avg;  // distributed: [mean (old_mu - mu)^2 per dim, pg, vl, clip fraction] over ranks
+      auto v = value_->forward(o);  // [rows, 1]
+      const int64_t rows = hi - lo;
+      auto mu_c = mu.detach().contiguous();
+      auto v_c = v.detach().contiguous();
+      auto d_mu = torch::empty({rows, act_dim_}), d_v = torch::empty({rows, 1});
+      std::vector<float> d_log_std(act_dim_);
+      PpoLossInputs in;
+      in.rows = rows;
+      in.act_dim = act_dim_;
+      in.mu = mu_c.data_ptr<float>();
+      in.log_std = policy_->log_std.data_ptr<float>();
+      in.action = a.data_ptr<float>();
+      in.old_logp = old_lp.data_ptr<float>();
+      in.old_mu = old_mu.data_ptr<float>();
+      in.advantage = ad.data_ptr<float>();
+      in.value = v_c.data_ptr<float>();
+      in.old_value = old_v.data_ptr<float>();
+      in.ret = rt.data_ptr<float>();
+      const PpoLossTerms terms = ppo_loss(in, loss_settings, d_mu.data_ptr<float>(), d_log_std.data(), d_v.data_ptr<float>());
+      adam_->zero_grad();
+      // log_std is not in mu's graph: its gradient goes straight into its slot.
+      std::copy(d_log_std.begin(), d_log_std.end(), policy_->log_std.grad().data_ptr<float>());
+      std::vector<double> msq = terms.mean_sq_mu_change;
+      double pg = terms.policy_loss, vl = terms.value_loss, clip_fraction = terms.clip_fraction;
       if (comm_) {
-        torch::NoGradGuard ng;
-        std::vector<float> extras = nets::to_vector((old_mu - mu.detach()).pow(2).mean(0).contiguous());
-        extras.push_back(pg_loss.item<float>());
-        extras.push_back(v_loss.item<float>());
-        extras.push_back(((ratio - 1.0).abs() > cfg_.clip).to(torch::kFloat32).mean().item<float>());
-        avg = average_gradients(all_params, extras);
+        // Averaged over ranks in the gradients' buffer: the KL's per-dimension mean squared
+        // change of the means and the logged loss terms.
+        std::vector<float> extras(msq.begin(), msq.end());
+        extras.push_back(static_cast<float>(pg));
+        extras.push_back(static_cast<float>(vl));
+        extras.push_back(static_cast<float>(clip_fraction));
+        const std::vector<float> avg = backward_and_average(mu, d_mu, v, d_v, extras);
+        msq.assign(avg.begin(), avg.begin() + act_dim_);
+        pg = avg[act_dim_], vl = avg[act_dim_ + 1], clip_fraction = avg[act_dim_ + 2];
+      } else {
+        torch::autograd::backward({mu, v}, {d_mu, d_v});
       }
-      if (cfg_.max_grad_norm > 0) torch::nn::utils::clip_grad_norm_(all_params, cfg_.max_grad_norm);
       sum_lr += lr_;
-      opt_->step();
+      adam_->step(cfg_.max_grad_norm);
 
-      double kl;
-      if (comm_) {
-        // The same KL as below with the batch mean taken over every rank's minibatch.
-        torch::NoGradGuard ng;
-        auto ls_new = policy_->log_std;
-        auto msq = torch::tensor(std::vector<float>(avg.begin(), avg.begin() + act_dim_));
-        auto kl_t = (ls_new - old_log_std) + (torch::exp(2.0 * old_log_std) + msq) / (2.0 * torch::exp(2.0 * ls_new)) - 0.5;
-        kl = kl_t.sum().item<double>();
-        sum_clipfrac += avg[act_dim_ + 2];
-      } else {
-        torch::NoGradGuard ng;
-        // KL(old || new) of diagonal Gaussians, summed over action dims, mean over the batch.
-        auto ls_new = policy_->log_std;
-        auto kl_t = (ls_new - old_log_std) +
-                    (torch::exp(2.0 * old_log_std) + (old_mu - mu.detach()).pow(2)) / (2.0 * torch::exp(2.0 * ls_new)) - 0.5;
-        kl = kl_t.sum(-1).mean().item<double>();
-        sum_clipfrac += ((ratio - 1.0).abs() > cfg_.clip).to(torch::kFloat32).mean().item<double>();
-      }
+      // KL(old || new) of the diagonal Gaussians over this minibatch (every rank's, distributed).
+      const double kl = ppo_kl(old_log_std.data_ptr<float>(), policy_->log_std.data_ptr<float>(), msq);
+      sum_clipfrac += clip_fraction;
       if (cfg_.adaptive_lr && !per_epoch) {
         lr_ = adapt_learning_rate(lr_, kl, cfg_.kl_threshold, cfg_.lr_min, cfg_.lr_max);
-        nets::set_learning_rate(*opt_, lr_);
+        nets::set_learning_rate(adam_->optimizer(), lr_);
       }
       epoch_kl += kl, ++epoch_n;
-      sum_pg += comm_ ? avg[act_dim_] : pg_loss.item<double>();
-      sum_vl += comm_ ? avg[act_dim_ + 1] : v_loss.item<double>();
-      sum_ent += ent.item<double>();
+      sum_pg += pg;
+      sum_vl += vl;
+      sum_ent += terms.entropy;
       sum_kl += kl;
       ++updates;
     }
     if (cfg_.adaptive_lr && per_epoch && epoch_n > 0) {
       lr_ = adapt_learning_rate(lr_, epoch_kl / epoch_n, cfg_.kl_threshold, cfg_.lr_min, cfg_.lr_max);
-      nets::set_learning_rate(*opt_, lr_);
+      nets::set_learning_rate(adam_->optimizer(), lr_);
     }
   }
   ++iter_;
@@ -432,27 +440,19 @@ IterationStats Ppo::iterate(env::VecEnv& env) {
   return iteration_stats(std::move(diag), collect_s, seconds_since(t1));
 }
 
-std::vector<float> Ppo::average_gradients(const std::vector<torch::Tensor>& params, const std::vector<float>& extras) {
-  torch::NoGradGuard ng;
-  std::vector<torch::Tensor> parts;
-  parts.reserve(params.size() + 1);
-  for (const auto& p : params) parts.push_back(p.grad().defined() ? p.grad().reshape(-1) : torch::zeros({p.numel()}));
-  parts.push_back(torch::tensor(extras));
-  auto flat = torch::cat(parts).contiguous();
+std::vector<float> Ppo::backward_and_average(const torch::Tensor& mu, const torch::Tensor& d_mu, const torch::Tensor& v,
+                                             const torch::Tensor& d_v, const std::vector<float>& extras) {
+  torch::autograd::backward({mu, v}, {d_mu, d_v});
+  torch::Tensor& flat = adam_->grad_buffer();  // [policy grads | value grads | extras]
+  float* data = flat.data_ptr<float>();
+  const int64_t n = adam_->numel();
+  std::copy(extras.begin(), extras.end(), data + n);
   const auto tc = Clock::now();
-  comm_->allreduce_sum(flat.data_ptr<float>(), static_cast<size_t>(flat.numel()), "gradient");
+  comm_->allreduce_sum(data, static_cast<size_t>(n) + extras.size(), "gradient");
   comm_seconds_ += seconds_since(tc);
+  torch::NoGradGuard ng;
   flat.div_(static_cast<double>(comm_->world_size()));
-  int64_t off = 0;
-  for (auto& p : params) {
-    const int64_t n = p.numel();
-    auto g = flat.slice(0, off, off + n).view_as(p);
-    if (p.grad().defined()) p.mutable_grad().copy_(g);
-    else p.mutable_grad() = g.clone();
-    off += n;
-  }
-  const float* e = flat.data_ptr<float>() + off;
-  return std::vector<float>(e, e + extras.size());
+  return std::vector<float>(data + n, data + n + extras.size());
 }
 
 }  // namespace

@@ -20,6 +20,7 @@
 #include "engine/project/project_file.h"
 #include "engine/project/run_folder.h"
 #include "render/image_io.h"
+#include "tests/wall_clock_metrics.h"
 
 namespace fs = std::filesystem;
 
@@ -254,7 +255,7 @@ TEST(StudioSession, SavedSessionTrainsLikeGroveRun) {
       const auto& [name, a] = cli[i].values[k];
       const double b = studio[i].values[k].second;
       EXPECT_EQ(name, studio[i].values[k].first);
-      if (name == "steps_per_second") continue;
+      if (grove::test::is_wall_clock_metric(name)) continue;
       EXPECT_TRUE(a == b || (std::isnan(a) && std::isnan(b)))
           << name << " at iteration " << i << ": grove run " << a << ", studio " << b;
       ++compared;

@@ -13,6 +13,7 @@
 #include "engine/learn/tensorboard_writer.h"
 #include "engine/learn/trainer.h"
 #include "test_envs.h"
+#include "tests/wall_clock_metrics.h"
 
 using namespace grove;
 using namespace grove::learn;
@@ -281,7 +282,7 @@ void check_resume_equals_uninterrupted(const std::string& algo, const KeyValues&
     EXPECT_EQ(rows_b[i].iteration, i + 1);
     for (size_t k = 0; k < rows_a[i].values.size(); ++k) {
       const auto& name = rows_a[i].values[k].first;
-      if (name == "steps_per_second") continue;
+      if (grove::test::is_wall_clock_metric(name)) continue;
       const double va = rows_a[i].values[k].second, vb = rows_b[i].values[k].second;
       if (std::isnan(va)) EXPECT_TRUE(std::isnan(vb)) << name;
       else EXPECT_EQ(va, vb) << name << " iteration " << i + 1;

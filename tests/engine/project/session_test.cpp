@@ -20,6 +20,7 @@
 #include "engine/project/session.h"
 #include "engine/project/training.h"
 #include "tests/temp_cleanup.h"
+#include "tests/wall_clock_metrics.h"
 #include "engine/model/body_state.h"
 
 namespace grove::project {
@@ -57,14 +58,14 @@ Project small_training(const fs::path& dir) {
   return p;
 }
 
-// Every logged value except the throughput (wall-clock dependent).
+// Every logged value except the wall-clock ones (throughput, phase times).
 std::vector<std::vector<std::pair<std::string, double>>> metrics(const std::string& run_dir) {
   std::vector<std::vector<std::pair<std::string, double>>> out;
   for (const auto& row : learn::MetricsLog::read_jsonl(RunFolder(run_dir).metrics_jsonl())) {
     std::vector<std::pair<std::string, double>> v{{"iteration", double(row.iteration)},
                                                   {"env_steps", double(row.env_steps)}};
     for (const auto& kv : row.values)
-      if (kv.first != "steps_per_second") v.push_back(kv);
+      if (!grove::test::is_wall_clock_metric(kv.first)) v.push_back(kv);
     out.push_back(std::move(v));
   }
   return out;

@@ -247,7 +247,12 @@ Tensor strided_slice_op(const Node& n, const Tensors& x) {
   if (b.size() != e.size() || b.size() != s.size()) fail(n, "begin/end/strides lengths differ");
   const int64_t bm = attr_i(n, "begin_mask"), em = attr_i(n, "end_mask"), elm = attr_i(n, "ellipsis_mask"),
                 nm = attr_i(n, "new_axis_mask"), sm = attr_i(n, "shrink_axis_mask");
+  if (b.size() > 63) fail(n, "more than 63 dimensions");  // the masks are bit sets of an int64
+  // Reserved so that the vector never moves its elements: LibTorch's TensorIndex leaves its bool
+  // member uninitialised unless it holds a bool, and its defaulted move reads it (UBSan: invalid
+  // bool load when the vector grew).
   std::vector<idx::TensorIndex> ix;
+  ix.reserve(b.size());
   for (size_t k = 0; k < b.size(); ++k) {
     const int64_t bit = int64_t(1) << k;
     if (elm & bit) {

@@ -20,7 +20,8 @@ using nlohmann::json;
 std::string b64(const std::string& s) {
   static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::string out;
-  int val = 0, bits = -6;
+  uint32_t val = 0;  // unsigned: the shifts below push old bits out (an int overflowed: UB)
+  int bits = -6;
   for (unsigned char c : s) {
     val = (val << 8) + c, bits += 8;
     while (bits >= 0) out.push_back(t[(val >> bits) & 0x3F]), bits -= 6;
@@ -176,6 +177,28 @@ TEST(TfjsGraph, OutputIndexRefsPickTheRightOutput) {
   EXPECT_EQ(y.f, (std::vector<float>{101, 202}));
   EXPECT_EQ(g.run({{"x", arr({3, 2}, {1, 2, 10, 20, 100, 200})}}, {"parts:1"}).at("parts:1").f,
             (std::vector<float>{10, 20}));
+}
+
+// Three axes: a strided range, a shrunk axis and a masked (full) one. The index list grows past
+// its first allocation here, which is where the sanitizer build caught LibTorch's TensorIndex
+// move reading an uninitialised bool before strided_slice_op reserved the list.
+TEST(TfjsGraph, StridedSliceRangesShrinksAndMasks) {
+  GraphBuilder b;
+  b.placeholder("x", {4, 3, 2});
+  b.int_constant("begin", {3}, {1, 2, 0});
+  b.int_constant("end", {3}, {4, 3, 1});
+  b.int_constant("strides", {3}, {2, 1, 1});
+  // Axis 1 is shrunk (index 2), axis 2 keeps its full range (end_mask bit 2).
+  b.node("y", "StridedSlice", {"x", "begin", "end", "strides"},
+         {{"begin_mask", {{"i", "0"}}}, {"end_mask", {{"i", "4"}}}, {"ellipsis_mask", {{"i", "0"}}},
+          {"new_axis_mask", {{"i", "0"}}}, {"shrink_axis_mask", {{"i", "2"}}}});
+  fs::path d = posetest::temp_dir("strided_slice");
+  TfjsGraph g = TfjsGraph::load(b.write(d));
+  std::vector<float> x(24);
+  for (size_t i = 0; i < x.size(); ++i) x[i] = float(i);  // x[a][b][c] = 6a + 2b + c
+  NdArray y = g.run({{"x", arr({4, 3, 2}, x)}}, {"y"}).at("y");
+  ASSERT_EQ(y.shape, (std::vector<int64_t>{2, 2}));
+  EXPECT_EQ(y.f, (std::vector<float>{10, 11, 22, 23}));  // a in {1, 3}, b = 2, c in {0, 1}
 }
 
 TEST(TfjsGraph, ResizeBilinearHalfPixelMatchesTensorFlowFormula) {

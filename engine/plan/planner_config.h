@@ -34,7 +34,7 @@ struct PlannerConfig {
   double key_relax = 1.0;             // 1/s: with key_poses, the nominal targets relax toward the key pose
   double max_target_speed = 0.0;      // rad/s: bound on how fast the upper body's PD targets move (0 = none)
   // rad/s: max_target_speed (and key_poses) for held body-part poses; off by default (hands on
-  // the hips, 7 runs over seeds 1-3 and bounds 2-8 rad/s: 3 passes, 2 falls; unbounded without
+  // the hips, 9 runs over seeds 1-3 and bounds 2-8 rad/s: 3 passes, 2 falls; unbounded without
   // key poses the character stands and never reaches the hips, but never falls)
   double held_pose_target_speed = 0.0;
   int threads = 2;                    // rollout threads (parallel mode)

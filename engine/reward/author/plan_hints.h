@@ -10,7 +10,7 @@
 //                  approach threw the body off balance and the planner let the pose go
 //                  (hands on the hips, seed 1: unbounded the hands reached the hips in 0.7 s
 //                  and left them at 1.4 s; bounded to 3 rad/s they stayed, 5.1 s in all). Not
-//                  robust over seeds yet (7 runs, seeds 1-3, bounds 2-8 rad/s: 3 passes, 2
+//                  robust over seeds yet (9 runs, seeds 1-3, bounds 2-8 rad/s: 3 passes, 2
 //                  falls), so PlannerConfig::held_pose_target_speed is 0 (off) by default.
 //                  Not for skills that are motions (throw, wave, clap, box): a throw bounded
 //                  to 3 rad/s released at 0.8 m/s instead of 1.5.

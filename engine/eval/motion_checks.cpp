@@ -146,8 +146,7 @@ SkillCheck locomotion(const SkillCall& call, const Ctx& c) {
 
 SkillCheck turn(const SkillCall& call, const Ctx& c) {
   const bool right = call.direction == "right";
-  const bool around = call.phrase.find("around") != std::string::npos;
-  const double target = call.degrees > 0 ? call.degrees : around ? 180.0 : 90.0;
+  const double target = reward::offline::turn_target_degrees(call);
   const std::string name = std::string("turn_") + (right ? "right" : "left");
   double yaw = 0.0;
   for (int f = 1; f < c.r.frames(); ++f) {

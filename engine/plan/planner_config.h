@@ -37,6 +37,7 @@ struct PlannerConfig {
   // the hips, 9 runs over seeds 1-3 and bounds 2-8 rad/s: 3 passes, 2 falls; unbounded without
   // key poses the character stands and never reaches the hips, but never falls)
   double held_pose_target_speed = 0.0;
+  bool gait = true;                   // moving skills: the legs follow a balance-feedback gait (plan/gait_controller.h)
   int threads = 2;                    // rollout threads (parallel mode)
   bool deterministic = false;         // one rollout thread, fixed seed: same numbers every run
   int64_t seed = 1;                   // noise generator seed
@@ -83,6 +84,10 @@ struct PlannerConfig {
     v.field("held_pose_target_speed", held_pose_target_speed,
             "for skills that hold a body part at a target (\"put your hands on your hips\"): key_poses on and "
             "this max_target_speed, unless max_target_speed is set (0 = neither; reward/author/plan_hints.h)");
+    v.field("gait", gait,
+            "for skills that walk, run or turn, on a model with humanoid15's leg joints: the legs follow a "
+            "SIMBICON-style gait (the stance foot alternates on a clock, the swing foot lands where it catches the "
+            "body) and the sampler plans the other joints; false = the sampler plans the legs too");
     v.field("threads", threads, "rollout worker threads in parallel mode (each owns a World)");
     v.field("deterministic", deterministic,
             "one rollout thread and a fixed seed: the same executed controls every run");

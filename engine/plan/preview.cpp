@@ -1,5 +1,6 @@
 #include "engine/plan/preview.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -206,7 +207,7 @@ struct Preview::Impl {
   void do_reset() {
     world->reset();
     planner->reset(*world);
-    controls = planner->action(world->time());
+    controls = planner->controls(*world);
     control_steps = 0;
     sim_elapsed = wall_elapsed = 0.0;
     step_rtf = 0.0;
@@ -231,11 +232,13 @@ struct Preview::Impl {
     const auto t0 = Clock::now();
     const double sim0 = world->time();
     for (int i = 0; i < planner->config().iterations; ++i) planner->plan(*world, *reward);
-    controls = planner->action(world->time());
+    controls = planner->controls(*world);
     world->set_controls(controls, sim::ControlMode::Position);
     double assist_sum = 0.0;
     int steps = 0;
     for (int s = 0; s < planner->substeps(); ++s) {
+      // A gait's leg targets follow the state at every physics step, as in the rollouts.
+      if (s > 0 && planner->has_gait()) world->set_controls(planner->controls(*world), sim::ControlMode::Position);
       assist_sum += apply_upright_assist(*world, assist);
       ++steps;
       if (hook) hook(*world);
@@ -362,6 +365,11 @@ Preview::Preview(std::shared_ptr<const model::ModelSpec> spec, PreviewConfig con
   m.world = std::make_unique<sim::World>(spec_, config_.world);
   m.planner = std::make_unique<PredictiveSampler>(spec_, config_.planner, m.control_dt, config_.world);
   m.planner->set_episode_seconds(config_.episode_seconds);
+  if (config_.gait) {
+    auto gait = std::make_shared<GaitController>(*spec_, *config_.gait);
+    // A model without humanoid15's leg joints plans its legs like every other joint.
+    if (gait->supported()) m.planner->set_gait(std::move(gait));
+  }
   m.planner_episode_seconds = config_.episode_seconds;
   m.reward = std::move(reward);
   m.realtime = config_.realtime;
@@ -462,6 +470,10 @@ void Preview::set_realtime(bool realtime, double speed) {
 
 void Preview::set_exploration_focus(std::vector<int> bodies, bool all) {
   Impl* m = impl_.get();
+  // With a gait the legs carry the root: a reward that reads the pelvis (a walk's velocity)
+  // makes the upper body no focus of its own, so the arms stay calm instead of exploring at
+  // full noise (they flailed through a whole walk).
+  if (m->planner->has_gait()) bodies.erase(std::remove(bodies.begin(), bodies.end(), 0), bodies.end());
   std::vector<double> scale = exploration_focus(*spec_, bodies, all, config_.planner.background_noise);
   impl_->command([m, scale = std::move(scale)] { m->planner->set_noise_scale(scale); });
 }

@@ -23,6 +23,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,10 @@ struct PreviewConfig {
   sim::WorldOptions world;      // whole (sim/world.h): the real world and every rollout
   PlannerConfig planner;
   UprightAssistConfig assist;   // off by default; applied to the real world and every rollout
+  // The legs follow this gait (plan/gait_controller.h) when set and the model has the leg
+  // joints it needs; the project sets it for moving skills (project/run_configs.h). Not a
+  // project-file field: it is derived from the instruction.
+  std::optional<GaitParams> gait;
 
   template <class V> void visit(V& v) {
     v.field("control_hz", control_hz, "control (re-planning) rate in Hz");

@@ -52,6 +52,8 @@ plan::PreviewConfig preview_config(const Project& p) {
     const bool lower = reward::posture_for_instruction(p.task.instruction) == reward::PostureMode::Lower;
     if (h.key_poses && (!lower || cfg.planner.key_poses_when_lowering)) cfg.planner.key_poses = true;
     if (h.max_target_speed > 0.0 && cfg.planner.max_target_speed == 0.0) cfg.planner.max_target_speed = h.max_target_speed;
+    if (h.gait && cfg.planner.gait)
+      cfg.gait = plan::gait_for(h.gait_forward, h.gait_lateral, h.gait_turn, h.gait_narrow);
   }
   if (p.sim.deterministic) cfg.planner.deterministic = true;
   cfg.planner.seed = p.sim.seed;

@@ -549,4 +549,9 @@ ParsedInstruction parse_instruction(const std::string& instruction) {
   return p;
 }
 
+double turn_target_degrees(const SkillCall& call) {
+  if (call.degrees > 0) return call.degrees;
+  return call.phrase.find("around") != std::string::npos ? 180.0 : 90.0;
+}
+
 }  // namespace grove::reward::offline

@@ -50,6 +50,10 @@ struct ParsedInstruction {
 };
 
 ParsedInstruction parse_instruction(const std::string& instruction);
+
+// A turn's target in degrees (> 0, its direction is call.direction): the degrees given, 180 for
+// "around", else 90. One rule for the reward's heading target, the planner's gait and the check.
+double turn_target_degrees(const SkillCall& call);
 // A one-word clause break ("and", "then", "while", ...): a suggestion must not end in one.
 bool is_clause_word(const std::string& w);
 

@@ -21,6 +21,24 @@ PlanHints plan_hints_for_instruction(const std::string& instruction, double held
     h.key_poses = true;
     h.max_target_speed = held_pose_speed;
   }
+  for (const auto& c : p.skills) {
+    if (c.skill == "locomotion" || c.skill == "model_walk") {
+      // The speeds of the templates and checks: walk 1 m/s unless the instruction says.
+      // The gait walks forward (plan/gait_controller.h); backward and sideways steps are not
+      // found yet, and a forward gait under a backward reward fell (2026-12-24), so those
+      // stay with the sampler alone.
+      const double v = c.speed > 0 ? c.speed : 1.0;
+      const bool forward = c.direction.empty() || c.direction == "forward";
+      if (!forward) continue;
+      h.gait = true;
+      h.gait_forward = v;
+      h.gait_narrow = h.gait_narrow || c.skill == "model_walk";
+    } else if (c.skill == "turn") {
+      const double deg = offline::turn_target_degrees(c);
+      h.gait = true;
+      h.gait_turn = (c.direction == "right" ? -1.0 : 1.0) * deg * 3.14159265358979 / 180.0;
+    }
+  }
   return h;
 }
 

@@ -14,6 +14,9 @@
 //                  falls), so PlannerConfig::held_pose_target_speed is 0 (off) by default.
 //                  Not for skills that are motions (throw, wave, clap, box): a throw bounded
 //                  to 3 rad/s released at 0.8 m/s instead of 1.5.
+//   gait           walking, running, turning: the sampler finds no step (the weight over one
+//                  foot, the other lifted, swung and put down where it catches the body, in that
+//                  order); the legs follow a balance-feedback gait and the sampler plans the rest.
 #pragma once
 
 #include <string>
@@ -23,6 +26,12 @@ namespace grove::reward {
 struct PlanHints {
   bool key_poses = false;
   double max_target_speed = 0.0;  // rad/s, 0 = no bound
+  // Moving skills (walk, run, turn, the catwalk): the legs follow a gait
+  // (plan/gait_controller.h) at this pelvis velocity in its heading frame (m/s, x forward,
+  // y left) and toward this heading change (rad, + = left), feet on the centre line if narrow.
+  bool gait = false;
+  double gait_forward = 0.0, gait_lateral = 0.0, gait_turn = 0.0;
+  bool gait_narrow = false;
 };
 
 // held_pose_speed: the bound for held poses (PlannerConfig::held_pose_target_speed); 0 turns

@@ -326,8 +326,7 @@ void terms_for(const SkillCall& c, const RewardModelInfo& info, TermSet* out) {
     // 90 deg or "around" 180 or the degrees given), not a spin: a constant 2 rad/s target kept
     // the planner spinning until it fell (1.3 s in the gallery). The pelvis heading (yaw of
     // its forward axis; the defined pose faces +x) toward the target, wrapped to (-pi, pi].
-    const bool around = c.phrase.find("around") != std::string::npos;
-    const double deg = c.degrees > 0 ? c.degrees : around ? 180.0 : 90.0;
+    const double deg = turn_target_degrees(c);
     b.constant("target_heading = " + num((c.direction == "right" ? -1.0 : 1.0) * deg * 3.14159265358979 / 180.0));
     b.term("turn_heading_reward", {"pelvis"},
            {"pelvis_heading = torch.atan2(2.0 * (pelvis_rot[:, 3] * pelvis_rot[:, 2] + pelvis_rot[:, 0] * pelvis_rot[:, 1]), "

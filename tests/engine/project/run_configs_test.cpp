@@ -167,3 +167,23 @@ TEST(RunConfigs, PlanHintsOfTheInstructionReachThePlanner) {
   EXPECT_FALSE(hips.key_poses);
   EXPECT_EQ(hips.max_target_speed, 0.0);
 }
+
+// Moving skills get the gait (plan/gait_controller.h) with their turn; standing skills, the
+// directions the gait does not walk yet and `gait = false` do not.
+TEST(RunConfigs, WalkingAndTurningGetTheGaitOthersDoNot) {
+  project::Project p = quickstart();
+  auto gait = [&](const std::string& instruction) {
+    p.task.instruction = instruction;
+    return project::preview_config(p).gait;
+  };
+  ASSERT_TRUE(gait("walk forward").has_value());
+  EXPECT_EQ(gait("walk forward")->turn, 0.0);
+  ASSERT_TRUE(gait("turn left").has_value());
+  EXPECT_NEAR(gait("turn left")->turn, 3.14159265 / 2, 1e-6);
+  EXPECT_NEAR(gait("turn right by 45 degrees")->turn, -3.14159265 / 4, 1e-6);
+  EXPECT_TRUE(gait("walking while sipping water").has_value());
+  EXPECT_FALSE(gait("raise both arms above the head").has_value());
+  EXPECT_FALSE(gait("walk backward slowly").has_value()) << "the gait walks forward only";
+  p.solver.mpc.gait = false;
+  EXPECT_FALSE(gait("walk forward").has_value());
+}

@@ -1,0 +1,188 @@
+#include "engine/plan/gait_controller.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "engine/model/body_state.h"
+#include "engine/plan/predictive_sampler.h"
+
+namespace grove::plan {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Rotation matrix rows of a body's orientation (world from body).
+using Mat3 = std::array<std::array<double, 3>, 3>;
+Mat3 rotation(const float* row) {
+  const auto q = model::row_quat_wxyz(row);
+  const double w = q[0], x = q[1], y = q[2], z = q[3];
+  return {{{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
+           {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
+           {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}}};
+}
+// Forward lean (the body's x axis below the horizon, + = nose down: a positive rotation about y),
+// sideways tilt (the y axis above it, + = a positive rotation about x) and heading.
+double pitch_of(const Mat3& r) { return -std::asin(std::clamp(r[2][0], -1.0, 1.0)); }
+double roll_of(const Mat3& r) { return std::asin(std::clamp(r[2][1], -1.0, 1.0)); }
+double yaw_of(const Mat3& r) { return std::atan2(r[1][0], r[0][0]); }
+double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+
+}  // namespace
+
+GaitController::GaitController(const model::ModelSpec& spec, GaitParams params) : params_(params) {
+  dof_ = actuator_dof_indices(spec);
+  leg_.assign(spec.actuators.size(), 0);
+  mass_.resize(spec.bodies.size());
+  for (size_t b = 0; b < spec.bodies.size(); ++b) mass_[b] = spec.bodies[b].mass;
+  pelvis_ = 0;
+  kp_.resize(spec.actuators.size());
+  home_.resize(spec.actuators.size());
+  for (size_t a = 0; a < spec.actuators.size(); ++a) {
+    const int j = spec.actuators[a].joint;
+    home_[a] = j >= 0 && j < static_cast<int>(spec.joints.size()) ? spec.joints[j].ref : 0.0;
+  }
+  for (size_t a = 0; a < spec.actuators.size(); ++a) kp_[a] = spec.actuators[a].kp;
+  for (size_t a = 0; a < spec.actuators.size(); ++a) {
+    const int j = spec.actuators[a].joint;
+    if (j < 0 || j >= static_cast<int>(spec.joints.size())) continue;
+    if (spec.joints[j].name == "abdomen_x") abdomen_x_ = static_cast<int>(a), leg_[a] = 1;
+    if (spec.joints[j].name == "abdomen_y") abdomen_y_ = static_cast<int>(a), leg_[a] = 1;
+  }
+  const char* sides[2] = {"left", "right"};
+  supported_ = true;
+  for (int s = 0; s < 2; ++s) {
+    const std::string p = sides[s];
+    Leg& l = legs_[s];
+    auto act = [&](const std::string& joint) {
+      for (size_t a = 0; a < spec.actuators.size(); ++a) {
+        const int j = spec.actuators[a].joint;
+        if (j >= 0 && j < static_cast<int>(spec.joints.size()) && spec.joints[j].name == joint) {
+          leg_[a] = 1;
+          return static_cast<int>(a);
+        }
+      }
+      supported_ = false;
+      return -1;
+    };
+    l.hip_x = act(p + "_hip_x");
+    l.hip_y = act(p + "_hip_y");
+    l.hip_z = act(p + "_hip_z");
+    l.knee = act(p + "_knee");
+    l.ankle_x = act(p + "_ankle_x");
+    l.ankle_y = act(p + "_ankle_y");
+    // ankle_z is a leg joint too: held at 0.
+    const int az = act(p + "_ankle_z");
+    if (az >= 0) leg_[static_cast<size_t>(az)] = 2;  // held at the defined pose
+    l.thigh = spec.body_index(p + "_thigh");
+    l.foot = spec.body_index(p + "_foot");
+    if (l.thigh < 0 || l.foot < 0) supported_ = false;
+  }
+}
+
+int GaitController::stance_at(double t) const {
+  const double n = std::floor((t - params_.start) / params_.period);
+  return static_cast<int>(std::fmod(std::fmod(n, 2.0) + 2.0, 2.0));
+}
+
+double GaitController::heading_at(double t) const {
+  const double turned = params_.heading_rate * std::max(0.0, t - params_.start);
+  if (params_.turn == 0.0) return params_.heading + turned;
+  return params_.heading + std::copysign(std::min(std::abs(turned), std::abs(params_.turn)), params_.turn);
+}
+
+GaitParams gait_for(double forward, double lateral, double turn, bool narrow) {
+  GaitParams p;  // the forward walk (~0.9 m/s)
+  (void)forward, (void)lateral;
+  p.turn = turn;
+  p.heading_rate = turn != 0.0 ? std::copysign(1.0, turn) : 0.0;
+  if (narrow) p.step_width = -0.02;
+  return p;
+}
+
+void GaitController::leg_targets(const sim::World& world, std::vector<double>& u) const {
+  if (!supported_) return;
+  // The caller's values of the gait's joints are offsets from the defined pose (a planner's
+  // corrections of the gait); the defined pose itself = the gait as it is.
+  std::vector<double> offset(u.size(), 0.0);
+  for (size_t a = 0; a < u.size() && a < leg_.size(); ++a)
+    if (leg_[a]) offset[a] = u[a] - home_[a];
+  const double t = world.time();
+  const std::vector<float> bs = world.body_states();
+  const std::vector<double> q = world.dof_positions();
+  auto row = [&](int b) { return bs.data() + model::body_index(static_cast<size_t>(b)); };
+  auto joint = [&](int a) { return q[static_cast<size_t>(dof_[static_cast<size_t>(a)])]; };
+
+  const Mat3 rp = rotation(row(pelvis_));
+  const double pelvis_pitch = pitch_of(rp), pelvis_roll = roll_of(rp), pelvis_yaw = yaw_of(rp);
+  // The centre of mass and its velocity (body origins' velocities, mass-weighted).
+  double m = 0, c[3] = {0, 0, 0}, v[3] = {0, 0, 0};
+  for (size_t b = 0; b < mass_.size(); ++b) {
+    const float* r = row(static_cast<int>(b));
+    m += mass_[b];
+    for (int i = 0; i < 3; ++i) {
+      c[i] += mass_[b] * r[model::body_state::kPos + i];
+      v[i] += mass_[b] * r[model::body_state::kLinVel + i];
+    }
+  }
+  for (int i = 0; i < 3; ++i) c[i] /= m, v[i] /= m;
+
+  const double phase = (t - params_.start) / params_.period;
+  const double s = phase - std::floor(phase);  // 0..1 through this step
+  const int stance = stance_at(t);
+  const Leg& st = legs_[stance];
+  const Leg& sw = legs_[1 - stance];
+  const double side = stance == 0 ? -1.0 : 1.0;  // the swing foot's side: right (-y) when the left stands
+
+  // CoM relative to the stance ankle, in the heading frame.
+  const float* ankle = row(st.foot);
+  const double ch = std::cos(pelvis_yaw), sh = std::sin(pelvis_yaw);
+  const double dxw = c[0] - ankle[0], dyw = c[1] - ankle[1];
+  const double d_fwd = ch * dxw + sh * dyw, d_lat = -sh * dxw + ch * dyw;
+  const double v_fwd = ch * v[0] + sh * v[1], v_lat = -sh * v[0] + ch * v[1];
+  const double heading = heading_at(t);
+
+  // Swing hip: the thigh's world angle with balance feedback (SIMBICON).
+  const double swing_fwd = params_.swing_hip + params_.cd * d_fwd + params_.cv * (v_fwd - params_.speed);
+  const double swing_lat = side * params_.step_width + params_.lateral_lean + params_.cd_lateral * d_lat +
+                           params_.cv_lateral * (v_lat - params_.lateral_speed);
+  u[static_cast<size_t>(sw.hip_y)] = -swing_fwd - pelvis_pitch;
+  u[static_cast<size_t>(sw.hip_x)] = swing_lat - pelvis_roll;
+  u[static_cast<size_t>(sw.hip_z)] = wrap(heading - pelvis_yaw);
+  u[static_cast<size_t>(sw.knee)] = params_.stance_knee + params_.swing_knee * std::sin(kPi * s);
+
+  // Stance hip: the pelvis at the lean and heading, relative to the measured stance thigh.
+  // Target = measured + gain x (pelvis error): at gain 1 exactly "the thigh where it is, the
+  // pelvis at the lean" (pelvis pitch = thigh pitch - hip angle).
+  const double k = params_.torso_gain;
+  double sy = joint(st.hip_y) + k * (pelvis_pitch - params_.lean);
+  double sx = joint(st.hip_x) + k * (pelvis_roll - 0.0);
+  if (params_.swing_compensation) {
+    // The swing hip's servo torque reacts on the pelvis; the stance hip takes it (tau_stance =
+    // -tau_torso - tau_swing), as a target offset of that torque over the stance servo's gain.
+    auto a = [](int i) { return static_cast<size_t>(i); };
+    sy -= kp_[a(sw.hip_y)] * (u[a(sw.hip_y)] - joint(sw.hip_y)) / kp_[a(st.hip_y)];
+    sx -= kp_[a(sw.hip_x)] * (u[a(sw.hip_x)] - joint(sw.hip_x)) / kp_[a(st.hip_x)];
+  }
+  const Mat3 rt = rotation(row(st.thigh));
+  u[static_cast<size_t>(st.hip_y)] = sy;
+  u[static_cast<size_t>(st.hip_x)] = sx;
+  u[static_cast<size_t>(st.hip_z)] = wrap(yaw_of(rt) - heading);
+  u[static_cast<size_t>(st.knee)] = params_.stance_knee;
+
+  // The trunk upright in the world (torso pitch = pelvis pitch + abdomen_y).
+  if (abdomen_y_ >= 0) u[static_cast<size_t>(abdomen_y_)] = -pelvis_pitch;
+  if (abdomen_x_ >= 0) u[static_cast<size_t>(abdomen_x_)] = -pelvis_roll;
+
+  // Both feet level in the world.
+  for (const Leg* l : {&st, &sw}) {
+    const Mat3 rf = rotation(row(l->foot));
+    u[static_cast<size_t>(l->ankle_y)] = joint(l->ankle_y) - pitch_of(rf);
+    u[static_cast<size_t>(l->ankle_x)] = joint(l->ankle_x) - roll_of(rf);
+  }
+  for (size_t a = 0; a < u.size() && a < leg_.size(); ++a)
+    if (leg_[a]) u[a] = (leg_[a] == 2 ? home_[a] : u[a]) + offset[a];
+}
+
+}  // namespace grove::plan

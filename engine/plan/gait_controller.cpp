@@ -97,7 +97,9 @@ GaitParams gait_for(double forward, double lateral, double turn, bool narrow) {
   (void)forward, (void)lateral;
   p.turn = turn;
   p.heading_rate = turn != 0.0 ? std::copysign(1.0, turn) : 0.0;
-  if (narrow) p.step_width = -0.02;
+  // The catwalk: the narrowest width that still walked (0.03 rad walked 10 s; 0.02 and below,
+  // the feet on or across the centre line, fell within 3.3 s: the swing foot meets the stance foot).
+  if (narrow) p.step_width = 0.03;
   return p;
 }
 

@@ -468,6 +468,8 @@ void Preview::set_realtime(bool realtime, double speed) {
   });
 }
 
+bool Preview::has_gait() const { return impl_->planner->has_gait(); }
+
 void Preview::set_exploration_focus(std::vector<int> bodies, bool all) {
   Impl* m = impl_.get();
   // With a gait the legs carry the root: a reward that reads the pelvis (a walk's velocity)

@@ -137,6 +137,8 @@ class Preview {
 
   // --- for the UI ---
   PreviewFrame frame() const;  // a copy of the latest published frame
+  // Whether the legs follow config.gait (set and supported by the model); fixed at construction.
+  bool has_gait() const;
   uint64_t version() const;    // cheap check whether frame() changed
 
  private:

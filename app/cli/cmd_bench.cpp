@@ -9,10 +9,10 @@ namespace grove::cli {
 
 void add_bench_command(CLI::App& app) {
   CLI::App* bench = app.add_subcommand(
-      "bench", "Benchmarks (JSON on stdout): physics, render, reward, mpc, learn, score, pose");
+      "bench", "Benchmarks (JSON on stdout): physics, render, reward, mpc, learn, allreduce, score, pose");
   bench->require_subcommand(1);
   for (auto add : {add_bench_physics, add_bench_render, add_bench_reward, add_bench_mpc,
-                   add_bench_learn, add_bench_score, add_bench_pose})
+                   add_bench_learn, add_bench_allreduce, add_bench_score, add_bench_pose})
     add(*bench);
 }
 

@@ -56,6 +56,7 @@ void add_bench_render(CLI::App& bench);
 void add_bench_reward(CLI::App& bench);
 void add_bench_mpc(CLI::App& bench);
 void add_bench_learn(CLI::App& bench);
+void add_bench_allreduce(CLI::App& bench);
 void add_bench_score(CLI::App& bench);
 void add_bench_pose(CLI::App& bench);
 

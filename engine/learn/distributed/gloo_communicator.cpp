@@ -12,7 +12,9 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -78,6 +80,12 @@ class GlooCommunicator final : public Communicator {
                              " did not form: " + brief(e));
     }
     heartbeat_ = std::thread([this] { watch(); });
+    // GROVE_COMM_TRACE=PREFIX: every all-reduce and meeting writes "enter_ns exit_ns bytes what"
+    // (CLOCK_MONOTONIC, one clock for all processes of a machine) to PREFIX.RANK, so the ranks'
+    // entry skew (imbalance) can be told from the time after the last rank entered (the
+    // collective's own latency): scripts/comm_trace_summary.py.
+    if (const char* t = std::getenv("GROVE_COMM_TRACE"); t && *t)
+      trace_ = std::fopen((std::string(t) + "." + std::to_string(o.rank)).c_str(), "w");
   }
 
   ~GlooCommunicator() override {
@@ -87,6 +95,7 @@ class GlooCommunicator final : public Communicator {
     }
     cv_.notify_all();
     if (heartbeat_.joinable()) heartbeat_.join();
+    if (trace_) std::fclose(trace_);
   }
 
   int rank() const override { return o_.rank; }
@@ -112,6 +121,7 @@ class GlooCommunicator final : public Communicator {
 
   void arrive(int64_t iteration) override {
     const std::string key = arrive_key(iteration);
+    const int64_t t0 = trace_ ? now_ns() : 0;
     int64_t n = store_call([&] { return store_->add(key, 1); }, "arriving at an iteration");
     // Polls from 0.2 ms up to every 20 ms: ranks of the same work arrive within a few ms of
     // each other, and the time from the last arrival to its noticing is lost by every rank.
@@ -122,6 +132,7 @@ class GlooCommunicator final : public Communicator {
       wait = std::min<std::chrono::microseconds>(milliseconds(20), wait * 3 / 2);
       n = store_call([&] { return store_->add(key, 0); }, "waiting for the other ranks");
     }
+    if (trace_) std::fprintf(trace_, "%lld %lld 0 arrive\n", (long long)t0, (long long)now_ns());
     // Every rank has left iteration - 1's wait once all arrived here: its key can go.
     if (o_.rank == 0 && iteration > 1)
       store_call([&] { return int64_t(store_->deleteKey(arrive_key(iteration - 1))); }, "cleaning the store");
@@ -165,8 +176,16 @@ class GlooCommunicator final : public Communicator {
   }
 
   void allreduce(at::Tensor t, const char* what) {
+    const int64_t t0 = trace_ ? now_ns() : 0;
+    const int64_t bytes = t.numel() * static_cast<int64_t>(t.element_size());
     std::vector<at::Tensor> v{std::move(t)};
     run(pg_->allreduce(v), what);
+    if (trace_) std::fprintf(trace_, "%lld %lld %lld %s\n", (long long)t0, (long long)now_ns(), (long long)bytes, what);
+  }
+  static int64_t now_ns() {
+    timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return int64_t(ts.tv_sec) * 1000000000 + ts.tv_nsec;
   }
 
   void run(const c10::intrusive_ptr<c10d::Work>& work, const char* what) {
@@ -272,6 +291,7 @@ class GlooCommunicator final : public Communicator {
   bool stop_ = false;
   int dead_rank_ = -1;
   std::string dead_reason_;
+  FILE* trace_ = nullptr;
 };
 
 }  // namespace

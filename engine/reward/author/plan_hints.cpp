@@ -6,6 +6,9 @@
 namespace grove::reward {
 
 namespace {
+// m/s: the fastest instruction the gait takes (it walks at ~0.9 m/s; the locomotion check
+// accepts 50-150% of the speed asked).
+constexpr double kGaitMaxSpeed = 1.5;
 // A still pose with a body part at a target on the standing body (the hips, a shoulder, the
 // head): the held body-part poses of the table above.
 bool holds_part_pose(const std::string& skill) { return skill == "part_target"; }
@@ -29,7 +32,9 @@ PlanHints plan_hints_for_instruction(const std::string& instruction, double held
       // stay with the sampler alone.
       const double v = c.speed > 0 ? c.speed : 1.0;
       const bool forward = c.direction.empty() || c.direction == "forward";
-      if (!forward) continue;
+      // Nor does it run: at 3 m/s the corrections chased the speed and it fell (2026-12-24),
+      // where the sampler alone stays up.
+      if (!forward || v > kGaitMaxSpeed) continue;
       h.gait = true;
       h.gait_forward = v;
       h.gait_narrow = h.gait_narrow || c.skill == "model_walk";

@@ -184,6 +184,7 @@ TEST(RunConfigs, WalkingAndTurningGetTheGaitOthersDoNot) {
   EXPECT_TRUE(gait("walking while sipping water").has_value());
   EXPECT_FALSE(gait("raise both arms above the head").has_value());
   EXPECT_FALSE(gait("walk backward slowly").has_value()) << "the gait walks forward only";
+  EXPECT_FALSE(gait("run forward at 3 m/s").has_value()) << "nor does it run";
   p.solver.mpc.gait = false;
   EXPECT_FALSE(gait("walk forward").has_value());
 }

@@ -15,7 +15,11 @@ if [ "${1:-}" = "--sanitize" ]; then
   export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=0:abort_on_error=0:detect_odr_violation=0}"
   export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
   export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$root/scripts/lsan.supp}"
-  "$root/scripts/build.sh" -DGROVE_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
+  # -O1 -g1 instead of RelWithDebInfo's -O2 -g: -O1 is what the ASan docs recommend, line tables
+  # (-g1) keep the reports' stack traces file:line, and the instrumented LibTorch-heavy objects
+  # compile much faster without full debug info (see the README's sanitizer section).
+  "$root/scripts/build.sh" -DGROVE_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG"
 else
   "$root/scripts/build.sh"
 fi

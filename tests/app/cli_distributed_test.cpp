@@ -17,10 +17,12 @@
 
 #include "engine/learn/distributed/dist_options.h"
 #include "tests/app/cli_test_util.h"
+#include "tests/sanitizer_slowdown.h"
 
 extern char** environ;
 
 using namespace grove::clitest;
+using grove::test::scaled_seconds;  // wall-clock bounds: Release values, scaled under ASan
 
 namespace {
 
@@ -71,8 +73,8 @@ Job run_two(const fs::path& proj, const fs::path& out, const fs::path& logs, con
   pid_t p0 = spawn_grove(train_args(proj, out, 0, 2, port, extra), logs / "rank0.log");
   pid_t p1 = spawn_grove(train_args(proj, out, 1, 2, port, extra), logs / "rank1.log");
   Job j;
-  j.code0 = wait_exit(p0, timeout);
-  j.code1 = wait_exit(p1, 60);
+  j.code0 = wait_exit(p0, scaled_seconds(timeout));
+  j.code1 = wait_exit(p1, scaled_seconds(60.0));
   j.log0 = read_text(logs / "rank0.log");
   j.log1 = read_text(logs / "rank1.log");
   return j;
@@ -145,9 +147,9 @@ TEST(CliDistributed, TwoRankRunRepeatsItsNumbers) {
   fs::remove_all(dir);
 }
 
-// kill -9 of rank 1 mid-run: rank 0 stops within 30 s, exit 4, naming rank 1. Then both ranks
-// started again with --resume continue from rank 0's last checkpoint to the budget; a resume
-// with another world size is refused.
+// kill -9 of rank 1 mid-run: rank 0 stops within 30 s (scaled under ASan), exit 4, naming
+// rank 1. Then both ranks started again with --resume continue from rank 0's last checkpoint
+// to the budget; a resume with another world size is refused.
 TEST(CliDistributed, KilledRankStopsTheOtherAndResumeContinues) {
   fs::path dir = temp_dir("dist_kill");
   const int iters = 400;
@@ -158,7 +160,8 @@ TEST(CliDistributed, KilledRankStopsTheOtherAndResumeContinues) {
   pid_t p1 = spawn_grove(train_args(proj, dir / "runs", 1, 2, port, "--peer-timeout 5"), dir / "logs/r1.log");
   // Wait for a checkpoint (every 2 iterations), then kill rank 1.
   fs::path run;
-  for (int i = 0; i < 1200 && run.empty(); ++i) {
+  const int polls = 4 * scaled_seconds(300);  // every 250 ms for up to 300 s (scaled under ASan)
+  for (int i = 0; i < polls && run.empty(); ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(250));
     if (!fs::exists(dir / "runs")) continue;
     for (const auto& e : fs::directory_iterator(dir / "runs"))
@@ -167,10 +170,11 @@ TEST(CliDistributed, KilledRankStopsTheOtherAndResumeContinues) {
   ASSERT_FALSE(run.empty()) << read_text(dir / "logs/r0.log");
   ::kill(p1, SIGKILL);
   double took = 0;
-  const int code0 = wait_exit(p0, 30, &took);
-  wait_exit(p1, 5);
+  const double stop_bound = scaled_seconds(30.0);
+  const int code0 = wait_exit(p0, stop_bound, &took);
+  wait_exit(p1, scaled_seconds(5.0));
   const std::string log0 = read_text(dir / "logs/r0.log");
-  ASSERT_NE(code0, -1) << "rank 0 still running 30 s after rank 1 was killed:\n" << log0;
+  ASSERT_NE(code0, -1) << "rank 0 still running " << stop_bound << " s after rank 1 was killed:\n" << log0;
   EXPECT_EQ(code0, 4) << log0;
   EXPECT_NE(log0.find("rank 1 stopped"), std::string::npos) << log0;
   EXPECT_NE(log0.find("--resume"), std::string::npos) << log0;

@@ -17,10 +17,12 @@
 #include "engine/reward/program/reward_inputs.h"
 #include "engine/sim/state_csv.h"
 #include "tests/app/cli_test_util.h"
+#include "tests/sanitizer_slowdown.h"
 #include "engine/model/body_state.h"
 
 using namespace grove::clitest;
 using Clock = std::chrono::steady_clock;
+using grove::test::scaled_seconds;  // wall-clock bounds: Release values, scaled under ASan
 
 namespace {
 fs::path write(const fs::path& p, const std::string& text) {
@@ -87,7 +89,7 @@ TEST(CliSandbox, HugeSourceIsRefusedAtOnce) {
   CliResult r = run_grove("reward check '" + huge.string() + "'");
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.output.find("bytes"), std::string::npos) << r.output;
-  EXPECT_LT(since(t0), 5.0);
+  EXPECT_LT(since(t0), scaled_seconds(5.0));
   fs::remove_all(dir);
 }
 
@@ -108,7 +110,7 @@ TEST(CliSandbox, RunOfABatchSizeBranchEndsWithATimeoutNotAHang) {
   CliResult r = run_grove("run '" + (dir / "hostile.toml").string() + "' --seconds 2 -q --out '" + (dir / "out").string() + "'");
   EXPECT_NE(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("time limit of 10 s"), std::string::npos) << r.output;
-  EXPECT_LT(since(t0), 90.0);
+  EXPECT_LT(since(t0), scaled_seconds(90.0));
   fs::remove_all(dir);
 }
 
@@ -134,7 +136,7 @@ TEST(CliSandbox, TrainingWithAProgramThatLoopsOnceFallenEndsWithTheCause) {
   EXPECT_NE(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("training failed"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("time limit of 10 s"), std::string::npos) << r.output;
-  EXPECT_LT(since(t0), 120.0);
+  EXPECT_LT(since(t0), scaled_seconds(120.0));
   fs::remove_all(dir);
 }
 

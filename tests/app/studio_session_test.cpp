@@ -20,6 +20,7 @@
 #include "engine/project/project_file.h"
 #include "engine/project/run_folder.h"
 #include "render/image_io.h"
+#include "tests/sanitizer_slowdown.h"
 #include "tests/wall_clock_metrics.h"
 
 namespace fs = std::filesystem;
@@ -69,7 +70,9 @@ Session run_script(const std::string& name, const std::string& script, int timeo
   std::ofstream(s.dir / "session.txt") << script;
   // The studio's own exit code goes to rc.txt: xvfb-run's can differ from it (it exits 5
   // when cleaning up its temporary folder fails, which happens with parallel sessions).
-  std::string cmd = "cd '" + s.dir.string() + "' && rm -f rc.txt && timeout " + std::to_string(timeout_s) +
+  // The kill bound is for Release; the sanitizer build gets it scaled (tests/sanitizer_slowdown.h).
+  std::string cmd = "cd '" + s.dir.string() + "' && rm -f rc.txt && timeout " +
+                    std::to_string(grove::test::scaled_seconds(timeout_s)) +
                     " xvfb-run -a -s '-screen 0 1280x720x24' sh -c '\"$0\" \"$@\"; echo $? > rc.txt' '" GROVE_STUDIO
                     "' --script session.txt --settings '" + (s.dir / "studio.toml").string() + "' > out.txt 2>&1";
   auto t0 = std::chrono::steady_clock::now();
@@ -109,7 +112,7 @@ TEST(StudioSession, ScriptedSessionUnderXvfb) {
                          "save saved/project.toml\n"
                          "quit\n");
   ASSERT_EQ(s.rc, 0) << s.output;
-  EXPECT_LT(s.seconds, 80.0);
+  EXPECT_LT(s.seconds, grove::test::scaled_seconds(80.0));
   // The preview plans with the project's MPC settings, as `grove run` does.
   EXPECT_NE(s.output.find("preview: " + std::to_string(qs.solver.mpc.rollouts) + " rollouts"), std::string::npos)
       << s.output;
@@ -166,7 +169,8 @@ TEST(StudioSession, FramesReportHasFrameTimes) {
   if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb)";
   fs::path dir = fs::temp_directory_path() / ("grove_studio_frames_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  std::string cmd = "cd '" + dir.string() + "' && timeout 60 xvfb-run -a -s '-screen 0 1280x720x24' '" GROVE_STUDIO
+  std::string cmd = "cd '" + dir.string() + "' && timeout " + std::to_string(grove::test::scaled_seconds(60)) +
+                    " xvfb-run -a -s '-screen 0 1280x720x24' '" GROVE_STUDIO
                     "' --frames 40 --report ui.json --settings studio.toml > out.txt 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << read(dir / "out.txt");
   std::string report = read(dir / "ui.json");

@@ -11,6 +11,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "tests/sanitizer_slowdown.h"
+
 namespace grove::studio_test {
 
 namespace fs = std::filesystem;
@@ -45,7 +47,9 @@ inline Session run_studio_script(const fs::path& dir, const std::string& script,
   s.dir = dir;
   std::ofstream(dir / "session.txt") << script;
   const std::string size = std::to_string(width) + "x" + std::to_string(height);
-  std::string cmd = "cd '" + dir.string() + "' && rm -f rc.txt && timeout " + std::to_string(timeout_s) +
+  // The kill bound is for Release; the sanitizer build gets it scaled (tests/sanitizer_slowdown.h).
+  std::string cmd = "cd '" + dir.string() + "' && rm -f rc.txt && timeout " +
+                    std::to_string(grove::test::scaled_seconds(timeout_s)) +
                     " xvfb-run -a -s '-screen 0 " + size + "x24' sh -c '\"$0\" \"$@\"; echo $? > rc.txt' '" GROVE_STUDIO
                     "' --script session.txt --width " + std::to_string(width) + " --height " + std::to_string(height) +
                     " --settings '" + (dir / "studio.toml").string() + "' " + extra_args + " > out.txt 2>&1";

@@ -29,6 +29,25 @@ foreach(b imgui_impl_glfw imgui_impl_opengl3)
     list(APPEND studio_backend_srcs ${out})
   endif()
 endforeach()
+# Dear ImGui 1.86's GL loader declares `GL3WglProc ptr[53]` in union GL3WProcs but loads 54 entry
+# points into it (ocornut/imgui#4830, fixed in 1.87): the last write is past the array's end,
+# undefined behaviour that UBSan stops grove-studio on at start. The backend is compiled from a copy
+# that includes a corrected copy of the loader (by another name, so that no cached object built
+# against the packaged header is reused). A no-op once the package ships the fix.
+set(imgui_gl_backend ${CMAKE_CURRENT_BINARY_DIR}/imgui_backends/imgui_impl_opengl3.cpp)
+set(imgui_gl_loader /usr/include/imgui/backends/imgui_impl_opengl3_loader.h)
+if(EXISTS ${imgui_gl_backend} AND EXISTS ${imgui_gl_loader})
+  set(fixed_dir ${CMAKE_CURRENT_BINARY_DIR}/imgui_backends)
+  file(READ ${imgui_gl_loader} text)
+  string(REPLACE "GL3WglProc ptr[53];" "GL3WglProc ptr[54];" text "${text}")
+  file(CONFIGURE OUTPUT ${fixed_dir}/imgui_impl_opengl3_loader_fixed.h CONTENT "${text}" @ONLY)
+  file(READ ${imgui_gl_backend} text)
+  string(REPLACE "#include \"imgui_impl_opengl3_loader.h\"" "#include \"imgui_impl_opengl3_loader_fixed.h\""
+         text "${text}")
+  file(CONFIGURE OUTPUT ${fixed_dir}/imgui_impl_opengl3_fixed.cpp CONTENT "${text}" @ONLY)
+  list(REMOVE_ITEM studio_backend_srcs ${imgui_gl_backend})
+  list(APPEND studio_backend_srcs ${fixed_dir}/imgui_impl_opengl3_fixed.cpp)
+endif()
 list(LENGTH studio_backend_srcs n_backends)
 if(IMGUI_FOUND AND GLFW3_FOUND AND n_backends EQUAL 2)
   # The studio in three folders: core/ (commands, state, script, frame stats, settings: UI-free,

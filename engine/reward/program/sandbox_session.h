@@ -31,10 +31,26 @@
 
 namespace grove::reward {
 
+// Wall clock for a new child to load LibTorch and report ready. The sanitizer build
+// (-DGROVE_SANITIZE=ON: the child's LibTorch-using code instrumented by ASan + UBSan) starts it
+// several times slower, 65 s measured at load 12 on 2 cores, so there the default is 5x; every
+// other limit is the same in both builds.
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr double kDefaultSandboxStartupS = 300.0;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+inline constexpr double kDefaultSandboxStartupS = 300.0;
+#else
+inline constexpr double kDefaultSandboxStartupS = 60.0;
+#endif
+#else
+inline constexpr double kDefaultSandboxStartupS = 60.0;
+#endif
+
 struct SandboxLimits {
   double call_timeout_s = 10.0;     // wall clock per evaluate()
   double load_timeout_s = 20.0;     // normalise + compile + op check
-  double startup_timeout_s = 60.0;  // loading LibTorch in the child
+  double startup_timeout_s = kDefaultSandboxStartupS;  // loading LibTorch in the child
   int64_t memory_mb = 4096;         // RLIMIT_AS of the child
   // The op allow-list. Only tests and diagnostics switch it off, to show that the
   // process isolation holds on its own.

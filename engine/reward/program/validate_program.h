@@ -29,7 +29,7 @@ namespace grove::reward {
 
 struct ValidationLimits {
   double timeout_s = 20.0;      // wall clock per program (compile + runs), after start-up
-  double startup_timeout_s = 60.0;  // wall clock for the sandbox to load LibTorch and warm up
+  double startup_timeout_s = kDefaultSandboxStartupS;  // for the sandbox to load LibTorch and warm up
   int64_t memory_mb = 4096;     // RLIMIT_AS of the child
   int batch_n = 64;             // size of the generated dry batch when none is given
   uint64_t seed = 1;            // of the generated dry batch

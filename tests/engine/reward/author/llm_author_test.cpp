@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "engine/reward/author/llm_author.h"
+#include "tests/sanitizer_slowdown.h"
 
 using namespace grove::reward;
 namespace fs = std::filesystem;
@@ -141,7 +142,7 @@ class LlmAuthorTest : public ::testing::Test {
     auto t0 = std::chrono::steady_clock::now();
     auto r = a.author("raise both arms", humanoid15_info());
     double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    EXPECT_LT(s, limit_s);
+    EXPECT_LT(s, grove::test::scaled_seconds(limit_s));  // limit_s is the Release bound
     check_run_folder();
     return r;
   }

@@ -20,6 +20,7 @@
 
 #include "engine/reward/http_chat_client.h"
 #include "engine/reward/author/llm_author.h"
+#include "tests/sanitizer_slowdown.h"
 
 using namespace grove::reward;
 namespace fs = std::filesystem;
@@ -169,8 +170,9 @@ TEST_F(LlmHostileTest, HostileRepliesLeaveNoCacheAndNoFileChanged) {
     const double s = std::chrono::duration<double>(Clock::now() - t0).count();
     EXPECT_FALSE(r.ok) << r.source;
     EXPECT_FALSE(r.message.empty());
-    // Two rounds, each within the validation limit (plus a sandbox restart after a kill).
-    EXPECT_LT(s, 2 * (c.validation_timeout_s + 10.0));
+    // Two rounds, each within the validation limit (plus a sandbox restart after a kill);
+    // the restart is slower under ASan (tests/sanitizer_slowdown.h).
+    EXPECT_LT(s, 2 * (c.validation_timeout_s + grove::test::scaled_seconds(10.0)));
     EXPECT_EQ(cache_entries(c.cache_dir), 0) << c.cache_dir;
     EXPECT_EQ(read_all(canary_file()), kCanaryText);
   }

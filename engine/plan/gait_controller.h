@@ -35,9 +35,10 @@
 namespace grove::plan {
 
 struct GaitParams {
-  // Defaults: a forward walk of humanoid15 at ~0.9 m/s (random search over these parameters,
-  // 20 s walks with the assist off; 16 of 16 walks with every parameter changed by up to 5%
-  // stayed up; tests/engine/plan/gait_controller_test.cpp).
+  // Defaults: a forward walk of humanoid15 at ~0.9 m/s, found by a random search over these
+  // parameters (2026-12-24, 20 s walks of the gait alone, assist off): 16 of 16 walks with every
+  // parameter changed by up to 5% stayed up (README, "Gaits"). The tests hold the walk to
+  // >= 0.5 m/s for 20 s and show that it falls without its balance feedback.
   double period = 0.239;         // s per step (one stance phase)
   double swing_hip = 0.382;      // rad: theta0, the swing thigh's forward angle in the world
   double swing_knee = 0.931;     // rad: peak knee bend over the swing

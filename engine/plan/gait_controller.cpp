@@ -107,11 +107,15 @@ void GaitController::leg_targets(const sim::World& world, std::vector<double>& u
   if (!supported_) return;
   // The caller's values of the gait's joints are offsets from the defined pose (a planner's
   // corrections of the gait); the defined pose itself = the gait as it is.
-  std::vector<double> offset(u.size(), 0.0);
+  // Called at every physics step of every rollout: per-thread buffers, no allocation per call.
+  thread_local std::vector<double> offset;
+  thread_local std::vector<float> bs;
+  offset.assign(u.size(), 0.0);
   for (size_t a = 0; a < u.size() && a < leg_.size(); ++a)
     if (leg_[a]) offset[a] = u[a] - home_[a];
   const double t = world.time();
-  const std::vector<float> bs = world.body_states();
+  bs.resize(mass_.size() * model::kBodyStateWidth);
+  world.body_states(bs.data());
   const std::vector<double> q = world.dof_positions();
   auto row = [&](int b) { return bs.data() + model::body_index(static_cast<size_t>(b)); };
   auto joint = [&](int a) { return q[static_cast<size_t>(dof_[static_cast<size_t>(a)])]; };

@@ -280,7 +280,7 @@ void PredictiveSampler::fill_row(const sim::World& world, int h, int k) {
 void PredictiveSampler::simulate(sim::World& world, int k, const sim::Snapshot& start) {
   const ControlSpline& plan = candidates_[static_cast<size_t>(k)];
   world.restore(start);
-  std::vector<double> u(ranges_.size());
+  std::vector<double> u(ranges_.size()), g;  // g: u with the gait's targets, per substep
   bool diverged = false;
   for (int h = 0; h < horizon_steps_; ++h) {
     if (!diverged) {
@@ -289,7 +289,7 @@ void PredictiveSampler::simulate(sim::World& world, int k, const sim::Snapshot& 
       world.set_controls(u, sim::ControlMode::Position);
       for (int s = 0; s < substeps_ && !diverged; ++s) {
         if (gait_) {
-          std::vector<double> g = u;
+          g = u;
           gait_->leg_targets(world, g);
           world.set_controls(g, sim::ControlMode::Position);
         }

@@ -5,81 +5,22 @@
 #include <cmath>
 
 #include "engine/model/body_state.h"
-#include "engine/plan/predictive_sampler.h"
+#include "engine/plan/body_frames.h"
 
 namespace grove::plan {
 
+using frames::Mat3;
+using frames::pitch_of;
+using frames::roll_of;
+using frames::rotation;
+using frames::wrap;
+using frames::yaw_of;
+
 namespace {
-
 constexpr double kPi = 3.14159265358979323846;
-
-// Rotation matrix rows of a body's orientation (world from body).
-using Mat3 = std::array<std::array<double, 3>, 3>;
-Mat3 rotation(const float* row) {
-  const auto q = model::row_quat_wxyz(row);
-  const double w = q[0], x = q[1], y = q[2], z = q[3];
-  return {{{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
-           {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
-           {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}}};
-}
-// Forward lean (the body's x axis below the horizon, + = nose down: a positive rotation about y),
-// sideways tilt (the y axis above it, + = a positive rotation about x) and heading.
-double pitch_of(const Mat3& r) { return -std::asin(std::clamp(r[2][0], -1.0, 1.0)); }
-double roll_of(const Mat3& r) { return std::asin(std::clamp(r[2][1], -1.0, 1.0)); }
-double yaw_of(const Mat3& r) { return std::atan2(r[1][0], r[0][0]); }
-double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
-
 }  // namespace
 
-GaitController::GaitController(const model::ModelSpec& spec, GaitParams params) : params_(params) {
-  dof_ = actuator_dof_indices(spec);
-  leg_.assign(spec.actuators.size(), 0);
-  mass_.resize(spec.bodies.size());
-  for (size_t b = 0; b < spec.bodies.size(); ++b) mass_[b] = spec.bodies[b].mass;
-  pelvis_ = 0;
-  kp_.resize(spec.actuators.size());
-  home_.resize(spec.actuators.size());
-  for (size_t a = 0; a < spec.actuators.size(); ++a) {
-    const int j = spec.actuators[a].joint;
-    home_[a] = j >= 0 && j < static_cast<int>(spec.joints.size()) ? spec.joints[j].ref : 0.0;
-  }
-  for (size_t a = 0; a < spec.actuators.size(); ++a) kp_[a] = spec.actuators[a].kp;
-  for (size_t a = 0; a < spec.actuators.size(); ++a) {
-    const int j = spec.actuators[a].joint;
-    if (j < 0 || j >= static_cast<int>(spec.joints.size())) continue;
-    if (spec.joints[j].name == "abdomen_x") abdomen_x_ = static_cast<int>(a), leg_[a] = 1;
-    if (spec.joints[j].name == "abdomen_y") abdomen_y_ = static_cast<int>(a), leg_[a] = 1;
-  }
-  const char* sides[2] = {"left", "right"};
-  supported_ = true;
-  for (int s = 0; s < 2; ++s) {
-    const std::string p = sides[s];
-    Leg& l = legs_[s];
-    auto act = [&](const std::string& joint) {
-      for (size_t a = 0; a < spec.actuators.size(); ++a) {
-        const int j = spec.actuators[a].joint;
-        if (j >= 0 && j < static_cast<int>(spec.joints.size()) && spec.joints[j].name == joint) {
-          leg_[a] = 1;
-          return static_cast<int>(a);
-        }
-      }
-      supported_ = false;
-      return -1;
-    };
-    l.hip_x = act(p + "_hip_x");
-    l.hip_y = act(p + "_hip_y");
-    l.hip_z = act(p + "_hip_z");
-    l.knee = act(p + "_knee");
-    l.ankle_x = act(p + "_ankle_x");
-    l.ankle_y = act(p + "_ankle_y");
-    // ankle_z is a leg joint too: held at 0.
-    const int az = act(p + "_ankle_z");
-    if (az >= 0) leg_[static_cast<size_t>(az)] = 2;  // held at the defined pose
-    l.thigh = spec.body_index(p + "_thigh");
-    l.foot = spec.body_index(p + "_foot");
-    if (l.thigh < 0 || l.foot < 0) supported_ = false;
-  }
-}
+GaitController::GaitController(const model::ModelSpec& spec, GaitParams params) : joints_(spec), params_(params) {}
 
 int GaitController::stance_at(double t) const {
   const double n = std::floor((t - params_.start) / params_.period);
@@ -104,7 +45,13 @@ GaitParams gait_for(double forward, double lateral, double turn, bool narrow) {
 }
 
 void GaitController::leg_targets(const sim::World& world, std::vector<double>& u) const {
-  if (!supported_) return;
+  if (!joints_.supported) return;
+  const std::vector<char>& leg_ = joints_.owned;
+  const std::vector<double>& home_ = joints_.home;
+  const std::vector<double>& kp_ = joints_.kp;
+  const std::vector<double>& mass_ = joints_.mass;
+  const int pelvis_ = joints_.pelvis;
+  const int abdomen_x_ = joints_.abdomen_x, abdomen_y_ = joints_.abdomen_y;
   // The caller's values of the gait's joints are offsets from the defined pose (a planner's
   // corrections of the gait); the defined pose itself = the gait as it is.
   // Called at every physics step of every rollout: per-thread buffers, no allocation per call.
@@ -118,27 +65,19 @@ void GaitController::leg_targets(const sim::World& world, std::vector<double>& u
   world.body_states(bs.data());
   const std::vector<double> q = world.dof_positions();
   auto row = [&](int b) { return bs.data() + model::body_index(static_cast<size_t>(b)); };
-  auto joint = [&](int a) { return q[static_cast<size_t>(dof_[static_cast<size_t>(a)])]; };
+  auto joint = [&](int a) { return q[static_cast<size_t>(joints_.dof[static_cast<size_t>(a)])]; };
 
   const Mat3 rp = rotation(row(pelvis_));
   const double pelvis_pitch = pitch_of(rp), pelvis_roll = roll_of(rp), pelvis_yaw = yaw_of(rp);
-  // The centre of mass and its velocity (body origins' velocities, mass-weighted).
-  double m = 0, c[3] = {0, 0, 0}, v[3] = {0, 0, 0};
-  for (size_t b = 0; b < mass_.size(); ++b) {
-    const float* r = row(static_cast<int>(b));
-    m += mass_[b];
-    for (int i = 0; i < 3; ++i) {
-      c[i] += mass_[b] * r[model::body_state::kPos + i];
-      v[i] += mass_[b] * r[model::body_state::kLinVel + i];
-    }
-  }
-  for (int i = 0; i < 3; ++i) c[i] /= m, v[i] /= m;
+  const frames::Com com = frames::centre_of_mass(bs.data(), mass_);
+  const double* c = com.pos;
+  const double* v = com.vel;
 
   const double phase = (t - params_.start) / params_.period;
   const double s = phase - std::floor(phase);  // 0..1 through this step
   const int stance = stance_at(t);
-  const Leg& st = legs_[stance];
-  const Leg& sw = legs_[1 - stance];
+  const BipedJoints::Leg& st = joints_.legs[stance];
+  const BipedJoints::Leg& sw = joints_.legs[1 - stance];
   const double side = stance == 0 ? -1.0 : 1.0;  // the swing foot's side: right (-y) when the left stands
 
   // CoM relative to the stance ankle, in the heading frame.
@@ -182,7 +121,7 @@ void GaitController::leg_targets(const sim::World& world, std::vector<double>& u
   if (abdomen_x_ >= 0) u[static_cast<size_t>(abdomen_x_)] = -pelvis_roll;
 
   // Both feet level in the world.
-  for (const Leg* l : {&st, &sw}) {
+  for (const BipedJoints::Leg* l : {&st, &sw}) {
     const Mat3 rf = rotation(row(l->foot));
     u[static_cast<size_t>(l->ankle_y)] = joint(l->ankle_y) - pitch_of(rf);
     u[static_cast<size_t>(l->ankle_x)] = joint(l->ankle_x) - roll_of(rf);

@@ -30,6 +30,8 @@
 #include <vector>
 
 #include "engine/model/model_spec.h"
+#include "engine/plan/biped_joints.h"
+#include "engine/plan/leg_controller.h"
 #include "engine/sim/world.h"
 
 namespace grove::plan {
@@ -64,11 +66,11 @@ struct GaitParams {
 // (rad, + = left, reached at a bounded rate) and, if narrow, the feet put on the centre line.
 GaitParams gait_for(double forward, double lateral, double turn, bool narrow);
 
-class GaitController {
+class GaitController : public LegController {
  public:
   GaitController(const model::ModelSpec& spec, GaitParams params);
 
-  bool supported() const { return supported_; }
+  bool supported() const override { return joints_.supported; }
   const GaitParams& params() const { return params_; }
   void set_params(const GaitParams& p) { params_ = p; }
 
@@ -76,29 +78,21 @@ class GaitController {
   // owns (legs, abdomen x/y) to the gait's targets for the state of `world` at its time, plus
   // the caller's offset from the defined pose in each (a planner's correction: the defined pose
   // = no correction); other entries are left unchanged.
-  void leg_targets(const sim::World& world, std::vector<double>& targets) const;
+  void leg_targets(const sim::World& world, std::vector<double>& targets) const override;
   // The actuators the gait owns (non-zero) and the others: callers plan the others.
-  const std::vector<char>& leg_actuators() const { return leg_; }
+  const std::vector<char>& leg_actuators() const override { return joints_.owned; }
+  // Small: the gait itself balances; the corrections let the planner trade a step for the
+  // skill's reward (0.25 walked and turned in the gallery's walks, 2026-12-24; other values
+  // not measured).
+  double correction_noise() const override { return 0.25; }
   // 0 = left foot in stance, 1 = right, at world time t.
   int stance_at(double t) const;
   // The heading (rad) the stance hip turns the pelvis to at world time t.
   double heading_at(double t) const;
 
  private:
-  struct Leg {
-    int hip_x = -1, hip_y = -1, hip_z = -1, knee = -1, ankle_x = -1, ankle_y = -1;  // actuators
-    int thigh = -1, foot = -1;                                                      // bodies
-  };
-  int abdomen_x_ = -1, abdomen_y_ = -1;  // actuators: the trunk held upright in the world
-  std::vector<double> kp_;               // per actuator
-  std::vector<double> home_;             // per actuator: the defined pose
+  BipedJoints joints_;
   GaitParams params_;
-  bool supported_ = false;
-  int pelvis_ = 0;
-  Leg legs_[2];                 // 0 left, 1 right
-  std::vector<int> dof_;        // actuator -> dof index
-  std::vector<char> leg_;
-  std::vector<double> mass_;    // per body
 };
 
 }  // namespace grove::plan

@@ -38,6 +38,7 @@ struct PlannerConfig {
   // key poses the character stands and never reaches the hips, but never falls)
   double held_pose_target_speed = 0.0;
   bool gait = true;                   // moving skills: the legs follow a balance-feedback gait (plan/gait_controller.h)
+  bool stance = true;                 // one-leg poses: the legs follow a stance controller (plan/stance_controller.h)
   int threads = 2;                    // rollout threads (parallel mode)
   bool deterministic = false;         // one rollout thread, fixed seed: same numbers every run
   int64_t seed = 1;                   // noise generator seed
@@ -88,6 +89,11 @@ struct PlannerConfig {
             "for skills that walk, run or turn, on a model with humanoid15's leg joints: the legs follow a "
             "SIMBICON-style gait (the stance foot alternates on a clock, the swing foot lands where it catches the "
             "body) and the sampler plans the other joints; false = the sampler plans the legs too");
+    v.field("stance", stance,
+            "for one-leg poses (stand on one leg, bend one knee) on a model with humanoid15's leg joints: the "
+            "legs follow a balance controller (the weight moved over the support foot, the other foot lifted, "
+            "the ankle keeping the balance) and the sampler plans the other joints; false = the sampler plans "
+            "the legs too");
     v.field("threads", threads, "rollout worker threads in parallel mode (each owns a World)");
     v.field("deterministic", deterministic,
             "one rollout thread and a fixed seed: the same executed controls every run");

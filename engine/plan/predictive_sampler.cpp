@@ -23,11 +23,6 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// Noise of a gait's corrections, as a fraction of the full knot noise: small, the gait itself
-// balances; the corrections let the planner trade a step for the skill's reward (0.25 walked
-// and turned in the gallery's walks, 2026-12-24; other values not measured).
-constexpr double kGaitCorrectionNoise = 0.25;
-
 // Added to the cost of a rollout whose World diverged, so it ranks last.
 constexpr double kDivergedPenalty = 1.0e9;
 
@@ -143,7 +138,8 @@ void PredictiveSampler::set_noise_scale(const std::vector<double>& scale) {
     const double f = scale.empty() ? 1.0 : scale[a];
     if (!(f >= 0.0 && f <= 1.0)) throw std::invalid_argument("planner: noise scale must be in [0, 1]");
     sigma_[a] = f * config_.noise * 0.5 * (ranges_[a].second - ranges_[a].first);
-    if (gait_ && gait_->leg_actuators()[a]) sigma_[a] = kGaitCorrectionNoise * config_.noise * 0.5 * (ranges_[a].second - ranges_[a].first);
+    if (legs_ && legs_->leg_actuators()[a])
+      sigma_[a] = legs_->correction_noise() * config_.noise * 0.5 * (ranges_[a].second - ranges_[a].first);
   }
 }
 
@@ -247,14 +243,14 @@ std::vector<double> PredictiveSampler::action(double t) const {
 
 std::vector<double> PredictiveSampler::controls(const sim::World& world) const {
   std::vector<double> u = action(world.time());
-  if (gait_) gait_->leg_targets(world, u);
+  if (legs_) legs_->leg_targets(world, u);
   return u;
 }
 
-void PredictiveSampler::set_gait(std::shared_ptr<const GaitController> gait) {
-  if (gait && !gait->supported()) throw std::invalid_argument("planner: the gait does not support this model");
-  gait_ = std::move(gait);
-  // The gait's joints: their knots are corrections of the gait (offsets from the defined
+void PredictiveSampler::set_legs(std::shared_ptr<const LegController> legs) {
+  if (legs && !legs->supported()) throw std::invalid_argument("planner: the leg controller does not support this model");
+  legs_ = std::move(legs);
+  // The controller's joints: their knots are corrections of it (offsets from the defined
   // pose), explored with a fraction of the noise.
   set_noise_scale(scale_);
 }
@@ -280,7 +276,7 @@ void PredictiveSampler::fill_row(const sim::World& world, int h, int k) {
 void PredictiveSampler::simulate(sim::World& world, int k, const sim::Snapshot& start) {
   const ControlSpline& plan = candidates_[static_cast<size_t>(k)];
   world.restore(start);
-  std::vector<double> u(ranges_.size()), g;  // g: u with the gait's targets, per substep
+  std::vector<double> u(ranges_.size()), g;  // g: u with the leg controller's targets, per substep
   bool diverged = false;
   for (int h = 0; h < horizon_steps_; ++h) {
     if (!diverged) {
@@ -288,9 +284,9 @@ void PredictiveSampler::simulate(sim::World& world, int k, const sim::Snapshot& 
       for (size_t a = 0; a < u.size(); ++a) u[a] = std::clamp(u[a], ranges_[a].first, ranges_[a].second);
       world.set_controls(u, sim::ControlMode::Position);
       for (int s = 0; s < substeps_ && !diverged; ++s) {
-        if (gait_) {
+        if (legs_) {
           g = u;
-          gait_->leg_targets(world, g);
+          legs_->leg_targets(world, g);
           world.set_controls(g, sim::ControlMode::Position);
         }
         if (hook_) hook_(world);

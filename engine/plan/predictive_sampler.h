@@ -42,7 +42,7 @@
 
 #include "engine/env/step_batch.h"
 #include "engine/env/weighted_reward.h"
-#include "engine/plan/gait_controller.h"
+#include "engine/plan/leg_controller.h"
 #include "engine/plan/planner_config.h"
 #include "engine/plan/spline.h"
 #include "engine/sim/world.h"
@@ -111,13 +111,14 @@ class PredictiveSampler {
   // PD targets of the nominal at absolute time t, clamped to the target ranges.
   std::vector<double> action(double t) const;
   // The targets to execute in `world` now: action(world.time()), with the leg targets of the
-  // gait when one is set (plan/gait_controller.h: recomputed from the state at every physics
-  // step, in the rollouts and by the caller that steps the real world).
+  // leg controller when one is set (plan/leg_controller.h: recomputed from the state at every
+  // physics step, in the rollouts and by the caller that steps the real world).
   std::vector<double> controls(const sim::World& world) const;
-  // A gait for the legs (moving skills); nullptr = the sampler plans every joint. The sampler
-  // then explores only the other joints.
-  void set_gait(std::shared_ptr<const GaitController> gait);
-  bool has_gait() const { return gait_ != nullptr; }
+  // A controller for the legs (a gait for moving skills, a stance for poses on one or both
+  // feet); nullptr = the sampler plans every joint. The sampler then explores the owned joints
+  // only with the controller's correction noise.
+  void set_legs(std::shared_ptr<const LegController> legs);
+  bool has_leg_controller() const { return legs_ != nullptr; }
 
   const ControlSpline& nominal() const { return nominal_; }
   const PlanStats& stats() const { return stats_; }
@@ -164,7 +165,7 @@ class PredictiveSampler {
   std::vector<uint8_t> diverged_;
   ComponentWeights weights_;
   PhysicsHook hook_;
-  std::shared_ptr<const GaitController> gait_;
+  std::shared_ptr<const LegController> legs_;
   double episode_seconds_ = 0.0;
   PlanStats stats_;
   // Key poses: the best still pose at a few progress points (sequences change it), and the

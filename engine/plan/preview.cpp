@@ -237,8 +237,8 @@ struct Preview::Impl {
     double assist_sum = 0.0;
     int steps = 0;
     for (int s = 0; s < planner->substeps(); ++s) {
-      // A gait's leg targets follow the state at every physics step, as in the rollouts.
-      if (s > 0 && planner->has_gait()) world->set_controls(planner->controls(*world), sim::ControlMode::Position);
+      // A leg controller's targets follow the state at every physics step, as in the rollouts.
+      if (s > 0 && planner->has_leg_controller()) world->set_controls(planner->controls(*world), sim::ControlMode::Position);
       assist_sum += apply_upright_assist(*world, assist);
       ++steps;
       if (hook) hook(*world);
@@ -365,11 +365,11 @@ Preview::Preview(std::shared_ptr<const model::ModelSpec> spec, PreviewConfig con
   m.world = std::make_unique<sim::World>(spec_, config_.world);
   m.planner = std::make_unique<PredictiveSampler>(spec_, config_.planner, m.control_dt, config_.world);
   m.planner->set_episode_seconds(config_.episode_seconds);
-  if (config_.gait) {
-    auto gait = std::make_shared<GaitController>(*spec_, *config_.gait);
-    // A model without humanoid15's leg joints plans its legs like every other joint.
-    if (gait->supported()) m.planner->set_gait(std::move(gait));
-  }
+  // A model without humanoid15's leg joints plans its legs like every other joint.
+  std::shared_ptr<const LegController> legs;
+  if (config_.gait) legs = std::make_shared<GaitController>(*spec_, *config_.gait);
+  else if (config_.stance) legs = std::make_shared<StanceController>(*spec_, *config_.stance);
+  if (legs && legs->supported()) m.planner->set_legs(std::move(legs));
   m.planner_episode_seconds = config_.episode_seconds;
   m.reward = std::move(reward);
   m.realtime = config_.realtime;
@@ -468,14 +468,14 @@ void Preview::set_realtime(bool realtime, double speed) {
   });
 }
 
-bool Preview::has_gait() const { return impl_->planner->has_gait(); }
+bool Preview::has_leg_controller() const { return impl_->planner->has_leg_controller(); }
 
 void Preview::set_exploration_focus(std::vector<int> bodies, bool all) {
   Impl* m = impl_.get();
-  // With a gait the legs carry the root: a reward that reads the pelvis (a walk's velocity)
-  // makes the upper body no focus of its own, so the arms stay calm instead of exploring at
-  // full noise (they flailed through a whole walk).
-  if (m->planner->has_gait()) bodies.erase(std::remove(bodies.begin(), bodies.end(), 0), bodies.end());
+  // With a leg controller the legs carry the root: a reward that reads the pelvis (a walk's
+  // velocity, a squat's depth) makes the upper body no focus of its own, so the arms stay calm
+  // instead of exploring at full noise (they flailed through a whole walk).
+  if (m->planner->has_leg_controller()) bodies.erase(std::remove(bodies.begin(), bodies.end(), 0), bodies.end());
   std::vector<double> scale = exploration_focus(*spec_, bodies, all, config_.planner.background_noise);
   impl_->command([m, scale = std::move(scale)] { m->planner->set_noise_scale(scale); });
 }

@@ -29,8 +29,10 @@
 
 #include "engine/model/body_state.h"
 #include "engine/env/step_batch.h"
+#include "engine/plan/gait_controller.h"
 #include "engine/plan/planner_config.h"
 #include "engine/plan/predictive_sampler.h"
+#include "engine/plan/stance_controller.h"
 #include "engine/plan/upright_assist.h"
 #include "engine/sim/world.h"
 
@@ -49,6 +51,9 @@ struct PreviewConfig {
   // joints it needs; the project sets it for moving skills (project/run_configs.h). Not a
   // project-file field: it is derived from the instruction.
   std::optional<GaitParams> gait;
+  // Or this stance (plan/stance_controller.h) for poses on one or both feet; a gait wins
+  // when both are set. Derived from the instruction like the gait.
+  std::optional<StanceParams> stance;
 
   template <class V> void visit(V& v) {
     v.field("control_hz", control_hz, "control (re-planning) rate in Hz");
@@ -137,8 +142,9 @@ class Preview {
 
   // --- for the UI ---
   PreviewFrame frame() const;  // a copy of the latest published frame
-  // Whether the legs follow config.gait (set and supported by the model); fixed at construction.
-  bool has_gait() const;
+  // Whether the legs follow config.gait or config.stance (set and supported by the model);
+  // fixed at construction.
+  bool has_leg_controller() const;
   uint64_t version() const;    // cheap check whether frame() changed
 
  private:

@@ -54,6 +54,11 @@ plan::PreviewConfig preview_config(const Project& p) {
     if (h.max_target_speed > 0.0 && cfg.planner.max_target_speed == 0.0) cfg.planner.max_target_speed = h.max_target_speed;
     if (h.gait && cfg.planner.gait)
       cfg.gait = plan::gait_for(h.gait_forward, h.gait_lateral, h.gait_turn, h.gait_narrow);
+    else if (h.stance_support >= 0 && cfg.planner.stance) {
+      cfg.stance = plan::stance_for(h.stance_support);
+      // The legs are the controller's: no key-pose candidates or relaxation for them.
+      cfg.planner.key_poses = false;
+    }
   }
   if (p.sim.deterministic) cfg.planner.deterministic = true;
   cfg.planner.seed = p.sim.seed;

@@ -75,8 +75,9 @@ void solve_mpc(const Project& project, std::shared_ptr<const model::ModelSpec> s
                          {"rollouts_per_second", last.planner.mean_rollouts_per_second},
                          {"realtime_factor", result.realtime_factor},
                          {"mean_assist_nm", steps > 0 ? assist_sum / steps : 0.0},
-                         // 1 = the legs followed the gait (plan/gait_controller.h), the sampler the rest
-                         {"gait_legs", preview.has_gait() ? 1.0 : 0.0}};
+                         // 1 = the legs followed a leg controller (plan/leg_controller.h: a gait or a
+                         // stance), the sampler the rest
+                         {"leg_controller", preview.has_leg_controller() ? 1.0 : 0.0}};
   if (last.diverged || !last.error.empty())
     result.messages.push_back("mpc stopped early: " + (last.error.empty() ? std::string("world diverged") : last.error));
 }

@@ -38,12 +38,22 @@ PlanHints plan_hints_for_instruction(const std::string& instruction, double held
       h.gait = true;
       h.gait_forward = v;
       h.gait_narrow = h.gait_narrow || c.skill == "model_walk";
+    } else if (c.skill == "one_leg") {
+      h.stance_support = c.side == "right" ? 1 : 0;
+    } else if (c.skill == "bend_knee" && (c.side == "left" || c.side == "right")) {
+      h.stance_support = c.side == "right" ? 0 : 1;  // the other leg stands
     } else if (c.skill == "turn") {
       const double deg = offline::turn_target_degrees(c);
       h.gait = true;
       h.gait_turn = (c.direction == "right" ? -1.0 : 1.0) * deg * 3.14159265358979 / 180.0;
     }
   }
+  // A stance only for the one-leg pose alone: with a wave on top ("wave with the left hand while
+  // standing on one leg") the arm's exploration tipped it over within 2-3 s (2026-12-24), where
+  // the sampler alone stays up on both feet. A gait wins over a stance.
+  for (const auto& c : p.skills)
+    if (c.skill != "one_leg" && c.skill != "bend_knee" && c.skill != "stand_still") h.stance_support = -1;
+  if (h.gait) h.stance_support = -1;
   return h;
 }
 

@@ -17,6 +17,9 @@
 //   gait           walking, running, turning: the sampler finds no step (the weight over one
 //                  foot, the other lifted, swung and put down where it catches the body, in that
 //                  order); the legs follow a balance-feedback gait and the sampler plans the rest.
+//   stance         one-leg poses (stand on one leg, bend one knee): the sampler never moved the
+//                  weight over one foot before lifting the other (gallery 2026-12-24: held 0.2 s
+//                  at most); the legs follow a stance controller (plan/stance_controller.h).
 #pragma once
 
 #include <string>
@@ -32,6 +35,9 @@ struct PlanHints {
   bool gait = false;
   double gait_forward = 0.0, gait_lateral = 0.0, gait_turn = 0.0;
   bool gait_narrow = false;
+  // One-leg poses: the foot that stands (0 left, 1 right; -1 = none); the other leg is lifted
+  // with its knee bent behind (plan/stance_controller.h, stance_for).
+  int stance_support = -1;
 };
 
 // held_pose_speed: the bound for held poses (PlannerConfig::held_pose_target_speed); 0 turns

@@ -408,13 +408,16 @@ void terms_for(const SkillCall& c, const RewardModelInfo& info, TermSet* out) {
         out->error = std::string("the letter '") + c.letter + "' is not supported (supported: C, I, T, X, Y)";
     }
   } else if (s == "instrument") {
-    b.constant("mouth_offset_forward = 0.2");
-    for (const auto& h : hands("both"))
-      b.term(h + "_hand_at_mouth_reward", {h + "_hand", "head"},
-             {h + "_mouth_target = head_pos[:, 0] + mouth_offset_forward"},
-             "torch.abs(" + h + "_hand_pos[:, 0] - " + h + "_mouth_target) + torch.abs(" + h +
-                 "_hand_pos[:, 2] - (head_pos[:, 2] - 0.15)) + torch.abs(" + h + "_hand_pos[:, 1] - head_pos[:, 1])",
-             h + "_hand_mouth_temp", 0.4, "the " + h + " hand holding the instrument in front of the mouth");
+    // Each hand at its own point in front of the mouth, a hand's width apart: with one
+    // target for both (2026-12-24) the arms crossed and pushed each other away, and no hand
+    // stayed within the check's 0.2 m for a second.
+    for (const auto& h : hands("both")) {
+      const std::string side = h == "left" ? "0.06" : "-0.06";
+      b.term(h + "_hand_at_mouth_reward", {h + "_hand", "head"}, {},
+             "torch.norm(" + h + "_hand_pos - (head_pos + torch.tensor([0.17, " + side +
+                 ", -0.07], device=head_pos.device)), p=2, dim=1)",
+             h + "_hand_mouth_temp", 0.25, "the " + h + " hand holding the instrument in front of the mouth");
+    }
   } else if (s == "conduct") {
     b.hands_forward("both", 0.25, "baton");
     b.speed_of("right_hand", 0.8, "baton_motion_reward", "the right hand beating time");

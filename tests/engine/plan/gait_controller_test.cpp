@@ -121,7 +121,7 @@ TEST(GaitController, AModelWithoutLegsIsNotSupportedAndThePlannerRefusesIt) {
   auto g = std::make_shared<GaitController>(*arm, GaitParams{});
   EXPECT_FALSE(g->supported());
   PredictiveSampler planner(arm, PlannerConfig{}, 1.0 / 30.0);
-  EXPECT_THROW(planner.set_gait(g), std::invalid_argument);
+  EXPECT_THROW(planner.set_legs(g), std::invalid_argument);
 }
 
 }  // namespace

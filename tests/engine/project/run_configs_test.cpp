@@ -188,3 +188,23 @@ TEST(RunConfigs, WalkingAndTurningGetTheGaitOthersDoNot) {
   p.solver.mpc.gait = false;
   EXPECT_FALSE(gait("walk forward").has_value());
 }
+
+TEST(RunConfigs, OneLegPosesGetTheStanceOnTheNamedLeg) {
+  project::Project p = quickstart();
+  auto stance = [&](const std::string& instruction) {
+    p.task.instruction = instruction;
+    return project::preview_config(p).stance;
+  };
+  ASSERT_TRUE(stance("stand on one leg").has_value());
+  EXPECT_EQ(stance("stand on one leg")->support, 0) << "the left leg unless named";
+  EXPECT_EQ(stance("stand on the right leg")->support, 1);
+  ASSERT_TRUE(stance("bend the right knee").has_value());
+  EXPECT_EQ(stance("bend the right knee")->support, 0) << "the other leg stands";
+  EXPECT_FALSE(stance("raise both arms above the head").has_value());
+  EXPECT_FALSE(stance("walk forward").has_value());
+  EXPECT_FALSE(stance("wave with the left hand while standing on one leg").has_value())
+      << "a moving arm on top tipped it over; the sampler keeps both feet down";
+  EXPECT_FALSE(project::preview_config(p).planner.key_poses && stance("stand on one leg").has_value());
+  p.solver.mpc.stance = false;
+  EXPECT_FALSE(stance("stand on one leg").has_value());
+}

@@ -1,0 +1,34 @@
+// BipedJoints: the leg and trunk joints of a humanoid15-style biped, found by name, as the
+// leg controllers (plan/gait_controller.h, plan/stance_controller.h) need them:
+// {left,right}_{hip_x,hip_y,hip_z,knee,ankle_x,ankle_y,ankle_z}, abdomen_{x,y}, and the thigh
+// and foot bodies. A model without one of them is not supported.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/model/model_spec.h"
+
+namespace grove::plan {
+
+struct BipedJoints {
+  struct Leg {
+    int hip_x = -1, hip_y = -1, hip_z = -1, knee = -1, ankle_x = -1, ankle_y = -1, ankle_z = -1;  // actuators
+    int thigh = -1, foot = -1;                                                                   // bodies
+  };
+  explicit BipedJoints(const model::ModelSpec& spec);
+
+  bool supported = false;
+  Leg legs[2];                         // 0 left, 1 right
+  int abdomen_x = -1, abdomen_y = -1;  // actuators
+  int pelvis = 0;                      // body
+  // Per actuator: 1 = a leg or abdomen joint the controllers set, 2 = ankle_z (held at the
+  // defined pose), 0 = not a leg joint.
+  std::vector<char> owned;
+  std::vector<double> home;  // per actuator: the defined pose's target
+  std::vector<double> kp;    // per actuator: servo gain
+  std::vector<int> dof;      // actuator -> dof index
+  std::vector<double> mass;  // per body
+};
+
+}  // namespace grove::plan

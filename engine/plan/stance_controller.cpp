@@ -1,0 +1,158 @@
+#include "engine/plan/stance_controller.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/model/body_state.h"
+#include "engine/plan/body_frames.h"
+
+namespace grove::plan {
+
+using frames::Mat3;
+using frames::pitch_of;
+using frames::roll_of;
+using frames::rotation;
+using frames::wrap;
+using frames::yaw_of;
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+// 0 -> 1 with zero slope at both ends.
+double smooth(double x) {
+  x = std::clamp(x, 0.0, 1.0);
+  return x * x * (3.0 - 2.0 * x);
+}
+}  // namespace
+
+StanceParams stance_for(int support) {
+  StanceParams p;
+  p.support = support == 1 ? 1 : 0;
+  p.free_hip = 0.2;
+  p.free_knee = 1.4;
+  return p;
+}
+
+StanceController::StanceController(const model::ModelSpec& spec, StanceParams params)
+    : joints_(spec), owned_(joints_.owned), params_(params) {
+  if (!params_.hold_trunk) {
+    if (joints_.abdomen_x >= 0) owned_[static_cast<size_t>(joints_.abdomen_x)] = 0;
+    if (joints_.abdomen_y >= 0) owned_[static_cast<size_t>(joints_.abdomen_y)] = 0;
+  }
+}
+
+double StanceController::shift_at(double t) const {
+  if (params_.support == 2) return 0.0;
+  return params_.shift > 0 ? smooth((t - params_.start) / params_.shift) : (t >= params_.start ? 1.0 : 0.0);
+}
+
+double StanceController::ramp_at(double t) const {
+  const double t0 = params_.start + (params_.support == 2 ? 0.0 : params_.shift + params_.dwell);
+  return params_.lift > 0 ? smooth((t - t0) / params_.lift) : (t >= t0 ? 1.0 : 0.0);
+}
+
+void StanceController::leg_targets(const sim::World& world, std::vector<double>& u) const {
+  if (!joints_.supported) return;
+  const StanceParams& p = params_;
+  // Called at every physics step of every rollout: per-thread buffers, no allocation per call.
+  thread_local std::vector<double> offset;
+  thread_local std::vector<float> bs;
+  offset.assign(u.size(), 0.0);
+  for (size_t a = 0; a < u.size() && a < owned_.size(); ++a)
+    if (owned_[a]) offset[a] = u[a] - joints_.home[a];
+  const double t = world.time();
+  bs.resize(joints_.mass.size() * model::kBodyStateWidth);
+  world.body_states(bs.data());
+  const std::vector<double> q = world.dof_positions();
+  auto row = [&](int b) { return bs.data() + model::body_index(static_cast<size_t>(b)); };
+  auto joint = [&](int a) { return q[static_cast<size_t>(joints_.dof[static_cast<size_t>(a)])]; };
+  auto set = [&](int a, double v) { u[static_cast<size_t>(a)] = v; };
+
+  const Mat3 rp = rotation(row(joints_.pelvis));
+  const double pelvis_pitch = pitch_of(rp), pelvis_roll = roll_of(rp), pelvis_yaw = yaw_of(rp);
+  const double heading = 0.0;  // the defined pose faces +x; a stance does not turn
+  const frames::Com com = frames::centre_of_mass(bs.data(), joints_.mass);
+
+  // The balance point: the centre of the soles, moving onto the support foot's.
+  double centre[2][2];
+  for (int i = 0; i < 2; ++i) {
+    const float* f = row(joints_.legs[i].foot);
+    const Mat3 rf = rotation(f);
+    centre[i][0] = f[model::body_state::kPos] + rf[0][0] * p.foot_ahead;
+    centre[i][1] = f[model::body_state::kPos + 1] + rf[1][0] * p.foot_ahead;
+  }
+  const bool single = p.support == 0 || p.support == 1;
+  const int support = single ? p.support : 0;
+  const double w = shift_at(t), r = ramp_at(t);
+  double target[2];
+  for (int k = 0; k < 2; ++k) {
+    const double both = 0.5 * (centre[0][k] + centre[1][k]);
+    target[k] = single ? (1 - w) * both + w * centre[support][k] : both;
+  }
+  const double ch = std::cos(pelvis_yaw), sh = std::sin(pelvis_yaw);
+  const double dxw = com.pos[0] - target[0], dyw = com.pos[1] - target[1];
+  const double d_fwd = ch * dxw + sh * dyw, d_lat = -sh * dxw + ch * dyw;
+  const double v_fwd = ch * com.vel[0] + sh * com.vel[1], v_lat = -sh * com.vel[0] + ch * com.vel[1];
+
+  const double lim = single ? p.ankle_limit_lateral : 2.0 * p.ankle_limit_lateral;
+  const double ankle_fwd = std::clamp(p.ka * d_fwd + p.kv * v_fwd, -p.ankle_limit, p.ankle_limit);
+  const double ankle_lat = std::clamp(p.ka_lateral * d_lat + p.kv_lateral * v_lat, -lim, lim);
+  // Sideways the ankles are position servos on the legs' tilt: with both feet down the legs and
+  // the pelvis form a parallelogram, and a tilt of the shins puts the pelvis (and the CoM) where
+  // the tilt says, without the overshoot of a torque balance on the 9 cm soles (it carried the
+  // weight past the support foot). The tilt that puts the CoM over the balance point: its
+  // offset from the feet's centre over the CoM's height above the ankles; the feedback corrects.
+  double tilt = 0.0;
+  if (single) {
+    const double both = -sh * (0.5 * (centre[0][0] + centre[1][0])) + ch * (0.5 * (centre[0][1] + centre[1][1]));
+    const double goal = -sh * target[0] + ch * target[1];
+    const double h = std::max(0.3, com.pos[2] - row(joints_.legs[support].foot)[model::body_state::kPos + 2]);
+    tilt = std::asin(std::clamp((goal - both) / h, -0.5, 0.5));
+  }
+  const double support_roll = roll_of(rotation(row(joints_.legs[support].thigh)));
+
+  double wave = 1.0;
+  if (p.kick_period > 0) wave = 0.5 * (1.0 - std::cos(2.0 * kPi * (t - p.start - p.shift) / p.kick_period));
+
+  for (int i = 0; i < 2; ++i) {
+    const BipedJoints::Leg& l = joints_.legs[i];
+    const Mat3 rf = rotation(row(l.foot));
+    // On the floor: the hip holds the pelvis (relative to the measured thigh, as the gait's
+    // stance hip), the knee its bend, the ankle pushes the CoM over the balance point.
+    const double stand[6] = {joint(l.hip_y) + p.torso_gain * (pelvis_pitch - r * p.lean),
+                             // Sideways on two feet the hips are position servos at the defined
+                             // pose: the legs' splay is free under a torque on the pelvis's roll
+                             // (both hips push alike), and the feet slid apart in a squat.
+                             single ? joint(l.hip_x) + p.torso_gain * pelvis_roll
+                                    : joints_.home[static_cast<size_t>(l.hip_x)],
+                             wrap(yaw_of(rotation(row(l.thigh))) - heading),
+                             joints_.home[static_cast<size_t>(l.knee)] + r * p.knee,
+                             joint(l.ankle_y) - pitch_of(rf) + ankle_fwd,
+                             p.lateral_position ? tilt - ankle_lat : joint(l.ankle_x) - roll_of(rf) - ankle_lat};
+    const int act[6] = {l.hip_y, l.hip_x, l.hip_z, l.knee, l.ankle_y, l.ankle_x};
+    if (!single || i == support) {
+      for (int k = 0; k < 6; ++k) set(act[k], stand[k]);
+      continue;
+    }
+    // The free leg blends from standing to the air by r (a leg that still bears weight must
+    // not be driven like one in the air): in the air the thigh is at its world angle, the
+    // knee bent, the foot level; sideways the thigh stays parallel to the support thigh plus a
+    // splay (swung under the body it met the support foot and pushed the weight off it).
+    const double out = (i == 0 ? 1.0 : -1.0) * p.free_out;
+    const double air[6] = {-wave * p.free_hip - pelvis_pitch,
+                           support_roll + out - pelvis_roll,
+                           wrap(heading - pelvis_yaw),
+                           p.free_knee,
+                           joint(l.ankle_y) - pitch_of(rf),
+                           joint(l.ankle_x) - roll_of(rf)};
+    for (int k = 0; k < 6; ++k) set(act[k], (1.0 - r) * stand[k] + r * air[k]);
+  }
+  if (p.hold_trunk) {
+    // torso pitch = pelvis pitch + abdomen_y
+    if (joints_.abdomen_y >= 0) set(joints_.abdomen_y, -pelvis_pitch + r * p.trunk);
+    if (joints_.abdomen_x >= 0) set(joints_.abdomen_x, -pelvis_roll);
+  }
+  for (size_t a = 0; a < u.size() && a < owned_.size(); ++a)
+    if (owned_[a]) u[a] = (owned_[a] == 2 ? joints_.home[a] : u[a]) + offset[a];
+}
+
+}  // namespace grove::plan

@@ -1,0 +1,97 @@
+// StanceController: poses on one or both feet for a biped's legs (squat, stand on one leg, lift a
+// knee, bend a knee, kick), held in balance by an ankle strategy, written as PD targets for
+// Grove's position servos.
+//
+// The sampling planner alone never found these (gallery of 2026-12-24: the squat stood
+// straight, one-leg stands held 0.2 s, the knee never rose): a squat needs hips, knees and
+// ankles to move together while the weight stays over the feet, a one-leg stand needs the weight
+// moved over one foot before the other lifts, and no small perturbation of standing scores
+// better than standing on the way there. This controller supplies the way:
+//
+//   - the balance point is the centre of both feet, or, for a one-leg pose, moves to the
+//     support foot over `shift` seconds (the weight first), after which the free leg lifts
+//     over `lift` seconds (the pose second);
+//   - the ankles of the feet on the floor act as a balance servo: their targets are the measured
+//     angle plus ka d + kv v, d the centre of mass ahead of (beside) the balance point and v its
+//     velocity in the heading frame, a torque that pushes the CoM back over the support (the
+//     lateral sign is the opposite of the sagittal one: pressing the outer edge down pushes in);
+//   - the support hips hold the pelvis at a world-frame lean and heading (SIMBICON's torso
+//     control, as in plan/gait_controller.h), the support knees at their bend;
+//   - the free leg's thigh is aimed at a world-frame angle, its knee bent, its foot level;
+//     with `kick_period` the thigh swings up and back each period;
+//   - the abdomen holds the trunk at its world-frame pitch (unless the planner has it).
+//
+// Like the gait it is a pure function of the World's state and time, so rollouts from any
+// snapshot agree with the real world. Joints are found by humanoid15's names (plan/biped_joints.h).
+//
+// What it does not do yet (2026-12-24, the controller alone): a squat on both feet deeper than a
+// 1.2 rad knee bend (pelvis 0.81 m; the check asks 0.68 m) fell: the ankle's 30 deg
+// dorsiflexion limit stops the shins, and with the pelvis leaning the hip flexes toward 90 deg,
+// where humanoid15's x-y-z hip chain is in gimbal lock and hip_x spun; a knee raised to 1.05-1.4
+// rad or a kick fell forward off the sole. Only the one-leg stand (stance_for) is used.
+#pragma once
+
+#include <vector>
+
+#include "engine/model/model_spec.h"
+#include "engine/plan/biped_joints.h"
+#include "engine/plan/leg_controller.h"
+#include "engine/sim/world.h"
+
+namespace grove::plan {
+
+struct StanceParams {
+  int support = 2;            // 0 = on the left foot, 1 = on the right foot, 2 = on both
+  double knee = 0.0;          // rad: the support knee(s) bend (a squat bends both)
+  double lean = 0.0;          // rad: the pelvis's forward lean held by the support hip(s)
+  double trunk = 0.0;         // rad: the torso's forward pitch in the world held by the abdomen
+  bool hold_trunk = true;     // false: the planner moves the abdomen (a bow on one leg)
+  double free_hip = 0.0;      // rad: the free thigh's forward angle from vertical in the world
+  double free_knee = 0.0;     // rad: the free knee's bend
+  double free_out = 0.05;     // rad: the free thigh's outward angle
+  double kick_period = 0.0;   // s: > 0 = the free thigh swings 0 -> free_hip -> 0 each period
+  double start = 0.0;         // s: world time the pose begins (a sequence's later step)
+  double shift = 1.5;         // s: weight shift onto the support foot (one-leg poses)
+  double dwell = 0.0;         // s: a pause between the shift and the lift (0: lift as the weight arrives;
+                              // 0.5-1 s let it overshoot the support foot and fall, 2026-12-24)
+  double lift = 0.6;          // s: the pose's ramp after the shift (the free leg's lift, the squat's descent)
+  double foot_ahead = 0.035;  // m: the foot's centre ahead of the ankle (humanoid15's sole)
+  double ka = 3.0;            // rad/m: sagittal ankle feedback on the CoM offset
+  double kv = 0.6;            // rad per m/s: ... on the CoM velocity
+  double ka_lateral = 3.0;
+  double kv_lateral = 2.0;    // (0.6-1.5 overshot the support foot after the weight shift)
+  double ankle_limit = 0.1;            // rad: bound of the sagittal balance offset (the sole's length)
+  double ankle_limit_lateral = 0.15;   // rad: ... sideways on one foot (0.05 rolled the weight off the 9 cm sole)
+  bool lateral_position = false;       // sideways the ankles servo the legs' tilt (false: torque balance like sagittal)
+  double torso_gain = 1.0;    // the support hips' pelvis-orientation error is multiplied by this
+};
+
+// A one-leg stand on `support` (0 left, 1 right): the other foot lifted behind, its knee bent
+// 1.4 rad (80 deg), the thigh 0.2 rad forward. Over 22 runs of the controller alone with one
+// parameter changed at a time (gains +-17%, shift and lift +-10-17%, the free knee 1.2-1.6),
+// 15 stood 10 s (2026-12-24); a knee raised to the horizontal or a kick fell forward.
+StanceParams stance_for(int support);
+
+class StanceController : public LegController {
+ public:
+  StanceController(const model::ModelSpec& spec, StanceParams params);
+
+  bool supported() const override { return joints_.supported; }
+  const StanceParams& params() const { return params_; }
+  void leg_targets(const sim::World& world, std::vector<double>& targets) const override;
+  const std::vector<char>& leg_actuators() const override { return owned_; }
+  // None: the balance on one sole is narrow, and the planner's corrections of the legs (0.1 of
+  // its noise) tipped "bend the right knee" over within a second of the lift (2026-12-24).
+  double correction_noise() const override { return 0.0; }
+  // 0..1: how far the pose has ramped at world time t (0 = standing, 1 = the full pose).
+  double ramp_at(double t) const;
+  // 0..1: how far the balance point has moved onto the support foot at t (one-leg poses).
+  double shift_at(double t) const;
+
+ private:
+  BipedJoints joints_;
+  std::vector<char> owned_;  // joints_.owned without the abdomen when the planner has it
+  StanceParams params_;
+};
+
+}  // namespace grove::plan

@@ -1,0 +1,127 @@
+// The stance controller on humanoid15 with the assist off: it stands on either leg with the
+// other foot lifted, and without its sideways balance feedback the same pose falls (so the
+// one-leg tests can fail).
+#include "engine/plan/stance_controller.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "engine/model/body_state.h"
+#include "engine/plan/preview.h"
+#include "engine/reward/posture_reward.h"
+#include "plan_test_support.h"
+
+namespace grove::plan {
+namespace {
+
+struct StandResult {
+  double fell_at = -1.0;    // s, -1 = never (pelvis origin below 0.6 m; standing: 0.975 m)
+  double lifted = 0.0;      // s with the free foot >= 0.1 m above the support foot
+  double support_moved = 0.0;  // m: the support foot's largest horizontal displacement
+};
+
+// The controller alone drives the legs and the abdomen; every other joint holds the defined pose.
+StandResult stand(const StanceParams& params, double seconds) {
+  auto spec = testing::humanoid15();
+  sim::World world(spec);
+  StanceController stance(*spec, params);
+  EXPECT_TRUE(stance.supported());
+  std::vector<double> home(spec->actuators.size(), 0.0);
+  for (size_t a = 0; a < home.size(); ++a) home[a] = spec->joints[spec->actuators[a].joint].ref;
+  const int feet[2] = {spec->body_index("left_foot"), spec->body_index("right_foot")};
+  const int sup = feet[params.support], fre = feet[1 - params.support];
+  const auto s0 = world.body_states();
+  StandResult r;
+  const double dt = spec->option.timestep;
+  const int steps = static_cast<int>(seconds / dt);
+  for (int i = 0; i < steps; ++i) {
+    std::vector<double> u = home;
+    stance.leg_targets(world, u);
+    world.set_controls(u, sim::ControlMode::Position);
+    if (world.step() != sim::Status::Ok) {
+      r.fell_at = world.time();
+      break;
+    }
+    const auto s = world.body_states();
+    auto at = [&](int b, int k) { return s[model::body_index(b, model::body_state::kPos + k)]; };
+    if (at(fre, 2) - at(sup, 2) >= 0.1) r.lifted += dt;
+    r.support_moved = std::max<double>(r.support_moved, std::hypot(at(sup, 0) - s0[model::body_index(sup, 0)],
+                                                                   at(sup, 1) - s0[model::body_index(sup, 1)]));
+    if (at(0, 2) < 0.6) {
+      r.fell_at = world.time();
+      break;
+    }
+  }
+  return r;
+}
+
+TEST(StanceController, Humanoid15StandsOnEitherLegForTenSecondsWithTheOtherFootUp) {
+  for (int support : {0, 1}) {
+    const StandResult r = stand(stance_for(support), 10.0);
+    EXPECT_LT(r.fell_at, 0.0) << "support " << support << ": fell at " << r.fell_at << " s";
+    EXPECT_GT(r.lifted, 7.0) << "support " << support << ": the free foot up for most of the 8 s after the lift";
+    EXPECT_LT(r.support_moved, 0.1) << "support " << support << ": the support foot stays where it stood";
+  }
+}
+
+TEST(StanceController, WithoutSidewaysBalanceTheSamePoseFalls) {
+  StanceParams p = stance_for(0);
+  p.ka_lateral = p.kv_lateral = 0.0;
+  EXPECT_GT(stand(p, 10.0).fell_at, 0.0) << "sideways feedback off: it should fall";
+}
+
+TEST(StanceController, WeightFirstThenTheLift) {
+  auto spec = testing::humanoid15();
+  const StanceController c(*spec, stance_for(1));
+  const StanceParams& p = c.params();
+  EXPECT_EQ(c.ramp_at(0.5 * p.shift), 0.0) << "no lift while the weight moves";
+  EXPECT_GT(c.shift_at(0.5 * p.shift), 0.3);
+  EXPECT_EQ(c.shift_at(p.shift + 0.01), 1.0);
+  EXPECT_EQ(c.ramp_at(p.shift + p.dwell + p.lift + 0.01), 1.0);
+  StanceParams both;  // a pose on both feet ramps from the start and never shifts
+  const StanceController d(*spec, both);
+  EXPECT_EQ(d.shift_at(5.0), 0.0);
+  EXPECT_GT(d.ramp_at(0.5 * both.lift), 0.0);
+}
+
+TEST(StanceController, ModelsWithoutTheLegJointsAreNotSupported) {
+  auto spec = testing::arm_model();
+  const StanceController c(*spec, stance_for(0));
+  EXPECT_FALSE(c.supported());
+  PredictiveSampler planner(spec, PlannerConfig{}, 1.0 / 30.0);
+  EXPECT_THROW(planner.set_legs(std::make_shared<StanceController>(*spec, stance_for(0))), std::invalid_argument);
+}
+
+// Under the planner: the legs the controller's, the rest planned against the posture layer of
+// "stand on one leg" (reward/posture_reward.h: the balance terms a project adds to every
+// skill's program), the upper body a background as a project sets it. The real world and the
+// rollouts step the same feedback, and it still stands on one leg.
+TEST(StancePlanner, Humanoid15StandsOnOneLegUnderMpc) {
+  auto spec = testing::humanoid15();
+  PreviewConfig c;
+  c.planner.deterministic = true;
+  c.planner.seed = 1;
+  c.stance = stance_for(0);
+  std::shared_ptr<env::BatchReward> posture = reward::make_posture_reward(*spec, "stand on one leg");
+  ASSERT_NE(posture, nullptr);
+  Preview p(spec, c, posture);
+  ASSERT_TRUE(p.has_leg_controller());
+  // As a project sets it for a one-leg skill (its reward reads the feet): the arms and the neck
+  // are background joints, explored at background_noise (at full noise the arms threw it over).
+  p.set_exploration_focus({spec->body_index("left_foot"), spec->body_index("right_foot")}, false);
+  const int lf = spec->body_index("left_foot"), rf = spec->body_index("right_foot");
+  double min_head = 10.0, lifted = 0.0;
+  p.run_for(5.0, [&](const PreviewFrame& f) {
+    auto z = [&](int b) { return f.body_states[model::body_index(b, model::body_state::kPos + 2)]; };
+    min_head = std::min<double>(min_head, z(2));
+    if (z(rf) - z(lf) >= 0.1) lifted += 1.0 / c.control_hz;
+    return true;
+  });
+  EXPECT_GT(min_head, 1.3) << "stayed up (head at 1.48 m standing)";
+  EXPECT_GT(lifted, 2.0) << "the right foot up after the 2.1 s shift and lift";
+}
+
+}  // namespace
+}  // namespace grove::plan

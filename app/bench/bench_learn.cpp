@@ -42,7 +42,7 @@ struct LearnArgs {
   std::string model = "models/humanoid15.xml";
   std::string task = "hold";
   int ranks = 1;
-  std::string project = "projects/bow.toml";
+  std::string project = "projects/bow_ppo.toml";
 };
 
 // The engine measures (project::measure_ppo_throughput assembles the VecEnv and PPO);
@@ -134,7 +134,7 @@ void add_bench_learn(CLI::App& bench) {
                   "distributed instead: `grove train --project` with N ranks on 127.0.0.1 (Gloo) against 1 process, "
                   "env steps/s of each from rank 0's metrics, the speedup (target >= 1.7 for 2 ranks)")
       ->check(CLI::Range(2, 64));
-  cmd->add_option("--project", a->project, "--ranks: the project to train (default projects/bow.toml)");
+  cmd->add_option("--project", a->project, "--ranks: the project to train (default projects/bow_ppo.toml)");
   cmd->callback([a] {
     try {
       if (a->ranks > 1) {

@@ -9,7 +9,7 @@
 namespace grove::cli {
 
 struct RanksBenchArgs {
-  std::string project = "projects/bow.toml";
+  std::string project = "projects/bow_ppo.toml";
   int ranks = 2;
   int iterations = 10;  // per run; the first is the warm-up and not timed
   int port = 0;         // 0 = a free port

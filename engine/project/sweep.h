@@ -3,7 +3,7 @@
 // runner and a Slurm job array (SLURM_ARRAY_TASK_ID = job index) run the same expansion.
 //
 // Sweep file (TOML, paths relative to it):
-//   project = "../projects/bow.toml"      the base project
+//   project = "../projects/bow_ppo.toml"      the base project
 //   name = "bow-seeds"                    default: the file's stem
 //   out = "sweeps/bow-seeds"              default: sweeps/<name> beside the sweep file
 //   command = "train"                     grove run | train (default run)

@@ -120,7 +120,7 @@ TEST(CliSandbox, TrainingWithAProgramThatLoopsOnceFallenEndsWithTheCause) {
   write(dir / "fallen.py", "def compute_reward(body_pos: torch.Tensor):\n    h = body_pos[:, 2, 2]\n"
                            "    if bool(h.min() < 0.6):\n        while True:\n            h = h + 1.0\n"
                            "    return h, {'h': h}\n");
-  std::string project = read_text(source_root() / "projects/bow.toml");
+  std::string project = read_text(source_root() / "projects/bow_ppo.toml");
   auto set = [&](const std::string& from, const std::string& to) {
     ASSERT_NE(project.find(from), std::string::npos) << from;
     project.replace(project.find(from), from.size(), to);

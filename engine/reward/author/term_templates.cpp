@@ -107,14 +107,27 @@ class Builder {
   void bend(const std::string& dir, double deg) {
     const char* axis = dir == "backward" ? "-spine[:, 0]" : dir == "left" ? "spine[:, 1]"
                        : dir == "right" ? "-spine[:, 1]" : "spine[:, 0]";
+    const bool side = dir == "left" || dir == "right";
     constant("target_bend_angle = " + num(deg * 3.14159265358979 / 180.0) + "  # " + num(deg) + " degrees");
     term("bend_angle_reward", {"torso", "head"},
          {"spine = head_pos - torso_pos",
           "spine_len = torch.norm(spine, p=2, dim=1) + 1e-6",
           "spine_tilt = torch.acos(torch.clamp(spine[:, 2] / spine_len, -1.0, 1.0))",
           std::string("spine_direction = ") + axis + " / spine_len"},
-         "torch.abs(spine_tilt - target_bend_angle) + torch.relu(0.2 - spine_direction)", "bend_temp", 0.6,
-         "the spine tilted " + dir + " by the target angle");
+         // A side bend also keeps the spine out of the forward plane: scored by its tilt alone
+         // a lean forward scored as well as one to the side, and the planner wandered between
+         // them, turning round and flinging the arms (gallery 2026-12-24).
+         side ? "torch.abs(spine_tilt - target_bend_angle) + torch.relu(0.2 - spine_direction) + "
+                "2.0 * torch.abs(spine[:, 0]) / spine_len"
+              : "torch.abs(spine_tilt - target_bend_angle) + torch.relu(0.2 - spine_direction)",
+         "bend_temp", side ? 0.4 : 0.6, "the spine tilted " + dir + " by the target angle");
+    // ... and the body facing ahead: the lean's side is the world's (+y left), and turned by
+    // 90 deg a forward lean was one "to the left" (the planner turned on its feet).
+    if (side)
+      term("facing_ahead_reward", {"pelvis"},
+           {"pelvis_heading = torch.atan2(2.0 * (pelvis_rot[:, 3] * pelvis_rot[:, 2] + pelvis_rot[:, 0] * pelvis_rot[:, 1]), "
+            "1.0 - 2.0 * (pelvis_rot[:, 1] * pelvis_rot[:, 1] + pelvis_rot[:, 2] * pelvis_rot[:, 2]))"},
+           "torch.abs(pelvis_heading)", "facing_temp", 0.3, "the body facing ahead (+x), as it stood");
     standing_height();
     term("straight_legs_reward", {"pelvis"}, {}, "torch.abs(pelvis_pos[:, 2] - standing_pelvis_height)",
          "straight_legs_temp", 0.1, "the hips at standing height (bend at the waist, not the knees)");

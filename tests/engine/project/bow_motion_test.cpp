@@ -1,4 +1,4 @@
-// projects/bow_mpc.toml as a user runs it (assist off, MPC): the humanoid bows at 90 +/- 15
+// projects/bow.toml as a user runs it (assist off, MPC): the humanoid bows at 90 +/- 15
 // degrees with both feet on the floor for at least a second without falling, feet at about
 // hip width (issue 12: "bows at 90 +/- 15 degrees while standing, feet no wider than 1.5x
 // hip width, with the assist off"). Without the key pose the sampler bowed for under a
@@ -35,7 +35,7 @@ using testing::find_check;
 // over the feet. A search too small for the many joints a bow moves together (48 x 30)
 // returned a standing pose with the arms forward, and the planner had nowhere to go.
 TEST(BowMotion, TheKeyPoseOfTheBowRewardIsABowOverTheFeet) {
-  const Project p = load_project(std::string(GROVE_SOURCE_DIR) + "/projects/bow_mpc.toml");
+  const Project p = load_project(std::string(GROVE_SOURCE_DIR) + "/projects/bow.toml");
   const auto spec = std::make_shared<model::ModelSpec>(model::load_model(p.resolve(p.model.path)));
   RunReward rr = setup_reward(p, *spec, "", nullptr);
   const auto ranges = plan::position_target_ranges(*spec);
@@ -66,7 +66,7 @@ TEST(BowMotion, TheKeyPoseOfTheBowRewardIsABowOverTheFeet) {
 }
 
 TEST(BowMotion, BowsAtARightAngleOnBothFeetWithoutTheAssist) {
-  const Project p = load_project(std::string(GROVE_SOURCE_DIR) + "/projects/bow_mpc.toml");
+  const Project p = load_project(std::string(GROVE_SOURCE_DIR) + "/projects/bow.toml");
   ASSERT_FALSE(p.assist.upright);
   ASSERT_EQ(p.solver.name, "mpc");
   RunOptions o;

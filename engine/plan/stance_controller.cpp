@@ -16,7 +16,6 @@ using frames::wrap;
 using frames::yaw_of;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 // 0 -> 1 with zero slope at both ends.
 double smooth(double x) {
   x = std::clamp(x, 0.0, 1.0);
@@ -110,8 +109,6 @@ void StanceController::leg_targets(const sim::World& world, std::vector<double>&
   }
   const double support_roll = roll_of(rotation(row(joints_.legs[support].thigh)));
 
-  double wave = 1.0;
-  if (p.kick_period > 0) wave = 0.5 * (1.0 - std::cos(2.0 * kPi * (t - p.start - p.shift) / p.kick_period));
 
   for (int i = 0; i < 2; ++i) {
     const BipedJoints::Leg& l = joints_.legs[i];
@@ -138,7 +135,7 @@ void StanceController::leg_targets(const sim::World& world, std::vector<double>&
     // knee bent, the foot level; sideways the thigh stays parallel to the support thigh plus a
     // splay (swung under the body it met the support foot and pushed the weight off it).
     const double out = (i == 0 ? 1.0 : -1.0) * p.free_out;
-    const double air[6] = {-wave * p.free_hip - pelvis_pitch,
+    const double air[6] = {-p.free_hip - pelvis_pitch,
                            support_roll + out - pelvis_roll,
                            wrap(heading - pelvis_yaw),
                            p.free_knee,

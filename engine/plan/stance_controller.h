@@ -1,6 +1,6 @@
-// StanceController: poses on one or both feet for a biped's legs (squat, stand on one leg, lift a
-// knee, bend a knee, kick), held in balance by an ankle strategy, written as PD targets for
-// Grove's position servos.
+// StanceController: poses on one or both feet for a biped's legs (today the one-leg stand with
+// the other knee bent; squats, knee raises and kicks not yet, below), held in balance by an
+// ankle strategy, written as PD targets for Grove's position servos.
 //
 // The sampling planner alone never found these (gallery of 2026-12-24: the squat stood
 // straight, one-leg stands held 0.2 s, the knee never rose): a squat needs hips, knees and
@@ -18,7 +18,6 @@
 //   - the support hips hold the pelvis at a world-frame lean and heading (SIMBICON's torso
 //     control, as in plan/gait_controller.h), the support knees at their bend;
 //   - the free leg's thigh is aimed at a world-frame angle, its knee bent, its foot level;
-//     with `kick_period` the thigh swings up and back each period;
 //   - the abdomen holds the trunk at its world-frame pitch (unless the planner has it).
 //
 // Like the gait it is a pure function of the World's state and time, so rollouts from any
@@ -28,7 +27,9 @@
 // 1.2 rad knee bend (pelvis 0.81 m; the check asks 0.68 m) fell: the ankle's 30 deg
 // dorsiflexion limit stops the shins, and with the pelvis leaning the hip flexes toward 90 deg,
 // where humanoid15's x-y-z hip chain is in gimbal lock and hip_x spun; a knee raised to 1.05-1.4
-// rad or a kick fell forward off the sole. Only the one-leg stand (stance_for) is used.
+// rad fell forward off the sole, and so did kicks (the free thigh swung to 0.8-1.0 rad and back
+// within 0.6-1.3 s, with or without the weight shifted back afterwards). Only the one-leg stand
+// (stance_for) is used.
 #pragma once
 
 #include <vector>
@@ -49,7 +50,6 @@ struct StanceParams {
   double free_hip = 0.0;      // rad: the free thigh's forward angle from vertical in the world
   double free_knee = 0.0;     // rad: the free knee's bend
   double free_out = 0.05;     // rad: the free thigh's outward angle
-  double kick_period = 0.0;   // s: > 0 = the free thigh swings 0 -> free_hip -> 0 each period
   double start = 0.0;         // s: world time the pose begins (a sequence's later step)
   double shift = 1.5;         // s: weight shift onto the support foot (one-leg poses)
   double dwell = 0.0;         // s: a pause between the shift and the lift (0: lift as the weight arrives;

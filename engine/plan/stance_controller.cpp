@@ -16,6 +16,8 @@ using frames::wrap;
 using frames::yaw_of;
 
 namespace {
+// The joints of one leg the controller sets: hip y, x, z, knee, ankle y, x.
+constexpr int kLegJoints = 6;
 // 0 -> 1 with zero slope at both ends.
 double smooth(double x) {
   x = std::clamp(x, 0.0, 1.0);
@@ -115,7 +117,7 @@ void StanceController::leg_targets(const sim::World& world, std::vector<double>&
     const Mat3 rf = rotation(row(l.foot));
     // On the floor: the hip holds the pelvis (relative to the measured thigh, as the gait's
     // stance hip), the knee its bend, the ankle pushes the CoM over the balance point.
-    const double stand[6] = {joint(l.hip_y) + p.torso_gain * (pelvis_pitch - r * p.lean),
+    const double stand[kLegJoints] = {joint(l.hip_y) + p.torso_gain * (pelvis_pitch - r * p.lean),
                              // Sideways on two feet the hips are position servos at the defined
                              // pose: the legs' splay is free under a torque on the pelvis's roll
                              // (both hips push alike), and the feet slid apart in a squat.
@@ -125,9 +127,9 @@ void StanceController::leg_targets(const sim::World& world, std::vector<double>&
                              joints_.home[static_cast<size_t>(l.knee)] + r * p.knee,
                              joint(l.ankle_y) - pitch_of(rf) + ankle_fwd,
                              p.lateral_position ? tilt - ankle_lat : joint(l.ankle_x) - roll_of(rf) - ankle_lat};
-    const int act[6] = {l.hip_y, l.hip_x, l.hip_z, l.knee, l.ankle_y, l.ankle_x};
+    const int act[kLegJoints] = {l.hip_y, l.hip_x, l.hip_z, l.knee, l.ankle_y, l.ankle_x};
     if (!single || i == support) {
-      for (int k = 0; k < 6; ++k) set(act[k], stand[k]);
+      for (int k = 0; k < kLegJoints; ++k) set(act[k], stand[k]);
       continue;
     }
     // The free leg blends from standing to the air by r (a leg that still bears weight must
@@ -135,13 +137,13 @@ void StanceController::leg_targets(const sim::World& world, std::vector<double>&
     // knee bent, the foot level; sideways the thigh stays parallel to the support thigh plus a
     // splay (swung under the body it met the support foot and pushed the weight off it).
     const double out = (i == 0 ? 1.0 : -1.0) * p.free_out;
-    const double air[6] = {-p.free_hip - pelvis_pitch,
+    const double air[kLegJoints] = {-p.free_hip - pelvis_pitch,
                            support_roll + out - pelvis_roll,
                            wrap(heading - pelvis_yaw),
                            p.free_knee,
                            joint(l.ankle_y) - pitch_of(rf),
                            joint(l.ankle_x) - roll_of(rf)};
-    for (int k = 0; k < 6; ++k) set(act[k], (1.0 - r) * stand[k] + r * air[k]);
+    for (int k = 0; k < kLegJoints; ++k) set(act[k], (1.0 - r) * stand[k] + r * air[k]);
   }
   if (p.hold_trunk) {
     // torso pitch = pelvis pitch + abdomen_y

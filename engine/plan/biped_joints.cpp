@@ -52,4 +52,17 @@ BipedJoints::BipedJoints(const model::ModelSpec& spec) {
   }
 }
 
+void BipedJoints::corrections(const std::vector<double>& u, const std::vector<char>& mark,
+                              std::vector<double>& offset) const {
+  offset.assign(u.size(), 0.0);
+  for (size_t a = 0; a < u.size() && a < mark.size(); ++a)
+    if (mark[a]) offset[a] = u[a] - home[a];
+}
+
+void BipedJoints::apply_corrections(const std::vector<char>& mark, const std::vector<double>& offset,
+                                    std::vector<double>& u) const {
+  for (size_t a = 0; a < u.size() && a < mark.size(); ++a)
+    if (mark[a]) u[a] = (mark[a] == 2 ? home[a] : u[a]) + offset[a];
+}
+
 }  // namespace grove::plan

@@ -29,6 +29,12 @@ struct BipedJoints {
   std::vector<double> kp;    // per actuator: servo gain
   std::vector<int> dof;      // actuator -> dof index
   std::vector<double> mass;  // per body
+
+  // The planner's corrections: the caller's values of the `owned` joints as offsets from the
+  // defined pose (the defined pose = no correction), into `offset` (resized to u's size).
+  void corrections(const std::vector<double>& u, const std::vector<char>& owned, std::vector<double>& offset) const;
+  // For each owned joint: its target in u (the defined pose for ankle_z, mark 2) plus its correction.
+  void apply_corrections(const std::vector<char>& owned, const std::vector<double>& offset, std::vector<double>& u) const;
 };
 
 }  // namespace grove::plan

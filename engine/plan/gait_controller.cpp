@@ -9,12 +9,7 @@
 
 namespace grove::plan {
 
-using frames::Mat3;
-using frames::pitch_of;
-using frames::roll_of;
-using frames::rotation;
-using frames::wrap;
-using frames::yaw_of;
+using namespace frames;
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
@@ -47,7 +42,6 @@ GaitParams gait_for(double forward, double lateral, double turn, bool narrow) {
 void GaitController::leg_targets(const sim::World& world, std::vector<double>& u) const {
   if (!joints_.supported) return;
   const std::vector<char>& leg_ = joints_.owned;
-  const std::vector<double>& home_ = joints_.home;
   const std::vector<double>& kp_ = joints_.kp;
   const std::vector<double>& mass_ = joints_.mass;
   const int pelvis_ = joints_.pelvis;
@@ -57,9 +51,7 @@ void GaitController::leg_targets(const sim::World& world, std::vector<double>& u
   // Called at every physics step of every rollout: per-thread buffers, no allocation per call.
   thread_local std::vector<double> offset;
   thread_local std::vector<float> bs;
-  offset.assign(u.size(), 0.0);
-  for (size_t a = 0; a < u.size() && a < leg_.size(); ++a)
-    if (leg_[a]) offset[a] = u[a] - home_[a];
+  joints_.corrections(u, leg_, offset);
   const double t = world.time();
   bs.resize(mass_.size() * model::kBodyStateWidth);
   world.body_states(bs.data());
@@ -126,8 +118,7 @@ void GaitController::leg_targets(const sim::World& world, std::vector<double>& u
     u[static_cast<size_t>(l->ankle_y)] = joint(l->ankle_y) - pitch_of(rf);
     u[static_cast<size_t>(l->ankle_x)] = joint(l->ankle_x) - roll_of(rf);
   }
-  for (size_t a = 0; a < u.size() && a < leg_.size(); ++a)
-    if (leg_[a]) u[a] = (leg_[a] == 2 ? home_[a] : u[a]) + offset[a];
+  joints_.apply_corrections(leg_, offset, u);
 }
 
 }  // namespace grove::plan

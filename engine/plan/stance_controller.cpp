@@ -8,12 +8,7 @@
 
 namespace grove::plan {
 
-using frames::Mat3;
-using frames::pitch_of;
-using frames::roll_of;
-using frames::rotation;
-using frames::wrap;
-using frames::yaw_of;
+using namespace frames;
 
 namespace {
 // The joints of one leg the controller sets: hip y, x, z, knee, ankle y, x.
@@ -57,9 +52,7 @@ void StanceController::leg_targets(const sim::World& world, std::vector<double>&
   // Called at every physics step of every rollout: per-thread buffers, no allocation per call.
   thread_local std::vector<double> offset;
   thread_local std::vector<float> bs;
-  offset.assign(u.size(), 0.0);
-  for (size_t a = 0; a < u.size() && a < owned_.size(); ++a)
-    if (owned_[a]) offset[a] = u[a] - joints_.home[a];
+  joints_.corrections(u, owned_, offset);
   const double t = world.time();
   bs.resize(joints_.mass.size() * model::kBodyStateWidth);
   world.body_states(bs.data());
@@ -150,8 +143,7 @@ void StanceController::leg_targets(const sim::World& world, std::vector<double>&
     if (joints_.abdomen_y >= 0) set(joints_.abdomen_y, -pelvis_pitch + r * p.trunk);
     if (joints_.abdomen_x >= 0) set(joints_.abdomen_x, -pelvis_roll);
   }
-  for (size_t a = 0; a < u.size() && a < owned_.size(); ++a)
-    if (owned_[a]) u[a] = (owned_[a] == 2 ? joints_.home[a] : u[a]) + offset[a];
+  joints_.apply_corrections(owned_, offset, u);
 }
 
 }  // namespace grove::plan

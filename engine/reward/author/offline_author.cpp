@@ -136,9 +136,7 @@ AuthorResult OfflineAuthor::author(const std::string& instruction, const RewardM
     // The program holds the skill's own terms; balance and posture come from the posture
     // layer at run time (posture_reward.h), one place for every author. Say so, so that a
     // program without a balance term does not read as a skill done while falling.
-    std::vector<std::string> names;
-    for (const auto& c : parsed.skills) names.push_back(c.skill);
-    const PostureMode mode = posture_for_skills(names);
+    const PostureMode mode = posture_for_calls(parsed.skills);
     prov << " posture: " << to_string(mode);
     const std::string support = support_side_for_instruction(instruction);
     if (!support.empty()) prov << " on the " << support << " foot";

@@ -42,7 +42,7 @@ bool parse_posture_mode(const std::string& s, PostureMode* out) {
   return false;
 }
 
-PostureMode posture_for_skill(const std::string& s) {
+PostureMode posture_for_skill(const std::string& s, char letter) {
   if (s == "lie" || s == "sit" || s == "kneel" || s == "crawl" || s == "fall") return PostureMode::Down;
   if (s == "jump" || s == "hop" || s == "jump_rope" || s == "hurdle") return PostureMode::Airborne;
   // Swimming strokes are done standing (there is no water): on its feet, the body balances
@@ -51,6 +51,10 @@ PostureMode posture_for_skill(const std::string& s) {
   if (s == "locomotion" || s == "turn" || s == "model_walk") return PostureMode::Move;
   // part_target_low: the body-part family with a target at the knees, feet or floor ("touch your toes").
   if (s == "bend" || s == "squat" || s == "touch_toes" || s == "part_target_low") return PostureMode::Lower;
+  // The letter C bends the trunk 60 deg forward (its template): standing's head-height term
+  // held the head up against it, and the arms flailed in front of an upright body (gallery
+  // 2026-12-24); as a bend it gets the bow's posture layer and key poses.
+  if (s == "letter" && letter == 'C') return PostureMode::Lower;
   // Explicitly standing: stand_still, bend_knee, bend_elbow, part_target ("hands on the hips"), and the rest.
   return PostureMode::Stand;
 }
@@ -95,11 +99,15 @@ double stance_width_for_instruction(const std::string& instruction) {
   return w;
 }
 
+PostureMode posture_for_calls(const std::vector<offline::SkillCall>& calls) {
+  PostureMode m = PostureMode::Stand;
+  for (const auto& c : calls) m = combine(m, posture_for_skill(c.skill, c.letter));
+  return m;
+}
+
 PostureMode posture_for_instruction(const std::string& instruction) {
   const offline::ParsedInstruction p = offline::parse_instruction(instruction);
-  std::vector<std::string> names;
-  for (const auto& c : p.skills) names.push_back(c.skill);
-  PostureMode m = posture_for_skills(names);
+  PostureMode m = posture_for_calls(p.skills);
   // Fully understood by the offline parse: its skills decide.
   if (!p.skills.empty() && p.unknown_words.empty()) return m;
   // Open-vocabulary instructions (the LLM author's): also the words that leave standing.

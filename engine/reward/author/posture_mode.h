@@ -17,6 +17,7 @@
 #include <vector>
 
 namespace grove::reward {
+namespace offline { struct SkillCall; }
 
 enum class PostureMode { Stand, Lower, Move, Airborne, Down };
 
@@ -25,12 +26,15 @@ const char* to_string(PostureMode m);
 bool parse_posture_mode(const std::string& s, PostureMode* out);
 
 // The mode of one offline-vocabulary skill (reward/author/term_templates.h names). An unknown
-// skill is Stand: a humanoid that is not asked to go down should stay up.
-PostureMode posture_for_skill(const std::string& skill);
+// skill is Stand: a humanoid that is not asked to go down should stay up. `letter` is the
+// letter skill's letter: the C is a bend (the trunk forward, the arms curled ahead).
+PostureMode posture_for_skill(const std::string& skill, char letter = 0);
 // Several skills in one instruction: the one furthest from standing wins
 // (Down > Airborne > Move > Lower > Stand).
 PostureMode combine(PostureMode a, PostureMode b);
 PostureMode posture_for_skills(const std::vector<std::string>& skills);
+// The skills of an offline parse, with their parameters (the letter).
+PostureMode posture_for_calls(const std::vector<offline::SkillCall>& calls);
 // From an instruction: the offline parse when it recognises skills, otherwise words that
 // ask to go down or leave the ground (lie, sit, kneel, squat, jump, hop, fall, crawl, ...).
 PostureMode posture_for_instruction(const std::string& instruction);

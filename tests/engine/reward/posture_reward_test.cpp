@@ -96,6 +96,9 @@ TEST(PostureReward, ModesPickTheirTermsAndSkillsThatGoDownGetNone) {
   EXPECT_NE(why.find("down"), std::string::npos) << why;
   EXPECT_EQ(posture_for_instruction("sit on the floor"), PostureMode::Down);
   EXPECT_EQ(posture_for_instruction("jump in place"), PostureMode::Airborne);
+  // The letter C bends forward (a lowering skill); the other letters stand.
+  EXPECT_EQ(posture_for_instruction("make the letter C"), PostureMode::Lower);
+  EXPECT_EQ(posture_for_instruction("make the letter I"), PostureMode::Stand);
   // Open-vocabulary words that leave standing (no offline parse).
   EXPECT_EQ(posture_for_instruction("do a cartwheel and then roll on the floor"), PostureMode::Down);
 }

@@ -39,6 +39,7 @@ struct PlannerConfig {
   double held_pose_target_speed = 0.0;
   bool gait = true;                   // moving skills: the legs follow a balance-feedback gait (plan/gait_controller.h)
   bool stance = true;                 // one-leg poses: the legs follow a stance controller (plan/stance_controller.h)
+  bool jump = true;                   // jumps on both feet: the legs follow a jump controller (plan/jump_controller.h)
   int threads = 2;                    // rollout threads (parallel mode)
   bool deterministic = false;         // one rollout thread, fixed seed: same numbers every run
   int64_t seed = 1;                   // noise generator seed
@@ -94,6 +95,11 @@ struct PlannerConfig {
             "legs follow a balance controller (the weight moved over the support foot, the other foot lifted, "
             "the ankle keeping the balance) and the sampler plans the other joints; false = the sampler plans "
             "the legs too");
+    v.field("jump", jump,
+            "for jumps on both feet (jump in place, jump forward, jump rope) on a model with humanoid15's leg "
+            "joints: the legs follow a jump controller (crouch, push, flight, landing on a clock, the ankles "
+            "balancing on the floor) and the sampler plans the other joints; false = the sampler plans the legs "
+            "too");
     v.field("threads", threads, "rollout worker threads in parallel mode (each owns a World)");
     v.field("deterministic", deterministic,
             "one rollout thread and a fixed seed: the same executed controls every run");

@@ -32,6 +32,7 @@
 #include "engine/plan/gait_controller.h"
 #include "engine/plan/planner_config.h"
 #include "engine/plan/predictive_sampler.h"
+#include "engine/plan/jump_controller.h"
 #include "engine/plan/stance_controller.h"
 #include "engine/plan/upright_assist.h"
 #include "engine/sim/world.h"
@@ -54,6 +55,8 @@ struct PreviewConfig {
   // Or this stance (plan/stance_controller.h) for poses on one or both feet; a gait wins
   // when both are set. Derived from the instruction like the gait.
   std::optional<StanceParams> stance;
+  // Or this jump (plan/jump_controller.h) for jumps on both feet; derived from the instruction.
+  std::optional<JumpParams> jump;
 
   template <class V> void visit(V& v) {
     v.field("control_hz", control_hz, "control (re-planning) rate in Hz");

@@ -58,6 +58,9 @@ plan::PreviewConfig preview_config(const Project& p) {
       cfg.stance = plan::stance_for(h.stance_support);
       // The legs are the controller's: no key-pose candidates or relaxation for them.
       cfg.planner.key_poses = false;
+    } else if (h.jump >= 0 && cfg.planner.jump) {
+      cfg.jump = plan::jump_for(static_cast<plan::JumpKind>(h.jump));
+      cfg.planner.key_poses = false;
     }
   }
   if (p.sim.deterministic) cfg.planner.deterministic = true;

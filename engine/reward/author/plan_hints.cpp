@@ -42,6 +42,11 @@ PlanHints plan_hints_for_instruction(const std::string& instruction, double held
       h.stance_support = c.side == "right" ? 1 : 0;
     } else if (c.skill == "bend_knee" && (c.side == "left" || c.side == "right")) {
       h.stance_support = c.side == "right" ? 0 : 1;  // the other leg stands
+    } else if (c.skill == "jump" && c.direction == "in_place") {
+      // Only in place: the controller's jump forward pitched over at take-off and fell, and its
+      // rope skips fell by the second landing (2026-12-25, the controller alone); those stay
+      // with the sampler (which never leaves the floor).
+      h.jump = 0;
     } else if (c.skill == "turn") {
       const double deg = offline::turn_target_degrees(c);
       h.gait = true;
@@ -54,6 +59,10 @@ PlanHints plan_hints_for_instruction(const std::string& instruction, double held
   for (const auto& c : p.skills)
     if (c.skill != "one_leg" && c.skill != "bend_knee" && c.skill != "stand_still") h.stance_support = -1;
   if (h.gait) h.stance_support = -1;
+  // A jump only alone (its legs cannot also walk, turn or stand on one foot).
+  for (const auto& c : p.skills)
+    if (c.skill != "jump") h.jump = -1;
+  if (h.gait || h.stance_support >= 0) h.jump = -1;
   return h;
 }
 

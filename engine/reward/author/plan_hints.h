@@ -17,6 +17,9 @@
 //   gait           walking, running, turning: the sampler finds no step (the weight over one
 //                  foot, the other lifted, swung and put down where it catches the body, in that
 //                  order); the legs follow a balance-feedback gait and the sampler plans the rest.
+//   jump           a jump in place: the sampler never left the floor (gallery 2026-12-24); the
+//                  legs follow a jump controller (plan/jump_controller.h): one crouch, push,
+//                  flight and landing, then standing.
 //   stance         one-leg poses (stand on one leg, bend one knee): the sampler never moved the
 //                  weight over one foot before lifting the other (gallery 2026-12-24: held 0.2 s
 //                  at most); the legs follow a stance controller (plan/stance_controller.h).
@@ -38,6 +41,9 @@ struct PlanHints {
   // One-leg poses: the foot that stands (0 left, 1 right; -1 = none); the other leg is lifted
   // with its knee bent behind (plan/stance_controller.h, stance_for).
   int stance_support = -1;
+  // A jump on both feet (plan/jump_controller.h, jump_for: 0 = JumpKind::InPlace, the only one
+  // used); -1 = none.
+  int jump = -1;
 };
 
 // held_pose_speed: the bound for held poses (PlannerConfig::held_pose_target_speed); 0 turns

@@ -208,3 +208,19 @@ TEST(RunConfigs, OneLegPosesGetTheStanceOnTheNamedLeg) {
   p.solver.mpc.stance = false;
   EXPECT_FALSE(stance("stand on one leg").has_value());
 }
+
+TEST(RunConfigs, AJumpInPlaceGetsTheJumpController) {
+  project::Project p = quickstart();
+  auto jump = [&](const std::string& instruction) {
+    p.task.instruction = instruction;
+    return project::preview_config(p).jump;
+  };
+  ASSERT_TRUE(jump("jump in place").has_value());
+  EXPECT_EQ(jump("jump in place")->jumps, 1) << "one jump, then standing";
+  EXPECT_FALSE(project::preview_config(p).planner.key_poses) << "the legs are the controller's";
+  EXPECT_FALSE(jump("jump forward").has_value()) << "its forward jump falls: the sampler keeps it";
+  EXPECT_FALSE(jump("jump rope").has_value());
+  EXPECT_FALSE(jump("raise both arms above the head").has_value());
+  p.solver.mpc.jump = false;
+  EXPECT_FALSE(jump("jump in place").has_value());
+}

@@ -1,0 +1,108 @@
+// The jump controller on humanoid15 with the assist off: it jumps in place (both feet off the
+// floor, the pelvis 0.08 m above standing, as the jump check asks) and stands again, and with
+// the balance point at the soles' centre instead of behind it the same jump falls (so the
+// jump tests can fail).
+#include "engine/plan/jump_controller.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "engine/model/body_state.h"
+#include "engine/plan/predictive_sampler.h"
+#include "plan_test_support.h"
+
+namespace grove::plan {
+namespace {
+
+struct JumpResult {
+  double fell_at = -1.0;   // s, -1 = never (head below 1.0 m; standing: 1.47 m)
+  int flights = 0;         // times both feet left the floor
+  double rise = -1.0;      // m: the pelvis's highest rise above standing while both feet were off
+  double drift = 0.0;      // m: the pelvis's horizontal distance from its start at the end
+  double ended_head = 0.0;  // m: head height at the end
+};
+
+// The controller alone drives the legs and the abdomen; every other joint holds the defined pose.
+JumpResult jump(const JumpParams& params, double seconds) {
+  auto spec = testing::humanoid15();
+  sim::World world(spec);
+  JumpController c(*spec, params);
+  EXPECT_TRUE(c.supported());
+  std::vector<double> home(spec->actuators.size(), 0.0);
+  for (size_t a = 0; a < home.size(); ++a) home[a] = spec->joints[spec->actuators[a].joint].ref;
+  const int head = spec->body_index("head");
+  const auto s0 = world.body_states();
+  const double pelvis0 = s0[model::body_index(0, 2)];
+  JumpResult r;
+  bool was_air = false;
+  const int steps = static_cast<int>(seconds / spec->option.timestep);
+  for (int i = 0; i < steps; ++i) {
+    std::vector<double> u = home;
+    c.leg_targets(world, u);
+    world.set_controls(u, sim::ControlMode::Position);
+    if (world.step() != sim::Status::Ok) {
+      r.fell_at = world.time();
+      break;
+    }
+    const auto s = world.body_states();
+    const bool air = c.airborne(world);
+    if (air && !was_air) ++r.flights;
+    if (air) r.rise = std::max<double>(r.rise, s[model::body_index(0, 2)] - pelvis0);
+    was_air = air;
+    r.ended_head = s[model::body_index(head, 2)];
+    r.drift = std::hypot(s[model::body_index(0, 0)] - s0[model::body_index(0, 0)],
+                         s[model::body_index(0, 1)] - s0[model::body_index(0, 1)]);
+    if (r.ended_head < 1.0) {
+      r.fell_at = world.time();
+      break;
+    }
+  }
+  return r;
+}
+
+TEST(JumpController, Humanoid15JumpsInPlaceAndStandsAgain) {
+  const JumpResult r = jump(jump_for(JumpKind::InPlace), 10.0);
+  EXPECT_LT(r.fell_at, 0.0) << "fell at " << r.fell_at << " s";
+  EXPECT_GE(r.flights, 1);
+  EXPECT_GE(r.rise, 0.08) << "the jump check's rise";
+  EXPECT_LE(r.drift, 0.5) << "the jump check's 'in place'";
+  EXPECT_GT(r.ended_head, 1.35) << "standing at the end";
+}
+
+TEST(JumpController, WithTheBalancePointAtTheSolesCentreTheSameJumpFalls) {
+  JumpParams p = jump_for(JumpKind::InPlace);
+  p.ahead = 0.0;
+  const JumpResult r = jump(p, 10.0);
+  EXPECT_GE(r.flights, 1) << "it still jumps";
+  EXPECT_GT(r.fell_at, 0.0) << "the take-off pitches the body forward and it lands on its toes";
+}
+
+TEST(JumpController, PhasesFollowTheClockAndTheFeet) {
+  auto spec = testing::humanoid15();
+  JumpParams p = jump_for(JumpKind::InPlace);
+  const JumpController c(*spec, p);
+  using P = JumpController::Phase;
+  EXPECT_EQ(c.phase_at(p.start - 0.1, false), P::Stand);
+  EXPECT_EQ(c.phase_at(p.start + 0.5 * p.crouch, false), P::Crouch);
+  EXPECT_EQ(c.phase_at(p.start + p.crouch + 0.5 * p.push, false), P::Push);
+  EXPECT_EQ(c.phase_at(p.start + p.crouch + p.push + 0.05, true), P::Flight) << "off the floor";
+  EXPECT_EQ(c.phase_at(p.start + p.crouch + p.push + 0.05, false), P::Landing) << "on the floor";
+  EXPECT_EQ(c.phase_at(p.start + 5.0 * p.period, false), P::Landing) << "after the last jump: standing";
+  sim::World world(spec);
+  EXPECT_FALSE(c.airborne(world)) << "the defined pose stands on the floor";
+}
+
+TEST(JumpController, ModelsWithoutTheLegJointsAreNotSupported) {
+  auto spec = testing::arm_model();
+  const JumpController c(*spec, jump_for(JumpKind::InPlace));
+  EXPECT_FALSE(c.supported());
+  PredictiveSampler planner(spec, PlannerConfig{}, 1.0 / 30.0);
+  EXPECT_THROW(planner.set_legs(std::make_shared<JumpController>(*spec, jump_for(JumpKind::InPlace))),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace grove::plan

@@ -4,6 +4,7 @@
 // and foot bodies. A model without one of them is not supported.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,9 @@ struct BipedJoints {
   struct Leg {
     int hip_x = -1, hip_y = -1, hip_z = -1, knee = -1, ankle_x = -1, ankle_y = -1, ankle_z = -1;  // actuators
     int thigh = -1, foot = -1;                                                                   // bodies
+    // The joints a pose sets, in this order: hip y, x, z, knee, ankle y, x (ankle z is held).
+    static constexpr int kPoseJoints = 6;
+    std::array<int, kPoseJoints> pose_joints() const { return {hip_y, hip_x, hip_z, knee, ankle_y, ankle_x}; }
   };
   explicit BipedJoints(const model::ModelSpec& spec);
 

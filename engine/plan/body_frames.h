@@ -1,6 +1,7 @@
 // Small frame helpers shared by the leg controllers (plan/gait_controller.h,
-// plan/stance_controller.h): a body's rotation from its state row, its lean, tilt and heading,
-// and the centre of mass of a body-state array.
+// plan/stance_controller.h, plan/jump_controller.h): a body's rotation from its state row, its
+// lean, tilt and heading, floor-plane vectors in the heading frame, a sole's centre, the centre
+// of mass of a body-state array, and the smooth ramp of their poses.
 #pragma once
 
 #include <algorithm>
@@ -27,6 +28,26 @@ inline double pitch_of(const Mat3& r) { return -std::asin(std::clamp(r[2][0], -1
 inline double roll_of(const Mat3& r) { return std::asin(std::clamp(r[2][1], -1.0, 1.0)); }
 inline double yaw_of(const Mat3& r) { return std::atan2(r[1][0], r[0][0]); }
 inline double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+
+// A floor-plane vector (x, y) in the heading frame of a yaw with cosine ch and sine sh:
+// forward and to the left.
+struct Planar {
+  double fwd, lat;
+};
+inline Planar to_heading(double ch, double sh, double x, double y) { return {ch * x + sh * y, -sh * x + ch * y}; }
+
+// The centre of a sole in the floor plane (x, y): the foot's origin (the ankle) plus `ahead`
+// metres along the foot.
+inline std::array<double, 2> sole_centre(const float* foot_row, double ahead) {
+  const Mat3 r = rotation(foot_row);
+  return {foot_row[model::body_state::kPos] + r[0][0] * ahead, foot_row[model::body_state::kPos + 1] + r[1][0] * ahead};
+}
+
+// 0 -> 1 over x in [0, 1] with zero slope at both ends.
+inline double smooth_ramp(double x) {
+  x = std::clamp(x, 0.0, 1.0);
+  return x * x * (3.0 - 2.0 * x);
+}
 
 // The centre of mass and its velocity (body origins, mass-weighted) of a body-state array.
 struct Com {

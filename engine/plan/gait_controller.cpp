@@ -49,13 +49,13 @@ void GaitController::leg_targets(const sim::World& world, std::vector<double>& u
   // The caller's values of the gait's joints are offsets from the defined pose (a planner's
   // corrections of the gait); the defined pose itself = the gait as it is.
   // Called at every physics step of every rollout: per-thread buffers, no allocation per call.
-  thread_local std::vector<double> offset;
+  thread_local std::vector<double> offset, q;
   thread_local std::vector<float> bs;
   joints_.corrections(u, leg_, offset);
   const double t = world.time();
   bs.resize(mass_.size() * model::kBodyStateWidth);
   world.body_states(bs.data());
-  const std::vector<double> q = world.dof_positions();
+  world.dof_positions(q);
   auto row = [&](int b) { return bs.data() + model::body_index(static_cast<size_t>(b)); };
   auto joint = [&](int a) { return q[static_cast<size_t>(joints_.dof[static_cast<size_t>(a)])]; };
 
@@ -76,8 +76,8 @@ void GaitController::leg_targets(const sim::World& world, std::vector<double>& u
   const float* ankle = row(st.foot);
   const double ch = std::cos(pelvis_yaw), sh = std::sin(pelvis_yaw);
   const double dxw = c[0] - ankle[0], dyw = c[1] - ankle[1];
-  const double d_fwd = ch * dxw + sh * dyw, d_lat = -sh * dxw + ch * dyw;
-  const double v_fwd = ch * v[0] + sh * v[1], v_lat = -sh * v[0] + ch * v[1];
+  const Planar dh = to_heading(ch, sh, dxw, dyw), vh = to_heading(ch, sh, v[0], v[1]);
+  const double d_fwd = dh.fwd, d_lat = dh.lat, v_fwd = vh.fwd, v_lat = vh.lat;
   const double heading = heading_at(t);
 
   // Swing hip: the thigh's world angle with balance feedback (SIMBICON).

@@ -1,6 +1,7 @@
 // JumpController: jumps on both feet for a biped's legs, written as PD targets for Grove's
-// position servos. Used for "jump in place" (one jump, then standing); the forward jump and
-// rope skips of jump_for still fall (plan_hints.cpp keeps them with the sampler).
+// position servos. Used for "jump in place" (one jump, then standing); forward jumps and rope
+// skips are not done yet (a forward lean at take-off pitched over, rope skips fell by the second
+// landing, the controller alone), so plan_hints.cpp keeps those with the sampler.
 //
 // The sampling planner never left the floor (gallery of 2026-12-24: "jump in place" stood
 // still, "jump forward" and "jump rope" fell): a jump is a crouch, a fast extension of hips,
@@ -11,11 +12,12 @@
 //   crouch    the knees bend to `crouch_knee` over `crouch` seconds while the support hips hold
 //             the pelvis at a lean and the ankles keep the centre of mass over the soles (the
 //             stance controller's ankle strategy, plan/stance_controller.h);
-//   push      for `push` seconds the knees and hips drive straight and, in its second half, the
-//             ankles point the toes: the servos saturate, which is the take-off;
+//   push      for `push` seconds the thighs are driven vertical in the world, the knees straight
+//             and the toes pointed: the servos saturate, which is the take-off (holding the
+//             pelvis through the hips instead pivoted the body forward over the ankles);
 //   flight    while both feet are off the floor (a state test, not the clock: flights differ)
-//             the knees bend a little, the thighs reach forward for a jump forward, the feet
-//             are held level to land flat;
+//             the knees bend a little with the feet under the hips, the feet held level to
+//             land flat;
 //   landing   once a foot is down, the knees take `land_knee` and straighten over the rest of
 //             the period, the ankles balancing again.
 //
@@ -32,40 +34,35 @@
 
 namespace grove::plan {
 
+// The defaults are the jump in place: one jump, then standing. From a random search of the
+// controller alone (2026-12-25, 120 samples of 11 parameters, two jumps 2 s apart, 10 s, arms at
+// the defined pose): 5 stood 10 s; this one has the balance point 0.1 m behind the soles' centre
+// (at the centre the take-off pitched the body forward and it fell on landing). Under MPC two
+// jumps fell on seed 1 at 5.8 s, one jump stood on seeds 1-4 (rise 0.09-0.10 m, drift 0.25-0.31 m).
 struct JumpParams {
   double start = 0.5;         // s: world time the first crouch begins
-  double period = 1.6;        // s per jump (crouch, push, flight, landing)
-  int jumps = 0;              // number of jumps (0 = until the episode ends)
+  double period = 2.0;        // s per jump (crouch, push, flight, landing)
+  int jumps = 1;              // number of jumps (0 = until the episode ends), then standing
   double crouch = 0.5;        // s: the descent
   double push = 0.2;          // s: the extension
-  double crouch_knee = 0.9;   // rad: knee bend at the bottom of the crouch
-  double crouch_lean = 0.35;  // rad: the pelvis's forward lean at the bottom (over the feet)
+  double crouch_knee = 0.572; // rad: knee bend at the bottom of the crouch
+  double crouch_lean = 0.131; // rad: the pelvis's forward lean at the bottom (over the feet)
   double push_knee = -0.3;    // rad: knee target during the push (past straight: the servo saturates)
-  double push_ankle = 0.6;    // rad: ankle plantarflexion target in the push's second half
-  bool push_absolute = true;  // the push drives the joints to the straight leg (false: the hips hold the pelvis)
-  bool push_balance = true;   // the ankles keep balancing in the push (the toe push adds to it)
-  double push_lean = 0.0;     // rad: the pelvis's lean at take-off (forward for a jump forward)
-  double ahead = 0.0;         // m: the balance point ahead of the soles' centre in the crouch
-  double drift_gain = 0.0;    // m per m: the crouch's balance point moves toward the start by this much
+  double push_ankle = 0.34;   // rad: toe push (plantarflexion) added to the ankles, ramped over the push's first half
+  double ahead = -0.1;        // m: the crouch's balance point ahead of the soles' centre (here behind it)
+  double drift_gain = 0.196;  // m per m: the crouch's balance point moves toward the start by this much
                               // per metre the feet have drifted from it (a jump in place)
-  double air_knee = 0.3;      // rad: knee bend in flight
-  double air_thigh = 0.0;     // rad: the thighs' forward angle from vertical in flight ...
-  double air_cv = 0.0;        // rad per m/s: ... plus this times the CoM's forward velocity (the
-                              // feet land ahead of a body that travels: SIMBICON's foot placement)
-  double air_cv_lateral = 0.0;
-  double land_knee = 0.5;     // rad: knee bend at touch-down, straightened over the period's rest
+  double air_knee = 0.168;    // rad: knee bend in flight
+  double air_cv = -0.127;     // rad per m/s: the thighs' forward angle in flight per m/s of forward CoM velocity
+  double land_knee = 0.671;   // rad: knee bend at touch-down, straightened over the period's rest
   double air_height = 0.03;   // m: a foot this far above its standing height is off the floor
   double foot_ahead = 0.035;  // m: the sole's centre ahead of the ankle (humanoid15)
-  double ka = 3.0;            // rad/m: ankle feedback on the CoM offset (as the stance)
-  double kv = 0.6;            // rad per m/s: ... on the CoM velocity
+  double ka = 2.11;           // rad/m: ankle feedback on the CoM offset (crouch and landing)
+  double kv = 0.349;          // rad per m/s: ... on the CoM velocity
   double ka_lateral = 3.0, kv_lateral = 2.0;
   double ankle_limit = 0.15;  // rad: bound of the balance offset
   double torso_gain = 1.0;    // the hips' pelvis-orientation error is multiplied by this
 };
-
-// The three jumps of the offline vocabulary.
-enum class JumpKind { InPlace, Forward, Rope };
-JumpParams jump_for(JumpKind kind);
 
 class JumpController : public LegController {
  public:
@@ -85,6 +82,8 @@ class JumpController : public LegController {
   bool airborne(const sim::World& world) const;
 
  private:
+  bool feet_off(const float* body_states) const;
+
   BipedJoints joints_;
   JumpParams params_;
   double foot_rest_z_[2] = {0.0, 0.0};  // the feet's standing height (defined pose)

@@ -282,7 +282,8 @@ void PredictiveSampler::simulate(sim::World& world, int k, const sim::Snapshot& 
     if (!diverged) {
       plan.evaluate(start.time + h * control_dt_, u.data());
       for (size_t a = 0; a < u.size(); ++a) u[a] = std::clamp(u[a], ranges_[a].first, ranges_[a].second);
-      world.set_controls(u, sim::ControlMode::Position);
+      // With a leg controller the controls are set at every substep below instead.
+      if (!legs_) world.set_controls(u, sim::ControlMode::Position);
       for (int s = 0; s < substeps_ && !diverged; ++s) {
         if (legs_) {
           g = u;

@@ -1,6 +1,7 @@
 #include "engine/plan/stance_controller.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "engine/model/body_state.h"
@@ -11,13 +12,7 @@ namespace grove::plan {
 using namespace frames;
 
 namespace {
-// The joints of one leg the controller sets: hip y, x, z, knee, ankle y, x.
-constexpr int kLegJoints = 6;
-// 0 -> 1 with zero slope at both ends.
-double smooth(double x) {
-  x = std::clamp(x, 0.0, 1.0);
-  return x * x * (3.0 - 2.0 * x);
-}
+constexpr int kLegJoints = BipedJoints::Leg::kPoseJoints;
 }  // namespace
 
 StanceParams stance_for(int support) {
@@ -38,25 +33,25 @@ StanceController::StanceController(const model::ModelSpec& spec, StanceParams pa
 
 double StanceController::shift_at(double t) const {
   if (params_.support == 2) return 0.0;
-  return params_.shift > 0 ? smooth((t - params_.start) / params_.shift) : (t >= params_.start ? 1.0 : 0.0);
+  return params_.shift > 0 ? smooth_ramp((t - params_.start) / params_.shift) : (t >= params_.start ? 1.0 : 0.0);
 }
 
 double StanceController::ramp_at(double t) const {
   const double t0 = params_.start + (params_.support == 2 ? 0.0 : params_.shift + params_.dwell);
-  return params_.lift > 0 ? smooth((t - t0) / params_.lift) : (t >= t0 ? 1.0 : 0.0);
+  return params_.lift > 0 ? smooth_ramp((t - t0) / params_.lift) : (t >= t0 ? 1.0 : 0.0);
 }
 
 void StanceController::leg_targets(const sim::World& world, std::vector<double>& u) const {
   if (!joints_.supported) return;
   const StanceParams& p = params_;
   // Called at every physics step of every rollout: per-thread buffers, no allocation per call.
-  thread_local std::vector<double> offset;
+  thread_local std::vector<double> offset, q;
   thread_local std::vector<float> bs;
   joints_.corrections(u, owned_, offset);
   const double t = world.time();
   bs.resize(joints_.mass.size() * model::kBodyStateWidth);
   world.body_states(bs.data());
-  const std::vector<double> q = world.dof_positions();
+  world.dof_positions(q);
   auto row = [&](int b) { return bs.data() + model::body_index(static_cast<size_t>(b)); };
   auto joint = [&](int a) { return q[static_cast<size_t>(joints_.dof[static_cast<size_t>(a)])]; };
   auto set = [&](int a, double v) { u[static_cast<size_t>(a)] = v; };
@@ -67,13 +62,8 @@ void StanceController::leg_targets(const sim::World& world, std::vector<double>&
   const frames::Com com = frames::centre_of_mass(bs.data(), joints_.mass);
 
   // The balance point: the centre of the soles, moving onto the support foot's.
-  double centre[2][2];
-  for (int i = 0; i < 2; ++i) {
-    const float* f = row(joints_.legs[i].foot);
-    const Mat3 rf = rotation(f);
-    centre[i][0] = f[model::body_state::kPos] + rf[0][0] * p.foot_ahead;
-    centre[i][1] = f[model::body_state::kPos + 1] + rf[1][0] * p.foot_ahead;
-  }
+  const std::array<double, 2> centre[2] = {sole_centre(row(joints_.legs[0].foot), p.foot_ahead),
+                                           sole_centre(row(joints_.legs[1].foot), p.foot_ahead)};
   const bool single = p.support == 0 || p.support == 1;
   const int support = single ? p.support : 0;
   const double w = shift_at(t), r = ramp_at(t);
@@ -84,8 +74,8 @@ void StanceController::leg_targets(const sim::World& world, std::vector<double>&
   }
   const double ch = std::cos(pelvis_yaw), sh = std::sin(pelvis_yaw);
   const double dxw = com.pos[0] - target[0], dyw = com.pos[1] - target[1];
-  const double d_fwd = ch * dxw + sh * dyw, d_lat = -sh * dxw + ch * dyw;
-  const double v_fwd = ch * com.vel[0] + sh * com.vel[1], v_lat = -sh * com.vel[0] + ch * com.vel[1];
+  const Planar d = to_heading(ch, sh, dxw, dyw), vh = to_heading(ch, sh, com.vel[0], com.vel[1]);
+  const double d_fwd = d.fwd, d_lat = d.lat, v_fwd = vh.fwd, v_lat = vh.lat;
 
   const double lim = single ? p.ankle_limit_lateral : 2.0 * p.ankle_limit_lateral;
   const double ankle_fwd = std::clamp(p.ka * d_fwd + p.kv * v_fwd, -p.ankle_limit, p.ankle_limit);
@@ -120,7 +110,7 @@ void StanceController::leg_targets(const sim::World& world, std::vector<double>&
                              joints_.home[static_cast<size_t>(l.knee)] + r * p.knee,
                              joint(l.ankle_y) - pitch_of(rf) + ankle_fwd,
                              p.lateral_position ? tilt - ankle_lat : joint(l.ankle_x) - roll_of(rf) - ankle_lat};
-    const int act[kLegJoints] = {l.hip_y, l.hip_x, l.hip_z, l.knee, l.ankle_y, l.ankle_x};
+    const std::array<int, kLegJoints> act = l.pose_joints();
     if (!single || i == support) {
       for (int k = 0; k < kLegJoints; ++k) set(act[k], stand[k]);
       continue;

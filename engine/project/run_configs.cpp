@@ -58,8 +58,8 @@ plan::PreviewConfig preview_config(const Project& p) {
       cfg.stance = plan::stance_for(h.stance_support);
       // The legs are the controller's: no key-pose candidates or relaxation for them.
       cfg.planner.key_poses = false;
-    } else if (h.jump >= 0 && cfg.planner.jump) {
-      cfg.jump = plan::jump_for(static_cast<plan::JumpKind>(h.jump));
+    } else if (h.jump_in_place && cfg.planner.jump) {
+      cfg.jump = plan::JumpParams{};  // its defaults are the jump in place
       cfg.planner.key_poses = false;
     }
   }

@@ -152,11 +152,16 @@ void World::body_states(float* out) const {
 }
 
 std::vector<double> World::dof_positions() const {
-  std::vector<double> q, qd;
+  std::vector<double> q;
+  dof_positions(q);
+  return q;
+}
+
+void World::dof_positions(std::vector<double>& q) const {
+  thread_local std::vector<double> qd;  // joint_state fills both; the velocities are not needed
   impl_->joint_state(q, qd);
   for (double& x : q)
     if (!std::isfinite(x)) x = 0.0;
-  return q;
 }
 
 std::vector<double> World::dof_velocities() const {

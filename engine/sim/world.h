@@ -120,6 +120,7 @@ class World {
   std::vector<float> body_states() const;              // [bodies x kBodyStateWidth]
   void body_states(float* out) const;                   // same into a caller buffer
   std::vector<double> dof_positions() const;
+  void dof_positions(std::vector<double>& out) const;   // same into a caller buffer (no allocation once sized)
   std::vector<double> dof_velocities() const;
   std::vector<uint8_t> body_contacts() const;           // per body: touched anything in the last step
   // Every contact point of the last step and its force; empty after reset() / restore().

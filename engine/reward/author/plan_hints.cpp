@@ -46,7 +46,7 @@ PlanHints plan_hints_for_instruction(const std::string& instruction, double held
       // Only in place: the controller's jump forward pitched over at take-off and fell, and its
       // rope skips fell by the second landing (2026-12-25, the controller alone); those stay
       // with the sampler (which never leaves the floor).
-      h.jump = 0;
+      h.jump_in_place = true;
     } else if (c.skill == "turn") {
       const double deg = offline::turn_target_degrees(c);
       h.gait = true;
@@ -61,8 +61,8 @@ PlanHints plan_hints_for_instruction(const std::string& instruction, double held
   if (h.gait) h.stance_support = -1;
   // A jump only alone (its legs cannot also walk, turn or stand on one foot).
   for (const auto& c : p.skills)
-    if (c.skill != "jump") h.jump = -1;
-  if (h.gait || h.stance_support >= 0) h.jump = -1;
+    if (c.skill != "jump") h.jump_in_place = false;
+  if (h.gait || h.stance_support >= 0) h.jump_in_place = false;
   return h;
 }
 

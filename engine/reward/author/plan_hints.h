@@ -41,9 +41,8 @@ struct PlanHints {
   // One-leg poses: the foot that stands (0 left, 1 right; -1 = none); the other leg is lifted
   // with its knee bent behind (plan/stance_controller.h, stance_for).
   int stance_support = -1;
-  // A jump on both feet (plan/jump_controller.h, jump_for: 0 = JumpKind::InPlace, the only one
-  // used); -1 = none.
-  int jump = -1;
+  // A jump in place (plan/jump_controller.h).
+  bool jump_in_place = false;
 };
 
 // held_pose_speed: the bound for held poses (PlannerConfig::held_pose_target_speed); 0 turns

@@ -61,12 +61,6 @@ PostureMode posture_for_skill(const std::string& s, char letter) {
 
 PostureMode combine(PostureMode a, PostureMode b) { return rank(b) > rank(a) ? b : a; }
 
-PostureMode posture_for_skills(const std::vector<std::string>& skills) {
-  PostureMode m = PostureMode::Stand;
-  for (const auto& s : skills) m = combine(m, posture_for_skill(s));
-  return m;
-}
-
 std::string support_side_for_skill(const std::string& s, const std::string& side) {
   auto other = [](const std::string& x) { return std::string(x == "left" ? "right" : "left"); };
   // The same defaults as the templates and checks: one_leg/hop stand on the named side

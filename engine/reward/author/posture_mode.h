@@ -32,7 +32,6 @@ PostureMode posture_for_skill(const std::string& skill, char letter = 0);
 // Several skills in one instruction: the one furthest from standing wins
 // (Down > Airborne > Move > Lower > Stand).
 PostureMode combine(PostureMode a, PostureMode b);
-PostureMode posture_for_skills(const std::vector<std::string>& skills);
 // The skills of an offline parse, with their parameters (the letter).
 PostureMode posture_for_calls(const std::vector<offline::SkillCall>& calls);
 // From an instruction: the offline parse when it recognises skills, otherwise words that

@@ -29,19 +29,9 @@ WalkResult walk(const GaitParams& params, double seconds) {
   sim::World world(spec);
   GaitController gait(*spec, params);
   EXPECT_TRUE(gait.supported());
-  std::vector<double> home(spec->actuators.size(), 0.0);
-  for (size_t a = 0; a < home.size(); ++a) home[a] = spec->joints[spec->actuators[a].joint].ref;
   WalkResult r;
   const auto s0 = world.body_states();
-  const int steps = static_cast<int>(seconds / spec->option.timestep);
-  for (int i = 0; i < steps; ++i) {
-    std::vector<double> u = home;
-    gait.leg_targets(world, u);
-    world.set_controls(u, sim::ControlMode::Position);
-    if (world.step() != sim::Status::Ok) {
-      r.fell_at = world.time();
-      break;
-    }
+  const double diverged = testing::drive_legs(world, gait, seconds, [&](const sim::World&) {
     const auto s = world.body_states();
     const float* pelvis = s.data() + model::body_index(0);
     r.dx = pelvis[model::body_state::kPos] - s0[model::body_index(0, model::body_state::kPos)];
@@ -50,9 +40,11 @@ WalkResult walk(const GaitParams& params, double seconds) {
     r.heading = std::atan2(2 * (q[0] * q[3] + q[1] * q[2]), 1 - 2 * (q[2] * q[2] + q[3] * q[3]));
     if (pelvis[model::body_state::kPos + 2] < 0.6) {
       r.fell_at = world.time();
-      break;
+      return false;
     }
-  }
+    return true;
+  });
+  if (diverged >= 0) r.fell_at = diverged;
   return r;
 }
 

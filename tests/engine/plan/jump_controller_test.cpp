@@ -31,22 +31,12 @@ JumpResult jump(const JumpParams& params, double seconds) {
   sim::World world(spec);
   JumpController c(*spec, params);
   EXPECT_TRUE(c.supported());
-  std::vector<double> home(spec->actuators.size(), 0.0);
-  for (size_t a = 0; a < home.size(); ++a) home[a] = spec->joints[spec->actuators[a].joint].ref;
   const int head = spec->body_index("head");
   const auto s0 = world.body_states();
   const double pelvis0 = s0[model::body_index(0, 2)];
   JumpResult r;
   bool was_air = false;
-  const int steps = static_cast<int>(seconds / spec->option.timestep);
-  for (int i = 0; i < steps; ++i) {
-    std::vector<double> u = home;
-    c.leg_targets(world, u);
-    world.set_controls(u, sim::ControlMode::Position);
-    if (world.step() != sim::Status::Ok) {
-      r.fell_at = world.time();
-      break;
-    }
+  const double diverged = testing::drive_legs(world, c, seconds, [&](const sim::World&) {
     const auto s = world.body_states();
     const bool air = c.airborne(world);
     if (air && !was_air) ++r.flights;
@@ -57,14 +47,16 @@ JumpResult jump(const JumpParams& params, double seconds) {
                          s[model::body_index(0, 1)] - s0[model::body_index(0, 1)]);
     if (r.ended_head < 1.0) {
       r.fell_at = world.time();
-      break;
+      return false;
     }
-  }
+    return true;
+  });
+  if (diverged >= 0) r.fell_at = diverged;
   return r;
 }
 
 TEST(JumpController, Humanoid15JumpsInPlaceAndStandsAgain) {
-  const JumpResult r = jump(jump_for(JumpKind::InPlace), 10.0);
+  const JumpResult r = jump(JumpParams{}, 10.0);
   EXPECT_LT(r.fell_at, 0.0) << "fell at " << r.fell_at << " s";
   EXPECT_GE(r.flights, 1);
   EXPECT_GE(r.rise, 0.08) << "the jump check's rise";
@@ -73,7 +65,7 @@ TEST(JumpController, Humanoid15JumpsInPlaceAndStandsAgain) {
 }
 
 TEST(JumpController, WithTheBalancePointAtTheSolesCentreTheSameJumpFalls) {
-  JumpParams p = jump_for(JumpKind::InPlace);
+  JumpParams p;
   p.ahead = 0.0;
   const JumpResult r = jump(p, 10.0);
   EXPECT_GE(r.flights, 1) << "it still jumps";
@@ -82,7 +74,7 @@ TEST(JumpController, WithTheBalancePointAtTheSolesCentreTheSameJumpFalls) {
 
 TEST(JumpController, PhasesFollowTheClockAndTheFeet) {
   auto spec = testing::humanoid15();
-  JumpParams p = jump_for(JumpKind::InPlace);
+  JumpParams p;
   const JumpController c(*spec, p);
   using P = JumpController::Phase;
   EXPECT_EQ(c.phase_at(p.start - 0.1, false), P::Stand);
@@ -97,10 +89,10 @@ TEST(JumpController, PhasesFollowTheClockAndTheFeet) {
 
 TEST(JumpController, ModelsWithoutTheLegJointsAreNotSupported) {
   auto spec = testing::arm_model();
-  const JumpController c(*spec, jump_for(JumpKind::InPlace));
+  const JumpController c(*spec, JumpParams{});
   EXPECT_FALSE(c.supported());
   PredictiveSampler planner(spec, PlannerConfig{}, 1.0 / 30.0);
-  EXPECT_THROW(planner.set_legs(std::make_shared<JumpController>(*spec, jump_for(JumpKind::InPlace))),
+  EXPECT_THROW(planner.set_legs(std::make_shared<JumpController>(*spec, JumpParams{})),
                std::invalid_argument);
 }
 

@@ -10,6 +10,7 @@
 
 #include "engine/env/step_batch.h"
 #include "engine/model/model_loader.h"
+#include "engine/plan/leg_controller.h"
 #include "engine/sim/world.h"
 #include "engine/model/body_state.h"
 
@@ -99,5 +100,24 @@ class HeightReward : public env::BatchReward {
   int minus_;
   int upright_;
 };
+
+// A leg controller alone on `world`: at every physics step its targets for the legs and the
+// abdomen, every other joint at the defined pose. After each step on_step(world) is called;
+// it returns false to stop. Returns the time the world diverged, or -1.
+template <class OnStep>
+double drive_legs(sim::World& world, const LegController& legs, double seconds, OnStep on_step) {
+  const model::ModelSpec& spec = world.spec();
+  std::vector<double> home(spec.actuators.size(), 0.0);
+  for (size_t a = 0; a < home.size(); ++a) home[a] = spec.joints[spec.actuators[a].joint].ref;
+  const int steps = static_cast<int>(seconds / spec.option.timestep);
+  for (int i = 0; i < steps; ++i) {
+    std::vector<double> u = home;
+    legs.leg_targets(world, u);
+    world.set_controls(u, sim::ControlMode::Position);
+    if (world.step() != sim::Status::Ok) return world.time();
+    if (!on_step(world)) break;
+  }
+  return -1.0;
+}
 
 }  // namespace grove::plan::testing

@@ -28,22 +28,12 @@ StandResult stand(const StanceParams& params, double seconds) {
   sim::World world(spec);
   StanceController stance(*spec, params);
   EXPECT_TRUE(stance.supported());
-  std::vector<double> home(spec->actuators.size(), 0.0);
-  for (size_t a = 0; a < home.size(); ++a) home[a] = spec->joints[spec->actuators[a].joint].ref;
   const int feet[2] = {spec->body_index("left_foot"), spec->body_index("right_foot")};
   const int sup = feet[params.support], fre = feet[1 - params.support];
   const auto s0 = world.body_states();
   StandResult r;
   const double dt = spec->option.timestep;
-  const int steps = static_cast<int>(seconds / dt);
-  for (int i = 0; i < steps; ++i) {
-    std::vector<double> u = home;
-    stance.leg_targets(world, u);
-    world.set_controls(u, sim::ControlMode::Position);
-    if (world.step() != sim::Status::Ok) {
-      r.fell_at = world.time();
-      break;
-    }
+  const double diverged = testing::drive_legs(world, stance, seconds, [&](const sim::World&) {
     const auto s = world.body_states();
     auto at = [&](int b, int k) { return s[model::body_index(b, model::body_state::kPos + k)]; };
     if (at(fre, 2) - at(sup, 2) >= 0.1) r.lifted += dt;
@@ -51,9 +41,11 @@ StandResult stand(const StanceParams& params, double seconds) {
                                                                    at(sup, 1) - s0[model::body_index(sup, 1)]));
     if (at(0, 2) < 0.6) {
       r.fell_at = world.time();
-      break;
+      return false;
     }
-  }
+    return true;
+  });
+  if (diverged >= 0) r.fell_at = diverged;
   return r;
 }
 

@@ -36,6 +36,17 @@ struct TrajectoryVideoRequest {
   std::vector<double> times;     // per frame, for captions (optional)
 };
 
+// The frames a contact sheet shows, of those rendered (every `every`th): 12 evenly spaced, and
+// for a trajectory that leaves the floor (the root body >= 0.05 m above its first height at a
+// rendered frame) its highest frame in place of the nearest of those, captioned "peak": 0.87 s
+// apart, the cells missed a jump's 0.25 s flight and the jump looked like standing (gallery of
+// 2026-12-25). peak = the highest frame's index when it was put in, else SIZE_MAX.
+struct SheetFrames {
+  std::vector<size_t> frames;
+  size_t peak = static_cast<size_t>(-1);
+};
+SheetFrames sheet_frames(const std::vector<std::vector<float>>& frames, size_t every);
+
 // frames: one [bodies x kBodyStateWidth] state vector each. Throws std::runtime_error when the
 // video does not read back with the frame count and size written.
 TrajectoryVideo render_trajectory_video(GlFrameSource& gl, const model::ModelSpec& spec,

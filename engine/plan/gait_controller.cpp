@@ -30,7 +30,25 @@ double GaitController::heading_at(double t) const {
 
 GaitParams gait_for(double forward, double lateral, double turn, bool narrow) {
   GaitParams p;  // the forward walk (~0.9 m/s)
-  (void)forward, (void)lateral;
+  (void)lateral;
+  if (forward < 0.0) {
+    // Walking backward: a random search of the gait alone toward -0.5 m/s (2026-12-25, 2000
+    // samples of thirteen parameters, 20 s walks, assist off: 72 walked). This one walks at
+    // -0.47 m/s; 32 of 32 walks with every parameter changed by up to 5% stayed up
+    // (-0.36..-0.58 m/s). Asked for -0.75 m/s, 8 of 16 fell: the speed is bounded.
+    p.period = 0.251;
+    p.swing_hip = 0.261;
+    p.swing_knee = 0.495;
+    p.stance_knee = 0.186;
+    p.lean = -0.151;
+    p.torso_gain = 0.886;
+    p.cd = 0.412;
+    p.cv = 0.219;
+    p.cd_lateral = 0.172;
+    p.cv_lateral = 0.277;
+    p.step_width = 0.123;
+    p.speed = std::max(forward, -kGaitMaxBackwardSpeed);
+  }
   p.turn = turn;
   p.heading_rate = turn != 0.0 ? std::copysign(1.0, turn) : 0.0;
   // The catwalk: the narrowest width that still walked (0.03 rad walked 10 s; 0.02 and below,

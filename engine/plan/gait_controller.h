@@ -62,8 +62,13 @@ struct GaitParams {
   double start = 0.0;            // s: world time of the first step (left stance first)
 };
 
+// The fastest backward walk gait_for gives (m/s): faster asks walk at this speed.
+constexpr double kGaitMaxBackwardSpeed = 0.5;
+
 // The gait for a pelvis velocity in its heading frame (m/s, x forward, y left), a heading change
 // (rad, + = left, reached at a bounded rate) and, if narrow, the feet put on the centre line.
+// Forward: the default walk (~0.9 m/s whatever the speed asked); backward (forward < 0): a
+// backward walk steering to the speed asked, at most kGaitMaxBackwardSpeed.
 GaitParams gait_for(double forward, double lateral, double turn, bool narrow);
 
 class GaitController : public LegController {

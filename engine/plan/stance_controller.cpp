@@ -23,6 +23,28 @@ StanceParams stance_for(int support) {
   return p;
 }
 
+StanceParams knee_raise_for(int support) {
+  StanceParams p;
+  p.support = support == 1 ? 1 : 0;
+  p.free_hip = 1.165;
+  p.free_knee = 1.785;
+  p.free_out = 0.023;
+  p.knee = 0.082;
+  p.lean = 0.106;
+  p.trunk = 0.066;
+  p.shift = 1.293;
+  p.lift = 0.454;
+  p.foot_ahead = -0.038;
+  p.ka = 3.082;
+  p.kv = 1.487;
+  p.ka_lateral = 3.890;
+  p.kv_lateral = 2.524;
+  p.ankle_limit = 0.170;
+  p.ankle_limit_lateral = 0.290;
+  p.torso_gain = 0.901;
+  return p;
+}
+
 StanceController::StanceController(const model::ModelSpec& spec, StanceParams params)
     : joints_(spec), owned_(joints_.owned), params_(params) {
   if (!params_.hold_trunk) {

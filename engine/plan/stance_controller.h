@@ -26,10 +26,10 @@
 // What it does not do yet (2026-12-24, the controller alone): a squat on both feet deeper than a
 // 1.2 rad knee bend (pelvis 0.81 m; the check asks 0.68 m) fell: the ankle's 30 deg
 // dorsiflexion limit stops the shins, and with the pelvis leaning the hip flexes toward 90 deg,
-// where humanoid15's x-y-z hip chain is in gimbal lock and hip_x spun; a knee raised to 1.05-1.4
-// rad fell forward off the sole, and so did kicks (the free thigh swung to 0.8-1.0 rad and back
-// within 0.6-1.3 s, with or without the weight shifted back afterwards). Only the one-leg stand
-// (stance_for) is used.
+// where humanoid15's x-y-z hip chain is in gimbal lock and hip_x spun; kicks fell forward off
+// the sole (the free thigh swung to 0.8-1.0 rad and back within 0.6-1.3 s, with or without the
+// weight shifted back afterwards). The one-leg stand (stance_for) and the knee raise
+// (knee_raise_for) are used.
 #pragma once
 
 #include <vector>
@@ -71,6 +71,17 @@ struct StanceParams {
 // parameter changed at a time (gains +-17%, shift and lift +-10-17%, the free knee 1.2-1.6),
 // 15 stood 10 s (2026-12-24); a knee raised to the horizontal or a kick fell forward.
 StanceParams stance_for(int support);
+
+// A knee raise on `support`: the other thigh 1.17 rad (67 deg) forward of vertical, its knee
+// bent 1.8 rad, the balance point 3.8 cm behind the ankle (7 cm behind the sole's centre) and
+// stiffer ankles (ka 3.1, kv 1.5 rad per m/s). With the one-leg stand's balance point and gains
+// the raised thigh pulled the body forward off the sole (2026-12-24). Found by a random search
+// of the controller alone (2026-12-25: 20000 samples of 16 parameters, 10 s, assist off: 30
+// stood with the knee up), then under the planner (the preview with the posture layer, as a
+// project runs it): of 35 candidates, this one stood 10 s with the knee up from 1.6 s in 12 of
+// 12 runs (both legs, seeds 1-6); alone, 16-17 of 24 runs with every parameter changed by up
+// to 5% stood (candidates more robust alone fell under the planner's arm motions).
+StanceParams knee_raise_for(int support);
 
 class StanceController : public LegController {
  public:

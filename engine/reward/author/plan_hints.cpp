@@ -27,19 +27,22 @@ PlanHints plan_hints_for_instruction(const std::string& instruction, double held
   for (const auto& c : p.skills) {
     if (c.skill == "locomotion" || c.skill == "model_walk") {
       // The speeds of the templates and checks: walk 1 m/s unless the instruction says.
-      // The gait walks forward (plan/gait_controller.h); backward and sideways steps are not
-      // found yet, and a forward gait under a backward reward fell (2026-12-24), so those
-      // stay with the sampler alone.
+      // The gait walks forward and backward (plan/gait_controller.h); sideways steps are not
+      // found yet, so those stay with the sampler alone.
       const double v = c.speed > 0 ? c.speed : 1.0;
       const bool forward = c.direction.empty() || c.direction == "forward";
+      const bool backward = c.direction == "backward";
       // Nor does it run: at 3 m/s the corrections chased the speed and it fell (2026-12-24),
       // where the sampler alone stays up.
-      if (!forward || v > kGaitMaxSpeed) continue;
+      if (!(forward || backward) || v > kGaitMaxSpeed) continue;
       h.gait = true;
-      h.gait_forward = v;
+      h.gait_forward = backward ? -v : v;
       h.gait_narrow = h.gait_narrow || c.skill == "model_walk";
     } else if (c.skill == "one_leg") {
       h.stance_support = c.side == "right" ? 1 : 0;
+    } else if (c.skill == "lift_leg") {
+      h.stance_support = c.side == "left" ? 1 : 0;  // the other leg stands
+      h.stance_knee_raise = true;
     } else if (c.skill == "bend_knee" && (c.side == "left" || c.side == "right")) {
       h.stance_support = c.side == "right" ? 0 : 1;  // the other leg stands
     } else if (c.skill == "jump" && c.direction == "in_place") {
@@ -57,8 +60,10 @@ PlanHints plan_hints_for_instruction(const std::string& instruction, double held
   // standing on one leg") the arm's exploration tipped it over within 2-3 s (2026-12-24), where
   // the sampler alone stays up on both feet. A gait wins over a stance.
   for (const auto& c : p.skills)
-    if (c.skill != "one_leg" && c.skill != "bend_knee" && c.skill != "stand_still") h.stance_support = -1;
+    if (c.skill != "one_leg" && c.skill != "bend_knee" && c.skill != "lift_leg" && c.skill != "stand_still")
+      h.stance_support = -1;
   if (h.gait) h.stance_support = -1;
+  if (h.stance_support < 0) h.stance_knee_raise = false;
   // A jump only alone (its legs cannot also walk, turn or stand on one foot).
   for (const auto& c : p.skills)
     if (c.skill != "jump") h.jump_in_place = false;

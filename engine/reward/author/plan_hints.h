@@ -20,7 +20,7 @@
 //   jump           a jump in place: the sampler never left the floor (gallery 2026-12-24); the
 //                  legs follow a jump controller (plan/jump_controller.h): one crouch, push,
 //                  flight and landing, then standing.
-//   stance         one-leg poses (stand on one leg, bend one knee): the sampler never moved the
+//   stance         one-leg poses (stand on one leg, bend one knee, raise a knee): the sampler never moved the
 //                  weight over one foot before lifting the other (gallery 2026-12-24: held 0.2 s
 //                  at most); the legs follow a stance controller (plan/stance_controller.h).
 #pragma once
@@ -41,6 +41,9 @@ struct PlanHints {
   // One-leg poses: the foot that stands (0 left, 1 right; -1 = none); the other leg is lifted
   // with its knee bent behind (plan/stance_controller.h, stance_for).
   int stance_support = -1;
+  // ... or with the other knee raised in front (a knee raise, plan/stance_controller.h
+  // knee_raise_for).
+  bool stance_knee_raise = false;
   // A jump in place (plan/jump_controller.h).
   bool jump_in_place = false;
 };

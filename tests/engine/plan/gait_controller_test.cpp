@@ -65,6 +65,27 @@ TEST(GaitController, WithoutBalanceFeedbackTheSameGaitFalls) {
   }
 }
 
+TEST(GaitController, Humanoid15WalksBackwardAtTheSpeedAskedWithoutTheAssist) {
+  const GaitParams p = gait_for(-0.5, 0.0, 0.0, false);
+  EXPECT_DOUBLE_EQ(p.speed, -0.5);
+  const WalkResult r = walk(p, 20.0);
+  EXPECT_LT(r.fell_at, 0.0) << "fell at " << r.fell_at << " s";
+  EXPECT_LT(r.dx, -6.0) << "at least 0.3 m/s backward";
+  EXPECT_GT(r.dx, -14.0) << "at most 0.7 m/s backward";
+  EXPECT_LT(std::abs(r.dy), 1.5) << "straight back";
+  // Faster asks are bounded: the backward walk fell at -0.75 m/s in half of its runs.
+  EXPECT_DOUBLE_EQ(gait_for(-3.0, 0.0, 0.0, false).speed, -kGaitMaxBackwardSpeed);
+}
+
+TEST(GaitController, BackwardWithoutSagittalFeedbackFallsAndTheForwardGaitDoesNotGoBack) {
+  GaitParams p = gait_for(-0.5, 0.0, 0.0, false);
+  p.cd = p.cv = 0.0;
+  EXPECT_GT(walk(p, 10.0).fell_at, 0.0) << "sagittal feedback off: it should fall";
+  GaitParams f;  // the forward walk's parameters steering to -0.5 m/s still walk forward
+  f.speed = -0.5;
+  EXPECT_GT(walk(f, 10.0).dx, 0.0);
+}
+
 TEST(GaitController, TurnsToTheHeadingAndKeepsWalking) {
   for (double turn : {kPi / 2, -kPi / 2}) {
     const GaitParams p = gait_for(1.0, 0.0, turn, false);

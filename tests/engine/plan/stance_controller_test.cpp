@@ -58,6 +58,48 @@ TEST(StanceController, Humanoid15StandsOnEitherLegForTenSecondsWithTheOtherFootU
   }
 }
 
+// s with the free knee (the free shin's origin) within 0.3 m below the pelvis: the knee-raise
+// check's criterion (eval/pose_checks.cpp lift_leg).
+double knee_up_seconds(const StanceParams& params, double seconds, double* fell_at) {
+  auto spec = testing::humanoid15();
+  sim::World world(spec);
+  StanceController stance(*spec, params);
+  const int shin = spec->body_index(params.support == 0 ? "right_shin" : "left_shin");
+  double up = 0.0;
+  *fell_at = -1.0;
+  const double diverged = testing::drive_legs(world, stance, seconds, [&](const sim::World&) {
+    const auto s = world.body_states();
+    const double pelvis = s[model::body_index(0, model::body_state::kPos + 2)];
+    if (s[model::body_index(shin, model::body_state::kPos + 2)] >= pelvis - 0.3) up += spec->option.timestep;
+    if (pelvis < 0.6) {
+      *fell_at = world.time();
+      return false;
+    }
+    return true;
+  });
+  if (diverged >= 0) *fell_at = diverged;
+  return up;
+}
+
+TEST(StanceController, Humanoid15RaisesEitherKneeAndStandsTenSeconds) {
+  for (int support : {0, 1}) {
+    double fell = 0.0;
+    const double up = knee_up_seconds(knee_raise_for(support), 10.0, &fell);
+    EXPECT_LT(fell, 0.0) << "support " << support << ": fell at " << fell << " s";
+    EXPECT_GT(up, 6.0) << "support " << support << ": the knee up for most of the time after the lift (2.5 s)";
+  }
+}
+
+TEST(StanceController, AKneeRaiseWithTheBalancePointAtTheSolesCentreFalls) {
+  // The one-leg stand's balance point (the sole's centre) under the same raised thigh: the body
+  // is pulled forward off the sole.
+  StanceParams p = knee_raise_for(0);
+  p.foot_ahead = stance_for(0).foot_ahead;
+  double fell = 0.0;
+  knee_up_seconds(p, 10.0, &fell);
+  EXPECT_GT(fell, 0.0) << "it should fall";
+}
+
 TEST(StanceController, WithoutSidewaysBalanceTheSamePoseFalls) {
   StanceParams p = stance_for(0);
   p.ka_lateral = p.kv_lateral = 0.0;
@@ -113,6 +155,29 @@ TEST(StancePlanner, Humanoid15StandsOnOneLegUnderMpc) {
   });
   EXPECT_GT(min_head, 1.3) << "stayed up (head at 1.48 m standing)";
   EXPECT_GT(lifted, 2.0) << "the right foot up after the 2.1 s shift and lift";
+}
+
+// The knee raise under the planner, the arms and neck background joints as for a one-leg skill:
+// it was tuned there, because parameters that stood alone fell under the planner's arm motions.
+TEST(StancePlanner, Humanoid15RaisesTheLeftKneeUnderMpc) {
+  auto spec = testing::humanoid15();
+  PreviewConfig c;
+  c.planner.deterministic = true;
+  c.planner.seed = 1;
+  c.stance = knee_raise_for(1);
+  Preview p(spec, c, reward::make_posture_reward(*spec, "raise the left knee"));
+  ASSERT_TRUE(p.has_leg_controller());
+  const int shin = spec->body_index("left_shin");
+  p.set_exploration_focus({0, shin}, false);
+  double min_head = 10.0, up = 0.0;
+  p.run_for(6.0, [&](const PreviewFrame& f) {
+    auto z = [&](int b) { return f.body_states[model::body_index(b, model::body_state::kPos + 2)]; };
+    min_head = std::min<double>(min_head, z(2));
+    if (z(shin) >= z(0) - 0.3) up += 1.0 / c.control_hz;
+    return true;
+  });
+  EXPECT_GT(min_head, 1.3) << "stayed up (head at 1.48 m standing)";
+  EXPECT_GT(up, 3.5) << "the knee up from about 1.6 s";
 }
 
 }  // namespace

@@ -183,7 +183,9 @@ TEST(RunConfigs, WalkingAndTurningGetTheGaitOthersDoNot) {
   EXPECT_NEAR(gait("turn right by 45 degrees")->turn, -3.14159265 / 4, 1e-6);
   EXPECT_TRUE(gait("walking while sipping water").has_value());
   EXPECT_FALSE(gait("raise both arms above the head").has_value());
-  EXPECT_FALSE(gait("walk backward slowly").has_value()) << "the gait walks forward only";
+  ASSERT_TRUE(gait("walk backward slowly").has_value());
+  EXPECT_DOUBLE_EQ(gait("walk backward slowly")->speed, -0.5) << "backward, at the speed asked";
+  EXPECT_FALSE(gait("walk sideways to the left").has_value()) << "the gait does not walk sideways";
   EXPECT_FALSE(gait("run forward at 3 m/s").has_value()) << "nor does it run";
   p.solver.mpc.gait = false;
   EXPECT_FALSE(gait("walk forward").has_value());
@@ -200,6 +202,11 @@ TEST(RunConfigs, OneLegPosesGetTheStanceOnTheNamedLeg) {
   EXPECT_EQ(stance("stand on the right leg")->support, 1);
   ASSERT_TRUE(stance("bend the right knee").has_value());
   EXPECT_EQ(stance("bend the right knee")->support, 0) << "the other leg stands";
+  ASSERT_TRUE(stance("raise the left knee").has_value());
+  EXPECT_EQ(stance("raise the left knee")->support, 1) << "the other leg stands";
+  EXPECT_GT(stance("raise the left knee")->free_hip, 1.0) << "the knee raise: the thigh forward";
+  EXPECT_LT(stance("bend the right knee")->free_hip, 0.5) << "a bent knee: the foot behind";
+  EXPECT_EQ(stance("lift your leg")->support, 0) << "the right leg unless named";
   EXPECT_FALSE(stance("raise both arms above the head").has_value());
   EXPECT_FALSE(stance("walk forward").has_value());
   EXPECT_FALSE(stance("wave with the left hand while standing on one leg").has_value())

@@ -45,6 +45,15 @@ StanceParams knee_raise_for(int support) {
   return p;
 }
 
+StanceParams kick_for(int support) {
+  StanceParams p = knee_raise_for(support);
+  p.kick_knee = 0.154;
+  p.kick_delay = 0.885;
+  p.kick_time = 0.3;
+  p.kick_count = 1;
+  return p;
+}
+
 StanceController::StanceController(const model::ModelSpec& spec, StanceParams params)
     : joints_(spec), owned_(joints_.owned), params_(params) {
   if (!params_.hold_trunk) {
@@ -56,6 +65,16 @@ StanceController::StanceController(const model::ModelSpec& spec, StanceParams pa
 double StanceController::shift_at(double t) const {
   if (params_.support == 2) return 0.0;
   return params_.shift > 0 ? smooth_ramp((t - params_.start) / params_.shift) : (t >= params_.start ? 1.0 : 0.0);
+}
+
+double StanceController::free_knee_at(double t) const {
+  const StanceParams& p = params_;
+  if (p.kick_knee < 0.0 || p.kick_period <= 0.0) return p.free_knee;
+  const double first = p.start + (p.support == 2 ? 0.0 : p.shift + p.dwell) + p.lift + p.kick_delay;
+  if (t < first) return p.free_knee;
+  if (p.kick_count > 0 && t - first >= p.kick_count * p.kick_period) return p.free_knee;
+  const double phase = std::fmod(t - first, p.kick_period);
+  return phase < p.kick_time ? p.kick_knee : p.free_knee;
 }
 
 double StanceController::ramp_at(double t) const {
@@ -145,7 +164,7 @@ void StanceController::leg_targets(const sim::World& world, std::vector<double>&
     const double air[kLegJoints] = {-p.free_hip - pelvis_pitch,
                            support_roll + out - pelvis_roll,
                            wrap(heading - pelvis_yaw),
-                           p.free_knee,
+                           free_knee_at(t),
                            joint(l.ankle_y) - pitch_of(rf),
                            joint(l.ankle_x) - roll_of(rf)};
     for (int k = 0; k < kLegJoints; ++k) set(act[k], (1.0 - r) * stand[k] + r * air[k]);

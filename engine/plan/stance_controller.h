@@ -64,6 +64,14 @@ struct StanceParams {
   double ankle_limit_lateral = 0.15;   // rad: ... sideways on one foot (0.05 rolled the weight off the 9 cm sole)
   bool lateral_position = false;       // sideways the ankles servo the legs' tilt (false: torque balance like sagittal)
   double torso_gain = 1.0;    // the support hips' pelvis-orientation error is multiplied by this
+  // A kick (kick_knee >= 0): kick_delay s after the lift, and then every kick_period s, the
+  // free knee straightens to kick_knee for kick_time s and bends back (a front kick from the
+  // knee raise's chamber).
+  double kick_knee = -1.0;    // rad
+  double kick_delay = 0.5;    // s
+  double kick_period = 2.0;   // s
+  double kick_time = 0.4;     // s
+  int kick_count = 0;         // kicks in all (0 = without end)
 };
 
 // A one-leg stand on `support` (0 left, 1 right): the other foot lifted behind, its knee bent
@@ -83,6 +91,16 @@ StanceParams stance_for(int support);
 // to 5% stood (candidates more robust alone fell under the planner's arm motions).
 StanceParams knee_raise_for(int support);
 
+// A front kick on `support`: the knee raise (knee_raise_for) as its chamber, then 0.89 s later
+// one kick, the knee straightened to 0.15 rad for 0.3 s (the foot 0.53 m high, 0.3+ m ahead of
+// the pelvis), and the chamber held. The kick's parameters: a random search of the controller
+// alone (2026-12-25, 400 samples, both legs kicking and standing 10 s), then `grove run` of
+// "kick with the left leg" (the planner's arms decide it): with the kick held 0.3 s, seeds 2-6
+// stood and seed 1 fell about 2.5 s after the kick; held 0.25, 0.35 or 0.49 s, 1-2 of 3 seeds
+// fell; a kick every 2.6 s fell after the second or third; putting the foot down after it
+// (back to both feet) fell in 4 of 4.
+StanceParams kick_for(int support);
+
 class StanceController : public LegController {
  public:
   StanceController(const model::ModelSpec& spec, StanceParams params);
@@ -98,6 +116,8 @@ class StanceController : public LegController {
   double ramp_at(double t) const;
   // 0..1: how far the balance point has moved onto the support foot at t (one-leg poses).
   double shift_at(double t) const;
+  // The free knee's bend in the air at t (rad): free_knee, or kick_knee while a kick extends it.
+  double free_knee_at(double t) const;
 
  private:
   BipedJoints joints_;

@@ -40,9 +40,10 @@ PlanHints plan_hints_for_instruction(const std::string& instruction, double held
       h.gait_narrow = h.gait_narrow || c.skill == "model_walk";
     } else if (c.skill == "one_leg") {
       h.stance_support = c.side == "right" ? 1 : 0;
-    } else if (c.skill == "lift_leg") {
+    } else if (c.skill == "lift_leg" || c.skill == "kick") {
       h.stance_support = c.side == "left" ? 1 : 0;  // the other leg stands
       h.stance_knee_raise = true;
+      h.stance_kick = c.skill == "kick";
     } else if (c.skill == "bend_knee" && (c.side == "left" || c.side == "right")) {
       h.stance_support = c.side == "right" ? 0 : 1;  // the other leg stands
     } else if (c.skill == "jump" && c.direction == "in_place") {
@@ -60,10 +61,11 @@ PlanHints plan_hints_for_instruction(const std::string& instruction, double held
   // standing on one leg") the arm's exploration tipped it over within 2-3 s (2026-12-24), where
   // the sampler alone stays up on both feet. A gait wins over a stance.
   for (const auto& c : p.skills)
-    if (c.skill != "one_leg" && c.skill != "bend_knee" && c.skill != "lift_leg" && c.skill != "stand_still")
+    if (c.skill != "one_leg" && c.skill != "bend_knee" && c.skill != "lift_leg" && c.skill != "kick" &&
+        c.skill != "stand_still")
       h.stance_support = -1;
   if (h.gait) h.stance_support = -1;
-  if (h.stance_support < 0) h.stance_knee_raise = false;
+  if (h.stance_support < 0) h.stance_knee_raise = h.stance_kick = false;
   // A jump only alone (its legs cannot also walk, turn or stand on one foot).
   for (const auto& c : p.skills)
     if (c.skill != "jump") h.jump_in_place = false;

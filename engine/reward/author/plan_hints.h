@@ -20,7 +20,7 @@
 //   jump           a jump in place: the sampler never left the floor (gallery 2026-12-24); the
 //                  legs follow a jump controller (plan/jump_controller.h): one crouch, push,
 //                  flight and landing, then standing.
-//   stance         one-leg poses (stand on one leg, bend one knee, raise a knee): the sampler never moved the
+//   stance         one-leg poses (stand on one leg, bend one knee, raise a knee, kick): the sampler never moved the
 //                  weight over one foot before lifting the other (gallery 2026-12-24: held 0.2 s
 //                  at most); the legs follow a stance controller (plan/stance_controller.h).
 #pragma once
@@ -44,6 +44,8 @@ struct PlanHints {
   // ... or with the other knee raised in front (a knee raise, plan/stance_controller.h
   // knee_raise_for).
   bool stance_knee_raise = false;
+  // ... and kicking from it (knee_raise_for + its kick, plan/stance_controller.h kick_for).
+  bool stance_kick = false;
   // A jump in place (plan/jump_controller.h).
   bool jump_in_place = false;
 };

@@ -100,6 +100,59 @@ TEST(StanceController, AKneeRaiseWithTheBalancePointAtTheSolesCentreFalls) {
   EXPECT_GT(fell, 0.0) << "it should fall";
 }
 
+// The kick check's criterion (eval/motion_checks.cpp kick): the highest the free foot gets
+// while it is >= 0.3 m in front of the pelvis.
+double kick_height(const StanceParams& params, double seconds, double* fell_at) {
+  auto spec = testing::humanoid15();
+  sim::World world(spec);
+  StanceController stance(*spec, params);
+  const int foot = spec->body_index(params.support == 0 ? "right_foot" : "left_foot");
+  double best = 0.0;
+  *fell_at = -1.0;
+  const double diverged = testing::drive_legs(world, stance, seconds, [&](const sim::World&) {
+    const auto s = world.body_states();
+    auto at = [&](int b, int k) { return s[model::body_index(b, model::body_state::kPos + k)]; };
+    if (at(foot, 0) - at(0, 0) >= 0.3) best = std::max<double>(best, at(foot, 2));
+    if (at(0, 2) < 0.6) {
+      *fell_at = world.time();
+      return false;
+    }
+    return true;
+  });
+  if (diverged >= 0) *fell_at = diverged;
+  return best;
+}
+
+TEST(StanceController, AKickTakesTheFootHighAndAheadTheChamberDoesNot) {
+  // Alone (the arms still) to just after the kick (2.9 s): the chamber is held under the
+  // planner, whose arms balance it (StancePlanner below); alone it fell about 1.5 s later.
+  for (int support : {0, 1}) {
+    double fell = 0.0;
+    EXPECT_GE(kick_height(kick_for(support), 3.3, &fell), 0.4) << "support " << support;
+    EXPECT_LT(fell, 0.0) << "support " << support << ": fell at " << fell << " s";
+    StanceParams chamber = kick_for(support);
+    chamber.kick_knee = -1.0;
+    EXPECT_LT(kick_height(chamber, 3.3, &fell), 0.3) << "support " << support << ": the chamber alone stays short";
+  }
+}
+
+TEST(StanceController, OneKickAfterTheLiftThenTheChamber) {
+  auto spec = testing::humanoid15();
+  const StanceController c(*spec, kick_for(1));
+  const StanceParams& p = c.params();
+  const double first = p.shift + p.dwell + p.lift + p.kick_delay;
+  EXPECT_DOUBLE_EQ(c.free_knee_at(first - 0.01), p.free_knee);
+  EXPECT_DOUBLE_EQ(c.free_knee_at(first + 0.5 * p.kick_time), p.kick_knee);
+  EXPECT_DOUBLE_EQ(c.free_knee_at(first + p.kick_time + 0.01), p.free_knee);
+  EXPECT_DOUBLE_EQ(c.free_knee_at(first + p.kick_period + 0.5 * p.kick_time), p.free_knee) << "one kick";
+  StanceParams again = p;
+  again.kick_count = 0;
+  const StanceController d(*spec, again);
+  EXPECT_DOUBLE_EQ(d.free_knee_at(first + p.kick_period + 0.5 * p.kick_time), p.kick_knee) << "without end";
+  EXPECT_DOUBLE_EQ(StanceController(*spec, knee_raise_for(1)).free_knee_at(first + 0.1), knee_raise_for(1).free_knee)
+      << "a knee raise does not kick";
+}
+
 TEST(StanceController, WithoutSidewaysBalanceTheSamePoseFalls) {
   StanceParams p = stance_for(0);
   p.ka_lateral = p.kv_lateral = 0.0;
@@ -178,6 +231,28 @@ TEST(StancePlanner, Humanoid15RaisesTheLeftKneeUnderMpc) {
   });
   EXPECT_GT(min_head, 1.3) << "stayed up (head at 1.48 m standing)";
   EXPECT_GT(up, 3.5) << "the knee up from about 1.6 s";
+}
+
+// The kick under the planner as a project runs it for "kick with the left leg" (the posture
+// layer, the arms background joints): it kicks and stands to 8 s, 5 s after the kick.
+TEST(StancePlanner, Humanoid15KicksWithTheLeftLegUnderMpcAndStands) {
+  auto spec = testing::humanoid15();
+  PreviewConfig c;
+  c.planner.deterministic = true;
+  c.planner.seed = 1;
+  c.stance = kick_for(1);
+  Preview p(spec, c, reward::make_posture_reward(*spec, "kick with the left leg"));
+  const int foot = spec->body_index("left_foot");
+  p.set_exploration_focus({0, foot}, false);
+  double min_head = 10.0, high = 0.0;
+  p.run_for(8.0, [&](const PreviewFrame& f) {
+    auto at = [&](int b, int k) { return f.body_states[model::body_index(b, model::body_state::kPos + k)]; };
+    min_head = std::min<double>(min_head, at(2, 2));
+    if (at(foot, 0) - at(0, 0) >= 0.3) high = std::max<double>(high, at(foot, 2));
+    return true;
+  });
+  EXPECT_GT(min_head, 1.3) << "stayed up (head at 1.48 m standing)";
+  EXPECT_GE(high, 0.4) << "the kick: the foot high and ahead of the pelvis";
 }
 
 }  // namespace

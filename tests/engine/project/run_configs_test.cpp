@@ -207,6 +207,10 @@ TEST(RunConfigs, OneLegPosesGetTheStanceOnTheNamedLeg) {
   EXPECT_GT(stance("raise the left knee")->free_hip, 1.0) << "the knee raise: the thigh forward";
   EXPECT_LT(stance("bend the right knee")->free_hip, 0.5) << "a bent knee: the foot behind";
   EXPECT_EQ(stance("lift your leg")->support, 0) << "the right leg unless named";
+  ASSERT_TRUE(stance("kick with the left leg").has_value());
+  EXPECT_EQ(stance("kick with the left leg")->support, 1);
+  EXPECT_GE(stance("kick with the left leg")->kick_knee, 0.0) << "a kick from the chamber";
+  EXPECT_LT(stance("raise the left knee")->kick_knee, 0.0) << "a knee raise does not kick";
   EXPECT_FALSE(stance("raise both arms above the head").has_value());
   EXPECT_FALSE(stance("walk forward").has_value());
   EXPECT_FALSE(stance("wave with the left hand while standing on one leg").has_value())

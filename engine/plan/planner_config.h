@@ -38,7 +38,7 @@ struct PlannerConfig {
   // key poses the character stands and never reaches the hips, but never falls)
   double held_pose_target_speed = 0.0;
   bool gait = true;                   // moving skills: the legs follow a balance-feedback gait (plan/gait_controller.h)
-  bool stance = true;                 // one-leg poses: the legs follow a stance controller (plan/stance_controller.h)
+  bool stance = true;                 // one-leg poses, knee raises, kicks: the legs follow a stance controller (plan/stance_controller.h)
   bool jump = true;                   // jumps on both feet: the legs follow a jump controller (plan/jump_controller.h)
   int threads = 2;                    // rollout threads (parallel mode)
   bool deterministic = false;         // one rollout thread, fixed seed: same numbers every run
@@ -87,16 +87,18 @@ struct PlannerConfig {
             "for skills that hold a body part at a target (\"put your hands on your hips\"): key_poses on and "
             "this max_target_speed, unless max_target_speed is set (0 = neither; reward/author/plan_hints.h)");
     v.field("gait", gait,
-            "for skills that walk, run or turn, on a model with humanoid15's leg joints: the legs follow a "
+            "for skills that walk (forward, or backward at up to 0.5 m/s) or turn, on a model with humanoid15's "
+            "leg joints: the legs follow a "
             "SIMBICON-style gait (the stance foot alternates on a clock, the swing foot lands where it catches the "
             "body) and the sampler plans the other joints; false = the sampler plans the legs too");
     v.field("stance", stance,
-            "for one-leg poses (stand on one leg, bend one knee) on a model with humanoid15's leg joints: the "
+            "for one-leg poses (stand on one leg, bend one knee, raise a knee, kick) on a model with humanoid15's "
+            "leg joints: the "
             "legs follow a balance controller (the weight moved over the support foot, the other foot lifted, "
             "the ankle keeping the balance) and the sampler plans the other joints; false = the sampler plans "
             "the legs too");
     v.field("jump", jump,
-            "for jumps on both feet (jump in place, jump forward, jump rope) on a model with humanoid15's leg "
+            "for a jump in place (not yet a jump forward or rope skips) on a model with humanoid15's leg "
             "joints: the legs follow a jump controller (crouch, push, flight, landing on a clock, the ankles "
             "balancing on the floor) and the sampler plans the other joints; false = the sampler plans the legs "
             "too");

@@ -400,8 +400,11 @@ void terms_for(const SkillCall& c, const RewardModelInfo& info, TermSet* out) {
         // Close together *overhead*: without the height in the same term, hands brought
         // together in front of the chest were a nearer optimum than raising them (the planner
         // settled there and never made the I).
+        // The hands' horizontal distance, not their world y: with y alone, turning the body a
+        // quarter turn put spread hands at one y, and the planner turned and crossed the arms
+        // (gallery of 2026-12-25).
         b.term("hands_close_reward", {"left_hand", "right_hand", "head"}, {},
-               "torch.abs(left_hand_pos[:, 1] - right_hand_pos[:, 1]) + torch.relu(head_pos[:, 2] + 0.3 - "
+               "torch.norm(left_hand_pos[:, 0:2] - right_hand_pos[:, 0:2], p=2, dim=1) + torch.relu(head_pos[:, 2] + 0.3 - "
                "torch.minimum(left_hand_pos[:, 2], right_hand_pos[:, 2]))",
                "hands_close_temp", 0.3, "the hands close together overhead");
         break;

@@ -226,6 +226,27 @@ TEST(OfflineAuthor, BowAtARightAngleBeatsSmallerBows) {
   EXPECT_GT(mean_total(*prog, trajectory(info, lib["bow90"])), mean_total(*prog, trajectory(info, lib["bow45"])));
 }
 
+// The letter I's "hands close together" measures their horizontal distance, so turning the body
+// pays nothing: with the hands' world y alone, a quarter turn put spread hands at one y and the
+// planner turned and crossed the arms (gallery of 2026-12-25).
+TEST(OfflineAuthor, TheLetterIPaysTheSameForAPoseWhicheverWayTheBodyFaces) {
+  auto info = humanoid15_info();
+  OfflineAuthor author({}, false);
+  auto r = author.author("make the letter I", info);
+  ASSERT_TRUE(r.ok);
+  auto prog = RewardProgram::create(r.source, info);
+  auto lib = motions();
+  const PoseFn turned_y = [&](double t) {
+    Pose p = lib["y_pose"](t);
+    p.root_rotvec = {0, 0, PI / 2};
+    return p;
+  };
+  const double ahead = mean_total(*prog, trajectory(info, lib["y_pose"]));
+  const double turned = mean_total(*prog, trajectory(info, turned_y));
+  EXPECT_NEAR(turned, ahead, 1e-3) << "a quarter turn changes nothing";
+  EXPECT_GT(mean_total(*prog, trajectory(info, lib["i_pose"])), turned + 0.02) << "the I beats spread hands";
+}
+
 TEST(OfflineAuthor, RefusesOutsideTheVocabularyWithSuggestions) {
   OfflineAuthor author({}, false);
   for (const char* s : {"bake a chocolate cake", "juggle three balls", "dance the tango", "make the letter Q"}) {

@@ -125,7 +125,10 @@ class LlmAuthorTest : public ::testing::Test {
     c.api_key_env = "GROVE_TEST_LLM_KEY";
     c.run_dir = (run_ / "run").string();
     c.cache_dir = (run_ / "run" / "cache").string();
-    c.validation_timeout_s = 3.0;
+    // A good program validates in about 1 s here; 3 s was too tight beside a parallel test run
+    // (BrokenProgramsGetFeedbackAndRecover's round 2 failed under load). The "loop" case
+    // waits the whole timeout once.
+    c.validation_timeout_s = 6.0;
     return c;
   }
   // Transcript written, and the key in no file under the run folder.

@@ -26,11 +26,10 @@ SheetFrames sheet_frames(const std::vector<std::vector<float>>& frames, size_t e
   constexpr float kAirborne = 0.05f;  // m above the first frame: a jump (0.09 m in the gallery), not a step
   if (frames[peak][z] - frames[0][z] < kAirborne) return out;
   if (std::find(out.frames.begin(), out.frames.end(), peak) == out.frames.end()) {
+    auto dist = [&](size_t f) { return f > peak ? f - peak : peak - f; };
     size_t nearest = 0;
-    for (size_t i = 1; i < out.frames.size(); ++i) {
-      auto dist = [&](size_t f) { return f > peak ? f - peak : peak - f; };
+    for (size_t i = 1; i < out.frames.size(); ++i)
       if (dist(out.frames[i]) < dist(out.frames[nearest])) nearest = i;
-    }
     out.frames[nearest] = peak;
   }
   out.peak = peak;

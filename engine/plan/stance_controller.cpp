@@ -67,10 +67,14 @@ double StanceController::shift_at(double t) const {
   return params_.shift > 0 ? smooth_ramp((t - params_.start) / params_.shift) : (t >= params_.start ? 1.0 : 0.0);
 }
 
+double StanceController::lift_start() const {
+  return params_.start + (params_.support == 2 ? 0.0 : params_.shift + params_.dwell);
+}
+
 double StanceController::free_knee_at(double t) const {
   const StanceParams& p = params_;
   if (p.kick_knee < 0.0 || p.kick_period <= 0.0) return p.free_knee;
-  const double first = p.start + (p.support == 2 ? 0.0 : p.shift + p.dwell) + p.lift + p.kick_delay;
+  const double first = lift_start() + p.lift + p.kick_delay;
   if (t < first) return p.free_knee;
   if (p.kick_count > 0 && t - first >= p.kick_count * p.kick_period) return p.free_knee;
   const double phase = std::fmod(t - first, p.kick_period);
@@ -78,7 +82,7 @@ double StanceController::free_knee_at(double t) const {
 }
 
 double StanceController::ramp_at(double t) const {
-  const double t0 = params_.start + (params_.support == 2 ? 0.0 : params_.shift + params_.dwell);
+  const double t0 = lift_start();
   return params_.lift > 0 ? smooth_ramp((t - t0) / params_.lift) : (t >= t0 ? 1.0 : 0.0);
 }
 

@@ -1,6 +1,6 @@
 // StanceController: poses on one or both feet for a biped's legs (today the one-leg stand with
-// the other knee bent; squats, knee raises and kicks not yet, below), held in balance by an
-// ankle strategy, written as PD targets for Grove's position servos.
+// the other knee bent, the knee raise and a front kick from it; squats not yet, below), held in
+// balance by an ankle strategy, written as PD targets for Grove's position servos.
 //
 // The sampling planner alone never found these (gallery of 2026-12-24: the squat stood
 // straight, one-leg stands held 0.2 s, the knee never rose): a squat needs hips, knees and
@@ -26,10 +26,10 @@
 // What it does not do yet (2026-12-24, the controller alone): a squat on both feet deeper than a
 // 1.2 rad knee bend (pelvis 0.81 m; the check asks 0.68 m) fell: the ankle's 30 deg
 // dorsiflexion limit stops the shins, and with the pelvis leaning the hip flexes toward 90 deg,
-// where humanoid15's x-y-z hip chain is in gimbal lock and hip_x spun; kicks fell forward off
-// the sole (the free thigh swung to 0.8-1.0 rad and back within 0.6-1.3 s, with or without the
-// weight shifted back afterwards). The one-leg stand (stance_for) and the knee raise
-// (knee_raise_for) are used.
+// where humanoid15's x-y-z hip chain is in gimbal lock and hip_x spun; kicks swinging the free
+// thigh (to 0.8-1.0 rad and back within 0.6-1.3 s) fell forward off the sole. Used: the one-leg
+// stand (stance_for), the knee raise (knee_raise_for) and the kick from its chamber (kick_for:
+// the thigh stays up, the knee straightens).
 #pragma once
 
 #include <vector>
@@ -77,7 +77,8 @@ struct StanceParams {
 // A one-leg stand on `support` (0 left, 1 right): the other foot lifted behind, its knee bent
 // 1.4 rad (80 deg), the thigh 0.2 rad forward. Over 22 runs of the controller alone with one
 // parameter changed at a time (gains +-17%, shift and lift +-10-17%, the free knee 1.2-1.6),
-// 15 stood 10 s (2026-12-24); a knee raised to the horizontal or a kick fell forward.
+// 15 stood 10 s (2026-12-24); with these balance parameters a raised knee or a kick fell forward
+// (knee_raise_for and kick_for have their own).
 StanceParams stance_for(int support);
 
 // A knee raise on `support`: the other thigh 1.17 rad (67 deg) forward of vertical, its knee
@@ -120,6 +121,9 @@ class StanceController : public LegController {
   double free_knee_at(double t) const;
 
  private:
+  // World time the free leg starts to lift (a pose on both feet: its ramp starts).
+  double lift_start() const;
+
   BipedJoints joints_;
   std::vector<char> owned_;  // joints_.owned without the abdomen when the planner has it
   StanceParams params_;

@@ -5,8 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "engine/model/body_state.h"
 #include "engine/plan/preview.h"
@@ -181,75 +184,67 @@ TEST(StanceController, ModelsWithoutTheLegJointsAreNotSupported) {
   EXPECT_THROW(planner.set_legs(std::make_shared<StanceController>(*spec, stance_for(0))), std::invalid_argument);
 }
 
-// Under the planner: the legs the controller's, the rest planned against the posture layer of
-// "stand on one leg" (reward/posture_reward.h: the balance terms a project adds to every
-// skill's program), the upper body a background as a project sets it. The real world and the
-// rollouts step the same feedback, and it still stands on one leg.
-TEST(StancePlanner, Humanoid15StandsOnOneLegUnderMpc) {
+// Under the planner as a project runs a stance skill (seed 1, deterministic): the legs the
+// controller's, the rest planned against the posture layer of `instruction` (reward/
+// posture_reward.h: the balance terms a project adds to every skill's program), the bodies the
+// skill's reward reads as the exploration focus and the arms and neck background joints (at full
+// noise the arms threw it over). The real world and the rollouts step the same feedback.
+// on_frame(at) per control step, at(body, axis) a body's position; returns the lowest head height.
+template <class OnFrame>
+double under_planner(const StanceParams& stance, const std::string& instruction, const std::vector<int>& focus,
+                     double seconds, OnFrame on_frame) {
   auto spec = testing::humanoid15();
   PreviewConfig c;
   c.planner.deterministic = true;
   c.planner.seed = 1;
-  c.stance = stance_for(0);
-  std::shared_ptr<env::BatchReward> posture = reward::make_posture_reward(*spec, "stand on one leg");
-  ASSERT_NE(posture, nullptr);
+  c.stance = stance;
+  std::shared_ptr<env::BatchReward> posture = reward::make_posture_reward(*spec, instruction);
+  EXPECT_NE(posture, nullptr);
   Preview p(spec, c, posture);
-  ASSERT_TRUE(p.has_leg_controller());
-  // As a project sets it for a one-leg skill (its reward reads the feet): the arms and the neck
-  // are background joints, explored at background_noise (at full noise the arms threw it over).
-  p.set_exploration_focus({spec->body_index("left_foot"), spec->body_index("right_foot")}, false);
-  const int lf = spec->body_index("left_foot"), rf = spec->body_index("right_foot");
-  double min_head = 10.0, lifted = 0.0;
-  p.run_for(5.0, [&](const PreviewFrame& f) {
-    auto z = [&](int b) { return f.body_states[model::body_index(b, model::body_state::kPos + 2)]; };
-    min_head = std::min<double>(min_head, z(2));
-    if (z(rf) - z(lf) >= 0.1) lifted += 1.0 / c.control_hz;
+  EXPECT_TRUE(p.has_leg_controller());
+  p.set_exploration_focus(focus, false);
+  double min_head = 10.0;
+  p.run_for(seconds, [&](const PreviewFrame& f) {
+    auto at = [&](int b, int k) -> double { return f.body_states[model::body_index(b, model::body_state::kPos + k)]; };
+    min_head = std::min(min_head, at(2, 2));
+    on_frame(at);
     return true;
+  });
+  return min_head;
+}
+
+const double kStep = 1.0 / PreviewConfig{}.control_hz;  // s per frame of under_planner
+
+TEST(StancePlanner, Humanoid15StandsOnOneLegUnderMpc) {
+  auto spec = testing::humanoid15();
+  const int lf = spec->body_index("left_foot"), rf = spec->body_index("right_foot");
+  double lifted = 0.0;
+  const double min_head = under_planner(stance_for(0), "stand on one leg", {lf, rf}, 5.0, [&](auto at) {
+    if (at(rf, 2) - at(lf, 2) >= 0.1) lifted += kStep;
   });
   EXPECT_GT(min_head, 1.3) << "stayed up (head at 1.48 m standing)";
   EXPECT_GT(lifted, 2.0) << "the right foot up after the 2.1 s shift and lift";
 }
 
-// The knee raise under the planner, the arms and neck background joints as for a one-leg skill:
-// it was tuned there, because parameters that stood alone fell under the planner's arm motions.
+// The knee raise was tuned here: parameters that stood alone fell under the planner's arm motions.
 TEST(StancePlanner, Humanoid15RaisesTheLeftKneeUnderMpc) {
   auto spec = testing::humanoid15();
-  PreviewConfig c;
-  c.planner.deterministic = true;
-  c.planner.seed = 1;
-  c.stance = knee_raise_for(1);
-  Preview p(spec, c, reward::make_posture_reward(*spec, "raise the left knee"));
-  ASSERT_TRUE(p.has_leg_controller());
   const int shin = spec->body_index("left_shin");
-  p.set_exploration_focus({0, shin}, false);
-  double min_head = 10.0, up = 0.0;
-  p.run_for(6.0, [&](const PreviewFrame& f) {
-    auto z = [&](int b) { return f.body_states[model::body_index(b, model::body_state::kPos + 2)]; };
-    min_head = std::min<double>(min_head, z(2));
-    if (z(shin) >= z(0) - 0.3) up += 1.0 / c.control_hz;
-    return true;
+  double up = 0.0;
+  const double min_head = under_planner(knee_raise_for(1), "raise the left knee", {0, shin}, 6.0, [&](auto at) {
+    if (at(shin, 2) >= at(0, 2) - 0.3) up += kStep;
   });
   EXPECT_GT(min_head, 1.3) << "stayed up (head at 1.48 m standing)";
   EXPECT_GT(up, 3.5) << "the knee up from about 1.6 s";
 }
 
-// The kick under the planner as a project runs it for "kick with the left leg" (the posture
-// layer, the arms background joints): it kicks and stands to 8 s, 5 s after the kick.
+// It kicks and stands to 8 s, 5 s after the kick.
 TEST(StancePlanner, Humanoid15KicksWithTheLeftLegUnderMpcAndStands) {
   auto spec = testing::humanoid15();
-  PreviewConfig c;
-  c.planner.deterministic = true;
-  c.planner.seed = 1;
-  c.stance = kick_for(1);
-  Preview p(spec, c, reward::make_posture_reward(*spec, "kick with the left leg"));
   const int foot = spec->body_index("left_foot");
-  p.set_exploration_focus({0, foot}, false);
-  double min_head = 10.0, high = 0.0;
-  p.run_for(8.0, [&](const PreviewFrame& f) {
-    auto at = [&](int b, int k) { return f.body_states[model::body_index(b, model::body_state::kPos + k)]; };
-    min_head = std::min<double>(min_head, at(2, 2));
-    if (at(foot, 0) - at(0, 0) >= 0.3) high = std::max<double>(high, at(foot, 2));
-    return true;
+  double high = 0.0;
+  const double min_head = under_planner(kick_for(1), "kick with the left leg", {0, foot}, 8.0, [&](auto at) {
+    if (at(foot, 0) - at(0, 0) >= 0.3) high = std::max(high, at(foot, 2));
   });
   EXPECT_GT(min_head, 1.3) << "stayed up (head at 1.48 m standing)";
   EXPECT_GE(high, 0.4) << "the kick: the foot high and ahead of the pelvis";

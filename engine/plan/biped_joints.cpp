@@ -65,4 +65,20 @@ void BipedJoints::apply_corrections(const std::vector<char>& mark, const std::ve
     if (mark[a]) u[a] = (mark[a] == 2 ? home[a] : u[a]) + offset[a];
 }
 
+LegStep BipedJoints::read_step(const sim::World& world, const std::vector<double>& u,
+                               const std::vector<char>& owned_joints) const {
+  thread_local std::vector<double> offset, q;
+  thread_local std::vector<float> bodies;
+  corrections(u, owned_joints, offset);
+  bodies.resize(mass.size() * model::kBodyStateWidth);
+  world.body_states(bodies.data());
+  world.dof_positions(q);
+  LegStep s;
+  s.t = world.time();
+  s.bodies = &bodies;
+  s.q = &q;
+  s.offset = &offset;
+  return s;
+}
+
 }  // namespace grove::plan

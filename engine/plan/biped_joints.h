@@ -8,9 +8,22 @@
 #include <string>
 #include <vector>
 
+#include "engine/model/body_state.h"
 #include "engine/model/model_spec.h"
+#include "engine/sim/world.h"
 
 namespace grove::plan {
+
+// What a leg controller reads at one physics step. Controllers run at every physics step of every
+// rollout, so the vectors are per-thread buffers (no allocation per call), valid until the same
+// thread's next BipedJoints::read_step.
+struct LegStep {
+  double t = 0.0;                             // world time
+  const std::vector<float>* bodies = nullptr;  // World::body_states layout
+  const std::vector<double>* q = nullptr;      // dof positions
+  const std::vector<double>* offset = nullptr; // the planner's corrections of the owned joints
+  const float* row(int b) const { return bodies->data() + model::body_index(static_cast<size_t>(b)); }
+};
 
 struct BipedJoints {
   struct Leg {
@@ -37,6 +50,10 @@ struct BipedJoints {
   // The planner's corrections: the caller's values of the `owned` joints as offsets from the
   // defined pose (the defined pose = no correction), into `offset` (resized to u's size).
   void corrections(const std::vector<double>& u, const std::vector<char>& owned, std::vector<double>& offset) const;
+  // The state at this step and the corrections in u of the `owned` joints (as corrections()).
+  LegStep read_step(const sim::World& world, const std::vector<double>& u, const std::vector<char>& owned) const;
+  // The position of actuator a's joint in a step.
+  double joint(const LegStep& s, int a) const { return (*s.q)[static_cast<size_t>(dof[static_cast<size_t>(a)])]; }
   // For each owned joint: its target in u (the defined pose for ankle_z, mark 2) plus its correction.
   void apply_corrections(const std::vector<char>& owned, const std::vector<double>& offset, std::vector<double>& u) const;
 };

@@ -66,20 +66,14 @@ void GaitController::leg_targets(const sim::World& world, std::vector<double>& u
   const int abdomen_x_ = joints_.abdomen_x, abdomen_y_ = joints_.abdomen_y;
   // The caller's values of the gait's joints are offsets from the defined pose (a planner's
   // corrections of the gait); the defined pose itself = the gait as it is.
-  // Called at every physics step of every rollout: per-thread buffers, no allocation per call.
-  thread_local std::vector<double> offset, q;
-  thread_local std::vector<float> bs;
-  joints_.corrections(u, leg_, offset);
-  const double t = world.time();
-  bs.resize(mass_.size() * model::kBodyStateWidth);
-  world.body_states(bs.data());
-  world.dof_positions(q);
-  auto row = [&](int b) { return bs.data() + model::body_index(static_cast<size_t>(b)); };
-  auto joint = [&](int a) { return q[static_cast<size_t>(joints_.dof[static_cast<size_t>(a)])]; };
+  const LegStep in = joints_.read_step(world, u, leg_);
+  const double t = in.t;
+  auto row = [&](int b) { return in.row(b); };
+  auto joint = [&](int a) { return joints_.joint(in, a); };
 
   const Mat3 rp = rotation(row(pelvis_));
   const double pelvis_pitch = pitch_of(rp), pelvis_roll = roll_of(rp), pelvis_yaw = yaw_of(rp);
-  const frames::Com com = frames::centre_of_mass(bs.data(), mass_);
+  const frames::Com com = frames::centre_of_mass(in.bodies->data(), mass_);
   const double* c = com.pos;
   const double* v = com.vel;
 
@@ -136,7 +130,7 @@ void GaitController::leg_targets(const sim::World& world, std::vector<double>& u
     u[static_cast<size_t>(l->ankle_y)] = joint(l->ankle_y) - pitch_of(rf);
     u[static_cast<size_t>(l->ankle_x)] = joint(l->ankle_x) - roll_of(rf);
   }
-  joints_.apply_corrections(leg_, offset, u);
+  joints_.apply_corrections(leg_, *in.offset, u);
 }
 
 }  // namespace grove::plan

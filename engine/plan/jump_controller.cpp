@@ -57,25 +57,19 @@ bool JumpController::airborne(const sim::World& world) const { return feet_off(w
 void JumpController::leg_targets(const sim::World& world, std::vector<double>& u) const {
   if (!joints_.supported) return;
   const JumpParams& p = params_;
-  // Called at every physics step of every rollout: per-thread buffers, no allocation per call.
-  thread_local std::vector<double> offset, q;
-  thread_local std::vector<float> bs;
-  joints_.corrections(u, joints_.owned, offset);
-  const double t = world.time();
-  bs.resize(joints_.mass.size() * model::kBodyStateWidth);
-  world.body_states(bs.data());
-  world.dof_positions(q);
-  auto row = [&](int b) { return bs.data() + model::body_index(static_cast<size_t>(b)); };
-  auto joint = [&](int a) { return q[static_cast<size_t>(joints_.dof[static_cast<size_t>(a)])]; };
+  const LegStep in = joints_.read_step(world, u, joints_.owned);
+  const double t = in.t;
+  auto row = [&](int b) { return in.row(b); };
+  auto joint = [&](int a) { return joints_.joint(in, a); };
   auto set = [&](int a, double v) { u[static_cast<size_t>(a)] = v; };
 
-  const Phase phase = phase_at(t, feet_off(bs.data()));
+  const Phase phase = phase_at(t, feet_off(in.bodies->data()));
   const double tau = t < p.start ? 0.0 : std::fmod(t - p.start, p.period);
   const bool last_done = p.jumps > 0 && t >= p.start + p.jumps * p.period;
 
   const Mat3 rp = rotation(row(joints_.pelvis));
   const double pelvis_pitch = pitch_of(rp), pelvis_roll = roll_of(rp), pelvis_yaw = yaw_of(rp);
-  const frames::Com com = frames::centre_of_mass(bs.data(), joints_.mass);
+  const frames::Com com = frames::centre_of_mass(in.bodies->data(), joints_.mass);
 
   // Knee bend and pelvis lean of this phase (the hips and ankles follow from them).
   double knee = 0.0, lean = 0.0, ahead = 0.0;
@@ -159,7 +153,7 @@ void JumpController::leg_targets(const sim::World& world, std::vector<double>& u
   // The trunk upright in the world (torso pitch = pelvis pitch + abdomen_y).
   if (joints_.abdomen_y >= 0) set(joints_.abdomen_y, -pelvis_pitch);
   if (joints_.abdomen_x >= 0) set(joints_.abdomen_x, -pelvis_roll);
-  joints_.apply_corrections(joints_.owned, offset, u);
+  joints_.apply_corrections(joints_.owned, *in.offset, u);
 }
 
 }  // namespace grove::plan

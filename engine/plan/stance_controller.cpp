@@ -89,22 +89,16 @@ double StanceController::ramp_at(double t) const {
 void StanceController::leg_targets(const sim::World& world, std::vector<double>& u) const {
   if (!joints_.supported) return;
   const StanceParams& p = params_;
-  // Called at every physics step of every rollout: per-thread buffers, no allocation per call.
-  thread_local std::vector<double> offset, q;
-  thread_local std::vector<float> bs;
-  joints_.corrections(u, owned_, offset);
-  const double t = world.time();
-  bs.resize(joints_.mass.size() * model::kBodyStateWidth);
-  world.body_states(bs.data());
-  world.dof_positions(q);
-  auto row = [&](int b) { return bs.data() + model::body_index(static_cast<size_t>(b)); };
-  auto joint = [&](int a) { return q[static_cast<size_t>(joints_.dof[static_cast<size_t>(a)])]; };
+  const LegStep in = joints_.read_step(world, u, owned_);
+  const double t = in.t;
+  auto row = [&](int b) { return in.row(b); };
+  auto joint = [&](int a) { return joints_.joint(in, a); };
   auto set = [&](int a, double v) { u[static_cast<size_t>(a)] = v; };
 
   const Mat3 rp = rotation(row(joints_.pelvis));
   const double pelvis_pitch = pitch_of(rp), pelvis_roll = roll_of(rp), pelvis_yaw = yaw_of(rp);
   const double heading = 0.0;  // the defined pose faces +x; a stance does not turn
-  const frames::Com com = frames::centre_of_mass(bs.data(), joints_.mass);
+  const frames::Com com = frames::centre_of_mass(in.bodies->data(), joints_.mass);
 
   // The balance point: the centre of the soles, moving onto the support foot's.
   const std::array<double, 2> centre[2] = {sole_centre(row(joints_.legs[0].foot), p.foot_ahead),
@@ -178,7 +172,7 @@ void StanceController::leg_targets(const sim::World& world, std::vector<double>&
     if (joints_.abdomen_y >= 0) set(joints_.abdomen_y, -pelvis_pitch + r * p.trunk);
     if (joints_.abdomen_x >= 0) set(joints_.abdomen_x, -pelvis_roll);
   }
-  joints_.apply_corrections(owned_, offset, u);
+  joints_.apply_corrections(owned_, *in.offset, u);
 }
 
 }  // namespace grove::plan

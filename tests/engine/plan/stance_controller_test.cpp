@@ -19,36 +19,46 @@
 namespace grove::plan {
 namespace {
 
+// The controller alone drives the legs and the abdomen; every other joint holds the defined pose.
+// on_step(at, dt) after each physics step, at(body, axis) a body's position. Returns the time it
+// fell (the pelvis origin below 0.6 m; standing: 0.975 m) or diverged, or -1.
+template <class OnStep>
+double alone(const StanceParams& params, double seconds, OnStep on_step) {
+  auto spec = testing::humanoid15();
+  sim::World world(spec);
+  StanceController stance(*spec, params);
+  EXPECT_TRUE(stance.supported());
+  double fell_at = -1.0;
+  const double diverged = testing::drive_legs(world, stance, seconds, [&](const sim::World&) {
+    const auto s = world.body_states();
+    auto at = [&](int b, int k) -> double { return s[model::body_index(b, model::body_state::kPos + k)]; };
+    on_step(at, spec->option.timestep);
+    if (at(0, 2) < 0.6) {
+      fell_at = world.time();
+      return false;
+    }
+    return true;
+  });
+  return diverged >= 0 ? diverged : fell_at;
+}
+
 struct StandResult {
   double fell_at = -1.0;    // s, -1 = never (pelvis origin below 0.6 m; standing: 0.975 m)
   double lifted = 0.0;      // s with the free foot >= 0.1 m above the support foot
   double support_moved = 0.0;  // m: the support foot's largest horizontal displacement
 };
 
-// The controller alone drives the legs and the abdomen; every other joint holds the defined pose.
 StandResult stand(const StanceParams& params, double seconds) {
   auto spec = testing::humanoid15();
-  sim::World world(spec);
-  StanceController stance(*spec, params);
-  EXPECT_TRUE(stance.supported());
   const int feet[2] = {spec->body_index("left_foot"), spec->body_index("right_foot")};
   const int sup = feet[params.support], fre = feet[1 - params.support];
-  const auto s0 = world.body_states();
+  const auto s0 = sim::World(spec).body_states();
   StandResult r;
-  const double dt = spec->option.timestep;
-  const double diverged = testing::drive_legs(world, stance, seconds, [&](const sim::World&) {
-    const auto s = world.body_states();
-    auto at = [&](int b, int k) { return s[model::body_index(b, model::body_state::kPos + k)]; };
+  r.fell_at = alone(params, seconds, [&](auto at, double dt) {
     if (at(fre, 2) - at(sup, 2) >= 0.1) r.lifted += dt;
-    r.support_moved = std::max<double>(r.support_moved, std::hypot(at(sup, 0) - s0[model::body_index(sup, 0)],
-                                                                   at(sup, 1) - s0[model::body_index(sup, 1)]));
-    if (at(0, 2) < 0.6) {
-      r.fell_at = world.time();
-      return false;
-    }
-    return true;
+    r.support_moved = std::max(r.support_moved, std::hypot(at(sup, 0) - s0[model::body_index(sup, 0)],
+                                                           at(sup, 1) - s0[model::body_index(sup, 1)]));
   });
-  if (diverged >= 0) r.fell_at = diverged;
   return r;
 }
 
@@ -65,22 +75,11 @@ TEST(StanceController, Humanoid15StandsOnEitherLegForTenSecondsWithTheOtherFootU
 // check's criterion (eval/pose_checks.cpp lift_leg).
 double knee_up_seconds(const StanceParams& params, double seconds, double* fell_at) {
   auto spec = testing::humanoid15();
-  sim::World world(spec);
-  StanceController stance(*spec, params);
   const int shin = spec->body_index(params.support == 0 ? "right_shin" : "left_shin");
   double up = 0.0;
-  *fell_at = -1.0;
-  const double diverged = testing::drive_legs(world, stance, seconds, [&](const sim::World&) {
-    const auto s = world.body_states();
-    const double pelvis = s[model::body_index(0, model::body_state::kPos + 2)];
-    if (s[model::body_index(shin, model::body_state::kPos + 2)] >= pelvis - 0.3) up += spec->option.timestep;
-    if (pelvis < 0.6) {
-      *fell_at = world.time();
-      return false;
-    }
-    return true;
+  *fell_at = alone(params, seconds, [&](auto at, double dt) {
+    if (at(shin, 2) >= at(0, 2) - 0.3) up += dt;
   });
-  if (diverged >= 0) *fell_at = diverged;
   return up;
 }
 
@@ -107,22 +106,11 @@ TEST(StanceController, AKneeRaiseWithTheBalancePointAtTheSolesCentreFalls) {
 // while it is >= 0.3 m in front of the pelvis.
 double kick_height(const StanceParams& params, double seconds, double* fell_at) {
   auto spec = testing::humanoid15();
-  sim::World world(spec);
-  StanceController stance(*spec, params);
   const int foot = spec->body_index(params.support == 0 ? "right_foot" : "left_foot");
   double best = 0.0;
-  *fell_at = -1.0;
-  const double diverged = testing::drive_legs(world, stance, seconds, [&](const sim::World&) {
-    const auto s = world.body_states();
-    auto at = [&](int b, int k) { return s[model::body_index(b, model::body_state::kPos + k)]; };
-    if (at(foot, 0) - at(0, 0) >= 0.3) best = std::max<double>(best, at(foot, 2));
-    if (at(0, 2) < 0.6) {
-      *fell_at = world.time();
-      return false;
-    }
-    return true;
+  *fell_at = alone(params, seconds, [&](auto at, double) {
+    if (at(foot, 0) - at(0, 0) >= 0.3) best = std::max(best, at(foot, 2));
   });
-  if (diverged >= 0) *fell_at = diverged;
   return best;
 }
 

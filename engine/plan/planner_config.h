@@ -36,7 +36,7 @@ struct PlannerConfig {
   // rad/s: max_target_speed (and key_poses) for held body-part poses; off by default (hands on
   // the hips, 9 runs over seeds 1-3 and bounds 2-8 rad/s: 3 passes, 2 falls; unbounded without
   // key poses the character stands and never reaches the hips, but never falls)
-  double held_pose_target_speed = 0.0;
+  double held_pose_target_speed = 3.0;
   bool gait = true;                   // moving skills: the legs follow a balance-feedback gait (plan/gait_controller.h)
   bool stance = true;                 // one-leg poses, knee raises, kicks: the legs follow a stance controller (plan/stance_controller.h)
   bool jump = true;                   // jumps on both feet: the legs follow a jump controller (plan/jump_controller.h)

@@ -174,7 +174,7 @@ void PredictiveSampler::fill_toward(ControlSpline& c, const std::vector<double>&
     const double f = n > 1 ? kKeyStepFirst + (kKeyStepLast - kKeyStepFirst) * i / (n - 1) : kKeyStepFirst;
     double* x = c.knot(i);
     for (size_t a = 0; a < key.size(); ++a)
-      x[a] = std::clamp(x[a] + f * (key[a] - x[a]), ranges_[a].first, ranges_[a].second);
+      if (!(legs_ && legs_->leg_actuators()[a])) x[a] = std::clamp(x[a] + f * (key[a] - x[a]), ranges_[a].first, ranges_[a].second);
   }
 }
 
@@ -223,7 +223,14 @@ void PredictiveSampler::update_key_poses(env::BatchReward& reward) {
   };
   // Progress points: sequences ("X then Y") reward different poses early and late.
   const std::vector<double> points = episode_seconds_ > 0.0 ? std::vector<double>{0.25, 0.75} : std::vector<double>{0.0};
-  SkillKeyPoses found = search_skill_key_poses(*spec_, reward, weights_, dofs, ranges_, home_, points, o);
+  // A leg controller's joints stay at the defined pose in the search: the controller, not the
+  // key pose, decides them, and a key pose that scores by moving them (hands on the hips with
+  // the legs crossed, so that the thigh meets the hand) puts the arms where they miss.
+  std::vector<std::pair<double, double>> ranges = ranges_;
+  if (legs_)
+    for (size_t a = 0; a < ranges.size(); ++a)
+      if (legs_->leg_actuators()[a]) ranges[a] = {home_[a], home_[a]};
+  SkillKeyPoses found = search_skill_key_poses(*spec_, reward, weights_, dofs, ranges, home_, points, o);
   report("balance", 0.0, found.balance);
   balance_key_ = std::move(found.balance.targets);
   for (auto& [p, kp] : found.skill) {
@@ -449,7 +456,8 @@ const PlanStats& PredictiveSampler::plan(const sim::World& world, env::BatchRewa
       for (int a = 0; a < na; ++a) {
         const size_t s = static_cast<size_t>(a);
         const bool background = !scale_.empty() && scale_[s] < 1.0;
-        if (keyed && !background) x[a] += alpha_key * ((*key)[s] - x[a]);
+        const bool owned = legs_ && legs_->leg_actuators()[s];
+        if (keyed && !background && !owned) x[a] += alpha_key * ((*key)[s] - x[a]);
         else if (config_.home_relax > 0.0 && background) x[a] += alpha_home * (home_[s] - x[a]);
       }
     }

@@ -54,6 +54,12 @@ StanceParams kick_for(int support) {
   return p;
 }
 
+StanceParams both_feet_for() {
+  StanceParams p;
+  p.support = 2;
+  return p;
+}
+
 StanceController::StanceController(const model::ModelSpec& spec, StanceParams params)
     : joints_(spec), owned_(joints_.owned), params_(params) {
   if (!params_.hold_trunk) {
@@ -132,7 +138,6 @@ void StanceController::leg_targets(const sim::World& world, std::vector<double>&
     tilt = std::asin(std::clamp((goal - both) / h, -0.5, 0.5));
   }
   const double support_roll = roll_of(rotation(row(joints_.legs[support].thigh)));
-
 
   for (int i = 0; i < 2; ++i) {
     const BipedJoints::Leg& l = joints_.legs[i];

@@ -1,5 +1,6 @@
 // StanceController: poses on one or both feet for a biped's legs (today the one-leg stand with
-// the other knee bent, the knee raise and a front kick from it; squats not yet, below), held in
+// the other knee bent, the knee raise and a front kick from it, and straight legs on both feet
+// under a held arm pose; squats not yet, below), held in
 // balance by an ankle strategy, written as PD targets for Grove's position servos.
 //
 // The sampling planner alone never found these (gallery of 2026-12-24: the squat stood
@@ -101,6 +102,13 @@ StanceParams knee_raise_for(int support);
 // fell; a kick every 2.6 s fell after the second or third; putting the foot down after it
 // (back to both feet) fell in 4 of 4.
 StanceParams kick_for(int support);
+
+// On both feet, straight legs (a held arm pose: "put your hands on your hips"): the ankles keep
+// the balance so that the planner's arms do not tip the body over. Not yet: the feet set apart
+// (the letter X): abducting both hips, by a fixed angle or by a feedback on the feet's distance,
+// the loaded feet stuck or slid one at a time and tipped the body over (2026-12-25, the
+// controller alone); the sampler's legs keep the feet at hip width.
+StanceParams both_feet_for();
 
 class StanceController : public LegController {
  public:

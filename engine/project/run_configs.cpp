@@ -60,6 +60,8 @@ plan::PreviewConfig preview_config(const Project& p) {
                                          : plan::stance_for(h.stance_support);
       // The legs are the controller's: no key-pose candidates or relaxation for them.
       cfg.planner.key_poses = false;
+    } else if (h.stance_both && cfg.planner.stance) {
+      cfg.stance = plan::both_feet_for();  // the key poses keep to the arms
     } else if (h.jump_in_place && cfg.planner.jump) {
       cfg.jump = plan::JumpParams{};  // its defaults are the jump in place
       cfg.planner.key_poses = false;

@@ -12,17 +12,22 @@ constexpr double kGaitMaxSpeed = 1.5;
 // A still pose with a body part at a target on the standing body (the hips, a shoulder, the
 // head): the held body-part poses of the table above.
 bool holds_part_pose(const std::string& skill) { return skill == "part_target"; }
+// ... moving a part of the upper body (a hand, an elbow, the head): the legs can stand still.
+bool moves_upper_body(const offline::SkillCall& c) {
+  return c.part == "hand" || c.part == "lower_arm" || c.part == "head";
+}
 }  // namespace
 
 PlanHints plan_hints_for_instruction(const std::string& instruction, double held_pose_speed) {
   PlanHints h;
   if (posture_for_instruction(instruction) == PostureMode::Lower) h.key_poses = true;
   const offline::ParsedInstruction p = offline::parse_instruction(instruction);
-  bool held = !p.skills.empty();
-  for (const auto& c : p.skills) held = held && holds_part_pose(c.skill);
+  bool held = !p.skills.empty(), upper = true;
+  for (const auto& c : p.skills) held = held && holds_part_pose(c.skill), upper = upper && moves_upper_body(c);
   if (held && held_pose_speed > 0.0) {
     h.key_poses = true;
     h.max_target_speed = held_pose_speed;
+    h.stance_both = upper;
   }
   for (const auto& c : p.skills) {
     if (c.skill == "locomotion" || c.skill == "model_walk") {
@@ -66,6 +71,7 @@ PlanHints plan_hints_for_instruction(const std::string& instruction, double held
       h.stance_support = -1;
   if (h.gait) h.stance_support = -1;
   if (h.stance_support < 0) h.stance_knee_raise = h.stance_kick = false;
+  if (h.gait || h.stance_support >= 0) h.stance_both = false;
   // A jump only alone (its legs cannot also walk, turn or stand on one foot).
   for (const auto& c : p.skills)
     if (c.skill != "jump") h.jump_in_place = false;

@@ -20,6 +20,10 @@
 //   jump           a jump in place: the sampler never left the floor (gallery 2026-12-24); the
 //                  legs follow a jump controller (plan/jump_controller.h): one crouch, push,
 //                  flight and landing, then standing.
+//   both feet      held arm poses (hands on the hips): with the sampler's legs,
+//                  hands on the hips passed 3 of 9 runs and fell in 2 (the arms' approach tipped
+//                  the body, 2026-12-18); on the stance controller's two-foot balance, 6 of 6
+//                  seeds held the hips 8.9-9.4 s and none fell (2026-12-25).
 //   stance         one-leg poses (stand on one leg, bend one knee, raise a knee, kick): the sampler never moved the
 //                  weight over one foot before lifting the other (gallery 2026-12-24: held 0.2 s
 //                  at most); the legs follow a stance controller (plan/stance_controller.h).
@@ -46,6 +50,9 @@ struct PlanHints {
   bool stance_knee_raise = false;
   // ... and kicking from it (knee_raise_for + its kick, plan/stance_controller.h kick_for).
   bool stance_kick = false;
+  // Held arm poses on both feet (hands on the hips): the legs stand on a balance controller
+  // (plan/stance_controller.h, both_feet_for) and the planner has the arms.
+  bool stance_both = false;
   // A jump in place (plan/jump_controller.h).
   bool jump_in_place = false;
 };

@@ -457,9 +457,14 @@ void terms_for(const SkillCall& c, const RewardModelInfo& info, TermSet* out) {
                  "_hand_pos[:, 1] - pelvis_pos[:, 1]))",
              h + "_hand_rope_temp", 0.15, "the " + h + " hand at hip height, out to the side, turning the rope");
   } else if (s == "sip") {
+    // The head body's origin is at the base of the neck: the mouth (the front of the head
+    // sphere) is 0.11 m ahead of it and 0.12 m up; the cup 5 cm in front of it. (Until
+    // 2026-12-25 the point was 0.1 m below the origin, at the chest, and the check, which
+    // measures to the mouth, never passed.)
     b.term("right_hand_at_mouth_reward", {"right_hand", "head"}, {},
-           "torch.norm(right_hand_pos - (head_pos + torch.tensor([0.12, 0.0, -0.1], device=head_pos.device)), p=2, dim=1)",
-           "sip_temp", 0.35, "the right hand (the cup) at the mouth");
+           "torch.relu(torch.norm(right_hand_pos - (head_pos + torch.tensor([0.16, 0.0, 0.12], device=head_pos.device)), "
+           "p=2, dim=1) - 0.03)",
+           "sip_temp", 0.2, "the right hand (the cup) at the mouth");
   } else if (s == "swim") {
     b.term("stroke_speed_reward", {"left_hand", "right_hand"}, {},
            "torch.relu(1.5 - 0.5 * (torch.norm(left_hand_vel, p=2, dim=1) + torch.norm(right_hand_vel, p=2, dim=1)))",

@@ -164,6 +164,20 @@ TEST(StanceController, WeightFirstThenTheLift) {
   EXPECT_GT(d.ramp_at(0.5 * both.lift), 0.0);
 }
 
+// On both feet (held arm poses): it stands 10 s with the feet where they were.
+TEST(StanceController, BothFeetStandsTenSecondsWhereItStood) {
+  auto spec = testing::humanoid15();
+  const int lf = spec->body_index("left_foot"), rf = spec->body_index("right_foot");
+  double apart = 0.0, drift = 0.0;
+  const double fell = alone(both_feet_for(), 10.0, [&](auto at, double) {
+    apart = at(lf, 1) - at(rf, 1);
+    drift = std::max(drift, std::hypot(at(0, 0), at(0, 1)));
+  });
+  EXPECT_LT(fell, 0.0) << "fell at " << fell << " s";
+  EXPECT_NEAR(apart, 0.18, 0.02) << "the feet at hip width";
+  EXPECT_LT(drift, 0.05) << "the pelvis over the feet";
+}
+
 TEST(StanceController, ModelsWithoutTheLegJointsAreNotSupported) {
   auto spec = testing::arm_model();
   const StanceController c(*spec, stance_for(0));

@@ -140,9 +140,8 @@ TEST(RunConfigs, OwnersRefuseInvalidStructsEverywhere) {
 // skill key poses at full speed; a project's own max_target_speed or held_pose_target_speed = 0 wins.
 TEST(RunConfigs, PlanHintsOfTheInstructionReachThePlanner) {
   project::Project p = quickstart();
-  EXPECT_EQ(p.solver.mpc.held_pose_target_speed, 0.0) << "off by default (planner_config.h says why)";
+  EXPECT_EQ(p.solver.mpc.held_pose_target_speed, 3.0) << "on by default, with the two-foot stance (plan_hints.h)";
   EXPECT_FALSE(project::preview_config(p).planner.key_poses);
-  p.solver.mpc.held_pose_target_speed = 3.0;
   auto cfg = [&](const std::string& instruction) {
     p.task.instruction = instruction;
     return project::preview_config(p).planner;
@@ -213,6 +212,16 @@ TEST(RunConfigs, OneLegPosesGetTheStanceOnTheNamedLeg) {
   EXPECT_LT(stance("raise the left knee")->kick_knee, 0.0) << "a knee raise does not kick";
   EXPECT_FALSE(stance("raise both arms above the head").has_value());
   EXPECT_FALSE(stance("walk forward").has_value());
+  // Held arm poses stand on both feet; a knee to the chest moves a leg and is not held on both
+  // feet; arm motions keep the sampler's legs.
+  ASSERT_TRUE(stance("put your hands on your hips").has_value());
+  EXPECT_EQ(stance("put your hands on your hips")->support, 2);
+  ASSERT_TRUE(stance("put both hands on the head").has_value());
+  EXPECT_EQ(stance("put both hands on the head")->support, 2);
+  EXPECT_FALSE(stance("make the letter Y").has_value());
+  EXPECT_FALSE(stance("throw a ball").has_value());
+  EXPECT_FALSE(stance("bring the right knee to the chest").has_value() &&
+               stance("bring the right knee to the chest")->support == 2);
   EXPECT_FALSE(stance("wave with the left hand while standing on one leg").has_value())
       << "a moving arm on top tipped it over; the sampler keeps both feet down";
   EXPECT_FALSE(project::preview_config(p).planner.key_poses && stance("stand on one leg").has_value());

@@ -6,8 +6,9 @@
 // runs at the physics rate and rollouts agree with the world without copying controller state:
 // every implementation is a pure function of the state and the time.
 //
-// Two implementations: GaitController (walking and turning) and StanceController (poses on
-// one or both feet: squat, stand on one leg, lift a knee, kick).
+// Implementations: GaitController (walking and turning), StanceController (poses on one or both
+// feet: stand on one leg, lift a knee, kick, a held arm pose), JumpController (a jump in place)
+// and KeyframeController (timed poses: kneeling).
 #pragma once
 
 #include <vector>

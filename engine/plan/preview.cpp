@@ -370,6 +370,7 @@ Preview::Preview(std::shared_ptr<const model::ModelSpec> spec, PreviewConfig con
   if (config_.gait) legs = std::make_shared<GaitController>(*spec_, *config_.gait);
   else if (config_.stance) legs = std::make_shared<StanceController>(*spec_, *config_.stance);
   else if (config_.jump) legs = std::make_shared<JumpController>(*spec_, *config_.jump);
+  else if (config_.keyframes) legs = std::make_shared<KeyframeController>(*spec_, *config_.keyframes);
   if (legs && legs->supported()) m.planner->set_legs(std::move(legs));
   m.planner_episode_seconds = config_.episode_seconds;
   m.reward = std::move(reward);

@@ -33,6 +33,7 @@
 #include "engine/plan/planner_config.h"
 #include "engine/plan/predictive_sampler.h"
 #include "engine/plan/jump_controller.h"
+#include "engine/plan/keyframe_controller.h"
 #include "engine/plan/stance_controller.h"
 #include "engine/plan/upright_assist.h"
 #include "engine/sim/world.h"
@@ -57,6 +58,8 @@ struct PreviewConfig {
   std::optional<StanceParams> stance;
   // Or this jump (plan/jump_controller.h) for jumps on both feet; derived from the instruction.
   std::optional<JumpParams> jump;
+  // Or these timed poses (plan/keyframe_controller.h): kneeling; derived from the instruction.
+  std::optional<KeyframeParams> keyframes;
 
   template <class V> void visit(V& v) {
     v.field("control_hz", control_hz, "control (re-planning) rate in Hz");

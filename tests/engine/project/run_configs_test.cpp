@@ -244,3 +244,19 @@ TEST(RunConfigs, AJumpInPlaceGetsTheJumpController) {
   p.solver.mpc.jump = false;
   EXPECT_FALSE(jump("jump in place").has_value());
 }
+
+TEST(RunConfigs, KneelingGetsTheKneelKeyframes) {
+  project::Project p = quickstart();
+  auto keyframes = [&](const std::string& instruction) {
+    p.task.instruction = instruction;
+    return project::preview_config(p).keyframes;
+  };
+  ASSERT_TRUE(keyframes("kneel down").has_value());
+  EXPECT_FALSE(keyframes("kneel down")->frames.empty());
+  EXPECT_FALSE(project::preview_config(p).planner.key_poses) << "the legs are the controller's";
+  EXPECT_FALSE(keyframes("sit down").has_value());
+  EXPECT_FALSE(keyframes("squat").has_value());
+  EXPECT_FALSE(keyframes("raise your arms then kneel").has_value()) << "the keyframes start from standing at t = 0";
+  p.solver.mpc.keyframes = false;
+  EXPECT_FALSE(keyframes("kneel down").has_value());
+}

@@ -1,0 +1,70 @@
+// Instructions as the gallery runs them (projects/gallery.toml: offline author, MPC, assist off,
+// seed 1) whose legs follow a controller:
+// - a held arm pose: the legs stand on the stance controller's two-foot balance and the planner
+//   has the arms, with key poses searched over the arms alone (the legs at the defined pose).
+//   Before, "put your hands on your hips" never got both hands there (the key pose crossed the
+//   legs so that a thigh met a hand), and with the sampler's legs the arms' approach tipped the
+//   body over in 2 of 9 runs;
+// - kneeling: the keyframe controller's drop onto the knees (the sampler fell on its face).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include <unistd.h>
+
+#include "engine/model/body_state.h"
+#include "engine/project/project_file.h"
+#include "engine/project/run_configs.h"
+#include "engine/project/run_pipeline.h"
+#include "tests/engine/project/find_check.h"
+#include "tests/temp_cleanup.h"
+
+namespace grove::project {
+namespace {
+
+namespace fs = std::filesystem;
+
+using testing::find_check;
+
+RunResult run_gallery(const std::string& instruction, double seconds, const std::string& tag) {
+  Project p = load_project(std::string(GROVE_SOURCE_DIR) + "/projects/gallery.toml");
+  p.task.instruction = instruction;
+  p.task.episode_seconds = seconds;
+  p.output.video = false;
+  const plan::PreviewConfig c = preview_config(p);
+  EXPECT_TRUE(c.stance.has_value() || c.keyframes.has_value()) << instruction << ": the legs on a controller";
+  RunOptions o;
+  const fs::path root = fs::temp_directory_path() / ("grove_gallery_motion_" + tag + "_" + std::to_string(::getpid()));
+  grove::test::TempCleanup::remove_at_exit(root);
+  o.runs_root = root.string();
+  return run_project(p, o);
+}
+
+TEST(GalleryMotion, PutsBothHandsOnTheHipsAndHoldsThemStanding) {
+  const RunResult r = run_gallery("put your hands on your hips", 5.0, "hips");
+  const eval::SkillCheck* no_fall = find_check(r.checks, "no_fall");
+  const eval::SkillCheck* hips = find_check(r.checks, "hand_on_thigh");
+  ASSERT_NE(no_fall, nullptr);
+  ASSERT_NE(hips, nullptr);
+  EXPECT_TRUE(no_fall->passed) << no_fall->detail;
+  EXPECT_TRUE(hips->passed) << hips->detail;
+  ASSERT_TRUE(r.has_naturalness);
+  EXPECT_LE(r.naturalness.stance_width_ratio, 1.2) << "the feet where they stood";
+}
+
+TEST(GalleryMotion, KneelsOnBothKneesUprightAndStaysThere) {
+  const RunResult r = run_gallery("kneel down", 5.0, "kneel");
+  const eval::SkillCheck* kneel = find_check(r.checks, "kneel");
+  ASSERT_NE(kneel, nullptr);
+  EXPECT_TRUE(kneel->passed) << kneel->detail;
+  // Upright on the knees to the end, not forward onto the hands: the head well above the pelvis.
+  const size_t bodies = r.trajectory.size() / (static_cast<size_t>(r.frames) * model::kBodyStateWidth);
+  const float* last = r.trajectory.data() + model::body_index(static_cast<size_t>(r.frames - 1) * bodies);
+  const auto z = [&](size_t b) { return last[model::body_index(b, model::body_state::kPos + 2)]; };
+  EXPECT_LT(z(0), 0.6) << "the pelvis down (0.975 m standing)";
+  EXPECT_GT(z(2) - z(0), 0.45) << "the head (body 2) above the pelvis: upright";
+}
+
+}  // namespace
+}  // namespace grove::project

@@ -17,6 +17,17 @@ KeyframeParams kneel_keyframes() {
   return p;
 }
 
+KeyframeParams sit_keyframes() {
+  KeyframeParams p;
+  p.frames = {
+      {1.059, {{"knee", 0.801}, {"hip_y", 0.000}, {"abdomen_y", -0.015}, {"ankle_y", -0.473}, {"shoulder_y", 0.225}}},
+      {1.607, {{"knee", 0.765}, {"hip_y", -1.640}, {"abdomen_y", 0.268}, {"ankle_y", 0.172}}},
+      {2.383, {{"knee", 0.172}, {"hip_y", -0.813}, {"abdomen_y", 0.694}, {"ankle_y", -0.193}, {"shoulder_y", -1.385}}},
+  };
+  p.hold = {"shoulder_x", "shoulder_z", "elbow"};
+  return p;
+}
+
 KeyframeController::KeyframeController(const model::ModelSpec& spec, KeyframeParams params) : start_(params.start) {
   const BipedJoints joints(spec);
   supported_ = joints.supported && !params.frames.empty();

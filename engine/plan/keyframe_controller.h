@@ -1,6 +1,6 @@
 // KeyframeController: timed poses (joint targets by name, eased from one to the next) for the
 // legs, the abdomen and any named joint, under the sampling planner, for a way down that none
-// of the balance controllers makes: kneeling. From standing the sampler fell on its face or its
+// of the balance controllers makes: kneeling and sitting on the floor. From standing the sampler fell on its face or its
 // back ("kneel down", gallery of 2026-12-25: held 0.3 s), and the stance controller's knee bend
 // stops at the ankle's 30 deg dorsiflexion. A kneel is a controlled drop: the trunk and arms go
 // forward as the knees bend, the knees fall to the floor in front of the feet, the toes point,
@@ -50,6 +50,14 @@ struct KeyframeParams {
 // 1; held, seeds 1-4 kneel 8.6 s). Sensitive: of 60 copies with every parameter changed by 3%,
 // 20 held the kneel 4.5 s or more.
 KeyframeParams kneel_keyframes();
+
+// Sitting on the floor, legs out in front, trunk upright, arms forward: the knees bend and the
+// trunk leans back a little, the hips flex as the pelvis drops behind the feet onto the floor,
+// then the knees straighten. Found as the kneel (2026-12-25: 3000 samples, 3 sat without the head
+// going below 0.45 m; then local searches scoring each candidate on copies with its parameters
+// changed by 3%): the pelvis on the floor from 2.1 s, the thighs level, the head 0.47 m above the
+// pelvis; of 60 copies changed by 3%, 41 sat 4.5 s or more.
+KeyframeParams sit_keyframes();
 
 class KeyframeController : public LegController {
  public:

@@ -40,7 +40,7 @@ struct PlannerConfig {
   bool gait = true;                   // moving skills: the legs follow a balance-feedback gait (plan/gait_controller.h)
   bool stance = true;                 // one-leg poses, knee raises, kicks: the legs follow a stance controller (plan/stance_controller.h)
   bool jump = true;                   // jumps on both feet: the legs follow a jump controller (plan/jump_controller.h)
-  bool keyframes = true;              // kneeling: the legs, abdomen and shoulders follow timed poses (plan/keyframe_controller.h)
+  bool keyframes = true;              // kneeling, sitting: the legs, abdomen and arms follow timed poses (plan/keyframe_controller.h)
   int threads = 2;                    // rollout threads (parallel mode)
   bool deterministic = false;         // one rollout thread, fixed seed: same numbers every run
   int64_t seed = 1;                   // noise generator seed
@@ -104,10 +104,10 @@ struct PlannerConfig {
             "balancing on the floor) and the sampler plans the other joints; false = the sampler plans the legs "
             "too");
     v.field("keyframes", keyframes,
-            "for kneeling on a model with humanoid15's leg joints: the legs, the abdomen and the shoulders' "
-            "forward swing follow timed poses (the trunk and arms forward as the knees bend, the knees dropped to "
-            "the floor, the thighs upright over them) and the sampler plans the other joints; false = the sampler "
-            "plans them too");
+            "for kneeling and sitting down (on the floor) on a model with humanoid15's leg joints: the legs, the "
+            "abdomen and the arms follow timed poses (kneeling: the trunk and arms forward as the knees bend, the "
+            "knees dropped to the floor, the thighs upright over them; sitting: the pelvis dropped behind the feet, "
+            "the legs straightened in front) and the sampler plans the neck; false = the sampler plans them too");
     v.field("threads", threads, "rollout worker threads in parallel mode (each owns a World)");
     v.field("deterministic", deterministic,
             "one rollout thread and a fixed seed: the same executed controls every run");

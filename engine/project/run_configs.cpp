@@ -65,8 +65,8 @@ plan::PreviewConfig preview_config(const Project& p) {
     } else if (h.jump_in_place && cfg.planner.jump) {
       cfg.jump = plan::JumpParams{};  // its defaults are the jump in place
       cfg.planner.key_poses = false;
-    } else if (h.kneel && cfg.planner.keyframes) {
-      cfg.keyframes = plan::kneel_keyframes();
+    } else if (!h.keyframes.empty() && cfg.planner.keyframes) {
+      cfg.keyframes = h.keyframes == "sit" ? plan::sit_keyframes() : plan::kneel_keyframes();
       cfg.planner.key_poses = false;
     }
   }

@@ -72,8 +72,10 @@ PlanHints plan_hints_for_instruction(const std::string& instruction, double held
   if (h.gait) h.stance_support = -1;
   if (h.stance_support < 0) h.stance_knee_raise = h.stance_kick = false;
   if (h.gait || h.stance_support >= 0) h.stance_both = false;
-  // Kneeling alone ("kneel down"; not "kneel then ...": the keyframes do not stand up again).
-  h.kneel = p.skills.size() == 1 && p.skills[0].skill == "kneel";
+  // Kneeling or sitting alone ("kneel down"; not "kneel then ...": the keyframes start from
+  // standing at t = 0 and do not stand up again).
+  if (p.skills.size() == 1 && (p.skills[0].skill == "kneel" || p.skills[0].skill == "sit") && p.skills[0].step == 0)
+    h.keyframes = p.skills[0].skill;
   // A jump only alone (its legs cannot also walk, turn or stand on one foot).
   for (const auto& c : p.skills)
     if (c.skill != "jump") h.jump_in_place = false;

@@ -24,8 +24,9 @@
 //                  hands on the hips passed 3 of 9 runs and fell in 2 (the arms' approach tipped
 //                  the body, 2026-12-18); on the stance controller's two-foot balance, 6 of 6
 //                  seeds held the hips 8.9-9.4 s and none fell (2026-12-25).
-//   keyframes      kneeling: the sampler fell on its face or back (gallery 2026-12-25, held 0.3
-//                  s); the legs, abdomen and shoulders follow timed poses down onto the knees.
+//   keyframes      kneeling, sitting on the floor: the sampler fell on its face or back (gallery
+//                  2026-12-25: the kneel held 0.3 s, the sit 0.3 s); the legs, abdomen and
+//                  arms follow timed poses down onto the knees or the seat.
 //   stance         one-leg poses (stand on one leg, bend one knee, raise a knee, kick): the sampler never moved the
 //                  weight over one foot before lifting the other (gallery 2026-12-24: held 0.2 s
 //                  at most); the legs follow a stance controller (plan/stance_controller.h).
@@ -57,8 +58,8 @@ struct PlanHints {
   bool stance_both = false;
   // A jump in place (plan/jump_controller.h).
   bool jump_in_place = false;
-  // Kneeling (plan/keyframe_controller.h, kneel_keyframes).
-  bool kneel = false;
+  // Timed poses down to the floor (plan/keyframe_controller.h): "kneel" or "sit" ("" = none).
+  std::string keyframes;
 };
 
 // held_pose_speed: the bound for held poses (PlannerConfig::held_pose_target_speed); 0 turns

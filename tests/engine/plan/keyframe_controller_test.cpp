@@ -1,11 +1,13 @@
 // The keyframe controller on humanoid15 with the assist off, alone (every joint it does not own
-// at the defined pose): the kneel's keyframes put it on both knees, upright, and keep it there;
+// at the defined pose): the kneel's keyframes put it on both knees, upright, and keep it there,
+// the sit's on the floor;
 // the same final pose reached without the trunk and arms going forward first falls on its back
 // (so the kneel test can fail); targets ease between keyframes; unknown joints are refused.
 #include "engine/plan/keyframe_controller.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "engine/model/body_state.h"
@@ -51,6 +53,35 @@ TEST(KeyframeController, TheKneelingPoseWithoutTheForwardLeanFirstFallsBack) {
   direct.frames.erase(direct.frames.begin(), direct.frames.end() - 1);  // only the last pose
   const KneelRun r = kneel(direct, 8.0);
   EXPECT_LT(r.kneeling, 1.0) << "the knees bent from standing without the trunk forward: it sits back and falls";
+}
+
+// On the floor, legs out in front, upright: the sit check's criteria (eval/pose_checks.cpp sit)
+// with the head well above the pelvis, and the head never lower on the way (no fall onto the back).
+TEST(KeyframeController, Humanoid15SitsDownOnTheFloorWithoutLyingBack) {
+  auto spec = testing::humanoid15();
+  sim::World world(spec);
+  KeyframeController c(*spec, sit_keyframes());
+  ASSERT_TRUE(c.supported());
+  const int head = spec->body_index("head");
+  const int thigh[2] = {spec->body_index("left_thigh"), spec->body_index("right_thigh")};
+  const int shin[2] = {spec->body_index("left_shin"), spec->body_index("right_shin")};
+  double sitting = 0.0, lowest_head = 10.0;
+  const double dt = spec->option.timestep;
+  testing::drive_legs(world, c, 8.0, [&](const sim::World& w) {
+    const auto s = w.body_states();
+    auto at = [&](int b, int k) { return s[model::body_index(b, model::body_state::kPos + k)]; };
+    bool level = true;
+    for (int i = 0; i < 2; ++i) {
+      const double dz = at(shin[i], 2) - at(thigh[i], 2);
+      const double run = std::hypot(at(shin[i], 0) - at(thigh[i], 0), at(shin[i], 1) - at(thigh[i], 1));
+      level = level && std::atan2(std::abs(dz), run) <= 0.52;
+    }
+    if (at(0, 2) <= 0.3 && level && at(head, 2) - at(0, 2) >= 0.4) sitting += dt;
+    lowest_head = std::min(lowest_head, static_cast<double>(at(head, 2)));
+    return true;
+  });
+  EXPECT_GT(sitting, 5.5) << "sitting from about 1.7 s to 8 s";
+  EXPECT_GT(lowest_head, 0.45) << "the head never down at the floor: it sat, it did not lie back";
 }
 
 TEST(KeyframeController, TargetsEaseFromTheDefinedPoseThroughEachKeyframe) {

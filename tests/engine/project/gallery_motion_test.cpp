@@ -5,7 +5,8 @@
 //   Before, "put your hands on your hips" never got both hands there (the key pose crossed the
 //   legs so that a thigh met a hand), and with the sampler's legs the arms' approach tipped the
 //   body over in 2 of 9 runs;
-// - kneeling: the keyframe controller's drop onto the knees (the sampler fell on its face).
+// - kneeling and sitting: the keyframe controller's drop onto the knees or the seat (the sampler
+//   fell on its face or its back).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -64,6 +65,18 @@ TEST(GalleryMotion, KneelsOnBothKneesUprightAndStaysThere) {
   const auto z = [&](size_t b) { return last[model::body_index(b, model::body_state::kPos + 2)]; };
   EXPECT_LT(z(0), 0.6) << "the pelvis down (0.975 m standing)";
   EXPECT_GT(z(2) - z(0), 0.45) << "the head (body 2) above the pelvis: upright";
+}
+
+TEST(GalleryMotion, SitsDownOnTheFloorAndStaysSitting) {
+  const RunResult r = run_gallery("sit down", 5.0, "sit");
+  const eval::SkillCheck* sit = find_check(r.checks, "sit");
+  ASSERT_NE(sit, nullptr);
+  EXPECT_TRUE(sit->passed) << sit->detail;
+  const size_t bodies = r.trajectory.size() / (static_cast<size_t>(r.frames) * model::kBodyStateWidth);
+  const float* last = r.trajectory.data() + model::body_index(static_cast<size_t>(r.frames - 1) * bodies);
+  const auto z = [&](size_t b) { return last[model::body_index(b, model::body_state::kPos + 2)]; };
+  EXPECT_LT(z(0), 0.3) << "the pelvis on the floor";
+  EXPECT_GT(z(2) - z(0), 0.4) << "the head above the pelvis at the end: sitting, not lying back";
 }
 
 }  // namespace

@@ -245,7 +245,7 @@ TEST(RunConfigs, AJumpInPlaceGetsTheJumpController) {
   EXPECT_FALSE(jump("jump in place").has_value());
 }
 
-TEST(RunConfigs, KneelingGetsTheKneelKeyframes) {
+TEST(RunConfigs, KneelingAndSittingGetTheirKeyframes) {
   project::Project p = quickstart();
   auto keyframes = [&](const std::string& instruction) {
     p.task.instruction = instruction;
@@ -254,7 +254,8 @@ TEST(RunConfigs, KneelingGetsTheKneelKeyframes) {
   ASSERT_TRUE(keyframes("kneel down").has_value());
   EXPECT_FALSE(keyframes("kneel down")->frames.empty());
   EXPECT_FALSE(project::preview_config(p).planner.key_poses) << "the legs are the controller's";
-  EXPECT_FALSE(keyframes("sit down").has_value());
+  ASSERT_TRUE(keyframes("sit down").has_value());
+  EXPECT_NE(keyframes("sit down")->frames.back().targets, keyframes("kneel down")->frames.back().targets);
   EXPECT_FALSE(keyframes("squat").has_value());
   EXPECT_FALSE(keyframes("raise your arms then kneel").has_value()) << "the keyframes start from standing at t = 0";
   p.solver.mpc.keyframes = false;

@@ -66,6 +66,8 @@ void JumpController::leg_targets(const sim::World& world, std::vector<double>& u
   const Phase phase = phase_at(t, feet_off(in.bodies->data()));
   const double tau = t < p.start ? 0.0 : std::fmod(t - p.start, p.period);
   const bool last_done = p.jumps > 0 && t >= p.start + p.jumps * p.period;
+  const bool last_jump = p.jumps > 0 && t >= p.start + (p.jumps - 1) * p.period;
+  const bool last_flight = last_jump && phase == Phase::Flight;
 
   const Mat3 rp = rotation(row(joints_.pelvis));
   const double pelvis_pitch = pitch_of(rp), pelvis_roll = roll_of(rp), pelvis_yaw = yaw_of(rp);
@@ -127,7 +129,9 @@ void JumpController::leg_targets(const sim::World& world, std::vector<double>& u
     const Mat3 rf = rotation(row(l.foot));
     const std::array<int, kLegJoints> act = l.pose_joints();
     double v[kLegJoints];
-    v[1] = joints_.home[static_cast<size_t>(l.hip_x)];
+    // (+x rotation moves the left foot out, the right foot in.)
+    const double splay = (last_flight || last_done || (phase == Phase::Landing && last_jump)) ? p.land_splay : 0.0;
+    v[1] = joints_.home[static_cast<size_t>(l.hip_x)] + (i == 0 ? splay : -splay);
     if (phase == Phase::Flight) {
       // In the air: the thighs forward by half the knee's bend (the foot under the hip) plus the
       // foot placement, the feet level for a flat landing.

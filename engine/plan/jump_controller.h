@@ -1,5 +1,6 @@
 // JumpController: jumps on both feet for a biped's legs, written as PD targets for Grove's
-// position servos. Used for "jump in place" (one jump, then standing); forward jumps and rope
+// position servos. Used for "jump in place" (one jump, then standing) and the letter X (one jump
+// that lands with the feet apart, `land_splay`); forward jumps and rope
 // skips are not done yet (a forward lean at take-off pitched over, rope skips fell by the second
 // landing, the controller alone), so plan_hints.cpp keeps those with the sampler.
 //
@@ -62,6 +63,10 @@ struct JumpParams {
   double ka_lateral = 3.0, kv_lateral = 2.0;
   double ankle_limit = 0.15;  // rad: bound of the balance offset
   double torso_gain = 1.0;    // the hips' pelvis-orientation error is multiplied by this
+  // rad: each hip abducts by this much in the last jump's flight and keeps it, so that the feet
+  // land apart and stand there (the letter X: a jump to a wide stance; sliding the loaded feet
+  // apart on the floor stuck or tipped the body over, plan/stance_controller.h).
+  double land_splay = 0.0;
 };
 
 class JumpController : public LegController {

@@ -64,6 +64,7 @@ plan::PreviewConfig preview_config(const Project& p) {
       cfg.stance = plan::both_feet_for();  // the key poses keep to the arms
     } else if (h.jump_in_place && cfg.planner.jump) {
       cfg.jump = plan::JumpParams{};  // its defaults are the jump in place
+      cfg.jump->land_splay = h.jump_splay;
       cfg.planner.key_poses = false;
     } else if (!h.keyframes.empty() && cfg.planner.keyframes) {
       cfg.keyframes = h.keyframes == "sit" ? plan::sit_keyframes() : plan::kneel_keyframes();

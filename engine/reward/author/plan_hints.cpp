@@ -9,6 +9,10 @@ namespace {
 // m/s: the fastest instruction the gait takes (it walks at ~0.9 m/s; the locomotion check
 // accepts 50-150% of the speed asked).
 constexpr double kGaitMaxSpeed = 1.5;
+// rad: each hip's abduction landing the letter X's jump (the feet 0.48 m apart, the controller
+// alone, 2026-12-25; 0.10 landed them 0.40 m apart).
+constexpr double kLetterXSplay = 0.14;
+constexpr double kLetterXArmSpeed = 2.0;
 // A still pose with a body part at a target on the standing body (the hips, a shoulder, the
 // head): the held body-part poses of the table above.
 bool holds_part_pose(const std::string& skill) { return skill == "part_target"; }
@@ -76,9 +80,18 @@ PlanHints plan_hints_for_instruction(const std::string& instruction, double held
   // standing at t = 0 and do not stand up again).
   if (p.skills.size() == 1 && (p.skills[0].skill == "kneel" || p.skills[0].skill == "sit") && p.skills[0].step == 0)
     h.keyframes = p.skills[0].skill;
+  // The letter X alone: a jump in place to a wide stance (the check asks the feet 0.4 m apart;
+  // they stand 0.18 m apart).
+  if (p.skills.size() == 1 && p.skills[0].skill == "letter" && p.skills[0].letter == 'X') {
+    h.jump_in_place = true;
+    h.jump_splay = kLetterXSplay;
+    // The arms rise at most this fast (rad/s): unbounded, their swing during the jump turned
+    // the body in the air and it fell in 2 of 4 seeds; bounded to 2 rad/s, 1 of 4 (2026-12-25).
+    h.max_target_speed = kLetterXArmSpeed;
+  }
   // A jump only alone (its legs cannot also walk, turn or stand on one foot).
   for (const auto& c : p.skills)
-    if (c.skill != "jump") h.jump_in_place = false;
+    if (c.skill != "jump" && h.jump_splay == 0.0) h.jump_in_place = false;
   if (h.gait || h.stance_support >= 0) h.jump_in_place = false;
   return h;
 }

@@ -24,6 +24,10 @@
 //                  hands on the hips passed 3 of 9 runs and fell in 2 (the arms' approach tipped
 //                  the body, 2026-12-18); on the stance controller's two-foot balance, 6 of 6
 //                  seeds held the hips 8.9-9.4 s and none fell (2026-12-25).
+//   jump to X      the letter X: the sampler never set the feet apart (gallery 2026-12-25) and
+//                  sliding them apart on two-foot balance stuck or tipped over; one jump in place
+//                  that lands with the feet 0.48 m apart, the sampler has the arms (at most
+//                  2 rad/s: seeds 1, 3, 4 of 1-4 pass, seed 2 falls forward 2 s after landing).
 //   keyframes      kneeling, sitting on the floor: the sampler fell on its face or back (gallery
 //                  2026-12-25: the kneel held 0.3 s, the sit 0.3 s); the legs, abdomen and
 //                  arms follow timed poses down onto the knees or the seat.
@@ -56,8 +60,10 @@ struct PlanHints {
   // Held arm poses on both feet (hands on the hips): the legs stand on a balance controller
   // (plan/stance_controller.h, both_feet_for) and the planner has the arms.
   bool stance_both = false;
-  // A jump in place (plan/jump_controller.h).
+  // A jump in place (plan/jump_controller.h), landing with each hip abducted by this (rad;
+  // the letter X: a jump to a wide stance).
   bool jump_in_place = false;
+  double jump_splay = 0.0;
   // Timed poses down to the floor (plan/keyframe_controller.h): "kneel" or "sit" ("" = none).
   std::string keyframes;
 };

@@ -23,6 +23,7 @@ struct JumpResult {
   double rise = -1.0;      // m: the pelvis's highest rise above standing while both feet were off
   double drift = 0.0;      // m: the pelvis's horizontal distance from its start at the end
   double ended_head = 0.0;  // m: head height at the end
+  double feet_apart = 0.0;  // m: the left foot's origin left of the right's at the end
 };
 
 // The controller alone drives the legs and the abdomen; every other joint holds the defined pose.
@@ -31,7 +32,7 @@ JumpResult jump(const JumpParams& params, double seconds) {
   sim::World world(spec);
   JumpController c(*spec, params);
   EXPECT_TRUE(c.supported());
-  const int head = spec->body_index("head");
+  const int head = spec->body_index("head"), lf = spec->body_index("left_foot"), rf = spec->body_index("right_foot");
   const auto s0 = world.body_states();
   const double pelvis0 = s0[model::body_index(0, 2)];
   JumpResult r;
@@ -43,6 +44,7 @@ JumpResult jump(const JumpParams& params, double seconds) {
     if (air) r.rise = std::max<double>(r.rise, s[model::body_index(0, 2)] - pelvis0);
     was_air = air;
     r.ended_head = s[model::body_index(head, 2)];
+    r.feet_apart = s[model::body_index(lf, 1)] - s[model::body_index(rf, 1)];
     r.drift = std::hypot(s[model::body_index(0, 0)] - s0[model::body_index(0, 0)],
                          s[model::body_index(0, 1)] - s0[model::body_index(0, 1)]);
     if (r.ended_head < 1.0) {
@@ -62,6 +64,18 @@ TEST(JumpController, Humanoid15JumpsInPlaceAndStandsAgain) {
   EXPECT_GE(r.rise, 0.08) << "the jump check's rise";
   EXPECT_LE(r.drift, 0.5) << "the jump check's 'in place'";
   EXPECT_GT(r.ended_head, 1.35) << "standing at the end";
+}
+
+// The letter X's jump: the hips abduct in the flight and the feet land apart, where it stands.
+TEST(JumpController, ALandingSplayPutsTheFeetApartAndItStandsThere) {
+  JumpParams wide;
+  wide.land_splay = 0.14;
+  const JumpResult r = jump(wide, 10.0);
+  EXPECT_LT(r.fell_at, 0.0) << "fell at " << r.fell_at << " s";
+  EXPECT_GE(r.feet_apart, 0.42) << "the letter X check's 0.4 m, with a margin";
+  EXPECT_LE(r.feet_apart, 0.6);
+  EXPECT_GT(r.ended_head, 1.35) << "standing at the end";
+  EXPECT_NEAR(jump(JumpParams{}, 10.0).feet_apart, 0.18, 0.03) << "without it the feet land where they were";
 }
 
 TEST(JumpController, WithTheBalancePointAtTheSolesCentreTheSameJumpFalls) {

@@ -5,6 +5,8 @@
 //   Before, "put your hands on your hips" never got both hands there (the key pose crossed the
 //   legs so that a thigh met a hand), and with the sampler's legs the arms' approach tipped the
 //   body over in 2 of 9 runs;
+// - the letter X: one jump in place that lands with the feet apart (the sampler never set them
+//   apart);
 // - kneeling and sitting: the keyframe controller's drop onto the knees or the seat (the sampler
 //   fell on its face or its back).
 #include <gtest/gtest.h>
@@ -34,7 +36,8 @@ RunResult run_gallery(const std::string& instruction, double seconds, const std:
   p.task.episode_seconds = seconds;
   p.output.video = false;
   const plan::PreviewConfig c = preview_config(p);
-  EXPECT_TRUE(c.stance.has_value() || c.keyframes.has_value()) << instruction << ": the legs on a controller";
+  EXPECT_TRUE(c.stance.has_value() || c.keyframes.has_value() || c.jump.has_value())
+      << instruction << ": the legs on a controller";
   RunOptions o;
   const fs::path root = fs::temp_directory_path() / ("grove_gallery_motion_" + tag + "_" + std::to_string(::getpid()));
   grove::test::TempCleanup::remove_at_exit(root);
@@ -52,6 +55,16 @@ TEST(GalleryMotion, PutsBothHandsOnTheHipsAndHoldsThemStanding) {
   EXPECT_TRUE(hips->passed) << hips->detail;
   ASSERT_TRUE(r.has_naturalness);
   EXPECT_LE(r.naturalness.stance_width_ratio, 1.2) << "the feet where they stood";
+}
+
+TEST(GalleryMotion, TheLetterXJumpsToAWideStanceWithTheArmsUpAndOut) {
+  const RunResult r = run_gallery("make the letter X", 6.0, "x");
+  const eval::SkillCheck* no_fall = find_check(r.checks, "no_fall");
+  const eval::SkillCheck* x = find_check(r.checks, "letter_X");
+  ASSERT_NE(no_fall, nullptr);
+  ASSERT_NE(x, nullptr);
+  EXPECT_TRUE(no_fall->passed) << no_fall->detail;
+  EXPECT_TRUE(x->passed) << x->detail;
 }
 
 TEST(GalleryMotion, KneelsOnBothKneesUprightAndStaysThere) {

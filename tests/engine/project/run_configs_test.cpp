@@ -241,6 +241,11 @@ TEST(RunConfigs, AJumpInPlaceGetsTheJumpController) {
   EXPECT_FALSE(jump("jump forward").has_value()) << "its forward jump falls: the sampler keeps it";
   EXPECT_FALSE(jump("jump rope").has_value());
   EXPECT_FALSE(jump("raise both arms above the head").has_value());
+  EXPECT_EQ(jump("jump in place")->land_splay, 0.0);
+  ASSERT_TRUE(jump("make the letter X").has_value()) << "a jump to a wide stance";
+  EXPECT_GT(jump("make the letter X")->land_splay, 0.1);
+  EXPECT_GT(project::preview_config(p).planner.max_target_speed, 0.0) << "the arms bounded during the jump";
+  EXPECT_FALSE(jump("make the letter Y").has_value());
   p.solver.mpc.jump = false;
   EXPECT_FALSE(jump("jump in place").has_value());
 }

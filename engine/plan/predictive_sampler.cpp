@@ -173,8 +173,10 @@ void PredictiveSampler::fill_toward(ControlSpline& c, const std::vector<double>&
   for (int i = 0; i < n; ++i) {
     const double f = n > 1 ? kKeyStepFirst + (kKeyStepLast - kKeyStepFirst) * i / (n - 1) : kKeyStepFirst;
     double* x = c.knot(i);
-    for (size_t a = 0; a < key.size(); ++a)
-      if (!(legs_ && legs_->leg_actuators()[a])) x[a] = std::clamp(x[a] + f * (key[a] - x[a]), ranges_[a].first, ranges_[a].second);
+    for (size_t a = 0; a < key.size(); ++a) {
+      if (legs_ && legs_->leg_actuators()[a]) continue;  // the leg controller's joints
+      x[a] = std::clamp(x[a] + f * (key[a] - x[a]), ranges_[a].first, ranges_[a].second);
+    }
   }
 }
 

@@ -61,10 +61,10 @@ TEST(PlannerConfig, DefaultsAreValidAndVisitListsEveryFieldWithDocs) {
   EXPECT_NO_THROW(validate(c));
   TextVisitor v;
   c.visit(v);
-  EXPECT_EQ(v.fields, 23);
+  EXPECT_EQ(v.fields, 24);
   EXPECT_TRUE(v.docs_missing.empty());
   for (const char* k : {"rollouts", "horizon", "knots", "interpolation", "noise", "temperature", "elites", "discount",
-                        "background_noise", "home_relax", "iterations", "home_candidate", "key_poses", "key_poses_when_lowering", "key_relax", "max_target_speed", "held_pose_target_speed", "gait", "threads",
+                        "background_noise", "home_relax", "iterations", "home_candidate", "key_poses", "key_poses_when_lowering", "key_relax", "max_target_speed", "held_pose_target_speed", "gait", "stance", "jump", "keyframes", "threads",
                         "deterministic", "seed"})
     EXPECT_EQ(v.kv.count(k), 1u) << k;
 }

@@ -45,6 +45,13 @@ RunResult run_gallery(const std::string& instruction, double seconds, const std:
   return run_project(p, o);
 }
 
+// Body b's origin height (m) in the run's last frame.
+double height_at_end(const RunResult& r, size_t b) {
+  const size_t bodies = r.trajectory.size() / (static_cast<size_t>(r.frames) * model::kBodyStateWidth);
+  const float* last = r.trajectory.data() + model::body_index(static_cast<size_t>(r.frames - 1) * bodies);
+  return last[model::body_index(b, model::body_state::kPos + 2)];
+}
+
 TEST(GalleryMotion, PutsBothHandsOnTheHipsAndHoldsThemStanding) {
   const RunResult r = run_gallery("put your hands on your hips", 5.0, "hips");
   const eval::SkillCheck* no_fall = find_check(r.checks, "no_fall");
@@ -73,9 +80,7 @@ TEST(GalleryMotion, KneelsOnBothKneesUprightAndStaysThere) {
   ASSERT_NE(kneel, nullptr);
   EXPECT_TRUE(kneel->passed) << kneel->detail;
   // Upright on the knees to the end, not forward onto the hands: the head well above the pelvis.
-  const size_t bodies = r.trajectory.size() / (static_cast<size_t>(r.frames) * model::kBodyStateWidth);
-  const float* last = r.trajectory.data() + model::body_index(static_cast<size_t>(r.frames - 1) * bodies);
-  const auto z = [&](size_t b) { return last[model::body_index(b, model::body_state::kPos + 2)]; };
+  const auto z = [&](size_t b) { return height_at_end(r, b); };
   EXPECT_LT(z(0), 0.6) << "the pelvis down (0.975 m standing)";
   EXPECT_GT(z(2) - z(0), 0.45) << "the head (body 2) above the pelvis: upright";
 }
@@ -85,9 +90,7 @@ TEST(GalleryMotion, SitsDownOnTheFloorAndStaysSitting) {
   const eval::SkillCheck* sit = find_check(r.checks, "sit");
   ASSERT_NE(sit, nullptr);
   EXPECT_TRUE(sit->passed) << sit->detail;
-  const size_t bodies = r.trajectory.size() / (static_cast<size_t>(r.frames) * model::kBodyStateWidth);
-  const float* last = r.trajectory.data() + model::body_index(static_cast<size_t>(r.frames - 1) * bodies);
-  const auto z = [&](size_t b) { return last[model::body_index(b, model::body_state::kPos + 2)]; };
+  const auto z = [&](size_t b) { return height_at_end(r, b); };
   EXPECT_LT(z(0), 0.3) << "the pelvis on the floor";
   EXPECT_GT(z(2) - z(0), 0.4) << "the head above the pelvis at the end: sitting, not lying back";
 }

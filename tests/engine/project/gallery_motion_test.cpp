@@ -45,6 +45,13 @@ RunResult run_gallery(const std::string& instruction, double seconds, const std:
   return run_project(p, o);
 }
 
+// Expects the run's check `name` to be there and to pass.
+void expect_passed(const RunResult& r, const std::string& name) {
+  const eval::SkillCheck* c = find_check(r.checks, name);
+  ASSERT_NE(c, nullptr) << name;
+  EXPECT_TRUE(c->passed) << name << ": " << c->detail;
+}
+
 // Body b's origin height (m) in the run's last frame.
 double height_at_end(const RunResult& r, size_t b) {
   const size_t bodies = r.trajectory.size() / (static_cast<size_t>(r.frames) * model::kBodyStateWidth);
@@ -54,31 +61,21 @@ double height_at_end(const RunResult& r, size_t b) {
 
 TEST(GalleryMotion, PutsBothHandsOnTheHipsAndHoldsThemStanding) {
   const RunResult r = run_gallery("put your hands on your hips", 5.0, "hips");
-  const eval::SkillCheck* no_fall = find_check(r.checks, "no_fall");
-  const eval::SkillCheck* hips = find_check(r.checks, "hand_on_thigh");
-  ASSERT_NE(no_fall, nullptr);
-  ASSERT_NE(hips, nullptr);
-  EXPECT_TRUE(no_fall->passed) << no_fall->detail;
-  EXPECT_TRUE(hips->passed) << hips->detail;
+  expect_passed(r, "no_fall");
+  expect_passed(r, "hand_on_thigh");
   ASSERT_TRUE(r.has_naturalness);
   EXPECT_LE(r.naturalness.stance_width_ratio, 1.2) << "the feet where they stood";
 }
 
 TEST(GalleryMotion, TheLetterXJumpsToAWideStanceWithTheArmsUpAndOut) {
   const RunResult r = run_gallery("make the letter X", 6.0, "x");
-  const eval::SkillCheck* no_fall = find_check(r.checks, "no_fall");
-  const eval::SkillCheck* x = find_check(r.checks, "letter_X");
-  ASSERT_NE(no_fall, nullptr);
-  ASSERT_NE(x, nullptr);
-  EXPECT_TRUE(no_fall->passed) << no_fall->detail;
-  EXPECT_TRUE(x->passed) << x->detail;
+  expect_passed(r, "no_fall");
+  expect_passed(r, "letter_X");
 }
 
 TEST(GalleryMotion, KneelsOnBothKneesUprightAndStaysThere) {
   const RunResult r = run_gallery("kneel down", 5.0, "kneel");
-  const eval::SkillCheck* kneel = find_check(r.checks, "kneel");
-  ASSERT_NE(kneel, nullptr);
-  EXPECT_TRUE(kneel->passed) << kneel->detail;
+  expect_passed(r, "kneel");
   // Upright on the knees to the end, not forward onto the hands: the head well above the pelvis.
   const auto z = [&](size_t b) { return height_at_end(r, b); };
   EXPECT_LT(z(0), 0.6) << "the pelvis down (0.975 m standing)";
@@ -87,9 +84,7 @@ TEST(GalleryMotion, KneelsOnBothKneesUprightAndStaysThere) {
 
 TEST(GalleryMotion, SitsDownOnTheFloorAndStaysSitting) {
   const RunResult r = run_gallery("sit down", 5.0, "sit");
-  const eval::SkillCheck* sit = find_check(r.checks, "sit");
-  ASSERT_NE(sit, nullptr);
-  EXPECT_TRUE(sit->passed) << sit->detail;
+  expect_passed(r, "sit");
   const auto z = [&](size_t b) { return height_at_end(r, b); };
   EXPECT_LT(z(0), 0.3) << "the pelvis on the floor";
   EXPECT_GT(z(2) - z(0), 0.4) << "the head above the pelvis at the end: sitting, not lying back";

@@ -216,12 +216,19 @@ TEST(OfflineAuthor, FortyInstructionsCompileValidateAndPreferTheMotion) {
   EXPECT_GE(n, 40);
 }
 
+// The offline author's program for an instruction, compiled; null (with a test failure) when
+// the author refuses it.
+std::unique_ptr<RewardProgram> offline_program(const std::string& instruction, const RewardModelInfo& info) {
+  OfflineAuthor author({}, false);
+  auto r = author.author(instruction, info);
+  EXPECT_TRUE(r.ok) << instruction << ": " << r.message;
+  return r.ok ? RewardProgram::create(r.source, info) : nullptr;
+}
+
 TEST(OfflineAuthor, BowAtARightAngleBeatsSmallerBows) {
   auto info = humanoid15_info();
-  OfflineAuthor author({}, false);
-  auto r = author.author("bow at a right angle", info);
-  ASSERT_TRUE(r.ok);
-  auto prog = RewardProgram::create(r.source, info);
+  auto prog = offline_program("bow at a right angle", info);
+  ASSERT_NE(prog, nullptr);
   auto lib = motions();
   EXPECT_GT(mean_total(*prog, trajectory(info, lib["bow90"])), mean_total(*prog, trajectory(info, lib["bow45"])));
 }
@@ -231,10 +238,8 @@ TEST(OfflineAuthor, BowAtARightAngleBeatsSmallerBows) {
 // planner turned and crossed the arms (gallery of 2026-12-25).
 TEST(OfflineAuthor, TheLetterIPaysTheSameForAPoseWhicheverWayTheBodyFaces) {
   auto info = humanoid15_info();
-  OfflineAuthor author({}, false);
-  auto r = author.author("make the letter I", info);
-  ASSERT_TRUE(r.ok);
-  auto prog = RewardProgram::create(r.source, info);
+  auto prog = offline_program("make the letter I", info);
+  ASSERT_NE(prog, nullptr);
   auto lib = motions();
   const PoseFn turned_y = [&](double t) {
     Pose p = lib["y_pose"](t);

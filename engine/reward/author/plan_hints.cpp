@@ -13,6 +13,8 @@ constexpr double kGaitMaxSpeed = 1.5;
 // alone, 2026-12-25; 0.10 landed them 0.40 m apart).
 constexpr double kLetterXSplay = 0.14;
 constexpr double kLetterXArmSpeed = 2.0;
+// rad/s: the arm of a wave on one leg (below).
+constexpr double kStanceWaveArmSpeed = 2.0;
 // A still pose with a body part at a target on the standing body (the hips, a shoulder, the
 // head): the held body-part poses of the table above.
 bool holds_part_pose(const std::string& skill) { return skill == "part_target"; }
@@ -66,13 +68,18 @@ PlanHints plan_hints_for_instruction(const std::string& instruction, double held
       h.gait_turn = (c.direction == "right" ? -1.0 : 1.0) * deg * 3.14159265358979 / 180.0;
     }
   }
-  // A stance only for the one-leg pose alone: with a wave on top ("wave with the left hand while
-  // standing on one leg") the arm's exploration tipped it over within 2-3 s (2026-12-24), where
-  // the sampler alone stays up on both feet. A gait wins over a stance.
-  for (const auto& c : p.skills)
+  // A stance for the one-leg poses alone or with a wave. With a wave on top ("wave with the left
+  // hand while standing on one leg") and the arm unbounded, the arm's swing tipped it over
+  // within 2-3 s in 3 of 4 seeds (2026-12-25); bounded to 2 rad/s, seeds 1, 3, 4, 5 of 1-7 waved
+  // on one leg to the end (seed 2 slid into a split, 6 and 7 fell late). A gait wins over a stance.
+  bool waves = false;
+  for (const auto& c : p.skills) {
+    waves = waves || c.skill == "wave";
     if (c.skill != "one_leg" && c.skill != "bend_knee" && c.skill != "lift_leg" && c.skill != "kick" &&
-        c.skill != "stand_still")
+        c.skill != "stand_still" && c.skill != "wave")
       h.stance_support = -1;
+  }
+  if (waves && h.stance_support >= 0) h.max_target_speed = kStanceWaveArmSpeed;
   if (h.gait) h.stance_support = -1;
   if (h.stance_support < 0) h.stance_knee_raise = h.stance_kick = false;
   if (h.gait || h.stance_support >= 0) h.stance_both = false;

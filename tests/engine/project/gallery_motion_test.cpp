@@ -8,7 +8,9 @@
 // - the letter X: one jump in place that lands with the feet apart (the sampler never set them
 //   apart);
 // - kneeling and sitting: the keyframe controller's drop onto the knees or the seat (the sampler
-//   fell on its face or its back).
+//   fell on its face or its back);
+// - a wave on one leg: the stance controller's one-leg balance with the arm's targets bounded
+//   (the sampler alone kept both feet down).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -88,6 +90,13 @@ TEST(GalleryMotion, SitsDownOnTheFloorAndStaysSitting) {
   const auto z = [&](size_t b) { return height_at_end(r, b); };
   EXPECT_LT(z(0), 0.3) << "the pelvis on the floor";
   EXPECT_GT(z(2) - z(0), 0.4) << "the head above the pelvis at the end: sitting, not lying back";
+}
+
+TEST(GalleryMotion, WavesTheLeftHandWhileStandingOnTheLeftLeg) {
+  const RunResult r = run_gallery("wave with the left hand while standing on one leg", 5.0, "wave_leg");
+  expect_passed(r, "no_fall");
+  expect_passed(r, "wave_left");
+  expect_passed(r, "stand_on_left_leg");
 }
 
 }  // namespace

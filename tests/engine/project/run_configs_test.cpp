@@ -222,8 +222,14 @@ TEST(RunConfigs, OneLegPosesGetTheStanceOnTheNamedLeg) {
   EXPECT_FALSE(stance("throw a ball").has_value());
   EXPECT_FALSE(stance("bring the right knee to the chest").has_value() &&
                stance("bring the right knee to the chest")->support == 2);
-  EXPECT_FALSE(stance("wave with the left hand while standing on one leg").has_value())
-      << "a moving arm on top tipped it over; the sampler keeps both feet down";
+  // A wave on one leg stands on the named leg with the arm's targets bounded; a wave alone keeps
+  // the sampler's legs and no bound (a wave is a motion).
+  p.task.instruction = "wave with the left hand while standing on one leg";
+  ASSERT_TRUE(project::preview_config(p).stance.has_value());
+  EXPECT_EQ(project::preview_config(p).stance->support, 0);
+  EXPECT_DOUBLE_EQ(project::preview_config(p).planner.max_target_speed, 2.0);
+  EXPECT_FALSE(stance("wave the right hand").has_value());
+  EXPECT_DOUBLE_EQ(project::preview_config(p).planner.max_target_speed, 0.0);
   EXPECT_FALSE(project::preview_config(p).planner.key_poses && stance("stand on one leg").has_value());
   p.solver.mpc.stance = false;
   EXPECT_FALSE(stance("stand on one leg").has_value());

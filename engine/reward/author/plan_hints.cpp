@@ -35,6 +35,12 @@ PlanHints plan_hints_for_instruction(const std::string& instruction, double held
     h.max_target_speed = held_pose_speed;
     h.stance_both = upper;
   }
+  // The cup at the mouth is a held pose too, also while walking: unbounded, the hand reached the
+  // mouth after 4-9 s and left it within 0.3 s (seeds 1-4, 2026-12-25); bounded to 3 rad/s it
+  // stayed 2.8 s and 2.2 s at seeds 1 and 3 (seeds 2 and 4 still wandered off within 0.6 s; with
+  // key poses it got there in 1-2 s and held 0.8 s at most in 6 runs).
+  for (const auto& c : p.skills)
+    if (c.skill == "sip" && held_pose_speed > 0.0) h.max_target_speed = held_pose_speed;
   for (const auto& c : p.skills) {
     if (c.skill == "locomotion" || c.skill == "model_walk") {
       // The speeds of the templates and checks: walk 1 m/s unless the instruction says.

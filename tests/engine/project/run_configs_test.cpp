@@ -181,6 +181,10 @@ TEST(RunConfigs, WalkingAndTurningGetTheGaitOthersDoNot) {
   EXPECT_NEAR(gait("turn left")->turn, 3.14159265 / 2, 1e-6);
   EXPECT_NEAR(gait("turn right by 45 degrees")->turn, -3.14159265 / 4, 1e-6);
   EXPECT_TRUE(gait("walking while sipping water").has_value());
+  EXPECT_DOUBLE_EQ(project::preview_config(p).planner.max_target_speed, p.solver.mpc.held_pose_target_speed)
+      << "the cup at the mouth is a held pose: its targets bounded";
+  EXPECT_DOUBLE_EQ(gait("walk forward").has_value() ? project::preview_config(p).planner.max_target_speed : -1, 0.0)
+      << "walking alone: the arms unbounded";
   EXPECT_FALSE(gait("raise both arms above the head").has_value());
   ASSERT_TRUE(gait("walk backward slowly").has_value());
   EXPECT_DOUBLE_EQ(gait("walk backward slowly")->speed, -0.5) << "backward, at the speed asked";

@@ -20,6 +20,33 @@ constexpr int kLegJoints = BipedJoints::Leg::kPoseJoints;
 const StanceParams kStanding;
 }  // namespace
 
+JumpParams rope_skips() {
+  // A random search of the controller alone (2026-12-25, 3000 samples of thirteen parameters, five
+  // jumps 0.8-1.8 s apart, 10 s, arms at the defined pose: 437 stood with >= 3 jumps), each
+  // survivor scored on 24 runs with every parameter changed by up to 5% and the arms at random
+  // poses. This one: 24 of 24 stood with >= 3 jumps and <= 0.4 m drift; 21 of 24 made >= 5 of 6
+  // jumps with the pelvis >= 0.05 m up and drifted <= 0.3 m. Under MPC (the gallery's project,
+  // arms bounded to 1 rad/s, plan_hints.cpp) seeds 1-6 made 6 skips of 0.05-0.09 m and drifted
+  // 0.11-0.31 m; unbounded, the arms' motion threw the skips off (seeds 1-3: 1 of 3 passed); a
+  // locally refined candidate that scored 24 of 24 alone passed 5 of 6 seeds under MPC.
+  JumpParams p;
+  p.jumps = 6;
+  p.period = 0.874;
+  p.crouch = 0.117;
+  p.push = 0.149;
+  p.crouch_knee = 0.382;
+  p.crouch_lean = 0.073;
+  p.push_ankle = 0.283;
+  p.ahead = -0.025;
+  p.drift_gain = 0.332;
+  p.air_knee = 0.100;
+  p.air_cv = -0.181;
+  p.land_knee = 0.368;
+  p.ka = 2.731;
+  p.kv = 0.223;
+  return p;
+}
+
 JumpController::JumpController(const model::ModelSpec& spec, JumpParams params) : joints_(spec), params_(params) {
   if (!joints_.supported) return;
   // The feet's height at the defined pose: the reference of the flight test.

@@ -1,8 +1,8 @@
 // JumpController: jumps on both feet for a biped's legs, written as PD targets for Grove's
-// position servos. Used for "jump in place" (one jump, then standing) and the letter X (one jump
-// that lands with the feet apart, `land_splay`); forward jumps and rope
-// skips are not done yet (a forward lean at take-off pitched over, rope skips fell by the second
-// landing, the controller alone), so plan_hints.cpp keeps those with the sampler.
+// position servos. Used for "jump in place" (one jump, then standing), the letter X (one jump
+// that lands with the feet apart, `land_splay`) and rope skips (rope_skips(): six small jumps);
+// forward jumps are not done yet (a forward lean at take-off pitched over, the controller
+// alone), so plan_hints.cpp keeps those with the sampler.
 //
 // The sampling planner never left the floor (gallery of 2026-12-24: "jump in place" stood
 // still, "jump forward" and "jump rope" fell): a jump is a crouch, a fast extension of hips,
@@ -68,6 +68,9 @@ struct JumpParams {
   // apart on the floor stuck or tipped the body over, plan/stance_controller.h).
   double land_splay = 0.0;
 };
+
+// Rope skips: six small jumps (0.05-0.09 m) 0.874 s apart, then standing (the search in the .cpp).
+JumpParams rope_skips();
 
 class JumpController : public LegController {
  public:

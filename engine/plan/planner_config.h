@@ -99,7 +99,7 @@ struct PlannerConfig {
             "the ankle keeping the balance) and the sampler plans the other joints; false = the sampler plans "
             "the legs too");
     v.field("jump", jump,
-            "for a jump in place (not yet a jump forward or rope skips) on a model with humanoid15's leg "
+            "for a jump in place, the letter X and rope skips (not yet a jump forward) on a model with humanoid15's leg "
             "joints: the legs follow a jump controller (crouch, push, flight, landing on a clock, the ankles "
             "balancing on the floor) and the sampler plans the other joints; false = the sampler plans the legs "
             "too");

@@ -62,6 +62,9 @@ plan::PreviewConfig preview_config(const Project& p) {
       cfg.planner.key_poses = false;
     } else if (h.stance_both && cfg.planner.stance) {
       cfg.stance = plan::both_feet_for();  // the key poses keep to the arms
+    } else if (h.jump_rope && cfg.planner.jump) {
+      cfg.jump = plan::rope_skips();
+      cfg.planner.key_poses = false;
     } else if (h.jump_in_place && cfg.planner.jump) {
       cfg.jump = plan::JumpParams{};  // its defaults are the jump in place
       cfg.jump->land_splay = h.jump_splay;

@@ -13,6 +13,8 @@ constexpr double kGaitMaxSpeed = 1.5;
 // alone, 2026-12-25; 0.10 landed them 0.40 m apart).
 constexpr double kLetterXSplay = 0.14;
 constexpr double kLetterXArmSpeed = 2.0;
+// rad/s: the arms during rope skips (below).
+constexpr double kRopeArmSpeed = 1.0;
 // rad/s: the arm of a wave on one leg (below).
 constexpr double kStanceWaveArmSpeed = 2.0;
 // A still pose with a body part at a target on the standing body (the hips, a shoulder, the
@@ -64,10 +66,15 @@ PlanHints plan_hints_for_instruction(const std::string& instruction, double held
     } else if (c.skill == "bend_knee" && (c.side == "left" || c.side == "right")) {
       h.stance_support = c.side == "right" ? 0 : 1;  // the other leg stands
     } else if (c.skill == "jump" && c.direction == "in_place") {
-      // Only in place: the controller's jump forward pitched over at take-off and fell, and its
-      // rope skips fell by the second landing (2026-12-25, the controller alone); those stay
-      // with the sampler (which never leaves the floor).
+      // Only in place: the controller's jump forward pitched over at take-off and fell
+      // (2026-12-25, the controller alone); that stays with the sampler (which never leaves
+      // the floor).
       h.jump_in_place = true;
+    } else if (c.skill == "jump_rope") {
+      // Rope skips (plan/jump_controller.h rope_skips): the sampler never left the floor and
+      // fell (gallery 2026-12-25). The arms at most kRopeArmSpeed: unbounded, their motion
+      // threw the skips off balance (seeds 1-3: one passed), bounded seeds 1-6 passed.
+      h.jump_rope = true;
     } else if (c.skill == "turn") {
       const double deg = offline::turn_target_degrees(c);
       h.gait = true;
@@ -106,6 +113,9 @@ PlanHints plan_hints_for_instruction(const std::string& instruction, double held
   for (const auto& c : p.skills)
     if (c.skill != "jump" && h.jump_splay == 0.0) h.jump_in_place = false;
   if (h.gait || h.stance_support >= 0) h.jump_in_place = false;
+  // Rope skips only alone.
+  h.jump_rope = h.jump_rope && p.skills.size() == 1;
+  if (h.jump_rope) h.max_target_speed = kRopeArmSpeed;
   return h;
 }
 

@@ -28,6 +28,8 @@
 //                  sliding them apart on two-foot balance stuck or tipped over; one jump in place
 //                  that lands with the feet 0.48 m apart, the sampler has the arms (at most
 //                  2 rad/s: seeds 1, 3, 4 of 1-4 pass, seed 2 falls forward 2 s after landing).
+//   rope skips     jump rope: six small jumps of the jump controller (rope_skips), the arms
+//                  bounded to 1 rad/s (the sampler never left the floor and fell).
 //   keyframes      kneeling, sitting on the floor: the sampler fell on its face or back (gallery
 //                  2026-12-25: the kneel held 0.3 s, the sit 0.3 s); the legs, abdomen and
 //                  arms follow timed poses down onto the knees or the seat.
@@ -64,6 +66,8 @@ struct PlanHints {
   // the letter X: a jump to a wide stance).
   bool jump_in_place = false;
   double jump_splay = 0.0;
+  // Rope skips: small jumps in place until the end (plan/jump_controller.h, rope_skips).
+  bool jump_rope = false;
   // Timed poses down to the floor (plan/keyframe_controller.h): "kneel" or "sit" ("" = none).
   std::string keyframes;
 };

@@ -1,7 +1,7 @@
 // The jump controller on humanoid15 with the assist off: it jumps in place (both feet off the
 // floor, the pelvis 0.08 m above standing, as the jump check asks) and stands again, and with
 // the balance point at the soles' centre instead of behind it the same jump falls (so the
-// jump tests can fail).
+// jump tests can fail); its rope skips are six small jumps in place.
 #include "engine/plan/jump_controller.h"
 
 #include <gtest/gtest.h>
@@ -21,6 +21,7 @@ struct JumpResult {
   double fell_at = -1.0;   // s, -1 = never (head below 1.0 m; standing: 1.47 m)
   int flights = 0;         // times both feet left the floor
   double rise = -1.0;      // m: the pelvis's highest rise above standing while both feet were off
+  double lowest_peak = 1e9;  // m: the lowest of the flights' highest rises
   double drift = 0.0;      // m: the pelvis's horizontal distance from its start at the end
   double ended_head = 0.0;  // m: head height at the end
   double feet_apart = 0.0;  // m: the left foot's origin left of the right's at the end
@@ -37,11 +38,14 @@ JumpResult jump(const JumpParams& params, double seconds) {
   const double pelvis0 = s0[model::body_index(0, 2)];
   JumpResult r;
   bool was_air = false;
+  double peak = -1.0;
   const double diverged = testing::drive_legs(world, c, seconds, [&](const sim::World&) {
     const auto s = world.body_states();
     const bool air = c.airborne(world);
     if (air && !was_air) ++r.flights;
     if (air) r.rise = std::max<double>(r.rise, s[model::body_index(0, 2)] - pelvis0);
+    if (air) peak = std::max<double>(peak, s[model::body_index(0, 2)] - pelvis0);
+    if (!air && was_air) r.lowest_peak = std::min(r.lowest_peak, peak), peak = -1.0;
     was_air = air;
     r.ended_head = s[model::body_index(head, 2)];
     r.feet_apart = s[model::body_index(lf, 1)] - s[model::body_index(rf, 1)];
@@ -76,6 +80,18 @@ TEST(JumpController, ALandingSplayPutsTheFeetApartAndItStandsThere) {
   EXPECT_LE(r.feet_apart, 0.6);
   EXPECT_GT(r.ended_head, 1.35) << "standing at the end";
   EXPECT_NEAR(jump(JumpParams{}, 10.0).feet_apart, 0.18, 0.03) << "without it the feet land where they were";
+}
+
+// Rope skips: six small jumps, each high enough for the jump-rope check (pelvis >= 0.03 m up
+// with both feet off), staying in place, then standing.
+TEST(JumpController, RopeSkipsAreSixSmallJumpsInPlace) {
+  const JumpResult r = jump(rope_skips(), 10.0);
+  EXPECT_LT(r.fell_at, 0.0) << "fell at " << r.fell_at << " s";
+  EXPECT_EQ(r.flights, 6);
+  EXPECT_GE(r.lowest_peak, 0.05) << "every skip clears the check's 0.03 m with a margin";
+  EXPECT_LE(r.rise, 0.15) << "small jumps";
+  EXPECT_LE(r.drift, 0.3) << "the check's 0.5 m, with a margin";
+  EXPECT_GT(r.ended_head, 1.35) << "standing at the end";
 }
 
 TEST(JumpController, WithTheBalancePointAtTheSolesCentreTheSameJumpFalls) {

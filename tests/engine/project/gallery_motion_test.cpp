@@ -9,6 +9,8 @@
 //   apart);
 // - kneeling and sitting: the keyframe controller's drop onto the knees or the seat (the sampler
 //   fell on its face or its back);
+// - jump rope: the jump controller's six rope skips with the arms bounded (the sampler never
+//   left the floor and fell);
 // - a wave on one leg: the stance controller's one-leg balance with the arm's targets bounded
 //   (the sampler alone kept both feet down).
 #include <gtest/gtest.h>
@@ -90,6 +92,12 @@ TEST(GalleryMotion, SitsDownOnTheFloorAndStaysSitting) {
   const auto z = [&](size_t b) { return height_at_end(r, b); };
   EXPECT_LT(z(0), 0.3) << "the pelvis on the floor";
   EXPECT_GT(z(2) - z(0), 0.4) << "the head above the pelvis at the end: sitting, not lying back";
+}
+
+TEST(GalleryMotion, SkipsRopeInPlaceWithTheHandsAtHipHeight) {
+  const RunResult r = run_gallery("jump rope", 5.0, "rope");
+  expect_passed(r, "no_fall");
+  expect_passed(r, "jump_rope");
 }
 
 TEST(GalleryMotion, WavesTheLeftHandWhileStandingOnTheLeftLeg) {

@@ -249,7 +249,9 @@ TEST(RunConfigs, AJumpInPlaceGetsTheJumpController) {
   EXPECT_EQ(jump("jump in place")->jumps, 1) << "one jump, then standing";
   EXPECT_FALSE(project::preview_config(p).planner.key_poses) << "the legs are the controller's";
   EXPECT_FALSE(jump("jump forward").has_value()) << "its forward jump falls: the sampler keeps it";
-  EXPECT_FALSE(jump("jump rope").has_value());
+  ASSERT_TRUE(jump("jump rope").has_value()) << "rope skips";
+  EXPECT_EQ(jump("jump rope")->jumps, plan::rope_skips().jumps);
+  EXPECT_DOUBLE_EQ(project::preview_config(p).planner.max_target_speed, 1.0) << "the arms bounded while skipping";
   EXPECT_FALSE(jump("raise both arms above the head").has_value());
   EXPECT_EQ(jump("jump in place")->land_splay, 0.0);
   ASSERT_TRUE(jump("make the letter X").has_value()) << "a jump to a wide stance";

@@ -27,8 +27,9 @@ JumpParams rope_skips() {
   // poses. This one: 24 of 24 stood with >= 3 jumps and <= 0.4 m drift; 21 of 24 made >= 5 of 6
   // jumps with the pelvis >= 0.05 m up and drifted <= 0.3 m. Under MPC (the gallery's project,
   // arms bounded to 1 rad/s, plan_hints.cpp) seeds 1-6 made 6 skips of 0.05-0.09 m and drifted
-  // 0.11-0.31 m; unbounded, the arms' motion threw the skips off (seeds 1-3: 1 of 3 passed); a
-  // locally refined candidate that scored 24 of 24 alone passed 5 of 6 seeds under MPC.
+  // 0.11-0.31 m; unbounded, the arms' motion threw the skips off (6 of 32 runs of seven
+  // candidates passed, seeds 1-3); a locally refined candidate that scored 24 of 24 alone passed
+  // 5 of 6 seeds under MPC.
   JumpParams p;
   p.jumps = 6;
   p.period = 0.874;

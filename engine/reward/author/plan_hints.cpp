@@ -73,7 +73,8 @@ PlanHints plan_hints_for_instruction(const std::string& instruction, double held
     } else if (c.skill == "jump_rope") {
       // Rope skips (plan/jump_controller.h rope_skips): the sampler never left the floor and
       // fell (gallery 2026-12-25). The arms at most kRopeArmSpeed: unbounded, their motion
-      // threw the skips off balance (seeds 1-3: one passed), bounded seeds 1-6 passed.
+      // threw the skips off balance (6 of 32 runs of seven candidates passed), bounded seeds 1-6
+      // passed.
       h.jump_rope = true;
     } else if (c.skill == "turn") {
       const double deg = offline::turn_target_degrees(c);

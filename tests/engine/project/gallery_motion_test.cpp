@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <initializer_list>
 #include <string>
 
 #include <unistd.h>
@@ -56,6 +57,13 @@ void expect_passed(const RunResult& r, const std::string& name) {
   EXPECT_TRUE(c->passed) << name << ": " << c->detail;
 }
 
+// Runs the instruction and expects each named check to pass.
+void expect_checks_pass(const std::string& instruction, double seconds, const std::string& tag,
+                        std::initializer_list<const char*> checks) {
+  const RunResult r = run_gallery(instruction, seconds, tag);
+  for (const char* name : checks) expect_passed(r, name);
+}
+
 // Body b's origin height (m) in the run's last frame.
 double height_at_end(const RunResult& r, size_t b) {
   const size_t bodies = r.trajectory.size() / (static_cast<size_t>(r.frames) * model::kBodyStateWidth);
@@ -72,9 +80,7 @@ TEST(GalleryMotion, PutsBothHandsOnTheHipsAndHoldsThemStanding) {
 }
 
 TEST(GalleryMotion, TheLetterXJumpsToAWideStanceWithTheArmsUpAndOut) {
-  const RunResult r = run_gallery("make the letter X", 6.0, "x");
-  expect_passed(r, "no_fall");
-  expect_passed(r, "letter_X");
+  expect_checks_pass("make the letter X", 6.0, "x", {"no_fall", "letter_X"});
 }
 
 TEST(GalleryMotion, KneelsOnBothKneesUprightAndStaysThere) {
@@ -95,16 +101,12 @@ TEST(GalleryMotion, SitsDownOnTheFloorAndStaysSitting) {
 }
 
 TEST(GalleryMotion, SkipsRopeInPlaceWithTheHandsAtHipHeight) {
-  const RunResult r = run_gallery("jump rope", 5.0, "rope");
-  expect_passed(r, "no_fall");
-  expect_passed(r, "jump_rope");
+  expect_checks_pass("jump rope", 5.0, "rope", {"no_fall", "jump_rope"});
 }
 
 TEST(GalleryMotion, WavesTheLeftHandWhileStandingOnTheLeftLeg) {
-  const RunResult r = run_gallery("wave with the left hand while standing on one leg", 5.0, "wave_leg");
-  expect_passed(r, "no_fall");
-  expect_passed(r, "wave_left");
-  expect_passed(r, "stand_on_left_leg");
+  expect_checks_pass("wave with the left hand while standing on one leg", 5.0, "wave_leg",
+                     {"no_fall", "wave_left", "stand_on_left_leg"});
 }
 
 }  // namespace

@@ -30,7 +30,34 @@ double GaitController::heading_at(double t) const {
 
 GaitParams gait_for(double forward, double lateral, double turn, bool narrow) {
   GaitParams p;  // the forward walk (~0.9 m/s)
-  (void)lateral;
+  if (lateral != 0.0 && forward == 0.0) {
+    // Walking sideways: a random search of the gait alone toward 0.7 m/s to the left (2026-12-25,
+    // 40000 samples of fourteen parameters and the swing compensation, 20 s walks, assist off:
+    // two moved >= 0.45 m/s sideways within 15 deg), then a local search scoring each candidate
+    // on 16 walks with every parameter changed by up to 5%. This one: thirteen to fifteen of 16
+    // walked left at 0.55 m/s; mirrored (to the right) 8 of 16. Under MPC the planner's
+    // corrections of the legs (0.25 of its noise) and its unbounded arms threw it over (2 of 4
+    // runs stood); without corrections and with the arms bounded to 1 rad/s (plan_hints.cpp)
+    // seeds 1-6 walked left and right at 0.53-0.60 m/s, upright, at most 15 deg off sideways.
+    const double side = lateral > 0.0 ? 1.0 : -1.0;
+    p.period = 0.341;
+    p.swing_hip = 0.376;
+    p.swing_knee = 0.624;
+    p.stance_knee = 0.171;
+    p.lean = 0.209;
+    p.torso_gain = 0.505;
+    p.swing_compensation = true;
+    p.cd = 0.420;
+    p.cv = 0.148;
+    p.speed = 0.0;
+    p.lateral_speed = side * 0.700;
+    p.cd_lateral = 0.346;
+    p.cv_lateral = 0.188;
+    p.step_width = 0.098;
+    p.lateral_lean = side * 0.082;
+    p.correction_noise = 0.0;
+    return p;
+  }
   if (forward < 0.0) {
     // Walking backward: a random search of the gait alone toward -0.5 m/s (2026-12-25, 2000
     // samples of thirteen parameters, 20 s walks, assist off: 72 walked). This one walks at

@@ -60,6 +60,8 @@ struct GaitParams {
   double heading_rate = 0.0;     // rad/s: the heading turns at this rate from `start` ...
   double turn = 0.0;             // rad: ... until it has turned by this much (0 = without end)
   double start = 0.0;            // s: world time of the first step (left stance first)
+  // The planner's corrections of the gait's joints, as a share of its noise (correction_noise()).
+  double correction_noise = 0.25;
 };
 
 // The fastest backward walk gait_for gives (m/s): faster asks walk at this speed.
@@ -68,7 +70,8 @@ constexpr double kGaitMaxBackwardSpeed = 0.5;
 // The gait for a pelvis velocity in its heading frame (m/s, x forward, y left), a heading change
 // (rad, + = left, reached at a bounded rate) and, if narrow, the feet put on the centre line.
 // Forward: the default walk (~0.9 m/s whatever the speed asked); backward (forward < 0): a
-// backward walk steering to the speed asked, at most kGaitMaxBackwardSpeed.
+// backward walk steering to the speed asked, at most kGaitMaxBackwardSpeed; sideways (forward 0,
+// lateral != 0): side steps at ~0.55 m/s whatever the speed asked, without planner corrections.
 GaitParams gait_for(double forward, double lateral, double turn, bool narrow);
 
 class GaitController : public LegController {
@@ -87,9 +90,9 @@ class GaitController : public LegController {
   // The actuators the gait owns (non-zero) and the others: callers plan the others.
   const std::vector<char>& leg_actuators() const override { return joints_.owned; }
   // Small: the gait itself balances; the corrections let the planner trade a step for the
-  // skill's reward (0.25 walked and turned in the gallery's walks, 2026-12-24; other values
-  // not measured).
-  double correction_noise() const override { return 0.25; }
+  // skill's reward (0.25 walked and turned in the gallery's walks, 2026-12-24; the side steps
+  // fell with them and have none).
+  double correction_noise() const override { return params_.correction_noise; }
   // 0 = left foot in stance, 1 = right, at world time t.
   int stance_at(double t) const;
   // The heading (rad) the stance hip turns the pelvis to at world time t.

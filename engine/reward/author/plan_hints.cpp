@@ -13,6 +13,8 @@ constexpr double kGaitMaxSpeed = 1.5;
 // alone, 2026-12-25; 0.10 landed them 0.40 m apart).
 constexpr double kLetterXSplay = 0.14;
 constexpr double kLetterXArmSpeed = 2.0;
+// rad/s: the arms while stepping sideways (below).
+constexpr double kSideStepArmSpeed = 1.0;
 // rad/s: the arms during rope skips (below).
 constexpr double kRopeArmSpeed = 1.0;
 // rad/s: the arm of a wave on one leg (below).
@@ -46,13 +48,22 @@ PlanHints plan_hints_for_instruction(const std::string& instruction, double held
   for (const auto& c : p.skills) {
     if (c.skill == "locomotion" || c.skill == "model_walk") {
       // The speeds of the templates and checks: walk 1 m/s unless the instruction says.
-      // The gait walks forward and backward (plan/gait_controller.h); sideways steps are not
-      // found yet, so those stay with the sampler alone.
+      // The gait walks forward, backward and sideways (plan/gait_controller.h).
       const double v = c.speed > 0 ? c.speed : 1.0;
       const bool forward = c.direction.empty() || c.direction == "forward";
       const bool backward = c.direction == "backward";
       // Nor does it run: at 3 m/s the corrections chased the speed and it fell (2026-12-24),
       // where the sampler alone stays up.
+      // Sideways: the gait's side steps with the arms at most kSideStepArmSpeed (unbounded,
+      // their motion threw the side steps over in 2 of 4 runs; bounded, 12 of 12 walked,
+      // 2026-12-25).
+      const bool sideways = c.direction == "left" || c.direction == "right";
+      if (sideways && c.skill == "locomotion") {
+        h.gait = true;
+        h.gait_lateral = c.direction == "left" ? v : -v;
+        h.max_target_speed = kSideStepArmSpeed;
+        continue;
+      }
       if (!(forward || backward) || v > kGaitMaxSpeed) continue;
       h.gait = true;
       h.gait_forward = backward ? -v : v;

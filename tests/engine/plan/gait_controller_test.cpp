@@ -86,6 +86,23 @@ TEST(GaitController, BackwardWithoutSagittalFeedbackFallsAndTheForwardGaitDoesNo
   EXPECT_GT(walk(f, 10.0).dx, 0.0);
 }
 
+// Side steps: to the left and, mirrored, to the right, for 20 s; with the sideways lean and
+// speed taken out the same gait steps in place (so the sideways walk comes from them).
+TEST(GaitController, Humanoid15StepsSidewaysBothWaysWithoutTheAssist) {
+  for (double side : {1.0, -1.0}) {
+    const GaitParams p = gait_for(0.0, side, 0.0, false);
+    EXPECT_EQ(p.correction_noise, 0.0) << "the side steps fell with the planner's corrections";
+    const WalkResult r = walk(p, 20.0);
+    EXPECT_LT(r.fell_at, 0.0) << "side " << side << ": fell at " << r.fell_at << " s";
+    EXPECT_GT(side * r.dy, 9.0) << "at least 0.45 m/s sideways";
+    EXPECT_LT(std::abs(r.dx), 3.0) << "sideways, not forward or back";
+  }
+  GaitParams in_place = gait_for(0.0, 1.0, 0.0, false);
+  in_place.lateral_lean = in_place.lateral_speed = 0.0;
+  const WalkResult r = walk(in_place, 10.0);
+  EXPECT_LT(std::abs(r.dy), 2.0) << "without the lean it does not travel sideways";
+}
+
 TEST(GaitController, TurnsToTheHeadingAndKeepsWalking) {
   for (double turn : {kPi / 2, -kPi / 2}) {
     const GaitParams p = gait_for(1.0, 0.0, turn, false);

@@ -11,6 +11,7 @@
 //   fell on its face or its back);
 // - jump rope: the jump controller's six rope skips with the arms bounded (the sampler never
 //   left the floor and fell);
+// - walking sideways: the gait's side steps with the arms bounded (the sampler fell);
 // - a wave on one leg: the stance controller's one-leg balance with the arm's targets bounded
 //   (the sampler alone kept both feet down).
 #include <gtest/gtest.h>
@@ -41,7 +42,7 @@ RunResult run_gallery(const std::string& instruction, double seconds, const std:
   p.task.episode_seconds = seconds;
   p.output.video = false;
   const plan::PreviewConfig c = preview_config(p);
-  EXPECT_TRUE(c.stance.has_value() || c.keyframes.has_value() || c.jump.has_value())
+  EXPECT_TRUE(c.stance.has_value() || c.keyframes.has_value() || c.jump.has_value() || c.gait.has_value())
       << instruction << ": the legs on a controller";
   RunOptions o;
   const fs::path root = fs::temp_directory_path() / ("grove_gallery_motion_" + tag + "_" + std::to_string(::getpid()));
@@ -102,6 +103,10 @@ TEST(GalleryMotion, SitsDownOnTheFloorAndStaysSitting) {
 
 TEST(GalleryMotion, SkipsRopeInPlaceWithTheHandsAtHipHeight) {
   expect_checks_pass("jump rope", 5.0, "rope", {"no_fall", "jump_rope"});
+}
+
+TEST(GalleryMotion, StepsSidewaysToTheLeft) {
+  expect_checks_pass("walk sideways to the left", 6.0, "side", {"no_fall", "locomotion_left"});
 }
 
 TEST(GalleryMotion, WavesTheLeftHandWhileStandingOnTheLeftLeg) {

@@ -188,7 +188,10 @@ TEST(RunConfigs, WalkingAndTurningGetTheGaitOthersDoNot) {
   EXPECT_FALSE(gait("raise both arms above the head").has_value());
   ASSERT_TRUE(gait("walk backward slowly").has_value());
   EXPECT_DOUBLE_EQ(gait("walk backward slowly")->speed, -0.5) << "backward, at the speed asked";
-  EXPECT_FALSE(gait("walk sideways to the left").has_value()) << "the gait does not walk sideways";
+  ASSERT_TRUE(gait("walk sideways to the left").has_value()) << "side steps";
+  EXPECT_GT(gait("walk sideways to the left")->lateral_speed, 0.0);
+  EXPECT_DOUBLE_EQ(project::preview_config(p).planner.max_target_speed, 1.0) << "the arms bounded";
+  EXPECT_LT(gait("walk sideways to the right")->lateral_speed, 0.0);
   EXPECT_FALSE(gait("run forward at 3 m/s").has_value()) << "nor does it run";
   p.solver.mpc.gait = false;
   EXPECT_FALSE(gait("walk forward").has_value());

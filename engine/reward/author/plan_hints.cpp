@@ -104,8 +104,8 @@ PlanHints plan_hints_for_instruction(const std::string& instruction, double held
         c.skill != "stand_still" && c.skill != "wave")
       h.stance_support = -1;
   }
-  if (waves && h.stance_support >= 0) h.max_target_speed = kStanceWaveArmSpeed;
   if (h.gait) h.stance_support = -1;
+  if (waves && h.stance_support >= 0) h.max_target_speed = kStanceWaveArmSpeed;
   if (h.stance_support < 0) h.stance_knee_raise = h.stance_kick = false;
   if (h.gait || h.stance_support >= 0) h.stance_both = false;
   // Kneeling or sitting alone ("kneel down"; not "kneel then ...": the keyframes start from

@@ -71,7 +71,8 @@ constexpr double kGaitMaxBackwardSpeed = 0.5;
 // (rad, + = left, reached at a bounded rate) and, if narrow, the feet put on the centre line.
 // Forward: the default walk (~0.9 m/s whatever the speed asked); backward (forward < 0): a
 // backward walk steering to the speed asked, at most kGaitMaxBackwardSpeed; sideways (forward 0,
-// lateral != 0): side steps at ~0.55 m/s whatever the speed asked, without planner corrections.
+// lateral != 0): side steps at ~0.55 m/s whatever the speed asked, without planner corrections
+// (the turn and the narrow width are not applied to them).
 GaitParams gait_for(double forward, double lateral, double turn, bool narrow);
 
 class GaitController : public LegController {

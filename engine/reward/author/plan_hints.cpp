@@ -52,8 +52,6 @@ PlanHints plan_hints_for_instruction(const std::string& instruction, double held
       const double v = c.speed > 0 ? c.speed : 1.0;
       const bool forward = c.direction.empty() || c.direction == "forward";
       const bool backward = c.direction == "backward";
-      // Nor does it run: at 3 m/s the corrections chased the speed and it fell (2026-12-24),
-      // where the sampler alone stays up.
       // Sideways: the gait's side steps with the arms at most kSideStepArmSpeed (unbounded,
       // their motion threw the side steps over in 2 of 4 runs; bounded, 12 of 12 walked,
       // 2026-12-25).
@@ -64,6 +62,8 @@ PlanHints plan_hints_for_instruction(const std::string& instruction, double held
         h.max_target_speed = kSideStepArmSpeed;
         continue;
       }
+      // Nor does it run: at 3 m/s the corrections chased the speed and it fell (2026-12-24),
+      // where the sampler alone stays up.
       if (!(forward || backward) || v > kGaitMaxSpeed) continue;
       h.gait = true;
       h.gait_forward = backward ? -v : v;

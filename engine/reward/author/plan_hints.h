@@ -10,11 +10,14 @@
 //                  approach threw the body off balance and the planner let the pose go
 //                  (hands on the hips, seed 1: unbounded the hands reached the hips in 0.7 s
 //                  and left them at 1.4 s; bounded to 3 rad/s they stayed, 5.1 s in all). Not
-//                  robust over seeds yet (9 runs, seeds 1-3, bounds 2-8 rad/s: 3 passes, 2
-//                  falls), so PlannerConfig::held_pose_target_speed is 0 (off) by default.
-//                  Not for skills that are motions (throw, wave, clap, box): a throw bounded
-//                  to 3 rad/s released at 0.8 m/s instead of 1.5.
-//   gait           walking, running, turning: the sampler finds no step (the weight over one
+//                  robust over seeds with the sampler's legs (9 runs, seeds 1-3, bounds 2-8
+//                  rad/s: 3 passes, 2 falls); on the two-foot balance 6 of 6 held, so
+//                  PlannerConfig::held_pose_target_speed is 3 rad/s by default. Not for skills
+//                  that are motions on the sampler's legs (throw, wave, clap, box): a throw
+//                  bounded to 3 rad/s released at 0.8 m/s instead of 1.5. With a leg controller
+//                  the arms are bounded where their motion threw it over: the wave on one leg
+//                  (2 rad/s), rope skips and side steps (1 rad/s), the sip while walking (3).
+//   gait           walking (forward, backward, sideways), turning: the sampler finds no step (the weight over one
 //                  foot, the other lifted, swung and put down where it catches the body, in that
 //                  order); the legs follow a balance-feedback gait and the sampler plans the rest.
 //   jump           a jump in place: the sampler never left the floor (gallery 2026-12-24); the
@@ -66,7 +69,7 @@ struct PlanHints {
   // the letter X: a jump to a wide stance).
   bool jump_in_place = false;
   double jump_splay = 0.0;
-  // Rope skips: small jumps in place until the end (plan/jump_controller.h, rope_skips).
+  // Rope skips: six small jumps in place (plan/jump_controller.h, rope_skips).
   bool jump_rope = false;
   // Timed poses down to the floor (plan/keyframe_controller.h): "kneel" or "sit" ("" = none).
   std::string keyframes;

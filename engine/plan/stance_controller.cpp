@@ -60,6 +60,24 @@ StanceParams both_feet_for() {
   return p;
 }
 
+StanceParams squat_for() {
+  StanceParams p = both_feet_for();
+  p.knee = 1.558;
+  p.lean = -0.023;
+  p.trunk = 0.026;
+  p.lift = 3.0;
+  p.foot_ahead = -0.018;
+  p.ka = 1.605;
+  p.kv = 1.428;
+  p.ankle_limit = 0.426;
+  p.torso_gain = 0.719;
+  p.kt = 7.85;
+  p.kvt = 0.420;
+  p.trunk_limit = 0.437;
+  p.yaw_servo = false;
+  return p;
+}
+
 StanceController::StanceController(const model::ModelSpec& spec, StanceParams params)
     : joints_(spec), owned_(joints_.owned), params_(params) {
   if (!params_.hold_trunk) {
@@ -150,7 +168,8 @@ void StanceController::leg_targets(const sim::World& world, std::vector<double>&
                              // (both hips push alike), and the feet slid apart in a squat.
                              single ? joint(l.hip_x) + p.torso_gain * pelvis_roll
                                     : joints_.home[static_cast<size_t>(l.hip_x)],
-                             wrap(yaw_of(rotation(row(l.thigh))) - heading),
+                             single || p.yaw_servo ? wrap(yaw_of(rotation(row(l.thigh))) - heading)
+                                                   : joints_.home[static_cast<size_t>(l.hip_z)],
                              joints_.home[static_cast<size_t>(l.knee)] + r * p.knee,
                              joint(l.ankle_y) - pitch_of(rf) + ankle_fwd,
                              p.lateral_position ? tilt - ankle_lat : joint(l.ankle_x) - roll_of(rf) - ankle_lat};
@@ -174,7 +193,8 @@ void StanceController::leg_targets(const sim::World& world, std::vector<double>&
   }
   if (p.hold_trunk) {
     // torso pitch = pelvis pitch + abdomen_y
-    if (joints_.abdomen_y >= 0) set(joints_.abdomen_y, -pelvis_pitch + r * p.trunk);
+    const double hip_strategy = std::clamp(p.kt * d_fwd + p.kvt * v_fwd, -p.trunk_limit, p.trunk_limit);
+    if (joints_.abdomen_y >= 0) set(joints_.abdomen_y, -pelvis_pitch + r * (p.trunk - hip_strategy));
     if (joints_.abdomen_x >= 0) set(joints_.abdomen_x, -pelvis_roll);
   }
   joints_.apply_corrections(owned_, *in.offset, u);

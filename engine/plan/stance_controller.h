@@ -1,6 +1,6 @@
 // StanceController: poses on one or both feet for a biped's legs (today the one-leg stand with
 // the other knee bent, the knee raise and a front kick from it, and straight legs on both feet
-// under a held arm pose; squats not yet, below), held in
+// under a held arm pose, and a squat), held in
 // balance by an ankle strategy, written as PD targets for Grove's position servos.
 //
 // The sampling planner alone never found these (gallery of 2026-12-24: the squat stood
@@ -24,13 +24,13 @@
 // Like the gait it is a pure function of the World's state and time, so rollouts from any
 // snapshot agree with the real world. Joints are found by humanoid15's names (plan/biped_joints.h).
 //
-// What it does not do yet (2026-12-24, the controller alone): a squat on both feet deeper than a
-// 1.2 rad knee bend (pelvis 0.81 m; the check asks 0.68 m) fell: the ankle's 30 deg
-// dorsiflexion limit stops the shins, and with the pelvis leaning the hip flexes toward 90 deg,
-// where humanoid15's x-y-z hip chain is in gimbal lock and hip_x spun; kicks swinging the free
-// thigh (to 0.8-1.0 rad and back within 0.6-1.3 s) fell forward off the sole. Used: the one-leg
-// stand (stance_for), the knee raise (knee_raise_for) and the kick from its chamber (kick_for:
-// the thigh stays up, the knee straightens).
+// The squat (squat_for): 2026-12-24 a squat deeper than a 1.2 rad knee bend fell with the pelvis
+// leaning toward 90 deg of hip flexion (humanoid15's x-y-z hip chain in gimbal lock) and the
+// hips' yaw servo on; with the pelvis upright, the trunk on the hip strategy and the hips' z at
+// the defined pose it holds (2026-12-25). Kicks swinging the free thigh (to 0.8-1.0 rad and back
+// within 0.6-1.3 s) fell forward off the sole. Used: the one-leg stand (stance_for), the knee
+// raise (knee_raise_for), the kick from its chamber (kick_for: the thigh stays up, the knee
+// straightens) and the squat.
 #pragma once
 
 #include <vector>
@@ -65,6 +65,16 @@ struct StanceParams {
   double ankle_limit_lateral = 0.15;   // rad: ... sideways on one foot (0.05 rolled the weight off the 9 cm sole)
   bool lateral_position = false;       // sideways the ankles servo the legs' tilt (false: torque balance like sagittal)
   double torso_gain = 1.0;    // the support hips' pelvis-orientation error is multiplied by this
+  // The hip strategy (a squat): the trunk's forward pitch less kt d + kvt v (rad per m, per m/s),
+  // d and v the CoM's sagittal offset from the balance point and its velocity, once the pose
+  // has ramped in: a CoM ahead of the feet raises the trunk, one behind leans it further.
+  double kt = 0.0;
+  double kvt = 0.0;
+  double trunk_limit = 0.4;   // rad: bound of that correction
+  // On both feet, the hips' z servo holds the pelvis's heading (true) or the defined pose (false:
+  // a squat, where the flexed thigh's z axis is nearly horizontal and turning it swings the knee
+  // sideways instead of turning the pelvis).
+  bool yaw_servo = true;
   // A kick (kick_knee >= 0): kick_delay s after the lift, and then every kick_period s, the
   // free knee straightens to kick_knee for kick_time s and bends back (a front kick from the
   // knee raise's chamber).
@@ -109,6 +119,16 @@ StanceParams kick_for(int support);
 // the loaded feet stuck or slid one at a time and tipped the body over (2026-12-25, the
 // controller alone); the sampler's legs keep the feet at hip width.
 StanceParams both_feet_for();
+
+// A squat on both feet: the knees bent 1.56 rad (89 deg) over 3 s, the pelvis upright, and the
+// trunk's pitch set by the hip strategy (kt 7.85 rad/m: the CoM ahead of the balance point
+// raises the trunk, behind it leans forward), the ankles balancing; the hips' z servos hold the
+// defined pose (yaw_servo false). The pelvis settles at 0.63-0.65 m (the check asks <= 0.68 m).
+// Found by a random search of the controller alone (2026-12-25: 60,000 samples of 12 parameters,
+// each survivor run again with the arms swinging at random, then 24 perturbed copies each: this
+// one 17 of 24, the best two 21 and 20 of 24 fell under the planner at seeds 1-2); under the
+// planner it squats from 2.6 s to the end at seeds 1-6.
+StanceParams squat_for();
 
 class StanceController : public LegController {
  public:

@@ -60,6 +60,10 @@ plan::PreviewConfig preview_config(const Project& p) {
                                          : plan::stance_for(h.stance_support);
       // The legs are the controller's: no key-pose candidates or relaxation for them.
       cfg.planner.key_poses = false;
+    } else if (h.squat && cfg.planner.stance) {
+      cfg.stance = plan::squat_for();
+      cfg.stance->start = h.squat_start_share * cfg.episode_seconds;
+      cfg.planner.key_poses = false;
     } else if (h.stance_both && cfg.planner.stance) {
       cfg.stance = plan::both_feet_for();  // the key poses keep to the arms
     } else if (h.jump_rope && cfg.planner.jump) {

@@ -19,6 +19,11 @@ constexpr double kSideStepArmSpeed = 1.0;
 constexpr double kRopeArmSpeed = 1.0;
 // rad/s: the arm of a wave on one leg (below).
 constexpr double kStanceWaveArmSpeed = 2.0;
+// Skills that leave the legs to a squat (the arms' and the trunk's).
+bool squat_compatible(const std::string& skill) {
+  return skill == "squat" || skill == "raise_arms" || skill == "lower_arms" || skill == "arms_forward" ||
+         skill == "t_pose" || skill == "clap" || skill == "wave" || skill == "stand_still";
+}
 // A still pose with a body part at a target on the standing body (the hips, a shoulder, the
 // head): the held body-part poses of the table above.
 bool holds_part_pose(const std::string& skill) { return skill == "part_target"; }
@@ -108,6 +113,17 @@ PlanHints plan_hints_for_instruction(const std::string& instruction, double held
   if (waves && h.stance_support >= 0) h.max_target_speed = kStanceWaveArmSpeed;
   if (h.stance_support < 0) h.stance_knee_raise = h.stance_kick = false;
   if (h.gait || h.stance_support >= 0) h.stance_both = false;
+  // A squat with at most arm skills beside it (before, after or with it).
+  bool squat_ok = true;
+  for (const auto& c : p.skills) {
+    squat_ok = squat_ok && squat_compatible(c.skill);
+    if (c.skill == "squat") {
+      h.squat = true;
+      h.squat_start_share = p.steps > 1 ? static_cast<double>(c.step) / p.steps : 0.0;
+    }
+  }
+  if (!squat_ok || h.gait || h.stance_support >= 0) h.squat = false;
+  if (h.squat) h.stance_both = false;
   // Kneeling or sitting alone ("kneel down"; not "kneel then ...": the keyframes start from
   // standing at t = 0 and do not stand up again).
   if (p.skills.size() == 1 && (p.skills[0].skill == "kneel" || p.skills[0].skill == "sit") && p.skills[0].step == 0)

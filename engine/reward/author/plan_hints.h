@@ -36,6 +36,9 @@
 //   keyframes      kneeling, sitting on the floor: the sampler fell on its face or back (gallery
 //                  2026-12-25: the kneel held 0.3 s, the sit 0.3 s); the legs, abdomen and
 //                  arms follow timed poses down onto the knees or the seat.
+//   squat          a squat, alone or with arm skills: the sampler and the key poses stood straight
+//                  (gallery 2026-12-25); the legs follow the stance controller's squat
+//                  (squat_for: knees, pelvis and trunk ramp down together, ankles and trunk balance).
 //   stance         one-leg poses (stand on one leg, bend one knee, raise a knee, kick): the sampler never moved the
 //                  weight over one foot before lifting the other (gallery 2026-12-24: held 0.2 s
 //                  at most); the legs follow a stance controller (plan/stance_controller.h).
@@ -71,6 +74,10 @@ struct PlanHints {
   double jump_splay = 0.0;
   // Rope skips: six small jumps in place (plan/jump_controller.h, rope_skips).
   bool jump_rope = false;
+  // A squat on both feet (plan/stance_controller.h, squat_for), beginning at this share of the
+  // episode (a sequence's later step: "raise your arms then squat" squats from halfway).
+  bool squat = false;
+  double squat_start_share = 0.0;
   // Timed poses down to the floor (plan/keyframe_controller.h): "kneel" or "sit" ("" = none).
   std::string keyframes;
 };

@@ -178,6 +178,35 @@ TEST(StanceController, BothFeetStandsTenSecondsWhereItStood) {
   EXPECT_LT(drift, 0.05) << "the pelvis over the feet";
 }
 
+// The squat: the pelvis below the check's 0.68 m (70 % of standing) from the end of the descent
+// to the end, both feet flat where they stood; with the hips' yaw servo on (as on straight legs)
+// the same squat does not hold (so the test can fail).
+TEST(StanceController, Humanoid15SquatsOnBothFeetAndHoldsIt) {
+  auto spec = testing::humanoid15();
+  const int lf = spec->body_index("left_foot"), rf = spec->body_index("right_foot");
+  auto squat = [&](const StanceParams& p, double* low, double* feet_moved) {
+    const auto s0 = sim::World(spec).body_states();
+    *low = 0.0;
+    *feet_moved = 0.0;
+    return alone(p, 10.0, [&](auto at, double dt) {
+      if (at(0, 2) <= 0.68 && at(lf, 2) < 0.1 && at(rf, 2) < 0.1) *low += dt;
+      for (int f : {lf, rf})
+        *feet_moved = std::max(*feet_moved, std::hypot(at(f, 0) - s0[model::body_index(f, 0)],
+                                                        at(f, 1) - s0[model::body_index(f, 1)]));
+    });
+  };
+  double low = 0.0, moved = 0.0;
+  const double fell = squat(squat_for(), &low, &moved);
+  EXPECT_LT(fell, 0.0) << "fell at " << fell << " s";
+  EXPECT_GT(low, 6.0) << "s with the pelvis at squat depth and the feet down";
+  EXPECT_LT(moved, 0.05) << "m: the feet stay where they stood";
+  StanceParams yaw = squat_for();
+  yaw.yaw_servo = true;
+  double low_yaw = 0.0;
+  const double fell_yaw = squat(yaw, &low_yaw, &moved);
+  EXPECT_TRUE(fell_yaw >= 0.0 || low_yaw < 0.5 * low) << "fell at " << fell_yaw << " s, low " << low_yaw << " s";
+}
+
 TEST(StanceController, ModelsWithoutTheLegJointsAreNotSupported) {
   auto spec = testing::arm_model();
   const StanceController c(*spec, stance_for(0));

@@ -11,6 +11,8 @@
 //   fell on its face or its back);
 // - jump rope: the jump controller's six rope skips with the arms bounded (the sampler never
 //   left the floor and fell);
+// - a squat: the stance controller's squat (knees, trunk and ankles together; the sampler and
+//   the key poses stood straight);
 // - walking sideways: the gait's side steps with the arms bounded (the sampler fell);
 // - a wave on one leg: the stance controller's one-leg balance with the arm's targets bounded
 //   (the sampler alone kept both feet down).
@@ -103,6 +105,10 @@ TEST(GalleryMotion, SitsDownOnTheFloorAndStaysSitting) {
 
 TEST(GalleryMotion, SkipsRopeInPlaceWithTheHandsAtHipHeight) {
   expect_checks_pass("jump rope", 5.0, "rope", {"no_fall", "jump_rope"});
+}
+
+TEST(GalleryMotion, SquatsWithTheFeetFlat) {
+  expect_checks_pass("squat", 6.0, "squat", {"no_fall", "squat"});
 }
 
 TEST(GalleryMotion, StepsSidewaysToTheLeft) {

@@ -242,6 +242,32 @@ TEST(RunConfigs, OneLegPosesGetTheStanceOnTheNamedLeg) {
   EXPECT_FALSE(stance("stand on one leg").has_value());
 }
 
+// A squat, alone or with arm skills, squats on the stance controller from its step's start; with
+// a gait, a one-leg pose or a kneel it does not.
+TEST(RunConfigs, ASquatGetsTheStanceSquatFromItsStep) {
+  project::Project p = quickstart();
+  p.task.episode_seconds = 10.0;
+  auto stance = [&](const std::string& instruction) {
+    p.task.instruction = instruction;
+    return project::preview_config(p).stance;
+  };
+  ASSERT_TRUE(stance("squat").has_value());
+  EXPECT_EQ(stance("squat")->support, 2);
+  EXPECT_GT(stance("squat")->knee, 1.2) << "both knees bent";
+  EXPECT_FALSE(stance("squat")->yaw_servo);
+  EXPECT_EQ(stance("squat")->start, 0.0);
+  EXPECT_FALSE(project::preview_config(p).planner.key_poses) << "the legs are the controller's";
+  ASSERT_TRUE(stance("raise your arms then squat").has_value());
+  EXPECT_DOUBLE_EQ(stance("raise your arms then squat")->start, 5.0) << "the second of two steps";
+  ASSERT_TRUE(stance("squat then raise your arms").has_value());
+  EXPECT_EQ(stance("squat then raise your arms")->start, 0.0);
+  EXPECT_FALSE(stance("walk forward then squat").has_value());
+  EXPECT_FALSE(stance("kneel then squat").has_value());
+  EXPECT_FALSE(stance("put your hands on your hips").has_value() && stance("put your hands on your hips")->knee > 0.5);
+  p.solver.mpc.stance = false;
+  EXPECT_FALSE(stance("squat").has_value());
+}
+
 TEST(RunConfigs, AJumpInPlaceGetsTheJumpController) {
   project::Project p = quickstart();
   auto jump = [&](const std::string& instruction) {

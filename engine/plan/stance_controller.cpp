@@ -47,9 +47,30 @@ StanceParams knee_raise_for(int support) {
 
 StanceParams kick_for(int support) {
   StanceParams p = knee_raise_for(support);
-  p.kick_knee = 0.154;
-  p.kick_delay = 0.885;
-  p.kick_time = 0.3;
+  // Its own balance (2026-12-25, below in stance_controller.h): the knee raise's, searched again
+  // with the kick in it.
+  p.knee = 0.064;
+  p.lean = 0.089;
+  p.trunk = 0.069;
+  p.lift = 0.412;
+  p.shift = 1.196;
+  p.foot_ahead = -0.032;
+  p.ka = 2.924;
+  p.kv = 1.249;
+  p.ka_lateral = 3.442;
+  p.kv_lateral = 2.026;
+  p.ankle_limit = 0.194;
+  p.ankle_limit_lateral = 0.300;
+  p.torso_gain = 0.967;
+  p.kt = 2.535;
+  p.kvt = 0.064;
+  p.trunk_limit = 0.346;
+  p.free_hip = 1.059;
+  p.free_knee = 1.650;
+  p.free_out = 0.025;
+  p.kick_knee = 0.109;
+  p.kick_delay = 0.813;
+  p.kick_time = 0.592;
   p.kick_count = 1;
   return p;
 }

@@ -103,14 +103,16 @@ StanceParams stance_for(int support);
 // to 5% stood (candidates more robust alone fell under the planner's arm motions).
 StanceParams knee_raise_for(int support);
 
-// A front kick on `support`: the knee raise (knee_raise_for) as its chamber, then 0.89 s later
-// one kick, the knee straightened to 0.15 rad for 0.3 s (the foot 0.53 m high, 0.3+ m ahead of
-// the pelvis), and the chamber held. The kick's parameters: a random search of the controller
-// alone (2026-12-25, 400 samples, both legs kicking and standing 10 s), then `grove run` of
-// "kick with the left leg" (the planner's arms decide it): with the kick held 0.3 s, seeds 2-6
-// stood and seed 1 fell about 2.5 s after the kick; held 0.25, 0.35 or 0.49 s, 1-2 of 3 seeds
-// fell; a kick every 2.6 s fell after the second or third; putting the foot down after it
-// (back to both feet) fell in 4 of 4.
+// A front kick on `support`: a knee raise as its chamber (the thigh 1.06 rad forward, the knee
+// bent 1.65 rad), then 0.81 s after the lift one kick, the knee straightened to 0.11 rad for
+// 0.59 s (the foot 0.48 m high and 0.3+ m ahead of the pelvis), and the chamber held to the end.
+// Its balance parameters are its own: with the knee raise's (knee_raise_for), seed 1 of 1-6 fell
+// about 2 s after the kick (and 400 samples of the kick's three parameters alone, or arm bounds of
+// 1-5 rad/s, only moved the failing seed). Found 2026-12-25 as the squat was: 16,000 samples of
+// 22 parameters around the knee raise's (the hip strategy kt, kvt included) with the controller
+// alone, each that stood and kicked run again three times with the arms swinging at random, the
+// 67 that held all four run on 24 perturbed copies (this one 21 of 24); under the planner "kick
+// with the left leg" stood and kicked at seeds 1-6, and with the right leg at seeds 1-2.
 StanceParams kick_for(int support);
 
 // On both feet, straight legs (a held arm pose: "put your hands on your hips"): the ankles keep

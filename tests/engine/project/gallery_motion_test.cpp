@@ -13,6 +13,8 @@
 //   left the floor and fell);
 // - a squat: the stance controller's squat (knees, trunk and ankles together; the sampler and
 //   the key poses stood straight);
+// - a kick: the stance controller's kick with its own balance parameters (with the knee raise's,
+//   seed 1 fell 2 s after the kick);
 // - walking sideways: the gait's side steps with the arms bounded (the sampler fell);
 // - a wave on one leg: the stance controller's one-leg balance with the arm's targets bounded
 //   (the sampler alone kept both feet down).
@@ -109,6 +111,10 @@ TEST(GalleryMotion, SkipsRopeInPlaceWithTheHandsAtHipHeight) {
 
 TEST(GalleryMotion, SquatsWithTheFeetFlat) {
   expect_checks_pass("squat", 6.0, "squat", {"no_fall", "squat"});
+}
+
+TEST(GalleryMotion, KicksWithTheLeftLegAndStaysOnTheRightLeg) {
+  expect_checks_pass("kick with the left leg", 8.0, "kick", {"no_fall", "kick_left"});
 }
 
 TEST(GalleryMotion, StepsSidewaysToTheLeft) {

@@ -18,8 +18,22 @@ constexpr int kLegJoints = BipedJoints::Leg::kPoseJoints;
 StanceParams stance_for(int support) {
   StanceParams p;
   p.support = support == 1 ? 1 : 0;
-  p.free_hip = 0.2;
-  p.free_knee = 1.4;
+  p.free_hip = 0.171;
+  p.free_knee = 1.337;
+  p.free_out = 0.039;
+  p.knee = 0.132;
+  p.lean = 0.028;
+  p.trunk = 0.074;
+  p.lift = 0.696;
+  p.shift = 1.282;
+  p.foot_ahead = 0.042;
+  p.ka = 3.399;
+  p.kv = 0.639;
+  p.ka_lateral = 2.708;
+  p.kv_lateral = 1.682;
+  p.ankle_limit = 0.101;
+  p.ankle_limit_lateral = 0.126;
+  p.torso_gain = 1.143;
   return p;
 }
 

@@ -85,11 +85,16 @@ struct StanceParams {
   int kick_count = 0;         // kicks in all (0 = without end)
 };
 
-// A one-leg stand on `support` (0 left, 1 right): the other foot lifted behind, its knee bent
-// 1.4 rad (80 deg), the thigh 0.2 rad forward. Over 22 runs of the controller alone with one
-// parameter changed at a time (gains +-17%, shift and lift +-10-17%, the free knee 1.2-1.6),
-// 15 stood 10 s (2026-12-24); with these balance parameters a raised knee or a kick fell forward
-// (knee_raise_for and kick_for have their own).
+// A one-leg stand on `support`: the other foot lifted behind, its knee bent 1.34 rad (77 deg),
+// the thigh 0.17 rad forward, the support knee bent 0.13 rad. First (2026-12-24) hand-set gains,
+// 15 of 22 one-at-a-time changes stood; since 2026-12-25 searched as the squat and the kick were
+// (stance_controller.h): 8,000 samples of 19 parameters around those with the arms swinging and
+// the free arm raised and waving, the 84 that held all four runs on 24 perturbed copies (many 24 of
+// 24, the controller alone cannot tell them apart), then the planner: "wave with the left hand
+// while standing on one leg" stands and waves at seeds 1-5 and 7 of 1-7 (before: 1, 3, 4, 5),
+// "stand on one leg" at seeds 1 and 3 of 1-3 (before: 1 and 2), "bend the right knee" at seeds 1
+// and 11-13. With these balance parameters a raised knee or a kick fell forward (knee_raise_for
+// and kick_for have their own).
 StanceParams stance_for(int support);
 
 // A knee raise on `support`: the other thigh 1.17 rad (67 deg) forward of vertical, its knee

@@ -60,7 +60,9 @@ TEST(RealPhoto, TwoPeopleSideBySideMultiposeAndMainSelection) {
   // The main skeleton is the one with the largest box.
   for (size_t i = 0; i < r.people.size(); ++i) {
     auto alone = select_main_skeleton({r.people[i]});
-    if (alone) EXPECT_LE(alone->box.area(), r.main.box.area() + 1e-3f);
+    if (alone) {
+      EXPECT_LE(alone->box.area(), r.main.box.area() + 1e-3f);
+    }
   }
 }
 
@@ -83,7 +85,9 @@ TEST(RealPhoto, BlazePoseGivesFeetOnTheCameraman) {
   EXPECT_EQ(present, 23);  // 33 landmarks cover all of BODY_25 but the two small toes
   EXPECT_EQ(people[0].kp[kLSmallToe].c, 0);
   for (const Keypoint& k : people[0].kp)
-    if (k.c > 0.5f) EXPECT_TRUE(k.x > -20 && k.x < img.cols + 20 && k.y > -20 && k.y < img.rows + 20);
+    if (k.c > 0.5f) {
+      EXPECT_TRUE(k.x > -20 && k.x < img.cols + 20 && k.y > -20 && k.y < img.rows + 20);
+    }
 }
 
 }  // namespace

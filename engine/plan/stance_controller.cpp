@@ -60,9 +60,10 @@ StanceParams knee_raise_for(int support) {
 }
 
 StanceParams kick_for(int support) {
-  StanceParams p = knee_raise_for(support);
-  // Its own balance (2026-12-25, below in stance_controller.h): the knee raise's, searched again
-  // with the kick in it.
+  // Every balance parameter its own (stance_controller.h): searched around the knee raise's with
+  // the kick in it, so none is inherited from knee_raise_for.
+  StanceParams p;
+  p.support = support == 1 ? 1 : 0;
   p.knee = 0.064;
   p.lean = 0.089;
   p.trunk = 0.069;

@@ -90,6 +90,44 @@ StanceParams kick_for(int support) {
   return p;
 }
 
+StanceParams hop_for(int support) {
+  StanceParams p = stance_for(support);
+  p.knee = 0.035;
+  p.lean = 0.016;
+  p.trunk = 0.119;
+  p.lift = 0.636;
+  p.shift = 1.149;
+  p.foot_ahead = 0.038;
+  p.ka = 1.491;
+  p.kv = 0.860;
+  p.ka_lateral = 3.238;
+  p.kv_lateral = 2.402;
+  p.ankle_limit = 0.131;
+  p.ankle_limit_lateral = 0.194;
+  p.torso_gain = 2.919;
+  p.kt = 2.401;
+  p.kvt = 0.028;
+  p.trunk_limit = 0.499;
+  p.free_hip = 0.069;
+  p.free_knee = 0.968;
+  p.free_out = 0.069;
+  p.hop_delay = 0.985;
+  p.hop_period = 2.369;
+  p.hop_crouch = 0.388;
+  p.hop_dip = 0.106;
+  p.hop_push = 0.171;
+  p.hop_toe = 0.453;
+  p.hop_land = 0.362;
+  p.hop_settle = 0.646;
+  p.hop_air = 0.128;
+  p.hop_cd = 2.975;
+  p.hop_cv = 0.274;
+  p.hop_cd_lat = 1.571;
+  p.hop_cv_lat = 1.154;
+  p.hop_count = 1;
+  return p;
+}
+
 StanceParams both_feet_for() {
   StanceParams p;
   p.support = 2;
@@ -139,6 +177,29 @@ double StanceController::free_knee_at(double t) const {
   if (p.kick_count > 0 && t - first >= p.kick_count * p.kick_period) return p.free_knee;
   const double phase = std::fmod(t - first, p.kick_period);
   return phase < p.kick_time ? p.kick_knee : p.free_knee;
+}
+
+StanceController::Hop StanceController::hop_at(double t) const {
+  const StanceParams& p = params_;
+  Hop h;
+  if (p.hop_count <= 0 || p.support == 2 || p.hop_period <= 0.0) return h;
+  const double first = lift_start() + p.lift + p.hop_delay;
+  if (t < first || t - first >= p.hop_count * p.hop_period) return h;
+  const double s = std::fmod(t - first, p.hop_period);
+  const double knee = joints_.home[static_cast<size_t>(joints_.legs[p.support].knee)] + p.knee;
+  if (s < p.hop_dip) {
+    h.knee = p.hop_crouch * smooth_ramp(s / std::max(1e-6, p.hop_dip));
+  } else if (s < p.hop_dip + p.hop_push) {
+    h.knee = -knee;  // straight
+    h.ankle = p.hop_toe;
+  } else if (s < p.hop_dip + p.hop_push + p.hop_air) {
+    h.knee = p.hop_land;
+    h.air = true;
+  } else if (s < p.hop_dip + p.hop_push + p.hop_air + p.hop_settle) {
+    const double a = s - p.hop_dip - p.hop_push - p.hop_air;
+    h.knee = p.hop_land * (1.0 - smooth_ramp(a / std::max(1e-6, p.hop_settle)));
+  }
+  return h;
 }
 
 double StanceController::ramp_at(double t) const {
@@ -192,6 +253,7 @@ void StanceController::leg_targets(const sim::World& world, std::vector<double>&
     tilt = std::asin(std::clamp((goal - both) / h, -0.5, 0.5));
   }
   const double support_roll = roll_of(rotation(row(joints_.legs[support].thigh)));
+  const Hop hop = hop_at(t);
 
   for (int i = 0; i < 2; ++i) {
     const BipedJoints::Leg& l = joints_.legs[i];
@@ -212,6 +274,19 @@ void StanceController::leg_targets(const sim::World& world, std::vector<double>&
     const std::array<int, kLegJoints> act = l.pose_joints();
     if (!single || i == support) {
       for (int k = 0; k < kLegJoints; ++k) set(act[k], stand[k]);
+      if (single) {  // a hop's crouch, push and landing
+        set(l.knee, stand[3] + hop.knee);
+        set(l.ankle_y, stand[4] + hop.ankle);
+      }
+      if (single && hop.air) {
+        // Relative to the measured hip, so that the foot keeps moving until it is under the CoM
+        // plus hop_cv / hop_cd of its velocity (Raibert's placement), then stays there
+        // (hip_y < 0 swings the leg forward, hip_x > 0 to the left).
+        set(l.hip_y, joint(l.hip_y) - (p.hop_cd * d_fwd + p.hop_cv * v_fwd));
+        set(l.hip_x, joint(l.hip_x) + p.hop_cd_lat * d_lat + p.hop_cv_lat * v_lat);
+        set(l.ankle_y, joint(l.ankle_y) - pitch_of(rf));
+        set(l.ankle_x, joint(l.ankle_x) - roll_of(rf));
+      }
       continue;
     }
     // The free leg blends from standing to the air by r (a leg that still bears weight must

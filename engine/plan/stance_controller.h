@@ -1,6 +1,6 @@
 // StanceController: poses on one or both feet for a biped's legs (today the one-leg stand with
-// the other knee bent, the knee raise and a front kick from it, and straight legs on both feet
-// under a held arm pose, and a squat), held in
+// the other knee bent and a hop on it, the knee raise and a front kick from it, and straight legs
+// on both feet under a held arm pose, and a squat), held in
 // balance by an ankle strategy, written as PD targets for Grove's position servos.
 //
 // The sampling planner alone never found these (gallery of 2026-12-24: the squat stood
@@ -83,6 +83,28 @@ struct StanceParams {
   double kick_period = 2.0;   // s
   double kick_time = 0.4;     // s
   int kick_count = 0;         // kicks in all (0 = without end)
+  // Hops on the support foot (hop_count > 0, one-leg poses): hop_delay s after the lift, and
+  // then every hop_period s, the support knee bends a further hop_crouch over hop_dip s, snaps
+  // straight with the ankle pushing the toes down by hop_toe for hop_push s (the take-off), and
+  // lands bent by hop_land over hop_settle s before it returns to `knee`.
+  int hop_count = 0;
+  double hop_delay = 0.5;     // s
+  double hop_period = 1.5;    // s
+  double hop_crouch = 0.3;    // rad
+  double hop_dip = 0.3;       // s
+  double hop_push = 0.15;     // s
+  double hop_toe = 0.2;       // rad
+  double hop_land = 0.3;      // rad
+  double hop_settle = 0.4;    // s
+  // In the air (hop_air s after the push) the foot is held level and the leg is placed as a
+  // Raibert hopper places it: each step the hip's target is the measured angle moved by hop_cd d
+  // + hop_cv v, d and v the CoM's offset from the foot and its velocity, so that the foot lands
+  // under the CoM plus hop_cv / hop_cd of its velocity and the landing catches it. (An absolute
+  // thigh angle cd d + cv v, as the gait's swing leg, does not converge in the air: d is measured
+  // from the foot being moved; the searched hops fell sideways after landing.)
+  double hop_air = 0.15;      // s
+  double hop_cd = 0.5, hop_cv = 0.2;          // rad per m, per m/s (sagittal)
+  double hop_cd_lat = 0.5, hop_cv_lat = 0.2;  // (sideways)
 };
 
 // A one-leg stand on `support`: the other foot lifted behind, its knee bent 1.34 rad (77 deg),
@@ -120,6 +142,19 @@ StanceParams knee_raise_for(int support);
 // with the left leg" stood and kicked at seeds 1-6, and with the right leg at seeds 1-2.
 StanceParams kick_for(int support);
 
+// A hop on `support`: the one-leg stand's pose (the free foot up behind, its knee bent 0.97 rad),
+// then 1 s after the lift one hop: the support knee crouches 0.39 rad in 0.11 s, snaps straight
+// with the toes pushing for 0.17 s (the pelvis 4-7 cm above standing height, both feet off the
+// floor), and the leg is placed in the air and lands bent 0.36 rad; then it stands on that
+// foot to the end. Found 2026-12-25 by random search of the controller alone (40,000 samples
+// of 32 parameters around the one-leg stand's, one hop then standing, 10 s, assist off: a
+// handful stood after the hop, the best in 8 of 24 runs with every parameter changed by up to
+// 5% and the arms swinging), then a local search scoring 16 such runs by time up, the flight
+// and the foot held up: 24 of 24 and 23 of 24 on new perturbations. Under the planner "hop on
+// the left leg" hops and stands at seeds 1-2. Three hops 2.4 s apart with the same parameters
+// stood in 5-7 of 24 (not yet).
+StanceParams hop_for(int support);
+
 // On both feet, straight legs (a held arm pose: "put your hands on your hips"): the ankles keep
 // the balance so that the planner's arms do not tip the body over. Not yet: the feet set apart
 // (the letter X): abducting both hips, by a fixed angle or by a feedback on the feet's distance,
@@ -154,6 +189,13 @@ class StanceController : public LegController {
   double shift_at(double t) const;
   // The free knee's bend in the air at t (rad): free_knee, or kick_knee while a kick extends it.
   double free_knee_at(double t) const;
+  // A hop's offsets at t (rad): of the support knee's bend from `knee` and of its ankle's pitch
+  // (0, 0 outside the hops).
+  struct Hop {
+    double knee = 0.0, ankle = 0.0;
+    bool air = false;  // the leg placed for the landing, the foot level
+  };
+  Hop hop_at(double t) const;
 
  private:
   // World time the free leg starts to lift (a pose on both feet: its ramp starts).

@@ -55,7 +55,8 @@ plan::PreviewConfig preview_config(const Project& p) {
     if (h.gait && cfg.planner.gait)
       cfg.gait = plan::gait_for(h.gait_forward, h.gait_lateral, h.gait_turn, h.gait_narrow);
     else if (h.stance_support >= 0 && cfg.planner.stance) {
-      cfg.stance = h.stance_kick         ? plan::kick_for(h.stance_support)
+      cfg.stance = h.stance_hop          ? plan::hop_for(h.stance_support)
+                   : h.stance_kick       ? plan::kick_for(h.stance_support)
                    : h.stance_knee_raise ? plan::knee_raise_for(h.stance_support)
                                          : plan::stance_for(h.stance_support);
       // The legs are the controller's: no key-pose candidates or relaxation for them.

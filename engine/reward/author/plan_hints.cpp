@@ -19,6 +19,8 @@ constexpr double kSideStepArmSpeed = 1.0;
 constexpr double kRopeArmSpeed = 1.0;
 // rad/s: the arm of a wave on one leg (below).
 constexpr double kStanceWaveArmSpeed = 2.0;
+// rad/s: the arms while hopping on one leg (below).
+constexpr double kStanceHopArmSpeed = 1.0;
 // Skills that leave the legs to a squat (the arms' and the trunk's).
 bool squat_compatible(const std::string& skill) {
   return skill == "squat" || skill == "raise_arms" || skill == "lower_arms" || skill == "arms_forward" ||
@@ -79,6 +81,9 @@ PlanHints plan_hints_for_instruction(const std::string& instruction, double held
       h.stance_support = c.side == "left" ? 1 : 0;  // the other leg stands
       h.stance_knee_raise = true;
       h.stance_kick = c.skill == "kick";
+    } else if (c.skill == "hop" && (c.direction.empty() || c.direction == "up")) {
+      h.stance_support = c.side == "right" ? 1 : 0;  // hop on the left leg: the left stands
+      h.stance_hop = true;
     } else if (c.skill == "bend_knee" && (c.side == "left" || c.side == "right")) {
       h.stance_support = c.side == "right" ? 0 : 1;  // the other leg stands
     } else if (c.skill == "jump" && c.direction == "in_place") {
@@ -106,12 +111,13 @@ PlanHints plan_hints_for_instruction(const std::string& instruction, double held
   for (const auto& c : p.skills) {
     waves = waves || c.skill == "wave";
     if (c.skill != "one_leg" && c.skill != "bend_knee" && c.skill != "lift_leg" && c.skill != "kick" &&
-        c.skill != "stand_still" && c.skill != "wave")
+        c.skill != "hop" && c.skill != "stand_still" && c.skill != "wave")
       h.stance_support = -1;
   }
   if (h.gait) h.stance_support = -1;
   if (waves && h.stance_support >= 0) h.max_target_speed = kStanceWaveArmSpeed;
-  if (h.stance_support < 0) h.stance_knee_raise = h.stance_kick = false;
+  if (h.stance_hop && h.stance_support >= 0) h.max_target_speed = kStanceHopArmSpeed;
+  if (h.stance_support < 0) h.stance_knee_raise = h.stance_kick = h.stance_hop = false;
   if (h.gait || h.stance_support >= 0) h.stance_both = false;
   // A squat with at most arm skills beside it (before, after or with it).
   bool squat_ok = true;

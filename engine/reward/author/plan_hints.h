@@ -39,7 +39,7 @@
 //   squat          a squat, alone or with arm skills: the sampler and the key poses stood straight
 //                  (gallery 2026-12-25); the legs follow the stance controller's squat
 //                  (squat_for: knees, pelvis and trunk ramp down together, ankles and trunk balance).
-//   stance         one-leg poses (stand on one leg, bend one knee, raise a knee, kick): the sampler never moved the
+//   stance         one-leg poses (stand on one leg, bend one knee, raise a knee, kick, hop): the sampler never moved the
 //                  weight over one foot before lifting the other (gallery 2026-12-24: held 0.2 s
 //                  at most); the legs follow a stance controller (plan/stance_controller.h).
 #pragma once
@@ -65,6 +65,8 @@ struct PlanHints {
   bool stance_knee_raise = false;
   // ... and kicking from it (knee_raise_for + its kick, plan/stance_controller.h kick_for).
   bool stance_kick = false;
+  // ... or hopping on the support foot (plan/stance_controller.h hop_for).
+  bool stance_hop = false;
   // Held arm poses on both feet (hands on the hips): the legs stand on a balance controller
   // (plan/stance_controller.h, both_feet_for) and the planner has the arms.
   bool stance_both = false;

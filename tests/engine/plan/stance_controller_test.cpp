@@ -144,6 +144,75 @@ TEST(StanceController, OneKickAfterTheLiftThenTheChamber) {
       << "a knee raise does not kick";
 }
 
+// A hop alone (the arms still): flights with both feet off the floor and the pelvis above its
+// standing height, the free foot up, and standing on the support foot to the end.
+struct HopResult {
+  double fell_at = -1.0;
+  int flights = 0;          // with the pelvis >= 0.04 m above standing (the hop check's rise)
+  double free_up = 0.0;     // s with the free foot >= 0.05 m above its standing height
+};
+
+HopResult hop(const StanceParams& params, double seconds) {
+  auto spec = testing::humanoid15();
+  const int feet[2] = {spec->body_index("left_foot"), spec->body_index("right_foot")};
+  const int sup = feet[params.support], fre = feet[1 - params.support];
+  const auto s0 = sim::World(spec).body_states();
+  const double pelvis0 = s0[model::body_index(0, 2)];
+  const double z0[2] = {s0[model::body_index(sup, 2)], s0[model::body_index(fre, 2)]};
+  HopResult r;
+  bool in_air = false;
+  double rise = -1.0;
+  r.fell_at = alone(params, seconds, [&](auto at, double dt) {
+    if (at(fre, 2) - z0[1] >= 0.05) r.free_up += dt;
+    const bool air = at(sup, 2) - z0[0] >= 0.015 && at(fre, 2) - z0[1] >= 0.015;
+    if (air) {
+      rise = std::max(rise, at(0, 2) - pelvis0);
+      in_air = true;
+    } else if (in_air) {
+      if (rise >= 0.04) ++r.flights;
+      in_air = false;
+      rise = -1.0;
+    }
+  });
+  return r;
+}
+
+TEST(StanceController, Humanoid15HopsOnEitherFootAndStandsOnItAfter) {
+  for (int support : {0, 1}) {
+    const HopResult r = hop(hop_for(support), 10.0);
+    EXPECT_LT(r.fell_at, 0.0) << "support " << support << ": fell at " << r.fell_at << " s";
+    EXPECT_EQ(r.flights, hop_for(support).hop_count) << "support " << support;
+    EXPECT_GT(r.free_up, 6.0) << "support " << support << ": the free foot up from the lift to the end";
+  }
+}
+
+TEST(StanceController, AHopWithoutItsPlacementInTheAirFalls) {
+  StanceParams p = hop_for(0);
+  p.hop_cd = p.hop_cv = p.hop_cd_lat = p.hop_cv_lat = 0.0;
+  const HopResult r = hop(p, 10.0);
+  EXPECT_GE(r.flights, 1) << "it still hops";
+  EXPECT_GT(r.fell_at, 0.0) << "without the landing placement it should fall";
+}
+
+TEST(StanceController, AHopCrouchesPushesStraightFliesAndSettles) {
+  auto spec = testing::humanoid15();
+  const StanceController c(*spec, hop_for(0));
+  const StanceParams& p = c.params();
+  const double first = p.shift + p.dwell + p.lift + p.hop_delay;
+  EXPECT_EQ(c.hop_at(first - 0.01).knee, 0.0);
+  EXPECT_GT(c.hop_at(first + 0.9 * p.hop_dip).knee, 0.5 * p.hop_crouch) << "the crouch";
+  const StanceController::Hop push = c.hop_at(first + p.hop_dip + 0.5 * p.hop_push);
+  EXPECT_DOUBLE_EQ(push.knee, -p.knee) << "the support knee straight";
+  EXPECT_DOUBLE_EQ(push.ankle, p.hop_toe);
+  EXPECT_FALSE(push.air);
+  const StanceController::Hop air = c.hop_at(first + p.hop_dip + p.hop_push + 0.5 * p.hop_air);
+  EXPECT_TRUE(air.air);
+  EXPECT_DOUBLE_EQ(air.knee, p.hop_land);
+  EXPECT_EQ(c.hop_at(first + p.hop_dip + p.hop_push + p.hop_air + p.hop_settle + 0.01).knee, 0.0) << "settled";
+  EXPECT_EQ(c.hop_at(first + p.hop_count * p.hop_period + 0.5 * p.hop_dip).knee, 0.0) << "hop_count hops";
+  EXPECT_EQ(StanceController(*spec, stance_for(0)).hop_at(first + 0.5 * p.hop_dip).knee, 0.0) << "a stand does not hop";
+}
+
 TEST(StanceController, WithoutSidewaysBalanceTheSamePoseFalls) {
   StanceParams p = stance_for(0);
   p.ka_lateral = p.kv_lateral = 0.0;
@@ -223,11 +292,12 @@ TEST(StanceController, ModelsWithoutTheLegJointsAreNotSupported) {
 // on_frame(at) per control step, at(body, axis) a body's position; returns the lowest head height.
 template <class OnFrame>
 double under_planner(const StanceParams& stance, const std::string& instruction, const std::vector<int>& focus,
-                     double seconds, OnFrame on_frame) {
+                     double seconds, OnFrame on_frame, double max_target_speed = 0.0) {
   auto spec = testing::humanoid15();
   PreviewConfig c;
   c.planner.deterministic = true;
   c.planner.seed = 1;
+  c.planner.max_target_speed = max_target_speed;
   c.stance = stance;
   std::shared_ptr<env::BatchReward> posture = reward::make_posture_reward(*spec, instruction);
   EXPECT_NE(posture, nullptr);
@@ -279,6 +349,20 @@ TEST(StancePlanner, Humanoid15KicksWithTheLeftLegUnderMpcAndStands) {
   });
   EXPECT_GT(min_head, 1.3) << "stayed up (head at 1.48 m standing)";
   EXPECT_GE(high, 0.4) << "the kick: the foot high and ahead of the pelvis";
+}
+
+// It hops and stands to 7 s, 4 s after the hop (the planner has the arms, at most 1 rad/s as the
+// plan hint bounds them).
+TEST(StancePlanner, Humanoid15HopsOnTheLeftLegUnderMpcAndStands) {
+  auto spec = testing::humanoid15();
+  const int lf = spec->body_index("left_foot"), rf = spec->body_index("right_foot");
+  double highest_left = 0.0;
+  const double left0 = sim::World(spec).body_states()[model::body_index(lf, 2)];
+  const double min_head = under_planner(hop_for(0), "hop on the left leg", {0, lf, rf}, 7.0, [&](auto at) {
+    if (at(rf, 2) - at(lf, 2) >= 0.05) highest_left = std::max(highest_left, at(lf, 2) - left0);
+  }, 1.0);
+  EXPECT_GT(min_head, 1.3) << "stayed up (head at 1.48 m standing)";
+  EXPECT_GT(highest_left, 0.03) << "the left foot left the floor with the right one up";
 }
 
 }  // namespace

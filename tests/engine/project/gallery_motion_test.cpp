@@ -17,7 +17,9 @@
 //   seed 1 fell 2 s after the kick);
 // - walking sideways: the gait's side steps with the arms bounded (the sampler fell);
 // - a wave on one leg: the stance controller's one-leg balance with the arm's targets bounded
-//   (the sampler alone kept both feet down).
+//   (the sampler alone kept both feet down);
+// - a hop on one leg: the stance controller's one-leg stand and one hop with the arms bounded
+//   (the sampler hopped on both feet, flailing, and fell).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -124,6 +126,10 @@ TEST(GalleryMotion, StepsSidewaysToTheLeft) {
 TEST(GalleryMotion, WavesTheLeftHandWhileStandingOnTheLeftLeg) {
   expect_checks_pass("wave with the left hand while standing on one leg", 5.0, "wave_leg",
                      {"no_fall", "wave_left", "stand_on_left_leg"});
+}
+
+TEST(GalleryMotion, HopsOnTheLeftLegAndStaysOnIt) {
+  expect_checks_pass("hop on the left leg", 7.0, "hop", {"no_fall", "hop_on_left_leg"});
 }
 
 }  // namespace

@@ -217,6 +217,16 @@ TEST(RunConfigs, OneLegPosesGetTheStanceOnTheNamedLeg) {
   EXPECT_EQ(stance("kick with the left leg")->support, 1);
   EXPECT_GE(stance("kick with the left leg")->kick_knee, 0.0) << "a kick from the chamber";
   EXPECT_LT(stance("raise the left knee")->kick_knee, 0.0) << "a knee raise does not kick";
+  // A hop stands on the named leg and hops on it, the arms at most 1 rad/s.
+  ASSERT_TRUE(stance("hop on the left leg").has_value());
+  EXPECT_EQ(stance("hop on the left leg")->support, 0);
+  EXPECT_GE(stance("hop on the left leg")->hop_count, 1);
+  EXPECT_EQ(stance("hop on the right leg")->support, 1);
+  EXPECT_EQ(stance("stand on one leg")->hop_count, 0) << "a stand does not hop";
+  p.task.instruction = "hop on the left leg";
+  EXPECT_DOUBLE_EQ(project::preview_config(p).planner.max_target_speed, 1.0);
+  ASSERT_TRUE(stance("hop").has_value());
+  EXPECT_EQ(stance("hop")->support, 0) << "on the left leg unless named";
   EXPECT_FALSE(stance("raise both arms above the head").has_value());
   EXPECT_FALSE(stance("walk forward").has_value());
   // Held arm poses stand on both feet; a knee to the chest moves a leg and is not held on both

@@ -146,11 +146,11 @@ StanceParams kick_for(int support);
 // then 1 s after the lift one hop: the support knee crouches 0.39 rad in 0.11 s, snaps straight
 // with the toes pushing for 0.17 s (the pelvis 4-7 cm above standing height, both feet off the
 // floor), and the leg is placed in the air and lands bent 0.36 rad; then it stands on that
-// foot to the end. Found 2026-12-25 by random search of the controller alone (40,000 samples
-// of 32 parameters around the one-leg stand's, one hop then standing, 10 s, assist off: a
-// handful stood after the hop, the best in 8 of 24 runs with every parameter changed by up to
-// 5% and the arms swinging), then a local search scoring 16 such runs by time up, the flight
-// and the foot held up: 24 of 24 and 23 of 24 on new perturbations. Under the planner "hop on
+// foot to the end. Found 2026-12-25 by random search of the controller alone (21,000 samples
+// of 32 parameters around the one-leg stand's, one hop then standing, 10 s, assist off: 3
+// stood after the hop, the best in 8 of 24 runs with every parameter changed by up to 5% and
+// the arms swinging), then a local search scoring 16 such runs by time up, the flight and the
+// foot held up: 24 of 24 and 23 of 24 on new perturbations. Under the planner "hop on
 // the left leg" hops and stands at seeds 1-2. Three hops 2.4 s apart with the same parameters
 // stood in 5-7 of 24 (not yet).
 StanceParams hop_for(int support);

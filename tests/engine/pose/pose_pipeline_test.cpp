@@ -209,9 +209,15 @@ TEST(Retarget, Humanoid15SignsAndClamping) {
   EXPECT_EQ(r.mapped, 14);
   Retarget side = retarget(compute_joint_angles(side_person(0, 40, 65, true)), &spec);
   for (const RetargetEntry& e : side.entries) {
-    if (e.logical == "right_hip_pitch") EXPECT_NEAR(e.model_value, -40 * kDeg, 1e-4);  // hip_y < 0 = forward
-    if (e.logical == "right_knee") EXPECT_NEAR(e.model_value, 65 * kDeg, 1e-4);
-    if (e.logical == "right_ankle") EXPECT_NEAR(e.model_value, -20 * kDeg, 1e-4);  // ankle_y > 0 = toes down
+    if (e.logical == "right_hip_pitch") {
+      EXPECT_NEAR(e.model_value, -40 * kDeg, 1e-4);  // hip_y < 0 = forward
+    }
+    if (e.logical == "right_knee") {
+      EXPECT_NEAR(e.model_value, 65 * kDeg, 1e-4);
+    }
+    if (e.logical == "right_ankle") {
+      EXPECT_NEAR(e.model_value, -20 * kDeg, 1e-4);  // ankle_y > 0 = toes down
+    }
   }
 }
 

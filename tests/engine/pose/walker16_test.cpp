@@ -35,8 +35,11 @@ TEST(Walker16, HasTheSeedsSixteenJointsAndNamedFeet) {
     EXPECT_GE(model::dof_index(spec, joint), 0) << joint;
   }
   EXPECT_EQ(spec.actuators.size(), 16u);
-  for (const model::JointSpec& j : spec.joints)
-    if (j.type == model::JointType::Hinge) EXPECT_TRUE(j.limited) << j.name;
+  for (const model::JointSpec& j : spec.joints) {
+    if (j.type == model::JointType::Hinge) {
+      EXPECT_TRUE(j.limited) << j.name;
+    }
+  }
   int feet = 0;
   for (const model::BodySpec& b : spec.bodies) feet += b.name == "right_foot" || b.name == "left_foot";
   EXPECT_EQ(feet, 2);

@@ -74,7 +74,9 @@ TEST(OdeFault, HugeGeomOffsetIsContained) {
   for (auto& g : base->geoms) g.pos = {0, 0, 1e308};
   std::string fault;
   int faults = step_hostile(base, 100, &fault);
-  if (faults > 0) EXPECT_NE(fault.find("ODE failed during step"), std::string::npos) << fault;
+  if (faults > 0) {
+    EXPECT_NE(fault.find("ODE failed during step"), std::string::npos) << fault;
+  }
 }
 
 // After the fault budget a World stays Diverged for good (reset does not revive it), and it is

@@ -96,8 +96,12 @@ TEST(Track, RolloutOutcomeIsConsistentAndTheResidualBaseIsTheRecordedTarget) {
   EXPECT_EQ((int)t.rows.size(), o.frames);
   ASSERT_GT(o.frames, 10);
   EXPECT_EQ((int)t.rows[0].size(), kDatasetRowWidth);
-  if (o.success) EXPECT_EQ(o.ended, "clip end");
-  if (o.ended == "clip end") EXPECT_EQ(o.frames, o.clip_frames - 1);
+  if (o.success) {
+    EXPECT_EQ(o.ended, "clip end");
+  }
+  if (o.ended == "clip end") {
+    EXPECT_EQ(o.frames, o.clip_frames - 1);
+  }
   // Zero actions: eq. 10 ("default") targets q_bar, the residual base the next frame's recorded
   // PD target, both up to Table 7's default-joint offset (0.01 rad).
   ASSERT_EQ(cfg.action_base, "target");

@@ -52,7 +52,6 @@ Pose mirror(const Pose& in) {
 // Poses, each a function of time.
 Pose left_wave(double t) { Pose p = rest(); p.local[LUA] = {2.6 + 0.5 * std::sin(10 * t), 0, 0}; return p; }
 Pose right_wave(double t) { return mirror(left_wave(t)); }
-Pose left_arm_up(double) { Pose p = rest(); p.local[LUA] = {0, -PI, 0}; return p; }
 Pose arms_up(double) { Pose p = rest(); p.local[LUA] = {0, -PI, 0}; p.local[RUA] = {0, -PI, 0}; return p; }
 Pose right_knee_bent(double) { Pose p = rest(); p.local[RTH] = {0, -0.3, 0}; p.local[RSH] = {0, 1.3, 0}; return p; }
 Pose right_foot_up(Pose p) { p.local[RTH] = {0, -0.8, 0}; p.local[RSH] = {0, 1.8, 0}; return p; }  // standing on the left

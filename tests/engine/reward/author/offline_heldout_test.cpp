@@ -134,7 +134,9 @@ TEST(OfflineHeldout, UserPhrasingsParseExactlyOrAreRefusedWithTheirWords) {
       std::istringstream in(l.expected.substr(6));
       for (std::string w; in >> w;) ok &= reported.count(w) > 0;
       got_skill = r.ok ? (got.empty() ? "none" : skill_of(got.front())) : "REFUSE";
-      if (!r.ok) EXPECT_NE(r.message.find("cannot write a reward"), std::string::npos);
+      if (!r.ok) {
+        EXPECT_NE(r.message.find("cannot write a reward"), std::string::npos);
+      }
     } else {
       auto want = split_calls(l.expected);
       exp_skill = skill_of(want.front());

@@ -150,9 +150,10 @@ StanceParams kick_for(int support);
 // of 32 parameters around the one-leg stand's, one hop then standing, 10 s, assist off: 3
 // stood after the hop, the best in 8 of 24 runs with every parameter changed by up to 5% and
 // the arms swinging), then a local search scoring 16 such runs by time up, the flight and the
-// foot held up: 24 of 24 and 23 of 24 on new perturbations. Under the planner "hop on
-// the left leg" hops and stands at seeds 1-2. Three hops 2.4 s apart with the same parameters
-// stood in 5-7 of 24 (not yet).
+// foot held up: 24 of 24 and 23 of 24 on new perturbations. Under the planner (arms bounded
+// to 1 rad/s) "hop on the left leg" and "on the right leg" hop and stand at seeds 1-6. Two or
+// three hops with these parameters stood in 5-7 of 24 alone; a local search for three hops 2.9 s
+// apart reached 19-20 of 24 alone, but under the planner fell after the second hop (not yet).
 StanceParams hop_for(int support);
 
 // On both feet, straight legs (a held arm pose: "put your hands on your hips"): the ankles keep

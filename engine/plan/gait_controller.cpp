@@ -78,9 +78,33 @@ GaitParams gait_for(double forward, double lateral, double turn, bool narrow) {
   }
   p.turn = turn;
   p.heading_rate = turn != 0.0 ? std::copysign(1.0, turn) : 0.0;
-  // The catwalk: the narrowest width that still walked (0.03 rad walked 10 s; 0.02 and below,
-  // the feet on or across the centre line, fell within 3.3 s: the swing foot meets the stance foot).
-  if (narrow) p.step_width = 0.03;
+  // The catwalk (2026-12-25): the swing foot goes around the stance foot (circumduction, out at
+  // mid-swing) and comes in across the line (step_width < 0), with short quick steps. A straight
+  // swing narrower than 0.03 rad fell within 3.3 s (the swing foot meets the stance foot); this
+  // one, from a local search that scored each candidate on 8-10 walks with every parameter
+  // changed by up to 5% and the arms swinging, walked 10 s at 0.5-0.85 m/s with the feet 0.10 m
+  // apart on average in 7 of 8 such walks, and under the planner (grove run, seeds 1-3) at
+  // 0.83-0.91 m/s, 0.10-0.11 m apart. Without the circumduction it falls within 1.6 s. Closer is
+  // humanoid15's shins (0.05 m radius) and soles (0.09 m wide) side by side: the feet would have
+  // to cross in front of each other, which no search found.
+  if (narrow && lateral == 0.0 && forward >= 0.0) {
+    p.period = 0.200;
+    p.swing_hip = 0.305;
+    p.swing_knee = 0.459;
+    p.stance_knee = 0.229;
+    p.lean = 0.074;
+    p.torso_gain = 1.223;
+    p.cd = 0.367;
+    p.cv = 0.126;
+    p.speed = 0.0;
+    p.cd_lateral = 0.485;
+    p.cv_lateral = 0.500;
+    p.step_width = -0.118;
+    p.circumduction = 0.109;
+    p.circumduction_end = 1.182;
+  } else if (narrow) {
+    p.step_width = 0.03;
+  }
   return p;
 }
 
@@ -121,7 +145,8 @@ void GaitController::leg_targets(const sim::World& world, std::vector<double>& u
 
   // Swing hip: the thigh's world angle with balance feedback (SIMBICON).
   const double swing_fwd = params_.swing_hip + params_.cd * d_fwd + params_.cv * (v_fwd - params_.speed);
-  const double swing_lat = side * params_.step_width + params_.lateral_lean + params_.cd_lateral * d_lat +
+  const double around = params_.circumduction * std::sin(kPi * std::min(1.0, s / params_.circumduction_end));
+  const double swing_lat = side * (params_.step_width + around) + params_.lateral_lean + params_.cd_lateral * d_lat +
                            params_.cv_lateral * (v_lat - params_.lateral_speed);
   u[static_cast<size_t>(sw.hip_y)] = -swing_fwd - pelvis_pitch;
   u[static_cast<size_t>(sw.hip_x)] = swing_lat - pelvis_roll;

@@ -55,6 +55,11 @@ struct GaitParams {
   double cd_lateral = 0.409;     // coronal
   double cv_lateral = 0.450;
   double step_width = 0.039;     // rad: the swing thigh's outward angle (feet apart)
+  // rad: a further outward angle of the swing thigh, sin(pi s / circumduction_end) over the swing
+  // (s = 0..1; capped at s = circumduction_end): the swing foot goes around the stance foot and
+  // comes in toward step_width (a catwalk with step_width < 0; 0 = a straight swing).
+  double circumduction = 0.0;
+  double circumduction_end = 1.0;
   double lateral_lean = 0.0;     // rad: theta0 of the coronal swing (walking sideways, + = left)
   double heading = 0.0;          // rad: the pelvis heading the stance hip turns toward
   double heading_rate = 0.0;     // rad/s: the heading turns at this rate from `start` ...

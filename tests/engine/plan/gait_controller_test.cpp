@@ -21,6 +21,7 @@ struct WalkResult {
   double fell_at = -1.0;  // s, -1 = never (pelvis origin below 0.6 m; standing: 0.975 m)
   double dx = 0.0, dy = 0.0;
   double heading = 0.0;   // rad, pelvis yaw at the end
+  double feet_apart = 0.0;  // m: mean left-minus-right foot offset across the heading after 1 s
 };
 
 // The gait alone drives the legs and the abdomen; every other joint holds the defined pose.
@@ -31,6 +32,9 @@ WalkResult walk(const GaitParams& params, double seconds) {
   EXPECT_TRUE(gait.supported());
   WalkResult r;
   const auto s0 = world.body_states();
+  const int left = spec->body_index("left_foot"), right = spec->body_index("right_foot");
+  double apart_sum = 0.0;
+  int apart_n = 0;
   const double diverged = testing::drive_legs(world, gait, seconds, [&](const sim::World&) {
     const auto s = world.body_states();
     const float* pelvis = s.data() + model::body_index(0);
@@ -38,6 +42,12 @@ WalkResult walk(const GaitParams& params, double seconds) {
     r.dy = pelvis[model::body_state::kPos + 1] - s0[model::body_index(0, model::body_state::kPos + 1)];
     const auto q = model::row_quat_wxyz(pelvis);
     r.heading = std::atan2(2 * (q[0] * q[3] + q[1] * q[2]), 1 - 2 * (q[2] * q[2] + q[3] * q[3]));
+    if (world.time() > 1.0) {
+      const float* l = s.data() + model::body_index(static_cast<size_t>(left));
+      const float* rt = s.data() + model::body_index(static_cast<size_t>(right));
+      apart_sum += -std::sin(r.heading) * (l[0] - rt[0]) + std::cos(r.heading) * (l[1] - rt[1]);
+      r.feet_apart = apart_sum / ++apart_n;
+    }
     if (pelvis[model::body_state::kPos + 2] < 0.6) {
       r.fell_at = world.time();
       return false;
@@ -101,6 +111,22 @@ TEST(GaitController, Humanoid15StepsSidewaysBothWaysWithoutTheAssist) {
   in_place.lateral_lean = in_place.lateral_speed = 0.0;
   const WalkResult r = walk(in_place, 10.0);
   EXPECT_LT(std::abs(r.dy), 2.0) << "without the lean it does not travel sideways";
+}
+
+// The catwalk: the swing foot goes around the stance foot and comes in across the line. It
+// walks with the feet about half as far apart as the forward walk's; without going around, the
+// same narrow gait trips over its own feet.
+TEST(GaitController, Humanoid15WalksTheCatwalkWithTheFeetCloseAndFallsWithoutTheCircumduction) {
+  const GaitParams narrow = gait_for(1.0, 0.0, 0.0, true);
+  const WalkResult r = walk(narrow, 10.0), wide = walk(GaitParams{}, 10.0);
+  EXPECT_LT(r.fell_at, 0.0) << "fell at " << r.fell_at << " s";
+  EXPECT_GT(r.dx, 5.0) << "at least 0.5 m/s forward";
+  EXPECT_LT(std::abs(r.dy), 1.5) << "straight ahead";
+  EXPECT_LT(r.feet_apart, 0.11) << "the feet close to the centre line";
+  EXPECT_GT(wide.feet_apart, 0.15) << "the forward walk's feet are apart (so the bound can fail)";
+  GaitParams straight = narrow;
+  straight.circumduction = 0.0;
+  EXPECT_GT(walk(straight, 10.0).fell_at, 0.0) << "without the circumduction it should fall";
 }
 
 TEST(GaitController, TurnsToTheHeadingAndKeepsWalking) {

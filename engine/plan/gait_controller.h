@@ -73,7 +73,9 @@ struct GaitParams {
 constexpr double kGaitMaxBackwardSpeed = 0.5;
 
 // The gait for a pelvis velocity in its heading frame (m/s, x forward, y left), a heading change
-// (rad, + = left, reached at a bounded rate) and, if narrow, the feet put on the centre line.
+// (rad, + = left, reached at a bounded rate) and, if narrow, the feet brought toward the centre
+// line (forward: the catwalk, short quick steps whose swing foot goes around the stance foot; the
+// feet land ~0.10 m apart, humanoid15's shins and soles side by side).
 // Forward: the default walk (~0.9 m/s whatever the speed asked); backward (forward < 0): a
 // backward walk steering to the speed asked, at most kGaitMaxBackwardSpeed; sideways (forward 0,
 // lateral != 0): side steps at ~0.55 m/s whatever the speed asked, without planner corrections

@@ -79,14 +79,14 @@ GaitParams gait_for(double forward, double lateral, double turn, bool narrow) {
   p.turn = turn;
   p.heading_rate = turn != 0.0 ? std::copysign(1.0, turn) : 0.0;
   // The catwalk (2026-12-25): the swing foot goes around the stance foot (circumduction, out at
-  // mid-swing) and comes in across the line (step_width < 0), with short quick steps. A straight
-  // swing narrower than 0.03 rad fell within 3.3 s (the swing foot meets the stance foot); this
-  // one, from a local search that scored each candidate on 8-10 walks with every parameter
-  // changed by up to 5% and the arms swinging, walked 10 s at 0.5-0.85 m/s with the feet 0.10 m
-  // apart on average in 7 of 8 such walks, and under the planner (grove run, seeds 1-3) at
-  // 0.83-0.91 m/s, 0.10-0.11 m apart. Without the circumduction it falls within 1.6 s. Closer is
-  // humanoid15's shins (0.05 m radius) and soles (0.09 m wide) side by side: the feet would have
-  // to cross in front of each other, which no search found.
+  // mid-swing) and is aimed across the line (step_width < 0; it lands beside the stance foot),
+  // with short quick steps. A straight swing narrower than 0.03 rad fell within 3.3 s (the swing
+  // foot meets the stance foot); this one, from a local search that scored each candidate on 8-10
+  // walks with every parameter changed by up to 5% and the arms swinging, walked 10 s at 0.5-0.85
+  // m/s with the feet 0.10 m apart on average in 7 of 8 such walks, and under the planner (grove
+  // run, seeds 1-3) at 0.83-0.91 m/s, 0.10-0.11 m apart. Without the circumduction it falls within
+  // 1.6 s. Closer is humanoid15's shins (0.05 m radius) and soles (0.09 m wide) side by side: the
+  // feet would have to cross in front of each other, which no search found.
   if (narrow && lateral == 0.0 && forward >= 0.0) {
     p.period = 0.200;
     p.swing_hip = 0.305;
